@@ -1,0 +1,1 @@
+// Keeps walk_test_support a valid library when support/ has no other sources.
