@@ -1,15 +1,16 @@
-# One GoogleTest executable per area: tests/<area>/*.cpp -> test_<area>.
+# One GoogleTest executable per area: tests/<area>/*.cpp -> test_<area>, linked with the engine
+# library of the same area (walk_<area>) when there is one, else with all of walk_engine;
+# WALK_TEST_LIBS_<area> adds more.
 # tests/support/ holds shared test helpers (headers, plus sources linked into every test).
 # tests/bench/*.cpp -> walk-bench, the project's Google Benchmark executable.
 include(GoogleTest)
+set(WALK_TEST_LIBS_model walk_kinematics)
+set(WALK_TEST_LIBS_dynamics walk_sim)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})
 target_include_directories(walk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(walk_test_support PUBLIC walk_engine)
-if(TARGET walk_sim)
-  target_link_libraries(walk_test_support PUBLIC walk_sim)
-endif()
+target_link_libraries(walk_test_support PUBLIC walk_model)
 target_compile_definitions(walk_test_support PUBLIC
   WALK_BINARY_DIR="${CMAKE_BINARY_DIR}" WALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -24,7 +25,12 @@ foreach(area_dir ${WALK_TEST_AREAS})
     continue()
   endif()
   add_executable(test_${area} ${area_sources})
-  target_link_libraries(test_${area} PRIVATE walk_test_support GTest::gtest_main GTest::gmock)
+  set(area_libs walk_engine)
+  if(TARGET walk_${area})
+    set(area_libs walk_${area})
+  endif()
+  target_link_libraries(test_${area} PRIVATE walk_test_support ${area_libs} ${WALK_TEST_LIBS_${area}}
+    GTest::gtest_main GTest::gmock)
   gtest_discover_tests(test_${area} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS ${area})
 endforeach()
@@ -32,7 +38,7 @@ endforeach()
 file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
-  target_link_libraries(walk-bench PRIVATE walk_test_support benchmark::benchmark_main)
+  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine benchmark::benchmark_main)
   # Smoke run: every benchmark once, so a crash in a benchmark fails CI (timings come from
   # running walk-bench by hand, see docs/PERFORMANCE.md).
   add_test(NAME bench_smoke COMMAND walk-bench --benchmark_min_time=0.001 --benchmark_repetitions=1)
