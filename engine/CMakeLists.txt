@@ -7,24 +7,40 @@
 #   kinematics  model                      forward kinematics, Jacobians, F-Jacobian, momentum
 #   dynamics    kinematics                 Newton-Euler, momentum
 #   lqsi        -                          varying-height pendulum, LQSI, preview and tracking baselines
+#   terrain     -                          terrain objects, ground height and clearance queries
+#   ik          kinematics                 whole-body IK (RDLS, WLN, RWLN) on the global Jacobian
+#   gait        lqsi, ik, dynamics, terrain  footstep plans, SSP/DSP schedule, references, walk planner
 #   sim         dynamics (+ Bullet f64)    Bullet world, multibody from a Model
 set(WALK_AREA_DEPS_model "")
 set(WALK_AREA_DEPS_kinematics walk_model)
 set(WALK_AREA_DEPS_dynamics walk_kinematics)
 set(WALK_AREA_DEPS_lqsi "")
+set(WALK_AREA_DEPS_terrain "")
+set(WALK_AREA_DEPS_ik walk_kinematics)
+set(WALK_AREA_DEPS_gait walk_lqsi walk_ik walk_dynamics walk_terrain yaml-cpp)
 set(WALK_AREA_DEPS_sim walk_dynamics PkgConfig::BULLET)
 
 add_library(walk_engine INTERFACE)
-foreach(area model kinematics dynamics lqsi sim)
+set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait sim)
+foreach(area ${WALK_AREAS})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
-  if(NOT sources)
-    continue()
+  if(sources)
+    add_library(walk_${area} STATIC ${sources})
+    target_include_directories(walk_${area} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(walk_${area} PUBLIC Eigen3::Eigen)
+    target_compile_definitions(walk_${area} PUBLIC WALK_DATA_DIR="${WALK_DATA_DIR}")
+    target_link_libraries(walk_engine INTERFACE walk_${area})
   endif()
-  add_library(walk_${area} STATIC ${sources})
-  target_include_directories(walk_${area} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(walk_${area} PUBLIC Eigen3::Eigen ${WALK_AREA_DEPS_${area}})
-  target_compile_definitions(walk_${area} PUBLIC WALK_DATA_DIR="${WALK_DATA_DIR}")
-  target_link_libraries(walk_engine INTERFACE walk_${area})
+endforeach()
+# Dependencies, once every area library exists (an area with no sources yet is skipped).
+foreach(area ${WALK_AREAS})
+  if(TARGET walk_${area})
+    foreach(dep ${WALK_AREA_DEPS_${area}})
+      if(TARGET ${dep})
+        target_link_libraries(walk_${area} PUBLIC ${dep})
+      endif()
+    endforeach()
+  endif()
 endforeach()
 # File loading is private to the model area.
 target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp)

@@ -6,6 +6,7 @@
 include(GoogleTest)
 set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
+set(WALK_TEST_LIBS_plot walk_plot)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})
@@ -34,6 +35,11 @@ foreach(area_dir ${WALK_TEST_AREAS})
   gtest_discover_tests(test_${area} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS ${area})
 endforeach()
+
+# test_model runs the walk-model tool: build it along with the tests.
+if(TARGET test_model AND TARGET walk-model)
+  add_dependencies(test_model walk-model)
+endif()
 
 file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(WALK_BENCH_SOURCES)

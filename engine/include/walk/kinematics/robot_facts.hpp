@@ -1,0 +1,42 @@
+#pragma once
+// Summary numbers of a robot model, the ones Tables 7-1 and 7-2 give: degrees of freedom per body
+// group, total mass, standing height, and the COG (3-12) at the zero posture.
+// It lives in the kinematics area because it needs forward kinematics (and the meshes).
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "walk/model/model.hpp"
+
+namespace walk {
+
+// Body groups of Table 7-2, told apart by joint names: neck/head -> Head; shoulder/elbow/wrist ->
+// Arms; thumb/index/middle/ring/little/finger -> Hands; waist/torso/chest -> Torso;
+// hip/knee/ankle -> Legs; anything else -> Other.
+enum class JointGroup : int { Head = 0, Arms, Hands, Torso, Legs, Other };
+inline constexpr int kJointGroupCount = 6;
+const char* jointGroupName(JointGroup g);   // "head", "arms", "hands", "torso", "legs", "other"
+JointGroup jointGroup(std::string_view joint_name);
+
+struct RobotFacts {
+  std::string name;
+  int dof = 0;
+  std::array<int, kJointGroupCount> dof_per_group{};   // indexed by JointGroup
+  double total_mass_kg = 0.0;
+  // Top of the highest geometry minus the lowest sole at the zero posture (without soles: minus the
+  // lowest geometry). NaN when the model has no geometry.
+  double standing_height_m = 0.0;
+  // COG at the zero posture in the floor frame F: origin on the floor (the lowest sole) midway
+  // between the soles, axes of the pelvis (x forward, y left, z up). Without soles: the root frame.
+  Eigen::Vector3d p_FCog = Eigen::Vector3d::Zero();
+  std::vector<std::string> mesh_files;                  // every resolved mesh file, once, sorted
+};
+
+// Loads the model's meshes (to measure the height) and runs forward kinematics at q = 0.
+// Throws ModelError when a mesh cannot be loaded.
+RobotFacts computeRobotFacts(const Model& model);
+
+}  // namespace walk
