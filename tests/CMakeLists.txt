@@ -44,7 +44,7 @@ endif()
 file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
-  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine benchmark::benchmark_main)
+  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_plot benchmark::benchmark_main)
   # Smoke run: every benchmark once, so a crash in a benchmark fails CI (timings come from
   # running walk-bench by hand, see docs/PERFORMANCE.md).
   add_test(NAME bench_smoke COMMAND walk-bench --benchmark_min_time=0.001 --benchmark_repetitions=1)
