@@ -1,0 +1,27 @@
+# walk-plan: offline planning tool. One file per subcommand (cmd_<name>.cpp), each registering
+# itself with the command registry; main.cpp only dispatches. A new subcommand is a new
+# cmd_<name>.cpp here (picked up by the glob) plus the libraries it needs below.
+file(GLOB WALK_PLAN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(walk-plan ${WALK_PLAN_SOURCES})
+target_link_libraries(walk-plan PRIVATE walk_lqsi walk_plot CLI11::CLI11)
+
+if(WALK_BUILD_TESTS)
+  # End-to-end checks of the command line: bad input must exit non-zero naming row and column.
+  set(_data ${CMAKE_SOURCE_DIR}/tests/lqsi/data)
+  set(_check ${CMAKE_SOURCE_DIR}/tests/lqsi/expect_failure.cmake)
+  foreach(case_regex
+      "missing_column.csv|missing column 'zmp_y'"
+      "uneven_t.csv|row 3 \\(line 4\\), column 't'"
+      "nan.csv|row 2 \\(line 3\\), column 'zmp_x'.*not finite"
+      "cog_below_ground.csv|row 4 \\(line 5\\), column 'cog_z'"
+      "not_csv.png|not a CSV")
+    string(REPLACE "|" ";" parts "${case_regex}")
+    list(GET parts 0 file)
+    list(GET parts 1 regex)
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME walk_plan_rejects_${name}
+      COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DIN=${_data}/${file}
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${name}.csv "-DREGEX=${regex}" -P ${_check})
+    set_tests_properties(walk_plan_rejects_${name} PROPERTIES LABELS lqsi)
+  endforeach()
+endif()
