@@ -38,12 +38,17 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
-# The main job. Until the walking server exists (issue 6) it shows both robot models.
+# The main job. Until the walking server exists (issue 6): both robot models, then the LQSI
+# pattern generator against the preview controller under COG-height change (Fig. 4-25).
 run_demo() {
+  local out="$BUILD_DIR/demo"
+  mkdir -p "$out"
   for robot in small adult; do
     "$BUILD_DIR/clients/walk_model/walk-model" "$ROOT/meshes/$robot/$robot.urdf"
     echo
   done
+  "$BUILD_DIR/clients/walk_plan/walk-plan" sweep --out "$out"
+  echo "demo: plots and CSV files are in $out"
 }
 
 # All DDS traffic stays on loopback (see docs/ARCHITECTURE.md).
