@@ -10,15 +10,15 @@
 #   terrain     -                          terrain objects, ground height and clearance queries
 #   ik          kinematics                 whole-body IK (RDLS, WLN, RWLN) on the global Jacobian
 #   gait        lqsi, ik, dynamics, terrain  footstep plans, SSP/DSP schedule, references, walk planner
-#   sim         dynamics (+ Bullet f64)    Bullet world, multibody from a Model
+#   sim         dynamics, terrain (+ Bullet f64)  Bullet world, multibody from a Model, simulated motors and sensors
 set(WALK_AREA_DEPS_model "")
 set(WALK_AREA_DEPS_kinematics walk_model)
 set(WALK_AREA_DEPS_dynamics walk_kinematics)
 set(WALK_AREA_DEPS_lqsi "")
-set(WALK_AREA_DEPS_terrain "")
+set(WALK_AREA_DEPS_terrain yaml-cpp)
 set(WALK_AREA_DEPS_ik walk_kinematics)
 set(WALK_AREA_DEPS_gait walk_lqsi walk_ik walk_dynamics walk_terrain yaml-cpp)
-set(WALK_AREA_DEPS_sim walk_dynamics PkgConfig::BULLET)
+set(WALK_AREA_DEPS_sim walk_dynamics walk_terrain PkgConfig::BULLET)
 
 add_library(walk_engine INTERFACE)
 set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait sim)

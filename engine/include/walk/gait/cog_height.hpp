@@ -1,0 +1,59 @@
+// The COG height c_z(t) given to the LQSI (section 4.5.2: "the input COG height is also
+// changing with the height of the surface of the scene"). Three modes (CogHeightSpec):
+//   constant  c_z = initial ground height + height_m for the whole walk;
+//   terrain   per support phase a target  min(ground under the stance sole + nominal,
+//             lowest overhead underside near the ZMP path (the phase and the DSPs on either
+//             side, widened by body_radius_m) - top_above_cog - head_margin),
+//             the initial / final standing targets over the middle of the feet. Targets change
+//             with 9th-degree blends of duration max(smoothing_s, DSP): a rise starts at
+//             touch-down (the weight moves onto the higher foot first), a descent ends at the
+//             end of the DSP (the COG is low before the weight moves onto the lower foot);
+//   profile   the plan's (t, c_z) knots joined by 9th-degree blends (zero slope at each knot).
+// Every blend is C^4, so the second difference of c_z that the LQSI uses (4-12) is smooth.
+#pragma once
+
+#include "walk/gait/foot_pose.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/support_schedule.hpp"
+#include "walk/lqsi/zmp_reference.hpp"
+
+namespace walk::gait {
+
+struct CogHeightOptions {
+  double head_margin_m = 0.01;  // kept between the top of the robot and an overhead underside
+  // Horizontal reach (in x and y) around the ZMP reference within which overhead objects count
+  // for a support phase (the upper body's extent); <0: the hip width.
+  double body_radius_m = -1.0;
+  double sample_period_s = 0.05;  // how densely the ZMP path is sampled for overhead objects
+};
+
+// c_z(t) as a piecewise 9th-degree curve: value, first and second derivative.
+class CogHeightTrajectory {
+ public:
+  explicit CogHeightTrajectory(double start_z_m) : curve_(Eigen::Vector3d(start_z_m, 0.0, 0.0)) {}
+  double position(double t_s) const { return curve_.position(t_s).x(); }
+  double velocity(double t_s) const { return curve_.velocity(t_s).x(); }
+  double duration() const { return curve_.duration(); }
+  // Builders (consecutive, like ZmpReference).
+  void hold(double duration_s) { curve_.hold(duration_s); }
+  void moveTo(double z_m, double duration_s) { curve_.moveTo(Eigen::Vector3d(z_m, 0.0, 0.0), duration_s); }
+  double endValue() const { return curve_.endPoint().x(); }
+
+ private:
+  lqsi::ZmpReference curve_;
+};
+
+// Per-phase terrain targets (exposed for tests): targets[j] for schedule interval j (the SSP
+// target for SSPs, the standing target for the initial and final DSP; NaN for other DSPs).
+std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                      const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                      const GaitLimits& limits, const CogHeightOptions& options = {});
+
+// Builds c_z(t) over the schedule for the plan's mode. Throws PlanError when a terrain or
+// profile target leaves c_z - p_z outside [min_cog_height_m, max_cog_height_m] (naming the step
+// or the time).
+CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                   const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                   const GaitLimits& limits, const CogHeightOptions& options = {});
+
+}  // namespace walk::gait

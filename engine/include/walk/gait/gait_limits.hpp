@@ -1,0 +1,60 @@
+// The robot's limits that a footstep plan is checked against, derived from the walk::Model at
+// the zero posture (straight legs, forward kinematics with the pelvis at the origin).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "walk/model/model.hpp"
+
+namespace walk::gait {
+
+// Factors that turn the measured geometry into limits (dimensionless unless named).
+struct GaitLimitFactors {
+  // Lowest hip height while walking as a fraction of the leg length: the reach of one leg is
+  // sqrt(L^2 - (f L)^2) ahead of or behind its hip, two legs span twice that.
+  double min_hip_height_fraction = 0.9;
+  double max_step_up_fraction = 0.3;      // |dz| between the feet <= this x leg length
+  double max_swing_height_fraction = 0.4; // swing height <= this x leg length
+  double min_lateral_separation_fraction = 0.5;  // of the hip width, sole to sole, in the stance frame
+  double max_relative_yaw_rad = 0.8;      // |yaw difference| between the feet
+  double min_cog_height_fraction = 0.6;   // c_z - p_z >= this x the zero-posture COG height
+  // Foot rectangle (sole frame) when the foot has no collision mesh.
+  double fallback_foot_length_m = 0.10, fallback_foot_width_m = 0.06;
+};
+
+struct GaitLimits {
+  std::string robot;                    // Model::name
+  double leg_length_m = 0.0;            // hip-pitch axis to sole at the zero posture
+  double hip_width_m = 0.0;             // between the left and right hip-pitch joints (y)
+  Eigen::Vector2d p_PelvisLeftSole_xy = Eigen::Vector2d::Zero();   // zero-posture soles under the pelvis
+  Eigen::Vector2d p_PelvisRightSole_xy = Eigen::Vector2d::Zero();
+  // Foot rectangle in the sole frame: [x_min, x_max] x [y_min, y_max] (left foot; the right is
+  // mirrored in y).
+  Eigen::Vector2d foot_min_S = Eigen::Vector2d::Zero(), foot_max_S = Eigen::Vector2d::Zero();
+  double zero_posture_cog_height_m = 0.0;  // COG above the soles, straight legs
+  double top_above_cog_m = 0.0;            // top of the robot above its COG (head room)
+  // Derived limits:
+  double max_step_reach_m = 0.0;           // sole-to-sole distance (3D) from the stance foot
+  double max_step_up_m = 0.0;
+  double max_swing_height_m = 0.0;
+  double min_lateral_separation_m = 0.0;
+  double max_relative_yaw_rad = 0.0;
+  double min_cog_height_m = 0.0;           // lower bound of c_z - p_z
+  double max_cog_height_m = 0.0;           // upper bound of c_z - p_z (zero-posture COG height)
+
+  double footLength() const { return foot_max_S.x() - foot_min_S.x(); }
+  double footWidth() const { return foot_max_S.y() - foot_min_S.y(); }
+  // Centre of the foot rectangle in the sole frame of `side` (the right foot mirrored).
+  Eigen::Vector2d footCenter(Side side) const;
+  Eigen::Vector2d footMin(Side side) const;
+  Eigen::Vector2d footMax(Side side) const;
+};
+
+// Needs a model with legs (Model::hasLegs). The foot size comes from the bounding box of the
+// foot body's collision meshes in the sole frame (loaded with assimp), else from the fallback;
+// the head room from the visual/collision meshes (RobotFacts::standing_height_m).
+// Throws ModelError naming the problem.
+GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& factors = {});
+
+}  // namespace walk::gait

@@ -1,0 +1,109 @@
+#pragma once
+// Options, per-sample request and result of the whole-body inverse kinematics (section 2.3, 3.6).
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "walk/model/model.hpp"
+
+namespace walk::ik {
+
+// How the joint step is solved from the weighted task rows (section 2.3, NOTES.md):
+//  - Rdls: damped least squares whose damping grows as the manipulability falls (2-10..2-12);
+//  - Wln:  weighted least norm with the Chan & Dubey joint-limit weights (2-13..2-16);
+//  - Rwln: WLN with the RDLS damping (2-17, 2-18).
+enum class IkMethod { Rdls, Wln, Rwln };
+const char* ikMethodName(IkMethod m);  // "RDLS", "WLN", "RWLN"
+
+// Which Jacobian the iteration linearises with:
+//  - FixedFoot: the global F-Jacobian of (3-38)/(3-39), stance sole held, every coupling kept;
+//  - Conventional: the block-diagonal Jacobian of (3-1): each chain with its own joints in the
+//    pelvis frame, the effect of the stance leg on the other end-effectors ignored.
+enum class JacobianForm { FixedFoot, Conventional };
+const char* jacobianFormName(JacobianForm f);  // "F-Jacobian", "conventional"
+
+struct IkOptions {
+  IkMethod method = IkMethod::Rwln;
+  JacobianForm form = JacobianForm::FixedFoot;
+  int max_iterations = 20;
+  // Steps taken even when the start already satisfies every tolerance. 0 is the "acceptable
+  // error" rule of Fig. 3-4 (a knot within tolerance is not iterated); 1 gives a trajectory
+  // without the tolerance-sized staircase that 0 leaves in a warm-started sequence (its finite
+  // differences would be jerky).
+  int min_iterations = 0;
+  // A task is satisfied when the norm of its error is at most its tolerance ("acceptable error").
+  double position_tolerance_m = 2e-4;        // 0.2 mm (section 3.3, Fig. 3-4)
+  double orientation_tolerance_rad = 1e-3;
+  double momentum_tolerance = 1e-3;          // [kg m^2/s] or [kg m/s] for the momentum tasks
+  // RDLS (2-12): damping a = a0 (1 - h/h_s) while h = sqrt(det(J~ J~^T)) < h_s, J~ the weighted
+  // Jacobian; 0 otherwise. h_s <= 0 switches damping off (see WholeBodyIk::manipulability()).
+  double damping_max = 1e-4;                 // a0 [same units as J~ J~^T]
+  double manipulability_threshold = 0.0;     // h_s
+  // Always-on regularisation of the normal matrix, relative to its largest diagonal entry, so a
+  // plain pseudoinverse (WLN) stays defined at a singular posture.
+  double regularisation = 1e-12;
+  // WLN: true is Chan & Dubey's rule (w = 1 + |dH/dq| only while |dH/dq| grows, else 1);
+  // false weights every joint 1 + |dH/dq| always. The switch makes the weights, and so a
+  // warm-started joint trajectory, jump between samples near a limit; the walk planner uses false.
+  bool wln_direction_rule = true;
+  // WLN: |dH/dq| is capped here, so a joint at a limit has a large but finite weight.
+  double max_joint_weight = 1e8;
+  // Interior guard: every iterate keeps this distance from both limits (the joint is frozen for
+  // an iteration whose step would cross it).
+  double limit_margin_rad = 1e-6;
+};
+
+// Target of one task, the field used depends on the task kind (walk::TaskKind):
+//   FramePosition, Cog             p_W
+//   FrameOrientation               R_W
+//   FramePose                      p_W, R_W
+//   ChainOrientation               R_RF: the frame's orientation relative to the root (pelvis).
+//                                  For the stance sole (3-39) this sets the pelvis orientation:
+//                                  R_RF = R_WPelvis,target^T R_WStanceSole.
+//   LinearMomentum, AngularMomentum  momentum_W: the momentum the joint step of one sample must
+//   AngularMomentumZ                 produce (z component for the 1-row task), see WholeBodyIk.
+struct IkTaskTarget {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_W = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R_RF = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d momentum_W = Eigen::Vector3d::Zero();
+};
+
+// One sample to solve.
+struct IkRequest {
+  Side stance = Side::Left;
+  Pose X_WS;                                 // stance sole pose in world (held fixed)
+  std::span<const IkTaskTarget> targets;     // one per task of the solver's TaskSet, in order
+  // Posture of the previous sample, dt_s before: needed by the momentum tasks (velocity level).
+  // nullptr switches the momentum tasks off for this solve (e.g. a static initial posture).
+  const Eigen::VectorXd* q_prev = nullptr;
+  double dt_s = 0.005;
+};
+
+enum class IkStatus { Converged, NotConverged, JointLimitViolation };
+
+struct IkTaskResidual {
+  double position_m = 0.0;       // position error norm (position, pose, COG tasks)
+  double orientation_rad = 0.0;  // orientation error angle (orientation, pose, chain tasks)
+  double momentum = 0.0;         // momentum error norm (momentum tasks)
+  bool active = true;            // false: momentum task switched off (no q_prev)
+  bool satisfied = false;
+};
+
+struct IkResult {
+  IkStatus status = IkStatus::NotConverged;
+  bool success() const { return status == IkStatus::Converged; }
+  int iterations = 0;                        // joint steps taken (0: the start already satisfied)
+  std::vector<IkTaskResidual> residuals;     // per task, at the returned posture
+  int failed_task = -1;                      // the task farthest outside its tolerance
+  int violating_joint = -1;                  // q index of a joint outside its limits
+  double violating_value_rad = 0.0;
+  double manipulability = 0.0;               // h at the last iteration
+  double damping = 0.0;                      // a at the last iteration
+  int frozen_joints = 0;                     // joints frozen by the interior guard, summed over iterations
+  std::string message;                       // empty on success, else what failed and by how much
+};
+
+}  // namespace walk::ik

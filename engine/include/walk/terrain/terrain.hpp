@@ -1,0 +1,108 @@
+// The walking terrain: a ground plane plus a plain list of primitive objects with ids, and the
+// queries a gait needs (support height and normal under a point, overhead clearance).
+//
+// Every object is a vertical prism over a rectangular footprint (centre, half-extents along its
+// own x/y axes, yaw about the world z axis) reaching from bottom_z_m up to a planar top
+//     z_top(u) = top_z_m + top_slope * u,      u = footprint-local x of the point,
+// which covers the shapes of the walking scenes of section 4.5.2:
+//   box       a block or stair step (top_slope = 0) - something to stand on;
+//   slope     a ramp rising along its local x (top_slope = tan of the slope angle), solid below;
+//   overhead  a box whose underside is above the ground: never a support, limits the head room.
+// A box whose bottom is above the ground is also an obstacle overhead for the points under it.
+//
+// Objects are plain data (a later issue edits them live); queries loop over them and do not
+// allocate.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace walk::terrain {
+
+enum class ObjectType { box, slope, overhead };
+const char* objectTypeName(ObjectType type);  // "box", "slope", "overhead"
+
+struct TerrainObject {
+  std::string id;
+  ObjectType type = ObjectType::box;
+  Eigen::Vector2d center_xy_m = Eigen::Vector2d::Zero();  // footprint centre, world
+  double yaw_rad = 0.0;                                   // footprint rotation about world z
+  Eigen::Vector2d half_size_m = Eigen::Vector2d(0.5, 0.5);  // footprint half-extents (local x, y)
+  double bottom_z_m = 0.0;                                 // underside height
+  double top_z_m = 0.0;                                    // top height at the footprint centre
+  double top_slope = 0.0;                                  // dz/du of the top along local x
+
+  // Axis-aligned-in-yaw box from its centre and full size (x, y, z), like a Bullet box.
+  static TerrainObject box(std::string id, const Eigen::Vector3d& center_m,
+                           const Eigen::Vector3d& size_m, double yaw_rad = 0.0,
+                           ObjectType type = ObjectType::box);
+  // Ramp over a length x width footprint rising along local x from height_start_m (at the
+  // -x end) to height_end_m (at the +x end), solid down to bottom_z_m.
+  static TerrainObject ramp(std::string id, const Eigen::Vector2d& center_xy_m, double length_m,
+                            double width_m, double height_start_m, double height_end_m,
+                            double yaw_rad = 0.0, double bottom_z_m = 0.0);
+
+  // Whether the footprint contains (x, y) (edges included).
+  bool contains(double x_m, double y_m) const;
+  // Height of the top surface at (x, y) (meaningful where contains()).
+  double topAt(double x_m, double y_m) const;
+  // Upward unit normal of the top surface.
+  Eigen::Vector3d topNormal() const;
+};
+
+// Error in terrain data or an edit: what() names the object (id) and the problem.
+struct TerrainError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Terrain {
+ public:
+  // The ground plane z = ground_z_m everywhere, no objects.
+  explicit Terrain(double ground_z_m = 0.0);
+
+  double groundPlaneZ() const { return ground_z_m_; }
+  const std::vector<TerrainObject>& objects() const { return objects_; }
+
+  // Edits. add() throws TerrainError for a duplicate or empty id or an ill-formed object
+  // (non-finite numbers, non-positive size, top below bottom); move/remove for an unknown id.
+  void add(const TerrainObject& object);
+  // Translates the object by delta_W (x, y and z) and turns it by delta_yaw_rad about its centre.
+  void move(std::string_view id, const Eigen::Vector3d& delta_W, double delta_yaw_rad = 0.0);
+  void remove(std::string_view id);
+  // nullptr when absent.
+  const TerrainObject* find(std::string_view id) const;
+
+  // The support surface under (x, y) below height z_max_m: the highest top of the ground plane
+  // and of every non-overhead object containing (x, y) whose top there is <= z_max_m (+1 um).
+  // With the default z_max = +inf this is the terrain's top surface (a floating box counts).
+  struct Support {
+    double z_m = 0.0;
+    Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();
+    int object = -1;  // index into objects(), -1 for the ground plane
+  };
+  Support supportUnder(double x_m, double y_m,
+                       double z_max_m = std::numeric_limits<double>::infinity()) const;
+  double groundHeight(double x_m, double y_m,
+                      double z_max_m = std::numeric_limits<double>::infinity()) const {
+    return supportUnder(x_m, y_m, z_max_m).z_m;
+  }
+  Eigen::Vector3d surfaceNormal(double x_m, double y_m,
+                                double z_max_m = std::numeric_limits<double>::infinity()) const {
+    return supportUnder(x_m, y_m, z_max_m).normal_W;
+  }
+  // Lowest underside above the support surface groundHeight(x, y, z_max_m) (by more than 1 mm)
+  // among the objects containing (x, y); +inf when nothing is overhead.
+  double overheadClearance(double x_m, double y_m,
+                           double z_max_m = std::numeric_limits<double>::infinity()) const;
+
+ private:
+  int indexOf(std::string_view id) const;
+  double ground_z_m_;
+  std::vector<TerrainObject> objects_;
+};
+
+}  // namespace walk::terrain

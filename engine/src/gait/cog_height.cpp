@@ -1,0 +1,169 @@
+// COG-height trajectory: constant, terrain-following, or a given profile.
+#include "walk/gait/cog_height.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "walk/gait/zmp_reference_builder.hpp"
+
+namespace walk::gait {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// Lowest overhead underside near the support over [t0, t1]: within `radius` (x and y) of the ZMP
+// path, which the COG follows closely. The caller passes the support phase and the DSPs on both
+// sides of it: a height change toward this phase's target happens in those DSPs (a descent ends
+// at the end of the DSP before, a rise starts at touch-down), so the COG is at the target
+// whenever the ZMP is near the obstacle.
+double overheadNear(const terrain::Terrain& T, const lqsi::ZmpReference& zmp, double t0, double t1, double radius,
+                    double period, double min_headroom) {
+  double lowest = std::numeric_limits<double>::infinity();
+  // Undersides lower than min_headroom above the probe's support are not something to pass
+  // under (the side of a block or step beside the path): only higher ones count.
+  auto probe = [&](const Eigen::Vector3d& c) {
+    for (int ix = -1; ix <= 1; ++ix) {
+      for (int iy = -1; iy <= 1; ++iy) {
+        const double x = c.x() + ix * radius, y = c.y() + iy * radius;
+        const double clearance = T.overheadClearance(x, y, c.z() + 0.005);
+        if (clearance > T.groundHeight(x, y, c.z() + 0.005) + min_headroom) lowest = std::min(lowest, clearance);
+      }
+    }
+  };
+  const int n = std::max(1, static_cast<int>(std::ceil((t1 - t0) / period)));
+  for (int k = 0; k <= n; ++k) probe(zmp.position(t0 + (t1 - t0) * k / n));
+  return lowest;
+}
+
+}  // namespace
+
+std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                      const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                      const GaitLimits& L, const CogHeightOptions& o) {
+  const auto& iv = schedule.intervals();
+  const double radius = o.body_radius_m >= 0.0 ? o.body_radius_m : L.hip_width_m;
+  const int n_steps = static_cast<int>(plan.steps.size());
+  std::vector<double> targets(iv.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t j = 0; j < iv.size(); ++j) {
+    const SupportInterval& s = iv[j];
+    const bool standing = s.step < 0 || s.step >= n_steps;
+    if (!standing && s.phase != SupportPhase::ssp) continue;
+    const auto& feet = footholds[static_cast<std::size_t>(s.step < 0 ? 0 : std::min(s.step, n_steps))];
+    double ground = 0.0, nominal = plan.cog_height.height_m;
+    if (standing) {
+      ground = 0.5 * (soleCenter(L, Side::Left, feet[0]).z() + soleCenter(L, Side::Right, feet[1]).z());
+    } else {
+      ground = soleCenter(L, s.stance, feet[static_cast<std::size_t>(index(s.stance))]).z();
+      if (plan.steps[static_cast<std::size_t>(s.step)].cog_height_m) {
+        nominal = *plan.steps[static_cast<std::size_t>(s.step)].cog_height_m;
+      }
+    }
+    // The support phase and the DSPs on either side of it.
+    const double t0 = j > 0 ? iv[j - 1].t0_s : s.t0_s, t1 = j + 1 < iv.size() ? iv[j + 1].t1_s : s.t1_s;
+    const double overhead = overheadNear(plan.terrain, zmp, t0, t1, radius, o.sample_period_s,
+                                         L.min_cog_height_m);
+    double target = ground + nominal;
+    const double roof = overhead - L.top_above_cog_m - o.head_margin_m;
+    if (roof < target) {
+      target = roof;
+      if (target - ground < L.min_cog_height_m) {
+        throw PlanError(s.step < n_steps ? s.step : -1,
+                        (s.step < 0 ? std::string("initial stance") : s.step >= n_steps ? std::string("final stance")
+                                                                                     : "step " + std::to_string(s.step)) +
+                            ": an overhead obstacle at " + fmt(overhead) + " m leaves the COG " + fmt(target - ground) +
+                            " m above the ground, below the robot's minimum of " + fmt(L.min_cog_height_m) + " m");
+      }
+    }
+    targets[j] = target;
+  }
+  return targets;
+}
+
+CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                   const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                   const GaitLimits& L, const CogHeightOptions& o) {
+  const CogHeightSpec& spec = plan.cog_height;
+  const double duration = schedule.duration();
+  const auto& iv = schedule.intervals();
+  const int n_steps = static_cast<int>(plan.steps.size());
+  CogHeightTrajectory cz(0.0);
+  if (spec.mode == CogHeightMode::constant) {
+    const auto& feet = footholds.front();
+    const double ground = 0.5 * (soleCenter(L, Side::Left, feet[0]).z() + soleCenter(L, Side::Right, feet[1]).z());
+    cz = CogHeightTrajectory(ground + spec.height_m);
+    cz.hold(duration);
+  } else if (spec.mode == CogHeightMode::profile) {
+    const auto& pts = spec.profile;
+    cz = CogHeightTrajectory(pts.front().second);
+    if (pts.front().first > 0.0) cz.hold(pts.front().first);
+    for (std::size_t k = 1; k < pts.size(); ++k) cz.moveTo(pts[k].second, pts[k].first - std::max(0.0, pts[k - 1].first));
+    if (cz.duration() < duration) cz.hold(duration - cz.duration());
+  } else {
+    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o);
+    // Transitions between consecutive targets, each at the DSP between them.
+    cz = CogHeightTrajectory(targets.front());
+    double t = 0.0;  // end of the curve built so far
+    std::size_t prev = 0;
+    for (std::size_t j = 1; j < iv.size(); ++j) {
+      if (std::isnan(targets[j])) continue;
+      // DSP between interval prev and j: the interval before j (or prev itself for the initial DSP).
+      const SupportInterval& dsp = (j - 1 > prev || iv[prev].phase == SupportPhase::ssp) ? iv[j - 1] : iv[prev];
+      const double from = targets[prev], to = targets[j];
+      if (to != from) {
+        const double d_prev = iv[prev].phase == SupportPhase::ssp ? 0.5 * iv[prev].duration() : 0.0;
+        const double d_next = iv[j].phase == SupportPhase::ssp ? 0.5 * iv[j].duration() : iv[j].duration();
+        const double D_want = std::max(spec.smoothing_s, dsp.duration());
+        double start = 0.0, D = 0.0;
+        if (to > from) {  // rise: starts at touch-down
+          D = std::min(D_want, dsp.duration() + d_next);
+          start = dsp.t0_s;
+        } else {  // descent: ends at the end of the DSP
+          D = std::min(D_want, dsp.duration() + d_prev);
+          start = dsp.t1_s - D;
+        }
+        start = std::max(start, t);
+        if (start > t) cz.hold(start - t);
+        cz.moveTo(to, D);
+        t = start + D;
+      }
+      prev = j;
+    }
+    if (t < duration) cz.hold(duration - t);
+  }
+
+  // c_z - p_z within the robot's range, and the robot's top under any overhead object above
+  // the ZMP, at every sample period (before any solving).
+  const double period = 0.01;
+  const int n = static_cast<int>(std::ceil(duration / period));
+  for (int k = 0; k <= n; ++k) {
+    const double tk = std::min(duration, k * period);
+    const Eigen::Vector3d p = zmp.position(tk);
+    const double c = cz.position(tk);
+    const double h = c - p.z();
+    const SupportState st = schedule.at(tk);
+    const int step = st.step >= n_steps ? -1 : st.step;
+    const std::string who = st.step < 0 ? "initial stance" : st.step >= n_steps ? "final stance" : "step " + std::to_string(st.step);
+    const double roof = plan.terrain.overheadClearance(p.x(), p.y(), p.z() + 0.005);
+    if (c + L.top_above_cog_m >= roof) {
+      throw PlanError(step, who + ": at t = " + fmt(tk) + " s the robot's top (" + fmt(c + L.top_above_cog_m) +
+                                " m) would hit an overhead obstacle at " + fmt(roof) + " m (cog_height mode '" +
+                                cogHeightModeName(spec.mode) + "'; mode 'terrain' lowers the COG under it)");
+    }
+    if (h < L.min_cog_height_m || h > L.max_cog_height_m) {
+      throw PlanError(step, who + ": COG height c_z - p_z = " + fmt(h) + " m at t = " + fmt(tk) +
+                                " s is outside the robot's range [" + fmt(L.min_cog_height_m) + ", " +
+                                fmt(L.max_cog_height_m) + "] m (cog_height mode '" + cogHeightModeName(spec.mode) +
+                                "')");
+    }
+  }
+  return cz;
+}
+
+}  // namespace walk::gait

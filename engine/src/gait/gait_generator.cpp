@@ -1,0 +1,104 @@
+// Footstep plan -> sampled gait targets, horizontal COG by the LQSI (chapter 4).
+#include "walk/gait/gait_generator.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "walk/gait/plan_validation.hpp"
+#include "walk/gait/zmp_reference_builder.hpp"
+
+namespace walk::gait {
+
+GaitGenerator::GaitGenerator(GaitLimits limits, GaitOptions options)
+    : limits_(std::move(limits)), options_(std::move(options)) {}
+
+GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
+  validatePlan(plan, limits_);
+  const double dt = options_.lqsi.dt_s;
+  GaitTrajectory out;
+  out.dt_s = dt;
+  out.schedule = SupportSchedule(plan);
+  out.footholds = resolveFootholds(plan, initialFeet(plan, limits_));
+  const lqsi::ZmpReference zmp = buildZmpReference(out.schedule, out.footholds, limits_);
+  const CogHeightTrajectory cz =
+      buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height);
+
+  // Swing trajectories, one per step.
+  std::vector<SwingTrajectory> swings;
+  swings.reserve(plan.steps.size());
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const Side side = plan.steps[i].side;
+    const Pose& X0 = out.footholds[i][static_cast<std::size_t>(index(side))];
+    const Pose& X1 = out.footholds[i + 1][static_cast<std::size_t>(index(side))];
+    const SupportInterval& ssp = out.schedule.intervals()[static_cast<std::size_t>(out.schedule.sspOfStep(static_cast<int>(i)))];
+    const double top = swingTopHeight(plan.terrain, limits_, side, X0, X1, plan.timing(i).swing_height_m, options_.swing);
+    swings.emplace_back(X0, X1, ssp.duration(), top, options_.swing);
+  }
+
+  // Reference samples, padded at the end so the LQSI plan ends at rest (section 4.4.1).
+  const double duration = out.schedule.duration();
+  const int n = static_cast<int>(std::lround(duration / dt));
+  const int pad = static_cast<int>(std::lround(options_.end_padding_s / dt));
+  const int total = n + pad;
+  std::vector<double> rx(static_cast<std::size_t>(total + 1)), ry(rx.size()), rz(rx.size()), czs(rx.size());
+  for (int k = 0; k <= total; ++k) {
+    const double t = std::min(k * dt, duration);
+    const Eigen::Vector3d p = zmp.position(t);
+    rx[static_cast<std::size_t>(k)] = p.x();
+    ry[static_cast<std::size_t>(k)] = p.y();
+    rz[static_cast<std::size_t>(k)] = p.z();
+    czs[static_cast<std::size_t>(k)] = cz.position(t);
+  }
+  lqsi::LqsiParams params = options_.lqsi;
+  lqsi::LqsiController lq(params, total);
+  const lqsi::ReferenceWindow window{rx, ry, czs, rz};
+  lq.plan(Eigen::Vector3d(rx[0], 0.0, rx[0]), Eigen::Vector3d(ry[0], 0.0, ry[0]), window);
+
+  out.samples.resize(static_cast<std::size_t>(n + 1));
+  const int n_steps = static_cast<int>(plan.steps.size());
+  double prev_yaw = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    GaitSample& g = out.samples[static_cast<std::size_t>(k)];
+    const double t = std::min(k * dt, duration);
+    g.t_s = k * dt;
+    const SupportState st = out.schedule.at(t);
+    g.phase = st.phase;
+    g.stance = st.stance;
+    g.step = st.step;
+    g.phase_progress = st.progress;
+    // Feet: the footholds of the current support (in SSP: before the step lands, the swing
+    // foot then replaced by its trajectory).
+    const int foothold = st.phase == SupportPhase::ssp ? st.step : std::clamp(st.step + 1, 0, n_steps);
+    const auto& base = out.footholds[static_cast<std::size_t>(foothold)];
+    g.X_WLeftSole = base[0];
+    g.X_WRightSole = base[1];
+    if (st.phase == SupportPhase::ssp) {
+      const SupportInterval& iv = out.schedule.intervals()[static_cast<std::size_t>(st.interval)];
+      const SwingTrajectory::State s = swings[static_cast<std::size_t>(st.step)].at(t - iv.t0_s);
+      const Side swing = otherSide(st.stance);
+      (swing == Side::Left ? g.X_WLeftSole : g.X_WRightSole) = s.X_WSole;
+      (swing == Side::Left ? g.v_WLeftSole : g.v_WRightSole) = s.v_WSole;
+      (swing == Side::Left ? g.w_WLeftSole : g.w_WRightSole) = s.w_WSole;
+    }
+    // ZMP and COG.
+    g.p_WZmpRef = zmp.position(t);
+    const Eigen::Vector3d& x = lq.stateX(k);
+    const Eigen::Vector3d& y = lq.stateY(k);
+    g.p_WZmpModel = Eigen::Vector3d(x(2), y(2), g.p_WZmpRef.z());
+    g.p_WCog = Eigen::Vector3d(x(0), y(0), cz.position(t));
+    g.v_WCog = Eigen::Vector3d(x(1), y(1), cz.velocity(t));
+    const double w2 = lq.omegaSquared(k);
+    const double czdd = k > 0 && k < total ? (czs[static_cast<std::size_t>(k + 1)] - 2.0 * czs[static_cast<std::size_t>(k)] +
+                                              czs[static_cast<std::size_t>(k - 1)]) / (dt * dt)
+                                           : 0.0;
+    g.a_WCog = Eigen::Vector3d(w2 * (x(0) - x(2)), w2 * (y(0) - y(2)), czdd);
+    // Pelvis heading: circular mean of the feet headings, unwrapped along time.
+    const double a = headingOf(g.X_WLeftSole.R), b = headingOf(g.X_WRightSole.R);
+    double yaw = std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
+    if (k > 0) yaw = prev_yaw + std::remainder(yaw - prev_yaw, 2.0 * std::numbers::pi);
+    g.yaw_WPelvis_rad = prev_yaw = yaw;
+  }
+  return out;
+}
+
+}  // namespace walk::gait

@@ -1,0 +1,82 @@
+// Gait limits from the model's geometry at the zero posture.
+#include "walk/gait/gait_limits.hpp"
+
+#include <cmath>
+
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/kinematics/robot_facts.hpp"
+#include "walk/model/mesh.hpp"
+
+namespace walk::gait {
+
+Eigen::Vector2d GaitLimits::footMin(Side side) const {
+  return side == Side::Left ? foot_min_S : Eigen::Vector2d(foot_min_S.x(), -foot_max_S.y());
+}
+Eigen::Vector2d GaitLimits::footMax(Side side) const {
+  return side == Side::Left ? foot_max_S : Eigen::Vector2d(foot_max_S.x(), -foot_min_S.y());
+}
+Eigen::Vector2d GaitLimits::footCenter(Side side) const {
+  return 0.5 * (footMin(side) + footMax(side));
+}
+
+GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
+  if (!model.hasLegs()) throw ModelError("gait limits: model '" + model.name + "' has no legs");
+  KinematicsData data(model);
+  forwardKinematics(model, Eigen::VectorXd::Zero(model.nq()), Pose::Identity(), data);
+  GaitLimits g;
+  g.robot = model.name;
+  const Leg& left = model.legs[index(Side::Left)];
+  const Leg& right = model.legs[index(Side::Right)];
+  const Pose X_WLs = framePose(model, data, left.sole_frame);
+  const Pose X_WRs = framePose(model, data, right.sole_frame);
+  const Eigen::Vector3d p_WLhip = data.X_WB[left.body[static_cast<int>(LegJoint::HipPitch)]].p;
+  const Eigen::Vector3d p_WRhip = data.X_WB[right.body[static_cast<int>(LegJoint::HipPitch)]].p;
+  g.leg_length_m = (p_WLhip - X_WLs.p).norm();
+  g.hip_width_m = std::abs(p_WLhip.y() - p_WRhip.y());
+  g.p_PelvisLeftSole_xy = X_WLs.p.head<2>();
+  g.p_PelvisRightSole_xy = X_WRs.p.head<2>();
+  const double sole_z = std::min(X_WLs.p.z(), X_WRs.p.z());
+  g.zero_posture_cog_height_m = data.p_WCog.z() - sole_z;
+
+  // Foot rectangle: collision meshes of the left foot in the left sole frame.
+  const Body& foot = model.bodies[static_cast<std::size_t>(left.foot_body)];
+  const Pose X_SB = model.frames[static_cast<std::size_t>(left.sole_frame)].X_BF.inverse();
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = Eigen::Vector2d::Constant(-INFINITY);
+  for (const Geometry& geom : foot.collisions) {
+    const TriangleMesh mesh = loadTriangleMesh(geom.mesh_path);
+    for (const Eigen::Vector3d& v : mesh.vertices) {
+      const Eigen::Vector3d p_S = X_SB * (geom.X_BG * v.cwiseProduct(geom.scale));
+      lo = lo.cwiseMin(p_S.head<2>());
+      hi = hi.cwiseMax(p_S.head<2>());
+    }
+  }
+  if (foot.collisions.empty() || !(hi.x() > lo.x()) || !(hi.y() > lo.y())) {
+    lo = Eigen::Vector2d(-0.5 * f.fallback_foot_length_m, -0.5 * f.fallback_foot_width_m);
+    hi = -lo;
+  }
+  g.foot_min_S = lo;
+  g.foot_max_S = hi;
+
+  // Head room: standing height (meshes) minus the COG height; without meshes, twice the COG.
+  bool has_meshes = false;
+  for (const Body& b : model.bodies) has_meshes = has_meshes || !b.visuals.empty() || !b.collisions.empty();
+  if (has_meshes) {
+    const RobotFacts facts = computeRobotFacts(model);
+    g.top_above_cog_m = facts.standing_height_m - facts.p_FCog.z();
+  } else {
+    g.top_above_cog_m = g.zero_posture_cog_height_m;
+  }
+
+  const double L = g.leg_length_m;
+  const double h = f.min_hip_height_fraction * L;
+  g.max_step_reach_m = std::hypot(2.0 * std::sqrt(std::max(0.0, L * L - h * h)), g.hip_width_m);
+  g.max_step_up_m = f.max_step_up_fraction * L;
+  g.max_swing_height_m = f.max_swing_height_fraction * L;
+  g.min_lateral_separation_m = f.min_lateral_separation_fraction * g.hip_width_m;
+  g.max_relative_yaw_rad = f.max_relative_yaw_rad;
+  g.min_cog_height_m = f.min_cog_height_fraction * g.zero_posture_cog_height_m;
+  g.max_cog_height_m = g.zero_posture_cog_height_m;
+  return g;
+}
+
+}  // namespace walk::gait

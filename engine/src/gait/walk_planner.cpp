@@ -1,0 +1,135 @@
+#include "walk/gait/walk_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "walk/ik/initial_posture.hpp"
+#include "walk/ik/whole_body_ik.hpp"
+#include "walk/kinematics/global_jacobian.hpp"
+
+namespace walk::gait {
+
+namespace {
+
+Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
+
+}  // namespace
+
+WalkPlanner::WalkPlanner(const Model& model, WalkPlannerOptions options) : model_(&model), options_(std::move(options)) {
+  if (!model.hasLegs()) throw std::invalid_argument("WalkPlanner: robot '" + model.name + "' has no legs");
+  for (const std::string& f : options_.limb_frames)
+    if (model.frameIndex(f) < 0 && model.bodyIndex(f) < 0)
+      throw std::invalid_argument("WalkPlanner: robot '" + model.name + "' has no frame or body '" + f + "'");
+}
+
+WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
+  const Model& model = *model_;
+  WalkPlan out;
+  out.dt_s = gait.dt_s;
+  if (gait.samples.empty()) return out;
+  // Task set (3-39): stance orientation, swing pose, limbs, COG, [L_z].
+  TaskSet tasks = makeBipedTaskSet(model, options_.limb_frames);
+  if (!options_.angular_momentum_task) tasks.tasks.pop_back();
+  else tasks.tasks.back().weight = options_.angular_momentum_weight;
+  const int n_limbs = static_cast<int>(tasks.tasks.size()) - (options_.angular_momentum_task ? 4 : 3);
+  const int cog_task = 2 + n_limbs;
+  const int lz_task = options_.angular_momentum_task ? cog_task + 1 : -1;
+  ik::WholeBodyIk solver(model, tasks, options_.ik);
+  std::vector<ik::IkTaskTarget> targets(tasks.tasks.size());
+  std::vector<Eigen::Vector3d> limb_offset_P(n_limbs, Eigen::Vector3d::Zero());  // pelvis-heading frame
+
+  auto setTargets = [&](const GaitSample& s) {
+    const Eigen::Matrix3d R_WP = yawRotation(s.yaw_WPelvis_rad);
+    targets[0].R_RF = R_WP.transpose() * s.sole(s.stance).R;
+    const Pose& swing = s.sole(otherSide(s.stance));
+    targets[1].p_W = swing.p;
+    targets[1].R_W = swing.R;
+    for (int l = 0; l < n_limbs; ++l) targets[2 + l].p_W = s.p_WCog + R_WP * limb_offset_P[l];
+    targets[cog_task].p_W = s.p_WCog;
+    if (lz_task >= 0) {
+      // L about the stance sole with zero spin about the COG: m ((c - p_S) x c_dot)_z.
+      const Eigen::Vector3d d = s.p_WCog - s.sole(s.stance).p;
+      targets[lz_task].momentum_W = Eigen::Vector3d(0.0, 0.0, model.total_mass_kg * d.cross(s.v_WCog).z());
+    }
+  };
+  auto record = [&](const GaitSample& s, const Eigen::VectorXd& q, const ik::IkResult& r) {
+    out.t_s.push_back(s.t_s);
+    out.q.push_back(q);
+    out.stance.push_back(s.stance);
+    out.X_WStance.push_back(s.sole(s.stance));
+    out.iterations.push_back(r.iterations);
+    double p = 0.0, o = 0.0, m = 0.0;
+    for (const ik::IkTaskResidual& res : r.residuals) {
+      p = std::max(p, res.position_m);
+      o = std::max(o, res.orientation_rad);
+      m = std::max(m, res.momentum);
+    }
+    out.max_position_error_m.push_back(p);
+    out.max_orientation_error_rad.push_back(o);
+    out.momentum_error.push_back(m);
+  };
+  auto failAt = [&](std::size_t k, const GaitSample& s, const ik::IkResult& r) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "sample %zu (t = %.3f s, %s): ", k, s.t_s, supportPhaseName(s.phase));
+    out.success = false;
+    out.message = buf + r.message;
+  };
+
+  // First sample: from the crouched guess, momentum off.
+  const GaitSample& s0 = gait.samples.front();
+  {
+    KinematicsData kin(model);
+    forwardKinematics(model, Eigen::VectorXd::Zero(model.nq()), Pose::Identity(), kin);
+    const double zero_cog_m = kin.p_WCog.z() - kin.X_WF[model.legs[0].sole_frame].p.z();
+    const double leg_m = (kin.X_WB[model.legs[0].body[0]].p - kin.X_WF[model.legs[0].sole_frame].p).norm();
+    const double drop = zero_cog_m - (s0.p_WCog.z() - s0.sole(s0.stance).p.z());
+    const double ratio = std::clamp(1.0 - drop / leg_m, 0.3, 0.999);
+    Eigen::VectorXd q = ik::crouchGuess(model, 2.0 * std::acos(ratio));
+    // Limb offsets from the guess (pelvis at the origin): hand - COG, pelvis axes.
+    forwardKinematics(model, q, Pose::Identity(), kin);
+    for (int l = 0; l < n_limbs; ++l) {
+      const Task& t = tasks.tasks[2 + l];
+      limb_offset_P[l] = (t.frame >= 0 ? kin.X_WF[t.frame].p : kin.X_WB[t.body].p) - kin.p_WCog;
+    }
+    setTargets(s0);
+    ik::IkOptions first = options_.ik;
+    first.max_iterations = std::max(first.max_iterations, options_.initial_max_iterations);
+    solver.setOptions(first);
+    ik::IkRequest req;
+    req.stance = s0.stance;
+    req.X_WS = s0.sole(s0.stance);
+    req.targets = targets;
+    req.dt_s = gait.dt_s;
+    const ik::IkResult& r = solver.solve(req, q);
+    record(s0, q, r);
+    if (!r.success()) {
+      failAt(0, s0, r);
+      return out;
+    }
+    solver.setOptions(options_.ik);
+  }
+  out.t_s.reserve(gait.samples.size());
+  Eigen::VectorXd q = out.q.back(), q_prev = q;
+  for (std::size_t k = 1; k < gait.samples.size(); ++k) {
+    const GaitSample& s = gait.samples[k];
+    setTargets(s);
+    ik::IkRequest req;
+    req.stance = s.stance;
+    req.X_WS = s.sole(s.stance);
+    req.targets = targets;
+    req.q_prev = &q_prev;
+    req.dt_s = gait.dt_s;
+    const ik::IkResult& r = solver.solve(req, q);
+    record(s, q, r);
+    if (!r.success()) {
+      failAt(k, s, r);
+      return out;
+    }
+    q_prev = q;
+  }
+  return out;
+}
+
+}  // namespace walk::gait

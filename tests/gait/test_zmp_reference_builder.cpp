@@ -1,0 +1,93 @@
+// The 3D ZMP reference along the footsteps: continuity at the joins, on the stance foot in SSP.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gait_test_helpers.hpp"
+#include "walk/gait/plan_validation.hpp"
+#include "walk/gait/zmp_reference_builder.hpp"
+
+using namespace walk;
+using namespace walk::gait;
+using namespace walk::gait::test;
+
+namespace {
+
+struct Built {
+  FootstepPlan plan;
+  SupportSchedule schedule;
+  Footholds footholds;
+  lqsi::ZmpReference zmp{Eigen::Vector3d::Zero()};
+};
+
+Built build(const std::string& file) {
+  Built b;
+  b.plan = loadFootstepPlan(scenarioPath(file));
+  b.schedule = SupportSchedule(b.plan);
+  b.footholds = resolveFootholds(b.plan, initialFeet(b.plan, smallLimits()));
+  b.zmp = buildZmpReference(b.schedule, b.footholds, smallLimits());
+  return b;
+}
+
+}  // namespace
+
+TEST(ZmpReferenceBuilder, StaysAtTheStanceSoleCentreDuringSsp) {
+  for (const char* file : {"small_flat_10.yaml", "small_stairs.yaml", "small_slope_10deg.yaml", "small_turn_90.yaml"}) {
+    SCOPED_TRACE(file);
+    const Built b = build(file);
+    EXPECT_NEAR(b.zmp.duration(), b.schedule.duration(), 1e-9);
+    for (const SupportInterval& iv : b.schedule.intervals()) {
+      if (iv.phase != SupportPhase::ssp) continue;
+      const Pose& X_WS = b.footholds[static_cast<std::size_t>(iv.step)][static_cast<std::size_t>(index(iv.stance))];
+      const Eigen::Vector3d centre = soleCenter(smallLimits(), iv.stance, X_WS);
+      for (double u = 0.0; u <= 1.0; u += 0.1) {
+        const Eigen::Vector3d p = b.zmp.position(iv.t0_s + u * iv.duration());
+        EXPECT_LT((p - centre).norm(), 1e-9);
+        // in the foot rectangle, on the sole plane
+        const Eigen::Vector3d p_S = X_WS.inverse() * p;
+        EXPECT_NEAR(p_S.z(), 0.0, 1e-9);
+        EXPECT_GE(p_S.x(), smallLimits().footMin(iv.stance).x());
+        EXPECT_LE(p_S.x(), smallLimits().footMax(iv.stance).x());
+      }
+    }
+  }
+}
+
+TEST(ZmpReferenceBuilder, StartsAndEndsBetweenTheFeet) {
+  const Built b = build("small_flat_10.yaml");
+  const Eigen::Vector3d start = b.zmp.position(0.0), end = b.zmp.position(b.zmp.duration());
+  EXPECT_NEAR(start.y(), 0.0, 1e-9);
+  EXPECT_NEAR(start.x(), 0.01, 1e-9);  // foot centre 1 cm ahead of the sole frame
+  EXPECT_NEAR(end.y(), 0.0, 1e-9);
+  EXPECT_NEAR(end.x(), 0.46, 1e-9);
+}
+
+TEST(ZmpReferenceBuilder, HeightIsTheGroundUnderTheSupport) {
+  const Built b = build("small_stairs.yaml");
+  for (const SupportInterval& iv : b.schedule.intervals()) {
+    if (iv.phase != SupportPhase::ssp) continue;
+    const Eigen::Vector3d p = b.zmp.position(0.5 * (iv.t0_s + iv.t1_s));
+    EXPECT_NEAR(p.z(), b.plan.terrain.groundHeight(p.x(), p.y(), p.z() + 1e-3), 1e-9);
+  }
+}
+
+TEST(ZmpReferenceBuilder, IsC2AcrossEveryJoin) {
+  // Second differences at a fine step are continuous across every segment boundary: the
+  // jump of the second derivative between the two sides of a join vanishes as h -> 0.
+  const Built b = build("small_stairs.yaml");
+  const double h = 1e-4;
+  auto acc = [&](double t) -> Eigen::Vector3d {
+    return (b.zmp.position(t + h) - 2.0 * b.zmp.position(t) + b.zmp.position(t - h)) / (h * h);
+  };
+  double peak_acc = 0.0;
+  for (const SupportInterval& iv : b.schedule.intervals()) {
+    for (double t : {iv.t0_s, iv.t1_s}) {
+      if (t <= 2 * h || t >= b.zmp.duration() - 2 * h) continue;
+      const Eigen::Vector3d v_minus = b.zmp.velocity(t - 1e-9), v_plus = b.zmp.velocity(t + 1e-9);
+      EXPECT_LT((v_plus - v_minus).norm(), 1e-6) << "velocity jump at t = " << t;
+      EXPECT_LT((acc(t + 2 * h) - acc(t - 2 * h)).norm(), 1e-3) << "acceleration jump at t = " << t;
+    }
+  }
+  for (double t = h; t < b.zmp.duration() - h; t += 0.01) peak_acc = std::max(peak_acc, acc(t).norm());
+  EXPECT_GT(peak_acc, 1.0);  // the reference does move (so the join checks are not trivial)
+}

@@ -1,0 +1,38 @@
+#pragma once
+// Robots, plans and the gait -> IK -> Newton-Euler pipeline for the walk tests.
+#include <map>
+#include <string>
+
+#include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_generator.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/walk_plan_dynamics.hpp"
+#include "walk/gait/walk_planner.hpp"
+#include "walk/model/urdf_loader.hpp"
+
+namespace walk::gait::test {
+
+inline const Model& robot(const std::string& name) {
+  static std::map<std::string, Model> models;
+  auto it = models.find(name);
+  if (it == models.end()) it = models.emplace(name, loadUrdf(robotUrdfPath(name))).first;
+  return it->second;
+}
+
+inline std::string planPath(const std::string& file) { return std::string(WALK_SOURCE_DIR) + "/scenarios/plans/" + file; }
+
+struct Walk {
+  GaitLimits limits;
+  GaitTrajectory gait;
+  WalkPlan plan;
+};
+
+inline Walk runWalk(const Model& model, const FootstepPlan& footsteps, const WalkPlannerOptions& options = {}) {
+  Walk w;
+  w.limits = gaitLimitsFromModel(model);
+  w.gait = GaitGenerator(w.limits).generate(footsteps);
+  w.plan = WalkPlanner(model, options).plan(w.gait);
+  return w;
+}
+
+}  // namespace walk::gait::test
