@@ -13,6 +13,10 @@ option(WALK_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(WALK_BUILD_TESTS "Build tests and benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports false positives inside Eigen's AVX/AVX-512 kernels and libstdc++'s string.
+  add_compile_options(-Wno-maybe-uninitialized -Wno-restrict)
+endif()
 if(WALK_NATIVE)
   add_compile_options(-march=native)
 endif()

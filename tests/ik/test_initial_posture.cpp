@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "ik_test_robots.hpp"
+#include "robots.hpp"
 #include "walk/ik/initial_posture.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 
@@ -23,8 +23,8 @@ void expectCrouched(const Model& model, double drop_m) {
               p.result.iterations, kin.p_WCog.z(), p.zero_posture_cog_height_m, p.q(Model::qIndex(model.legs[0].body[3])));
 }
 
-TEST(InitialPosture, SmallRobotCrouches) { expectCrouched(test::smallRobot(), 0.02); }
-TEST(InitialPosture, AdultRobotCrouches) { expectCrouched(test::adultRobot(), 0.06); }
+TEST(InitialPosture, SmallRobotCrouches) { expectCrouched(walk::test::smallRobot(), 0.02); }
+TEST(InitialPosture, AdultRobotCrouches) { expectCrouched(walk::test::adultRobot(), 0.06); }
 
 }  // namespace
 }  // namespace walk::ik

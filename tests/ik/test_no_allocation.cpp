@@ -1,30 +1,21 @@
-// solve() allocates nothing on success: global operator new is counted in this test binary.
+// solve() allocates nothing on success (malloc is counted: tests/support/allocation_counter).
 #include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-#include "ik_test_robots.hpp"
+#include "robots.hpp"
 #include "ik_test_setup.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace walk::ik {
 namespace {
 
 TEST(WholeBodyIkAllocation, ASolvedSampleAllocatesNothing) {
-  for (const Model* model : {&test::smallRobot(), &test::adultRobot()}) {
+  for (const Model* model : {&walk::test::smallRobot(), &walk::test::adultRobot()}) {
     const test::Standing s = test::standing(*model);
     const TaskSet tasks = makeBipedTaskSet(*model, {});
     for (const IkMethod m : {IkMethod::Rdls, IkMethod::Wln, IkMethod::Rwln}) {
@@ -39,9 +30,9 @@ TEST(WholeBodyIkAllocation, ASolvedSampleAllocatesNothing) {
       req.q_prev = &s.posture.q;
       ik.solve(req, q);  // warm-up
       q = s.posture.q;
-      const long before = g_allocations.load();
+      const long before = walk::test::allocationCount();
       const IkResult& r = ik.solve(req, q);
-      const long after = g_allocations.load();
+      const long after = walk::test::allocationCount();
       ASSERT_TRUE(r.success()) << r.message;
       EXPECT_EQ(after - before, 0) << model->name << " " << ikMethodName(m);
     }

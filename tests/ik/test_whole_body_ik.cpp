@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "ik_test_robots.hpp"
+#include "robots.hpp"
 #include "ik_test_setup.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/momentum.hpp"
@@ -11,7 +11,7 @@
 namespace walk::ik {
 namespace {
 
-using test::smallRobot;
+using walk::test::smallRobot;
 
 const IkMethod kMethods[] = {IkMethod::Rdls, IkMethod::Wln, IkMethod::Rwln};
 

@@ -1,8 +1,10 @@
 // The hot path allocates nothing after construction: forward kinematics, every Jacobian of
 // (3-38)/(3-39) assembled into a preallocated matrix, and the link-by-link momentum.
-// Counted by interposing malloc/calloc/realloc in this test executable (glibc's __libc_*
-// do the work); Eigen's dynamic matrices and operator new both allocate through malloc.
+// Counted by tests/support/allocation_counter (malloc, calloc and realloc interposed;
+// Eigen's dynamic matrices and operator new both allocate through malloc).
 #include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
 
 #include <atomic>
 #include <cstddef>
@@ -14,37 +16,13 @@
 #include "walk/kinematics/global_jacobian.hpp"
 #include "walk/kinematics/momentum.hpp"
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-extern "C" void* malloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-extern "C" void free(void* p) { __libc_free(p); }
 
 using namespace walk;
 
 TEST(NoAllocation, CounterSeesEigenAllocations) {
-  const long before = g_allocations.load();
+  const long before = walk::test::allocationCount();
   Eigen::MatrixXd probe = Eigen::MatrixXd::Random(7, 9);
-  EXPECT_GT(g_allocations.load(), before);
+  EXPECT_GT(walk::test::allocationCount(), before);
   EXPECT_NE(probe.data(), nullptr);
 }
 
@@ -59,7 +37,7 @@ TEST(NoAllocation, FkJacobiansAndMomentumAfterConstruction) {
   Eigen::MatrixXd J(tasks.rows(), m.nq()), J_fb(tasks.rows(), m.nq() + 6);
   const Eigen::VectorXd q = test::randomPosture(m, 1);
   const Eigen::VectorXd v = Eigen::VectorXd::Ones(m.nq()), v_fb = Eigen::VectorXd::Ones(m.nq() + 6);
-  const long before = g_allocations.load();
+  const long before = walk::test::allocationCount();
   for (Side s : {Side::Left, Side::Right}) {
     forwardKinematicsFixedFoot(m, q, s, Pose::Identity(), kin);
     assembleGlobalJacobian(m, kin, JacobianRoot::fixedFoot(s), tasks, ws, J);
@@ -68,5 +46,5 @@ TEST(NoAllocation, FkJacobiansAndMomentumAfterConstruction) {
   forwardKinematics(m, q, Pose::Identity(), kin);
   assembleGlobalJacobian(m, kin, JacobianRoot::floatingBase(), tasks, ws, J_fb);
   linkMomentum(m, kin, JacobianRoot::floatingBase(), v_fb, vel);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(walk::test::allocationCount() - before, 0);
 }

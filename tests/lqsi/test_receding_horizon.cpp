@@ -1,6 +1,8 @@
 // Receding-horizon use of the LQSI controller: re-plan over a window and advance one step.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -9,32 +11,6 @@
 #include "walk/lqsi/lqsi_controller.hpp"
 #include "walk/lqsi/true_zmp.hpp"
 
-// Counting replacement of the global allocation functions for this test executable.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return ::operator new(size); }
-void* operator new(std::size_t size, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(al);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t al) { return ::operator new(size, al); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace walk::lqsi;
 using walk::lqsi::test::Samples;
@@ -57,15 +33,15 @@ TEST(LqsiRecedingHorizon, ReplanDoesNotAllocate) {
   LqsiController c(LqsiParams{}, 380);
   Eigen::Vector3d x(s.rx[0], 0.0, s.rx[0]), y(s.ry[0], 0.0, s.ry[0]);
   auto st = c.replanAndAdvance(x, y, windowAt(s, 0, 381));  // warm-up
-  const long before = g_allocations.load();
+  const long before = walk::test::allocationCount();
   for (std::size_t k = 1; k < 200; ++k) {
     st = c.replanAndAdvance(st.x, st.y, windowAt(s, k, 381));
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(walk::test::allocationCount() - before, 0);
   // sanity: the counter does count
-  const long probe = g_allocations.load();
+  const long probe = walk::test::allocationCount();
   auto* v = new std::vector<double>(10);
-  EXPECT_GT(g_allocations.load(), probe);
+  EXPECT_GT(walk::test::allocationCount(), probe);
   delete v;
 }
 

@@ -1,6 +1,8 @@
 // Terrain objects and queries: support height, normal, overhead clearance, edits, YAML.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -10,16 +12,6 @@
 #include "walk/terrain/terrain.hpp"
 #include "walk/terrain/terrain_yaml.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace walk::terrain;
 
@@ -126,12 +118,12 @@ TEST(Terrain, QueriesDoNotAllocate) {
   t.add(TerrainObject::ramp("r", {3.0, 0.0}, 0.4, 0.4, 0.0, 0.1));
   t.add(TerrainObject::box("beam", {1.0, 0.0, 0.45}, {0.1, 1.0, 0.1}, 0.0, ObjectType::overhead));
   double sum = 0.0;
-  const long before = g_allocations.load();
+  const long before = walk::test::allocationCount();
   for (int k = 0; k < 1000; ++k) {
     const double x = 0.004 * k;
     sum += t.groundHeight(x, 0.01) + t.surfaceNormal(x, 0.0).z() + std::min(1.0, t.overheadClearance(x, 0.0));
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(walk::test::allocationCount() - before, 0);
   EXPECT_GT(sum, 0.0);
 }
 
