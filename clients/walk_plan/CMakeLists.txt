@@ -25,3 +25,31 @@ if(WALK_BUILD_TESTS)
     set_tests_properties(walk_plan_rejects_${name} PROPERTIES LABELS lqsi)
   endforeach()
 endif()
+
+# walk-plan steps / ik-iterations: footstep plan -> gait -> whole-body IK (walk_gait).
+target_link_libraries(walk-plan PRIVATE walk_gait)
+if(WALK_BUILD_TESTS)
+  set(_steps_data ${CMAKE_SOURCE_DIR}/tests/walk/data)
+  set(_steps_check ${CMAKE_SOURCE_DIR}/tests/walk/steps_check.cmake)
+  # Good plan: 0.5 s + 4 x 0.5 s + 0.5 s at 5 ms = 601 samples.
+  add_test(NAME walk_plan_steps_writes_trajectory
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DPLAN=${_steps_data}/good_small_4.yaml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_good_small_4.csv -DROWS=601
+      -DJOINTS=l_hip_yaw,l_knee_pitch,l_ankle_roll,r_hip_yaw,r_knee_pitch,r_ankle_roll -P ${_steps_check})
+  set_tests_properties(walk_plan_steps_writes_trajectory PROPERTIES LABELS walk)
+  foreach(case_regex
+      "bad_reach.yaml|step 1: .*beyond the leg's reach"
+      "bad_step_height.yaml|step 0: .*above the stance foot, beyond the robot's step"
+      "bad_nan.yaml|step 2: field 'yaw' is NaN"
+      "bad_missing_field.yaml|step 1: missing field 'side'"
+      "bad_overlap.yaml|step 1: overlaps the other foot")
+    string(REPLACE "|" ";" parts "${case_regex}")
+    list(GET parts 0 file)
+    list(GET parts 1 regex)
+    get_filename_component(name ${file} NAME_WE)
+    add_test(NAME walk_plan_steps_rejects_${name}
+      COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DPLAN=${_steps_data}/${file}
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_${name}.csv "-DREGEX=${regex}" -P ${_steps_check})
+    set_tests_properties(walk_plan_steps_rejects_${name} PROPERTIES LABELS walk)
+  endforeach()
+endif()

@@ -1,31 +1,38 @@
-# Small robot: three 3 cm stairs up (the third a platform), two down to the ground.
-# One foot per tread; the terrain is in the same file. COG height follows the terrain.
+# Small robot: three 3 cm stairs up (the third a 0.12 m landing), three down to the ground.
+# Step-to gait: the leading foot steps onto the next tread (heel 5 mm from its edge), the
+# trailing foot joins it at the tread's front (toe 5 mm from the next riser): 0.11 m between the
+# soles at each riser (the 0.10 m foot plus the margins), 0.7 s steps. The COG height follows
+# the terrain, capped so both supporting legs keep a knee bend (docs/FOOTSTEP_PLAN.md).
 robot: small
 defaults:
-  step_time_s: 0.6
-  dsp_time_s: 0.1
-  swing_height_m: 0.02
+  step_time_s: 0.7
+  dsp_time_s: 0.15
+  swing_height_m: 0.015
   initial_dsp_s: 1.0
   final_dsp_s: 1.0
 cog_height:
   mode: terrain
-  height_m: 0.19         # above the ground under the stance sole
+  height_m: 0.19         # above the ground under the stance sole (straight legs: 0.2126 m)
   smoothing_s: 0.4
 initial:
-  left:  {x: 0.05, y: 0.04, z: 0.0, yaw: 0.0}
-  right: {x: 0.05, y: -0.04, z: 0.0, yaw: 0.0}
+  left:  {x: 0.10, y: 0.04, z: 0.0, yaw: 0.0}
+  right: {x: 0.10, y: -0.04, z: 0.0, yaw: 0.0}
 steps:
-  - {side: right, x: 0.1700, y: -0.0400, z: 0.0300, yaw: 0.0000}
-  - {side: left, x: 0.2900, y: 0.0400, z: 0.0600, yaw: 0.0000}
-  - {side: right, x: 0.4100, y: -0.0400, z: 0.0900, yaw: 0.0000}
-  - {side: left, x: 0.5300, y: 0.0400, z: 0.0900, yaw: 0.0000}
-  - {side: right, x: 0.6500, y: -0.0400, z: 0.0600, yaw: 0.0000}
-  - {side: left, x: 0.7700, y: 0.0400, z: 0.0300, yaw: 0.0000}
-  - {side: right, x: 0.8900, y: -0.0400, z: 0.0000, yaw: 0.0000}
-  - {side: left, x: 0.8900, y: 0.0400, z: 0.0000, yaw: 0.0000}
-terrain:
-  - {id: up1, type: box, center: [0.1800, 0.0, 0.0150], size: [0.1200, 0.3200, 0.0300]}
-  - {id: up2, type: box, center: [0.3000, 0.0, 0.0300], size: [0.1200, 0.3200, 0.0600]}
-  - {id: top, type: box, center: [0.4800, 0.0, 0.0450], size: [0.2400, 0.3200, 0.0900]}
-  - {id: down2, type: box, center: [0.6600, 0.0, 0.0300], size: [0.1200, 0.3200, 0.0600]}
-  - {id: down1, type: box, center: [0.7800, 0.0, 0.0150], size: [0.1200, 0.3200, 0.0300]}
+  - {side: right, x: 0.2100, y: -0.0400, z: 0.0300, yaw: 0.0000}
+  - {side: left,  x: 0.2200, y: 0.0400,  z: 0.0300, yaw: 0.0000}
+  - {side: right, x: 0.3300, y: -0.0400, z: 0.0600, yaw: 0.0000}
+  - {side: left,  x: 0.3400, y: 0.0400,  z: 0.0600, yaw: 0.0000}
+  - {side: right, x: 0.4500, y: -0.0400, z: 0.0900, yaw: 0.0000}
+  - {side: left,  x: 0.4600, y: 0.0400,  z: 0.0900, yaw: 0.0000}
+  - {side: right, x: 0.5700, y: -0.0400, z: 0.0600, yaw: 0.0000}
+  - {side: left,  x: 0.5800, y: 0.0400,  z: 0.0600, yaw: 0.0000}
+  - {side: right, x: 0.6900, y: -0.0400, z: 0.0300, yaw: 0.0000}
+  - {side: left,  x: 0.7000, y: 0.0400,  z: 0.0300, yaw: 0.0000}
+  - {side: right, x: 0.8100, y: -0.0400, z: 0.0000, yaw: 0.0000}
+  - {side: left,  x: 0.8100, y: 0.0400,  z: 0.0000, yaw: 0.0000}
+terrain:   # treads 0.12 m: up1 [0.165, 0.285], up2 [0.285, 0.405], top [0.405, 0.525], down2, down1
+  - {id: up1, type: box, center: [0.2250, 0.0, 0.0150], size: [0.1200, 0.3200, 0.0300]}
+  - {id: up2, type: box, center: [0.3450, 0.0, 0.0300], size: [0.1200, 0.3200, 0.0600]}
+  - {id: top, type: box, center: [0.4650, 0.0, 0.0450], size: [0.1200, 0.3200, 0.0900]}
+  - {id: down2, type: box, center: [0.5850, 0.0, 0.0300], size: [0.1200, 0.3200, 0.0600]}
+  - {id: down1, type: box, center: [0.7050, 0.0, 0.0150], size: [0.1200, 0.3200, 0.0300]}

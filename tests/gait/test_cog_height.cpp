@@ -81,12 +81,12 @@ TEST(CogHeight, TerrainModeFollowsTheStairsSmoothly) {
     // Mid-SSP: rises end and descents start no earlier than that.
     const double t = 0.5 * (iv.t0_s + iv.t1_s);
     const double ground = b.footholds[static_cast<std::size_t>(iv.step)][static_cast<std::size_t>(index(iv.stance))].p.z();
-    EXPECT_NEAR(cz.position(t), ground + 0.19, 1e-9) << "step " << iv.step;
+    EXPECT_NEAR(cz.position(t), ground + b.plan.cog_height.height_m, 1e-9) << "step " << iv.step;
   }
   const double top = b.plan.terrain.find("top")->top_z_m;
   double highest = 0.0;
   for (double t = 0; t <= b.schedule.duration(); t += 0.01) highest = std::max(highest, cz.position(t));
-  EXPECT_NEAR(highest, top + 0.19, 1e-9);  // higher on the platform
+  EXPECT_NEAR(highest, top + b.plan.cog_height.height_m, 1e-9);  // higher on the platform
   EXPECT_GT(minHeightAboveZmp(b, cz), L.min_cog_height_m + 0.02);  // margin kept during the changes
   const Smoothness s = smoothness(cz, b.schedule.duration());
   EXPECT_LT(s.max_acc, 3.0);  // m/s^2: below 0.3 g

@@ -79,11 +79,12 @@ TEST(GaitGenerator, EndsAtRestBetweenTheFeet) {
 
 TEST(GaitGenerator, FeetFollowFootholdsAndSwingTrajectories) {
   const GaitTrajectory g = generateFile("small_stairs.yaml");
+  const int n_steps = static_cast<int>(g.footholds.size()) - 1;
   for (std::size_t k = 1; k < g.samples.size(); ++k) {
     const GaitSample& s = g.samples[k];
     const GaitSample& prev = g.samples[k - 1];
     if (s.phase == SupportPhase::dsp) {
-      const auto& f = g.footholds[static_cast<std::size_t>(std::clamp(s.step + 1, 0, 8))];
+      const auto& f = g.footholds[static_cast<std::size_t>(std::clamp(s.step + 1, 0, n_steps))];
       EXPECT_LT((s.X_WLeftSole.p - f[0].p).norm(), 1e-12);
       EXPECT_LT((s.X_WRightSole.p - f[1].p).norm(), 1e-12);
       EXPECT_LT(s.v_WLeftSole.norm() + s.v_WRightSole.norm(), 1e-12);
@@ -102,7 +103,7 @@ TEST(GaitGenerator, FeetFollowFootholdsAndSwingTrajectories) {
     if (prev.phase == SupportPhase::dsp && s.phase == SupportPhase::ssp) {
       EXPECT_EQ(prev.stance, s.stance);
     }
-    if (prev.phase == SupportPhase::ssp && s.phase == SupportPhase::dsp && s.step + 1 < 8) {
+    if (prev.phase == SupportPhase::ssp && s.phase == SupportPhase::dsp && s.step + 1 < n_steps) {
       EXPECT_NE(prev.stance, s.stance);
     }
   }

@@ -21,6 +21,18 @@ inline const Model& robot(const std::string& name) {
 
 inline std::string planPath(const std::string& file) { return std::string(WALK_SOURCE_DIR) + "/scenarios/plans/" + file; }
 
+// The planner settings of each robot's walks, in one place (docs/IK.md, "Open"):
+//  - small: the hand tasks on (its true ZMP leaves the support by 1.45 mm on the flat walk
+//    without them);
+//  - adult: WLN weights 1 + |dH/dq| without Chan & Dubey's direction switch (with the switch its
+//    weights jump near a limit, the joint trajectory jitters and the true ZMP spikes).
+inline WalkPlannerOptions walkOptionsFor(const std::string& robot_name) {
+  WalkPlannerOptions o;
+  if (robot_name == "small") o.limb_frames = {"l_hand", "r_hand"};
+  if (robot_name == "adult") o.ik.wln_direction_rule = false;
+  return o;
+}
+
 struct Walk {
   GaitLimits limits;
   GaitTrajectory gait;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "walk/gait/leg_reach.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
 
 namespace walk::gait {
@@ -46,7 +47,7 @@ double overheadNear(const terrain::Terrain& T, const lqsi::ZmpReference& zmp, do
 
 std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
                                       const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                      const GaitLimits& L, const CogHeightOptions& o) {
+                                      const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy) {
   const auto& iv = schedule.intervals();
   const double radius = o.body_radius_m >= 0.0 ? o.body_radius_m : L.hip_width_m;
   const int n_steps = static_cast<int>(plan.steps.size());
@@ -81,6 +82,40 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
                             " m above the ground, below the robot's minimum of " + fmt(L.min_cog_height_m) + " m");
       }
     }
+    if (!standing && cog_xy) {
+      // Reach cap: the legs supporting at lift-off (stance, trailing) and at touch-down (stance,
+      // landing), the COG over its path at those instants.
+      const auto i = static_cast<std::size_t>(s.step);
+      const Side st = s.stance, sw = otherSide(st);
+      const Pose& S = feet[static_cast<std::size_t>(index(st))];
+      const Pose& A = feet[static_cast<std::size_t>(index(sw))];
+      const Pose& B = footholds[i + 1][static_cast<std::size_t>(index(sw))];
+      auto meanYaw = [](const Pose& a, const Pose& b) {
+        const double ya = headingOf(a.R), yb = headingOf(b.R);
+        return std::atan2(std::sin(ya) + std::sin(yb), std::cos(ya) + std::cos(yb));
+      };
+      const double yaw0 = meanYaw(S, A), yaw1 = meanYaw(S, B);
+      const struct {
+        const Pose* X;
+        Side leg;
+        double t, yaw;
+        const char* role;
+      } legs[4] = {{&S, st, s.t0_s, yaw0, "stance"}, {&A, sw, s.t0_s, yaw0, "trailing"},
+                   {&S, st, s.t1_s, yaw1, "stance"}, {&B, sw, s.t1_s, yaw1, "landing"}};
+      for (const auto& g : legs) {
+        const double cap = maxCogHeightForReach(L, g.leg, g.X->p, cog_xy(g.t), g.yaw);
+        if (cap >= target) continue;
+        target = cap;
+        if (target - ground < L.min_cog_height_m) {
+          throw PlanError(s.step, "step " + std::to_string(s.step) + ": the " + g.role + " " + sideName(g.leg) +
+                                      " foot is within the leg's reach (hip-to-sole <= " + fmt(L.max_hip_to_sole_m) +
+                                      " m) only with the COG at most " +
+                                      (std::isfinite(cap) ? fmt(target - ground) + " m" : std::string("-inf")) +
+                                      " above the ground, below the robot's minimum of " + fmt(L.min_cog_height_m) +
+                                      " m (shorter or lower steps)");
+        }
+      }
+    }
     targets[j] = target;
   }
   return targets;
@@ -88,7 +123,7 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
 
 CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
                                    const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                   const GaitLimits& L, const CogHeightOptions& o) {
+                                   const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy) {
   const CogHeightSpec& spec = plan.cog_height;
   const double duration = schedule.duration();
   const auto& iv = schedule.intervals();
@@ -106,7 +141,7 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
     for (std::size_t k = 1; k < pts.size(); ++k) cz.moveTo(pts[k].second, pts[k].first - std::max(0.0, pts[k - 1].first));
     if (cz.duration() < duration) cz.hold(duration - cz.duration());
   } else {
-    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o);
+    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o, cog_xy);
     // Transitions between consecutive targets, each at the DSP between them.
     cz = CogHeightTrajectory(targets.front());
     double t = 0.0;  // end of the curve built so far

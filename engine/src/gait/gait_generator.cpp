@@ -1,9 +1,13 @@
 // Footstep plan -> sampled gait targets, horizontal COG by the LQSI (chapter 4).
 #include "walk/gait/gait_generator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
+#include "walk/gait/leg_reach.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
 
@@ -20,9 +24,6 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
   out.schedule = SupportSchedule(plan);
   out.footholds = resolveFootholds(plan, initialFeet(plan, limits_));
   const lqsi::ZmpReference zmp = buildZmpReference(out.schedule, out.footholds, limits_);
-  const CogHeightTrajectory cz =
-      buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height);
-
   // Swing trajectories, one per step.
   std::vector<SwingTrajectory> swings;
   swings.reserve(plan.steps.size());
@@ -47,12 +48,27 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     rx[static_cast<std::size_t>(k)] = p.x();
     ry[static_cast<std::size_t>(k)] = p.y();
     rz[static_cast<std::size_t>(k)] = p.z();
-    czs[static_cast<std::size_t>(k)] = cz.position(t);
   }
   lqsi::LqsiParams params = options_.lqsi;
   lqsi::LqsiController lq(params, total);
-  const lqsi::ReferenceWindow window{rx, ry, czs, rz};
-  lq.plan(Eigen::Vector3d(rx[0], 0.0, rx[0]), Eigen::Vector3d(ry[0], 0.0, ry[0]), window);
+  auto runLqsi = [&](const CogHeightTrajectory& c) {
+    for (int k = 0; k <= total; ++k) czs[static_cast<std::size_t>(k)] = c.position(std::min(k * dt, duration));
+    const lqsi::ReferenceWindow window{rx, ry, czs, rz};
+    lq.plan(Eigen::Vector3d(rx[0], 0.0, rx[0]), Eigen::Vector3d(ry[0], 0.0, ry[0]), window);
+  };
+  CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height);
+  runLqsi(cz);
+  if (plan.cog_height.mode == CogHeightMode::terrain && limits_.max_hip_to_sole_m > 0.0) {
+    // Second pass: the terrain targets capped for the legs' reach, with the hips over the
+    // horizontal COG of the first pass (c_z changes it little), then the LQSI again.
+    std::vector<Eigen::Vector2d> xy(static_cast<std::size_t>(n + 1));
+    for (int k = 0; k <= n; ++k) xy[static_cast<std::size_t>(k)] = Eigen::Vector2d(lq.stateX(k)(0), lq.stateY(k)(0));
+    const CogXyPath path = [&xy, dt, n](double t) {
+      return xy[static_cast<std::size_t>(std::clamp(static_cast<int>(std::lround(t / dt)), 0, n))];
+    };
+    cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, path);
+    runLqsi(cz);
+  }
 
   out.samples.resize(static_cast<std::size_t>(n + 1));
   const int n_steps = static_cast<int>(plan.steps.size());
@@ -97,6 +113,24 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     double yaw = std::atan2(std::sin(a) + std::sin(b), std::cos(a) + std::cos(b));
     if (k > 0) yaw = prev_yaw + std::remainder(yaw - prev_yaw, 2.0 * std::numbers::pi);
     g.yaw_WPelvis_rad = prev_yaw = yaw;
+    // Plan-level reach check: every supporting leg reaches its sole from the hip that the COG
+    // target implies (the IK cannot hold the tasks with a leg beyond it).
+    if (limits_.reject_hip_to_sole_m > 0.0) {
+      for (Side leg : {Side::Left, Side::Right}) {
+        if (st.phase == SupportPhase::ssp && leg != st.stance) continue;
+        const double d = hipToSoleDistance(limits_, leg, g.sole(leg).p, g.p_WCog, yaw);
+        if (d > limits_.reject_hip_to_sole_m) {
+          char buf[320];
+          std::snprintf(buf, sizeof buf,
+                        "%s: at t = %.3f s the %s leg's hip would be %.4f m from its sole, beyond the leg's reach "
+                        "of %.4f m (%.2f x leg length %.4f m): lower the COG or shorten the step",
+                        st.step < 0 ? "initial stance" : st.step >= n_steps ? "final stance" : ("step " + std::to_string(st.step)).c_str(),
+                        g.t_s, sideName(leg), d, limits_.reject_hip_to_sole_m,
+                        limits_.reject_hip_to_sole_m / limits_.leg_length_m, limits_.leg_length_m);
+          throw PlanError(st.step >= n_steps ? -1 : st.step, buf);
+        }
+      }
+    }
   }
   return out;
 }

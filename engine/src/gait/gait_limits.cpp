@@ -37,6 +37,8 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.p_PelvisRightSole_xy = X_WRs.p.head<2>();
   const double sole_z = std::min(X_WLs.p.z(), X_WRs.p.z());
   g.zero_posture_cog_height_m = data.p_WCog.z() - sole_z;
+  g.p_CogLeftHip = p_WLhip - data.p_WCog;
+  g.p_CogRightHip = p_WRhip - data.p_WCog;
 
   // Foot rectangle: collision meshes of the left foot in the left sole frame.
   const Body& foot = model.bodies[static_cast<std::size_t>(left.foot_body)];
@@ -76,6 +78,8 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.max_relative_yaw_rad = f.max_relative_yaw_rad;
   g.min_cog_height_m = f.min_cog_height_fraction * g.zero_posture_cog_height_m;
   g.max_cog_height_m = g.zero_posture_cog_height_m;
+  g.max_hip_to_sole_m = f.max_leg_extension_fraction * L;
+  g.reject_hip_to_sole_m = f.reject_leg_extension_fraction * L;
   return g;
 }
 

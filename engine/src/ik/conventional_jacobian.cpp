@@ -30,7 +30,7 @@ void assembleConventionalJacobian(const Model& model, const KinematicsData& kin,
   int row = 0;
   for (const Task& task : tasks.tasks) {
     const int k = taskRows(task.kind);
-    if (task.kind != TaskKind::ChainOrientation && taskBody(model, stance, task) == 0) {
+    if (task.kind != TaskKind::ChainOrientation && task.kind != TaskKind::Cog && taskBody(model, stance, task) == 0) {
       const JacobianRows rows = task.kind == TaskKind::FramePosition      ? JacobianRows::Position
                                 : task.kind == TaskKind::FrameOrientation ? JacobianRows::Orientation
                                                                           : JacobianRows::Pose;
@@ -39,6 +39,18 @@ void assembleConventionalJacobian(const Model& model, const KinematicsData& kin,
     row += k;
   }
   J = J_floating.rightCols(nq);
+  // COG rows: in (3-1) no chain carries the COG; the stance leg places the body over the foot,
+  // so the COG is moved by the stance leg alone, with its block the stance chain's F-form
+  // Jacobian of the pelvis origin relative to the held sole (3-6..3-8). Every other column is
+  // zero: what the swing leg, arms and waist do to the COG, and the rotation of the upper body
+  // about the pelvis, are left out (they are the couplings the F-Jacobian's COG rows keep).
+  const JacobianRoot fixed = JacobianRoot::fixedFoot(stance);
+  row = 0;
+  for (const Task& task : tasks.tasks) {
+    const int k = taskRows(task.kind);
+    if (task.kind == TaskKind::Cog) pointJacobian(model, kin, 0, kin.X_WB[0].p, fixed, JacobianRows::Position, J.middleRows(row, k));
+    row += k;
+  }
 }
 
 }  // namespace walk::ik

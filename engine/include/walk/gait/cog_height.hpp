@@ -8,9 +8,17 @@
 //             with 9th-degree blends of duration max(smoothing_s, DSP): a rise starts at
 //             touch-down (the weight moves onto the higher foot first), a descent ends at the
 //             end of the DSP (the COG is low before the weight moves onto the lower foot);
+//             Each SSP target is also capped so that both legs that support around it reach
+//             their soles with the knee bent (leg_reach.hpp): the stance and trailing leg at
+//             lift-off, the stance and landing leg at touch-down, the COG over the given
+//             horizontal COG path at those instants (a first LQSI pass, GaitGenerator). On a
+//             step-up the COG thus stays low until the weight is on the upper foot; on a
+//             step-down it is low before the lower foot lands;
 //   profile   the plan's (t, c_z) knots joined by 9th-degree blends (zero slope at each knot).
 // Every blend is C^4, so the second difference of c_z that the LQSI uses (4-12) is smooth.
 #pragma once
+
+#include <functional>
 
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -43,17 +51,24 @@ class CogHeightTrajectory {
   lqsi::ZmpReference curve_;
 };
 
+// Horizontal COG position at time t (e.g. from a first LQSI pass): the reach cap of the terrain
+// mode evaluates the hips there. Empty: no reach cap.
+using CogXyPath = std::function<Eigen::Vector2d(double t_s)>;
+
 // Per-phase terrain targets (exposed for tests): targets[j] for schedule interval j (the SSP
 // target for SSPs, the standing target for the initial and final DSP; NaN for other DSPs).
 std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
                                       const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                      const GaitLimits& limits, const CogHeightOptions& options = {});
+                                      const GaitLimits& limits, const CogHeightOptions& options = {},
+                                      const CogXyPath& cog_xy = {});
 
 // Builds c_z(t) over the schedule for the plan's mode. Throws PlanError when a terrain or
 // profile target leaves c_z - p_z outside [min_cog_height_m, max_cog_height_m] (naming the step
-// or the time).
+// or the time), and in terrain mode when the reach cap would put the COG below the robot's
+// minimum height (naming the step and the leg).
 CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
                                    const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                   const GaitLimits& limits, const CogHeightOptions& options = {});
+                                   const GaitLimits& limits, const CogHeightOptions& options = {},
+                                   const CogXyPath& cog_xy = {});
 
 }  // namespace walk::gait

@@ -19,6 +19,12 @@ struct GaitLimitFactors {
   double min_lateral_separation_fraction = 0.5;  // of the hip width, sole to sole, in the stance frame
   double max_relative_yaw_rad = 0.8;      // |yaw difference| between the feet
   double min_cog_height_fraction = 0.6;   // c_z - p_z >= this x the zero-posture COG height
+  // Hip-pitch axis to sole of a supporting leg <= this x leg length: the knee keeps a bend
+  // margin (a straight knee is singular and on its limit).
+  double max_leg_extension_fraction = 0.93;
+  // A gait whose supporting leg needs more than this x leg length at any sample is rejected
+  // (the IK cannot hold both feet and the COG there).
+  double reject_leg_extension_fraction = 0.97;
   // Foot rectangle (sole frame) when the foot has no collision mesh.
   double fallback_foot_length_m = 0.10, fallback_foot_width_m = 0.06;
 };
@@ -34,6 +40,9 @@ struct GaitLimits {
   Eigen::Vector2d foot_min_S = Eigen::Vector2d::Zero(), foot_max_S = Eigen::Vector2d::Zero();
   double zero_posture_cog_height_m = 0.0;  // COG above the soles, straight legs
   double top_above_cog_m = 0.0;            // top of the robot above its COG (head room)
+  // Hip-pitch axes relative to the COG at the zero posture (pelvis heading frame): where the
+  // hips are for a COG target (the pelvis upright, the COG carried with it).
+  Eigen::Vector3d p_CogLeftHip = Eigen::Vector3d::Zero(), p_CogRightHip = Eigen::Vector3d::Zero();
   // Derived limits:
   double max_step_reach_m = 0.0;           // sole-to-sole distance (3D) from the stance foot
   double max_step_up_m = 0.0;
@@ -42,6 +51,8 @@ struct GaitLimits {
   double max_relative_yaw_rad = 0.0;
   double min_cog_height_m = 0.0;           // lower bound of c_z - p_z
   double max_cog_height_m = 0.0;           // upper bound of c_z - p_z (zero-posture COG height)
+  double max_hip_to_sole_m = 0.0;          // max_leg_extension_fraction x leg length (0: no reach cap)
+  double reject_hip_to_sole_m = 0.0;       // reject_leg_extension_fraction x leg length (0: no check)
 
   double footLength() const { return foot_max_S.x() - foot_min_S.x(); }
   double footWidth() const { return foot_max_S.y() - foot_min_S.y(); }

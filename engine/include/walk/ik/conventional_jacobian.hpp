@@ -5,8 +5,11 @@
 // stood still: the rows of a task are the joint columns of the floating-base Jacobian (3-5), so
 // the stance leg's effect on the other end-effectors (the F-Jacobian blocks J_f->X of (3-9)) is
 // missing. A task on the root body (the pelvis) becomes the stance leg's own block: the stance
-// sole's joint columns, with the error of task_error.hpp's pelvis-held view. COG rows are the
-// joint columns of the floating-base COG Jacobian. Momentum tasks are not part of (3-1).
+// sole's joint columns, with the error of task_error.hpp's pelvis-held view. COG rows: no chain
+// carries the COG in (3-1); the stance leg places the body over the foot, so the COG rows are the
+// stance chain's F-form Jacobian of the pelvis origin relative to the held sole (3-6..3-8), zero
+// for every other joint (the swing leg's, arms' and waist's effect on the COG is ignored, as is
+// the stance leg's effect on the other end-effectors). Momentum tasks are not part of (3-1).
 #include <Eigen/Core>
 
 #include "walk/kinematics/forward_kinematics.hpp"

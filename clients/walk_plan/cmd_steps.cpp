@@ -1,0 +1,173 @@
+// walk-plan steps: a footstep plan -> gait (ZMP reference, LQSI COG, swing feet) -> whole-body IK
+// at every sample (WalkPlanner, F-Jacobian (3-39)) -> the joint trajectory as CSV.
+//
+//   walk-plan steps --plan PLAN.yaml --out TRAJ.csv [--png PLOT.png] [--limbs l_hand,r_hand]
+//                   [--no-momentum] [--continuous-wln]
+//
+// The plan (docs/FOOTSTEP_PLAN.md) names its robot (meshes/<robot>/<robot>.urdf). It is checked
+// against the robot and its terrain before anything is solved; a bad plan exits non-zero with
+// the step index and the reason ("step 3: field 'yaw' is NaN").
+//
+// TRAJ.csv, one row per sample (SI: m, rad, s):
+//   t, phase (SSP/DSP), stance (left/right: the F-Jacobian's held foot), step (plan step in
+//   progress, -1 initial DSP, n final DSP), zmp_ref_{x,y,z}, cog_{x,y,z} (the gait's targets),
+//   {l,r}_sole_{x,y,z,roll,pitch,yaw}: the SOLVED sole poses, by forward kinematics of the
+//   joint solution with the stance sole held (roll-pitch-yaw: R = Rz Ry Rx), then one column
+//   per joint (the header names it), in the model's q order.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "command_registry.hpp"
+#include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_generator.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/plan_validation.hpp"
+#include "walk/gait/walk_planner.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/model/urdf_loader.hpp"
+#include "walk/plot/png_plot.hpp"
+
+namespace {
+
+using namespace walk;
+using namespace walk::gait;
+
+struct StepsOptions {
+  std::string plan, out, png;
+  std::vector<std::string> limbs;
+  bool no_momentum = false;
+  bool continuous_wln = false;
+};
+
+// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+}
+
+double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+void writeTrajectoryCsv(const std::string& path, const Model& model, const GaitTrajectory& gait, const WalkPlan& plan) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open for writing");
+  f << "t,phase,stance,step,zmp_ref_x,zmp_ref_y,zmp_ref_z,cog_x,cog_y,cog_z";
+  for (const char* side : {"l", "r"})
+    for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw"}) f << ',' << side << "_sole_" << c;
+  for (int i = 0; i < model.nq(); ++i) f << ',' << model.bodies[Model::bodyOfQ(i)].joint_name;
+  f << '\n';
+  KinematicsData kin(model);
+  char buf[64];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof buf, ",%.9g", v);
+    f << buf;
+  };
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    const GaitSample& s = gait.samples[k];
+    std::snprintf(buf, sizeof buf, "%.6f", s.t_s);
+    f << buf << ',' << supportPhaseName(s.phase) << ',' << (plan.stance[k] == Side::Left ? "left" : "right") << ','
+      << s.step;
+    for (int i = 0; i < 3; ++i) put(s.p_WZmpRef(i));
+    for (int i = 0; i < 3; ++i) put(s.p_WCog(i));
+    forwardKinematicsFixedFoot(model, plan.q[k], plan.stance[k], plan.X_WStance[k], kin);
+    for (const Side side : {Side::Left, Side::Right}) {
+      const Pose& X = kin.X_WF[model.legs[index(side)].sole_frame];
+      for (int i = 0; i < 3; ++i) put(X.p(i));
+      const Eigen::Vector3d rpy = rollPitchYaw(X.R);
+      for (int i = 0; i < 3; ++i) put(rpy(i));
+    }
+    for (int i = 0; i < model.nq(); ++i) put(plan.q[k](i));
+    f << '\n';
+  }
+  if (!f) throw std::runtime_error(path + ": write failed");
+}
+
+void writePlot(const std::string& path, const GaitTrajectory& gait, const WalkPlan& plan) {
+  std::vector<plot::Chart> panels(2);
+  const char* axis[2] = {"x", "y"};
+  for (int a = 0; a < 2; ++a) {
+    plot::Series zmp{"ZMP reference", {}, {}}, cog{"COG (LQSI)", {}, {}};
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      zmp.x.push_back(gait.samples[k].t_s), zmp.y.push_back(gait.samples[k].p_WZmpRef(a));
+      cog.x.push_back(gait.samples[k].t_s), cog.y.push_back(gait.samples[k].p_WCog(a));
+    }
+    panels[a].title = std::string("COG and ZMP reference, ") + axis[a];
+    panels[a].x_label = "t [s]";
+    panels[a].y_label = std::string(axis[a]) + " [m]";
+    panels[a].series = {zmp, cog};
+  }
+  plot::writePng(path, panels);
+}
+
+void run(const StepsOptions& o) {
+  const FootstepPlan plan = loadFootstepPlan(o.plan);
+  if (plan.robot.empty()) throw std::runtime_error(o.plan + ": the plan names no robot");
+  const Model model = loadUrdf(robotUrdfPath(plan.robot));
+  const GaitLimits limits = gaitLimitsFromModel(model);
+  try {
+    validatePlan(plan, limits);
+  } catch (const PlanError& e) {
+    throw std::runtime_error(o.plan + ": rejected: " + e.what());
+  }
+  WalkPlannerOptions options;
+  options.limb_frames = o.limbs;
+  options.angular_momentum_task = !o.no_momentum;
+  options.ik.wln_direction_rule = !o.continuous_wln;
+  const WalkPlanner planner(model, options);  // checks the limb names before the gait is built
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpuSeconds();
+  GaitTrajectory gait;
+  try {
+    gait = GaitGenerator(limits).generate(plan);
+  } catch (const PlanError& e) {
+    throw std::runtime_error(o.plan + ": rejected: " + e.what());
+  }
+  const WalkPlan walk = planner.plan(gait);
+  const double cpu_s = cpuSeconds() - cpu0;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!walk.success) throw std::runtime_error(o.plan + ": IK failed at " + walk.message);
+
+  writeTrajectoryCsv(o.out, model, gait, walk);
+  if (!o.png.empty()) writePlot(o.png, gait, walk);
+
+  int total = 0, max_it = 0;
+  double max_p = 0.0, max_o = 0.0;
+  for (std::size_t k = 0; k < walk.size(); ++k) {
+    total += walk.iterations[k];
+    if (k > 0) max_it = std::max(max_it, walk.iterations[k]);
+    max_p = std::max(max_p, walk.max_position_error_m[k]);
+    max_o = std::max(max_o, walk.max_orientation_error_rad[k]);
+  }
+  std::printf("%s (%s, %zu steps): %zu samples over %.3f s (dt %.3f s), %d joints -> %s\n", o.plan.c_str(),
+              model.name.c_str(), plan.steps.size(), walk.size(), gait.duration(), gait.dt_s, model.nq(), o.out.c_str());
+  std::printf("IK iterations: %d in total (first sample %d, max %d per sample after it); max task error %.4f mm, %.4f mrad\n",
+              total, walk.iterations[0], max_it, max_p * 1e3, max_o * 1e3);
+  std::printf("planning (gait + IK): %.1f ms CPU, %.1f ms wall: %.0fx real time (CPU), %.0fx (wall)\n", cpu_s * 1e3,
+              wall_s * 1e3, gait.duration() / std::max(cpu_s, 1e-9), gait.duration() / std::max(wall_s, 1e-9));
+  if (!o.png.empty()) std::printf("plot -> %s\n", o.png.c_str());
+}
+
+void setup(CLI::App& app) {
+  auto opts = std::make_shared<StepsOptions>();
+  CLI::App* sub = app.add_subcommand("steps", "footstep plan -> gait -> whole-body IK at every sample -> joint trajectory CSV");
+  sub->add_option("--plan", opts->plan, "footstep plan (YAML, docs/FOOTSTEP_PLAN.md)")->required();
+  sub->add_option("--out", opts->out, "trajectory CSV")->required();
+  sub->add_option("--png", opts->png, "optional plot of the COG and ZMP reference (x, y)");
+  sub->add_option("--limbs", opts->limbs, "position tasks that follow the COG, e.g. l_hand,r_hand")->delimiter(',');
+  sub->add_flag("--no-momentum", opts->no_momentum, "leave out the angular-momentum (z) task");
+  sub->add_flag("--continuous-wln", opts->continuous_wln,
+                "WLN weights 1 + |dH/dq| without Chan & Dubey's direction switch (the adult robot needs it)");
+  sub->callback([opts] { run(*opts); });
+}
+
+const walk::plan::CommandRegistration reg("steps", setup);
+
+}  // namespace

@@ -1,0 +1,10 @@
+# Bad plan (walk-plan steps must reject it): step 1 lands 0.40 m from the stance foot.
+robot: small
+defaults: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.02, initial_dsp_s: 0.5, final_dsp_s: 0.5}
+cog_height: {mode: constant, height_m: 0.19}
+initial:
+  left:  {x: 0.0, y: 0.04, z: 0.0, yaw: 0.0}
+  right: {x: 0.0, y: -0.04, z: 0.0, yaw: 0.0}
+steps:
+  - {side: right, x: 0.05, y: -0.04, z: 0.0, yaw: 0.0}
+  - {side: left, x: 0.45, y: 0.04, z: 0.0, yaw: 0.0}
