@@ -1,0 +1,78 @@
+#pragma once
+// The robot's simulated sensors, sampled after every physics step (sample()) and read by the
+// controller once per control cycle (readings()):
+//
+//  - a 6-axis force/torque sensor in each ankle (section 7.3.3). Sensor frame A = the foot body's
+//    frame (the ankle-roll joint frame: origin on the crossing ankle pitch / roll axes, axes of the
+//    foot). It measures the wrench of the ground on the foot (the sum of the contact forces on the
+//    foot link), moment about A, in A axes; the foot's own weight is not part of it (an ideal
+//    sensor between foot and sole). Gaussian noise (std force_noise_N, torque_noise_Nm, seeded
+//    std::mt19937) is added per sample, then a first-order low-pass filter (cutoff_hz) is applied.
+//  - the COP of each foot, its contact state (normal force > contact_threshold_N), and the measured
+//    ZMP of both feet (measured_zmp.hpp), from the filtered wrenches;
+//  - an IMU at the model frame "imu" (the pelvis origin when the model has none): orientation
+//    R_WI, angular velocity in I axes, and the specific force (proper acceleration)
+//    f_I = R_WI^T (a_W - g_W) with a_W from finite differences of the IMU point's velocity; at rest
+//    it reads +g upward. Optional Gaussian noise on the rates and the specific force.
+// No allocation after construction.
+#include <array>
+#include <random>
+
+#include "walk/sim/low_pass_filter.hpp"
+#include "walk/sim/measured_zmp.hpp"
+#include "walk/sim/world.hpp"
+
+namespace walk::sim {
+
+struct SensorParams {
+  double force_noise_N = 0.0;
+  double torque_noise_Nm = 0.0;
+  double ft_cutoff_hz = 0.0;           // 0 = no filter
+  double contact_threshold_N = -1.0;   // < 0: 5 % of the robot's weight
+  double gyro_noise_rad_s = 0.0;
+  double accel_noise_m_s2 = 0.0;
+  unsigned seed = 7;
+};
+
+struct Wrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
+};
+
+struct SensorReadings {
+  double t_s = 0.0;
+  std::array<Wrench, 2> ft_A;          // filtered F/T readings, sensor axes (index(Side))
+  std::array<Pose, 2> X_WA;            // sensor frames (true pose)
+  std::array<FootCop, 2> cop;          // per foot, from the filtered readings
+  std::array<bool, 2> in_contact{};    // normal force above the threshold
+  MeasuredZmp zmp;                     // both feet
+  Eigen::Matrix3d R_WImu = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d omega_Imu = Eigen::Vector3d::Zero();           // [rad/s]
+  Eigen::Vector3d specific_force_Imu = Eigen::Vector3d::Zero();  // [m/s^2]
+};
+
+class Sensors {
+ public:
+  // Throws std::invalid_argument for negative noise or cutoff.
+  Sensors(const World& world, const SensorParams& params = {});
+  // After every physics step (filters run at the physics rate).
+  void sample();
+  const SensorReadings& readings() const { return out_; }
+  // The true (noise-free, unfiltered) ground wrench on a foot, sensor axes, from the last step.
+  Wrench trueFootWrench(Side side) const;
+  double contactThreshold_N() const { return contact_threshold_N_; }
+
+ private:
+  const World& world_;
+  SensorParams params_;
+  double contact_threshold_N_;
+  int imu_frame_ = -1;
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::array<LowPassFilter<6>, 2> ft_filter_;
+  Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();
+  bool have_prev_ = false;
+  SensorReadings out_;
+};
+
+}  // namespace walk::sim

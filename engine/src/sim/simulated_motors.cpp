@@ -1,0 +1,91 @@
+#include "walk/sim/simulated_motors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace walk::sim {
+
+SimulatedMotors::SimulatedMotors(World& world, const MotorParams& params)
+    : world_(world), n_(world.model().nq()), params_(params), rng_(params.seed), command_(n_),
+      effort_max_(n_), q_min_(n_), q_max_(n_), tau_explicit_(Eigen::VectorXd::Zero(n_)) {
+  if (params.resolution_rad < 0.0 || params.position_noise_rad < 0.0 || params.velocity_noise_rad_s < 0.0)
+    throw std::invalid_argument("SimulatedMotors: encoder resolution and noise must be >= 0");
+  for (int j = 0; j < n_; ++j) {
+    const JointLimits& l = world.model().bodies[Model::bodyOfQ(j)].limits;
+    effort_max_[j] = l.effort_max_Nm;
+    q_min_[j] = l.q_min_rad;
+    q_max_[j] = l.q_max_rad;
+  }
+}
+
+void SimulatedMotors::write(const hw::JointCommand& c) {
+  const auto bad = [&](const Eigen::VectorXd& v) { return v.size() != n_; };
+  if (bad(c.q_target) || bad(c.q_dot_target) || bad(c.tau_ff) || bad(c.kp) || bad(c.kd))
+    throw std::invalid_argument("SimulatedMotors::write: command vectors must have " + std::to_string(n_) +
+                                " entries (q_target " + std::to_string(c.q_target.size()) + ", q_dot_target " +
+                                std::to_string(c.q_dot_target.size()) + ", tau_ff " + std::to_string(c.tau_ff.size()) +
+                                ", kp " + std::to_string(c.kp.size()) + ", kd " + std::to_string(c.kd.size()) + ")");
+  const Model& model = world_.model();
+  for (int j = 0; j < n_; ++j) {
+    const std::string& name = model.bodies[Model::bodyOfQ(j)].joint_name;
+    if (!std::isfinite(c.q_target[j]) || !std::isfinite(c.q_dot_target[j]) || !std::isfinite(c.tau_ff[j]))
+      throw std::invalid_argument("SimulatedMotors::write: joint '" + name + "': non-finite target or feed-forward");
+    if (!(c.kp[j] >= 0.0) || !(c.kd[j] >= 0.0) || !std::isfinite(c.kp[j]) || !std::isfinite(c.kd[j]))
+      throw std::invalid_argument("SimulatedMotors::write: joint '" + name + "': gains kp = " + std::to_string(c.kp[j]) +
+                                  ", kd = " + std::to_string(c.kd[j]) + " must be finite and >= 0");
+  }
+  command_.q_target = c.q_target;
+  command_.q_dot_target = c.q_dot_target;
+  command_.tau_ff = c.tau_ff;
+  command_.kp = c.kp;
+  command_.kd = c.kd;
+}
+
+void SimulatedMotors::applyTorques() {
+  const double dt = world_.dt();
+  for (int j = 0; j < n_; ++j) {
+    const double q = world_.jointPosition(j), q_dot = world_.jointVelocity(j);
+    const double kp = command_.kp[j], kd = command_.kd[j];
+    const double C = kp * dt + kd;
+    if (params_.mode == ServoMode::Implicit && C > 0.0) {
+      // tau = C (v_ref - qd+), see servo_constraint.hpp.
+      const double v_ref = (kp * (command_.q_target[j] - q) + kd * command_.q_dot_target[j] + command_.tau_ff[j]) / C;
+      world_.servo(j).setTarget(v_ref, C, effort_max_[j]);
+      tau_explicit_[j] = 0.0;
+    } else {
+      const double u = kp * (command_.q_target[j] - q) + kd * (command_.q_dot_target[j] - q_dot) + command_.tau_ff[j];
+      const double tau = std::clamp(u, -effort_max_[j], effort_max_[j]);
+      world_.servo(j).setTarget(0.0, 0.0, 0.0);
+      tau_explicit_[j] = tau;
+      world_.addJointTorque(j, tau);
+    }
+  }
+}
+
+double SimulatedMotors::appliedTorque(int j) { return tau_explicit_[j] + world_.servo(j).servoTorque(world_.dt()); }
+
+void SimulatedMotors::read(hw::JointState& s) {
+  if (s.size() != n_ || s.q_dot.size() != n_ || s.tau.size() != n_ || static_cast<int>(s.fault.size()) != n_)
+    throw std::invalid_argument("SimulatedMotors::read: state must be sized for " + std::to_string(n_) + " joints");
+  s.t_s = world_.time();
+  constexpr double kLimitTolerance_rad = 1e-3;
+  for (int j = 0; j < n_; ++j) {
+    const double q_true = world_.jointPosition(j);
+    double q = q_true;
+    if (params_.position_noise_rad > 0.0) q += params_.position_noise_rad * normal_(rng_);
+    if (params_.resolution_rad > 0.0) q = params_.resolution_rad * std::round(q / params_.resolution_rad);
+    double q_dot = world_.jointVelocity(j);
+    if (params_.velocity_noise_rad_s > 0.0) q_dot += params_.velocity_noise_rad_s * normal_(rng_);
+    s.q[j] = q;
+    s.q_dot[j] = q_dot;
+    const double tau = appliedTorque(j);
+    s.tau[j] = tau;
+    std::uint32_t f = hw::kFaultNone;
+    if (std::abs(tau) >= effort_max_[j] * (1.0 - 1e-9)) f |= hw::kFaultTorqueSaturated;
+    if (q_true <= q_min_[j] + kLimitTolerance_rad || q_true >= q_max_[j] - kLimitTolerance_rad) f |= hw::kFaultAtPositionLimit;
+    s.fault[j] = f;
+  }
+}
+
+}  // namespace walk::sim
