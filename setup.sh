@@ -39,7 +39,8 @@ build() {
 }
 
 # The main job. Until the walking server exists (issue 6): both robot models, then the LQSI
-# pattern generator against the preview controller under COG-height change (Fig. 4-25).
+# pattern generator against the preview controller under COG-height change (Fig. 4-25), then
+# a 10-step walk of the small robot planned to joint angles (gait, LQSI, whole-body IK).
 run_demo() {
   local out="$BUILD_DIR/demo"
   mkdir -p "$out"
@@ -48,6 +49,8 @@ run_demo() {
     echo
   done
   "$BUILD_DIR/clients/walk_plan/walk-plan" sweep --out "$out"
+  "$BUILD_DIR/clients/walk_plan/walk-plan" steps --plan "$ROOT/scenarios/plans/small_flat_10.yaml" \
+    --out "$out/small_flat_10.csv" --png "$out/small_flat_10.png" --limbs l_hand,r_hand
   echo "demo: plots and CSV files are in $out"
 }
 

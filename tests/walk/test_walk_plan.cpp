@@ -2,6 +2,8 @@
 // sample) -> Newton-Euler of the whole-body motion.
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +71,7 @@ void expectTasksMet(const Model& model, const GaitTrajectory& gait, const WalkPl
 
 struct WalkCase {
   std::string name, robot, plan_file;
+  friend void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.name << " (" << c.plan_file << ")"; }
 };
 
 class EveryWalk : public ::testing::TestWithParam<WalkCase> {};
