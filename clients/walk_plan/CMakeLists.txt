@@ -6,24 +6,29 @@ add_executable(walk-plan ${WALK_PLAN_SOURCES})
 target_link_libraries(walk-plan PRIVATE walk_lqsi walk_plot CLI11::CLI11)
 
 if(WALK_BUILD_TESTS)
-  # End-to-end checks of the command line: bad input must exit non-zero naming row and column.
-  set(_data ${CMAKE_SOURCE_DIR}/tests/lqsi/data)
-  set(_check ${CMAKE_SOURCE_DIR}/tests/lqsi/expect_failure.cmake)
-  foreach(case_regex
-      "missing_column.csv|missing column 'zmp_y'"
-      "uneven_t.csv|row 3 \\(line 4\\), column 't'"
-      "nan.csv|row 2 \\(line 3\\), column 'zmp_x'.*not finite"
-      "cog_below_ground.csv|row 4 \\(line 5\\), column 'cog_z'"
-      "not_csv.png|not a CSV")
-    string(REPLACE "|" ";" parts "${case_regex}")
-    list(GET parts 0 file)
-    list(GET parts 1 regex)
-    get_filename_component(name ${file} NAME_WE)
-    add_test(NAME walk_plan_rejects_${name}
-      COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DIN=${_data}/${file}
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${name}.csv "-DREGEX=${regex}" -P ${_check})
-    set_tests_properties(walk_plan_rejects_${name} PROPERTIES LABELS lqsi)
-  endforeach()
+  # End-to-end checks of the command line. Each case is "input file|regex the error must match":
+  # walk_plan_expect_failures(<test prefix> <label> <data dir> <check script> <input variable> cases...)
+  function(walk_plan_expect_failures prefix label data check input_var)
+    foreach(case_regex ${ARGN})
+      string(REPLACE "|" ";" parts "${case_regex}")
+      list(GET parts 0 file)
+      list(GET parts 1 regex)
+      get_filename_component(name ${file} NAME_WE)
+      add_test(NAME ${prefix}_${name}
+        COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -D${input_var}=${data}/${file}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}_${name}.out "-DREGEX=${regex}" -P ${check})
+      set_tests_properties(${prefix}_${name} PROPERTIES LABELS ${label})
+    endforeach()
+  endfunction()
+
+  # walk-plan lqsi: bad input must exit non-zero naming row and column.
+  walk_plan_expect_failures(walk_plan_rejects lqsi ${CMAKE_SOURCE_DIR}/tests/lqsi/data
+    ${CMAKE_SOURCE_DIR}/tests/lqsi/expect_failure.cmake IN
+    "missing_column.csv|missing column 'zmp_y'"
+    "uneven_t.csv|row 3 \\(line 4\\), column 't'"
+    "nan.csv|row 2 \\(line 3\\), column 'zmp_x'.*not finite"
+    "cog_below_ground.csv|row 4 \\(line 5\\), column 'cog_z'"
+    "not_csv.png|not a CSV")
 endif()
 
 # walk-plan steps / ik-iterations: footstep plan -> gait -> whole-body IK (walk_gait).
@@ -37,19 +42,11 @@ if(WALK_BUILD_TESTS)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_good_small_4.csv -DROWS=601
       -DJOINTS=l_hip_yaw,l_knee_pitch,l_ankle_roll,r_hip_yaw,r_knee_pitch,r_ankle_roll -P ${_steps_check})
   set_tests_properties(walk_plan_steps_writes_trajectory PROPERTIES LABELS walk)
-  foreach(case_regex
-      "bad_reach.yaml|step 1: .*beyond the leg's reach"
-      "bad_step_height.yaml|step 0: .*above the stance foot, beyond the robot's step"
-      "bad_nan.yaml|step 2: field 'yaw' is NaN"
-      "bad_missing_field.yaml|step 1: missing field 'side'"
-      "bad_overlap.yaml|step 1: overlaps the other foot")
-    string(REPLACE "|" ";" parts "${case_regex}")
-    list(GET parts 0 file)
-    list(GET parts 1 regex)
-    get_filename_component(name ${file} NAME_WE)
-    add_test(NAME walk_plan_steps_rejects_${name}
-      COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DPLAN=${_steps_data}/${file}
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_${name}.csv "-DREGEX=${regex}" -P ${_steps_check})
-    set_tests_properties(walk_plan_steps_rejects_${name} PROPERTIES LABELS walk)
-  endforeach()
+  # Bad plans are rejected before any solving, naming the step.
+  walk_plan_expect_failures(walk_plan_steps_rejects walk ${_steps_data} ${_steps_check} PLAN
+    "bad_reach.yaml|step 1: .*beyond the leg's reach"
+    "bad_step_height.yaml|step 0: .*above the stance foot, beyond the robot's step"
+    "bad_nan.yaml|step 2: field 'yaw' is NaN"
+    "bad_missing_field.yaml|step 1: missing field 'side'"
+    "bad_overlap.yaml|step 1: overlaps the other foot")
 endif()

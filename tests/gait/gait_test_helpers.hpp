@@ -8,6 +8,10 @@
 
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/gait/foot_pose.hpp"
+#include "walk/gait/plan_validation.hpp"
+#include "walk/gait/support_schedule.hpp"
+#include "walk/gait/zmp_reference_builder.hpp"
 #include "walk/model/urdf_loader.hpp"
 
 namespace walk::gait::test {
@@ -23,6 +27,22 @@ inline const GaitLimits& adultLimits() {
 
 inline std::string scenarioPath(const std::string& name) {
   return std::string(WALK_SOURCE_DIR) + "/scenarios/plans/" + name;
+}
+
+// A plan with its support schedule, footholds and ZMP reference (the inputs of the COG height).
+struct BuiltReference {
+  FootstepPlan plan;
+  SupportSchedule schedule;
+  Footholds footholds;
+  lqsi::ZmpReference zmp{Eigen::Vector3d::Zero()};
+};
+inline BuiltReference buildReference(FootstepPlan plan, const GaitLimits& limits) {
+  BuiltReference b;
+  b.plan = std::move(plan);
+  b.schedule = SupportSchedule(b.plan);
+  b.footholds = resolveFootholds(b.plan, initialFeet(b.plan, limits));
+  b.zmp = buildZmpReference(b.schedule, b.footholds, limits);
+  return b;
 }
 
 // A valid small-robot plan header; steps appended by the caller.

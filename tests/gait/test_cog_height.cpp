@@ -15,21 +15,8 @@ using namespace walk::gait::test;
 
 namespace {
 
-struct Built {
-  FootstepPlan plan;
-  SupportSchedule schedule;
-  Footholds footholds;
-  lqsi::ZmpReference zmp{Eigen::Vector3d::Zero()};
-};
-
-Built build(FootstepPlan plan, const GaitLimits& L) {
-  Built b;
-  b.plan = std::move(plan);
-  b.schedule = SupportSchedule(b.plan);
-  b.footholds = resolveFootholds(b.plan, initialFeet(b.plan, L));
-  b.zmp = buildZmpReference(b.schedule, b.footholds, L);
-  return b;
-}
+using Built = BuiltReference;
+Built build(FootstepPlan plan, const GaitLimits& L) { return buildReference(std::move(plan), L); }
 
 // max |c_z''| from second differences, and the largest change of c_z'' between samples.
 struct Smoothness {

@@ -13,21 +13,8 @@ using namespace walk::gait::test;
 
 namespace {
 
-struct Built {
-  FootstepPlan plan;
-  SupportSchedule schedule;
-  Footholds footholds;
-  lqsi::ZmpReference zmp{Eigen::Vector3d::Zero()};
-};
-
-Built build(const std::string& file) {
-  Built b;
-  b.plan = loadFootstepPlan(scenarioPath(file));
-  b.schedule = SupportSchedule(b.plan);
-  b.footholds = resolveFootholds(b.plan, initialFeet(b.plan, smallLimits()));
-  b.zmp = buildZmpReference(b.schedule, b.footholds, smallLimits());
-  return b;
-}
+using Built = BuiltReference;
+Built build(const std::string& file) { return buildReference(loadFootstepPlan(scenarioPath(file)), smallLimits()); }
 
 }  // namespace
 
