@@ -29,12 +29,15 @@ void expectAtTargets(const Model& model, const TaskSet& tasks, const Eigen::Vect
   for (size_t t = 0; t < tasks.tasks.size(); ++t) {
     const TaskKind k = tasks.tasks[t].kind;
     if (k == TaskKind::AngularMomentumZ) continue;
-    if (k == TaskKind::FramePosition || k == TaskKind::FramePose || k == TaskKind::Cog)
+    if (k == TaskKind::FramePosition || k == TaskKind::FramePose || k == TaskKind::Cog) {
       EXPECT_LT((at[t].p_W - req.targets[t].p_W).norm(), tol_m) << tasks.tasks[t].label;
-    if (k == TaskKind::FrameOrientation || k == TaskKind::FramePose)
+    }
+    if (k == TaskKind::FrameOrientation || k == TaskKind::FramePose) {
       EXPECT_LT(rotationError(req.targets[t].R_W, at[t].R_W).norm(), tol_rad) << tasks.tasks[t].label;
-    if (k == TaskKind::ChainOrientation)
+    }
+    if (k == TaskKind::ChainOrientation) {
       EXPECT_LT(rotationError(req.targets[t].R_RF, at[t].R_RF).norm(), tol_rad) << tasks.tasks[t].label;
+    }
   }
 }
 

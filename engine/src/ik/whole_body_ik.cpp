@@ -190,6 +190,21 @@ void WholeBodyIk::fail(IkStatus status, const char* what) {
   result_.message = what;
 }
 
+bool WholeBodyIk::reportLimitViolation(const Eigen::Ref<const Eigen::VectorXd>& q, const char* when) {
+  for (int i = 0; i < nq_; ++i) {
+    const JointLimits& lim = model_->bodies[Model::bodyOfQ(i)].limits;
+    if (q(i) >= lim.q_min_rad && q(i) <= lim.q_max_rad) continue;
+    result_.status = IkStatus::JointLimitViolation;
+    result_.violating_joint = i;
+    result_.violating_value_rad = q(i);
+    result_.message = std::string(when) + "joint " + model_->bodies[Model::bodyOfQ(i)].joint_name + " = " +
+                      std::to_string(q(i)) + " rad is outside its limits [" + std::to_string(lim.q_min_rad) + ", " +
+                      std::to_string(lim.q_max_rad) + "]";
+    return true;
+  }
+  return false;
+}
+
 const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::VectorXd> q) {
   const Model& model = *model_;
   if (q.size() != nq_)
@@ -227,18 +242,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
   result_.message.clear();
 
   // The start must be inside the limits (on a limit is allowed: the guard keeps it from leaving).
-  for (int i = 0; i < nq_; ++i) {
-    const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-    if (q(i) < lim.q_min_rad || q(i) > lim.q_max_rad) {
-      result_.status = IkStatus::JointLimitViolation;
-      result_.violating_joint = i;
-      result_.violating_value_rad = q(i);
-      result_.message = "start posture: joint " + model.bodies[Model::bodyOfQ(i)].joint_name + " = " +
-                        std::to_string(q(i)) + " rad is outside its limits [" + std::to_string(lim.q_min_rad) +
-                        ", " + std::to_string(lim.q_max_rad) + "]";
-      return result_;
-    }
-  }
+  if (reportLimitViolation(q, "start posture: ")) return result_;
 
   const bool weighted = usesJointWeights(options_.method);
   for (int it = 0;; ++it) {
@@ -291,18 +295,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
   }
 
   // Final guard: report, never hide, a joint outside its limits.
-  for (int i = 0; i < nq_; ++i) {
-    const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-    if (q(i) < lim.q_min_rad || q(i) > lim.q_max_rad) {
-      result_.status = IkStatus::JointLimitViolation;
-      result_.violating_joint = i;
-      result_.violating_value_rad = q(i);
-      result_.message = "joint " + model.bodies[Model::bodyOfQ(i)].joint_name + " = " + std::to_string(q(i)) +
-                        " rad is outside its limits [" + std::to_string(lim.q_min_rad) + ", " +
-                        std::to_string(lim.q_max_rad) + "]";
-      return result_;
-    }
-  }
+  if (reportLimitViolation(q, "")) return result_;
   if (result_.status == IkStatus::Converged) return result_;
 
   // Name the task farthest outside its tolerance.

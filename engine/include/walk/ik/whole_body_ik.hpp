@@ -75,6 +75,8 @@ class WholeBodyIk {
   bool allSatisfied();
   void solveStep();
   void fail(IkStatus status, const char* what);
+  // Sets a JointLimitViolation result naming the first joint of q outside its limits.
+  bool reportLimitViolation(const Eigen::Ref<const Eigen::VectorXd>& q, const char* when);
 
   const Model* model_;
   TaskSet tasks_;
