@@ -1,7 +1,7 @@
 // The simulated world (issue 5): one physics step of a robot standing on two feet in a crouched
 // posture, the servos holding it (motors' servo rows + Bullet step + contact forces), and one
 // 5 ms control cycle (5 physics steps with the F/T and IMU sampling). Target (issue 5): the small
-// robot's physics step at most 100 us median.
+// robot's physics step at most 100 us median. Where the step's time goes: docs/SIM.md.
 #include <benchmark/benchmark.h>
 
 #include "robots.hpp"
@@ -83,3 +83,6 @@ BENCHMARK_CAPTURE(BM_PhysicsStep, adult_standing, std::string("adult"))->Name("P
 BENCHMARK_CAPTURE(BM_PhysicsStep, small_standing_explicit_servo, std::string("small"), walk::sim::ServoMode::Explicit)
     ->Name("PhysicsStep/small_standing_explicit_servo")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControlCycle, small_standing, std::string("small"))->Name("ControlCycle5ms/small_standing")->Unit(benchmark::kMicrosecond);
+// The adult's cycle: issue 5 asks for its 10-step walk at least 3x faster than real time (a cycle
+// within 5 ms / 3 = 1.67 ms, the walking controller included).
+BENCHMARK_CAPTURE(BM_ControlCycle, adult_standing, std::string("adult"))->Name("ControlCycle5ms/adult_standing")->Unit(benchmark::kMicrosecond);
