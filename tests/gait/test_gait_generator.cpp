@@ -139,3 +139,39 @@ TEST(GaitGenerator, RejectsABadPlanBeforeSolving) {
   const GaitGenerator gen(smallLimits());
   expectPlanError([&] { gen.generate(plan); }, 3, "step 3: 0.46 m from the stance foot, beyond the leg's reach");
 }
+
+// Heel lift (HeelLiftOptions): off by default; on, a trailing foot a foot length behind the
+// stance foot lifts its heel about its toe line in the DSP before its swing (the toe line stays
+// on its foothold), continuously into the swing; the feet close together on flat ground never do.
+TEST(GaitGenerator, HeelLiftRaisesOnlyTheFarTrailingFootAboutItsToeLine) {
+  const GaitLimits& L = smallLimits();
+  const FootstepPlan stairs = loadFootstepPlan(scenarioPath("small_stairs.yaml"));
+  const FootstepPlan flat = loadFootstepPlan(scenarioPath("small_flat_10.yaml"));
+  GaitOptions on;
+  on.heel_lift.enabled = true;
+  auto maxLift = [](const GaitTrajectory& g) {
+    double m = 0.0;
+    for (const GaitSample& s : g.samples) m = std::max({m, s.heel_lift_rad[0], s.heel_lift_rad[1]});
+    return m;
+  };
+  EXPECT_EQ(maxLift(GaitGenerator(L).generate(stairs)), 0.0);
+  EXPECT_EQ(maxLift(GaitGenerator(L, on).generate(flat)), 0.0);
+  const GaitTrajectory g = GaitGenerator(L, on).generate(stairs);
+  EXPECT_NEAR(maxLift(g), on.heel_lift.peak_pitch_rad, 1e-6);
+  int dsp_lifted = 0;
+  const Eigen::Vector3d toe_S(L.foot_max_S.x(), 0.0, 0.0);
+  for (std::size_t k = 0; k < g.samples.size(); ++k) {
+    const GaitSample& s = g.samples[k];
+    for (Side side : {Side::Left, Side::Right}) {
+      if (k > 0) EXPECT_LT((s.sole(side).p - g.samples[k - 1].sole(side).p).norm(), 0.01) << k;
+      if (s.phase != SupportPhase::dsp || s.heel_lift_rad[static_cast<std::size_t>(index(side))] == 0.0) continue;
+      ++dsp_lifted;
+      EXPECT_NE(side, s.stance) << k;
+      // The toe line is where the flat foothold's is (its position before the lift).
+      const SupportState st = g.schedule.at(s.t_s);
+      const Pose& X_flat = g.footholds[static_cast<std::size_t>(st.step + 1)][static_cast<std::size_t>(index(side))];
+      EXPECT_LT((s.sole(side) * toe_S - X_flat * toe_S).norm(), 1e-12) << k;
+    }
+  }
+  EXPECT_GT(dsp_lifted, 0);
+}

@@ -123,3 +123,41 @@ TEST(SwingTrajectory, LandingOrientationFollowsTheSlope) {
   }
   EXPECT_EQ(on_slope, 6);  // the steps at x = 0.20 ... 0.45 land on the ramp
 }
+
+// Toe-off: the sole pitches heel-up about its toe line; the toe line follows the flat sole's toe
+// path, every other point of the sole is at or above the flat sole's, the pose is flat again at
+// end_fraction, and the velocities match the positions.
+TEST(SwingTrajectory, ToeOffPivotsAboutTheToeLine) {
+  const GaitLimits& L = smallLimits();
+  Pose X0, X1;
+  X0.p = Eigen::Vector3d(0.10, 0.04, 0.0);
+  X1.p = Eigen::Vector3d(0.22, 0.04, 0.03);
+  ToeOff toe;
+  toe.toe_x_m = L.foot_max_S.x();
+  toe.start_pitch_rad = 0.3;
+  toe.pitch_rad = 0.45;
+  const SwingTrajectory flat(X0, X1, 0.55, 0.045), pitched(X0, X1, 0.55, 0.045, {}, toe);
+  const double T = flat.duration(), h = 1e-6;
+  EXPECT_NEAR(pitched.toeOffPitch(0.0), 0.3, 1e-12);
+  EXPECT_NEAR(pitched.toeOffPitch(0.25 * T), 0.45, 1e-12);
+  EXPECT_EQ(pitched.toeOffPitch(0.6 * T), 0.0);
+  for (double u = 0.0; u <= 1.0; u += 0.01) {
+    const auto a = flat.at(u * T), b = pitched.at(u * T);
+    const Eigen::Vector3d toe_S(toe.toe_x_m, 0.0, 0.0);
+    EXPECT_LT((a.X_WSole * toe_S - b.X_WSole * toe_S).norm(), 1e-12) << u;
+    for (const double x : {L.foot_min_S.x(), 0.0, 0.5 * toe.toe_x_m})
+      EXPECT_GE((b.X_WSole * Eigen::Vector3d(x, 0, 0)).z(), (a.X_WSole * Eigen::Vector3d(x, 0, 0)).z() - 1e-12) << u;
+    if (u >= 0.6) EXPECT_LT((a.X_WSole.R - b.X_WSole.R).norm() + (a.X_WSole.p - b.X_WSole.p).norm(), 1e-12) << u;
+    if (u > 0.01 && u < 0.99) {
+      const double t = u * T;
+      const auto m = pitched.at(t - h), p = pitched.at(t + h);
+      EXPECT_LT(((p.X_WSole.p - m.X_WSole.p) / (2 * h) - b.v_WSole).norm(), 1e-5) << u;
+      EXPECT_LT((rotationError(p.X_WSole.R, m.X_WSole.R) / (2 * h) - b.w_WSole).norm(), 1e-5) << u;
+    }
+  }
+  // The DSP's heel lift ends where the swing starts.
+  const Pose lifted = heelLiftPose(X0, 0.3, toe.toe_x_m);
+  EXPECT_LT((lifted.p - pitched.at(0.0).X_WSole.p).norm(), 1e-12);
+  EXPECT_LT((lifted.R - pitched.at(0.0).X_WSole.R).norm(), 1e-12);
+  EXPECT_THROW(SwingTrajectory(X0, X1, 0.55, 0.045, {}, ToeOff{0.5, 0.3, 0.06, 0.25, 0.6}), std::invalid_argument);
+}

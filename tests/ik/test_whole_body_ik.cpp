@@ -293,5 +293,70 @@ TEST(WholeBodyIk, ConventionalJacobianConvergesSlowerOnTheSameTarget) {
   EXPECT_GT(iterations[1], iterations[0]);
 }
 
+// Null-space objective (Liegeois): from a posture with the waist bent, repeated solves on the
+// same targets keep every task within tolerance while the waist returns towards the reference;
+// with posture_gain 0 the waist stays where it is.
+TEST(WholeBodyIk, PostureObjectiveMovesTheRedundantJointsWithoutDisturbingTheTasks) {
+  const Model& model = smallRobot();
+  const test::Standing s = test::standing(model);
+  TaskSet tasks = makeBipedTaskSet(model, {});
+  tasks.tasks.pop_back();  // no momentum row
+  int waist = -1;
+  for (int i = 0; i < model.nq(); ++i)
+    if (model.bodies[Model::bodyOfQ(i)].joint_name == "waist_pitch") waist = i;
+  ASSERT_GE(waist, 0);
+  // Bend the waist by 0.4 rad and solve the tasks there (legs compensate the COG).
+  std::vector<IkTaskTarget> targets = test::targetsAt(model, tasks, s.posture.q, Side::Left, s.posture.X_WSole[0]);
+  Eigen::VectorXd q_bent = s.posture.q;
+  q_bent(waist) += 0.4;
+  {
+    WholeBodyIk ik(model, tasks, optionsFor(IkMethod::Rwln));
+    const IkResult& r = ik.solve(s.request(targets), q_bent);
+    ASSERT_TRUE(r.success()) << r.message;
+  }
+  ASSERT_GT(q_bent(waist) - s.posture.q(waist), 0.3);
+  for (const double gain : {0.0, 0.2}) {
+    IkOptions o = optionsFor(IkMethod::Rwln);
+    o.min_iterations = 1;
+    o.posture_gain = gain;
+    WholeBodyIk ik(model, tasks, o);
+    IkRequest req = s.request(targets);
+    req.q_posture = &s.posture.q;
+    Eigen::VectorXd q = q_bent;
+    for (int k = 0; k < 60; ++k) {
+      const IkResult& r = ik.solve(req, q);
+      ASSERT_TRUE(r.success()) << "gain " << gain << ", solve " << k << ": " << r.message;
+    }
+    expectAtTargets(model, tasks, q, req, 2e-4, 1e-3);
+    expectInsideLimits(model, q);
+    const double left = std::abs(q(waist) - s.posture.q(waist));
+    if (gain == 0.0) EXPECT_GT(left, 0.3) << "without the objective the waist stays bent";
+    else EXPECT_LT(left, 0.05) << "the waist returns to the reference posture";
+  }
+}
+
+TEST(WholeBodyIk, NotConvergedMessageNamesTheStanceAndTheJointsAtALimit) {
+  const Model& model = smallRobot();
+  const test::Standing s = test::standing(model);
+  TaskSet tasks = makeBipedTaskSet(model, {});
+  tasks.tasks.pop_back();
+  IkOptions o = optionsFor(IkMethod::Rwln);
+  o.max_iterations = 1;
+  WholeBodyIk ik(model, tasks, o);
+  std::vector<IkTaskTarget> targets = test::targetsAt(model, tasks, s.posture.q, Side::Left, s.posture.X_WSole[0]);
+  targets[1].p_W += Eigen::Vector3d(0.5, 0.0, 0.0);  // beyond reach
+  // Start with the waist pitch on its upper limit: its WLN weight holds it there for the step.
+  Eigen::VectorXd q = s.posture.q;
+  int waist = -1;
+  for (int i = 0; i < model.nq(); ++i)
+    if (model.bodies[Model::bodyOfQ(i)].joint_name == "waist_pitch") waist = i;
+  ASSERT_GE(waist, 0);
+  q(waist) = model.bodies[Model::bodyOfQ(waist)].limits.q_max_rad;
+  const IkResult& r = ik.solve(s.request(targets), q);
+  ASSERT_EQ(r.status, IkStatus::NotConverged);
+  EXPECT_NE(r.message.find("; stance left"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("; joints at a limit: waist_pitch = "), std::string::npos) << r.message;
+}
+
 }  // namespace
 }  // namespace walk::ik

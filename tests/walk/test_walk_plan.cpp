@@ -117,10 +117,10 @@ INSTANTIATE_TEST_SUITE_P(Walks, EveryWalk,
                                            WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"}),
                          [](const auto& info) { return info.param.name; });
 
-// Not yet passing (docs/IK.md, "Open"): the gaits are generated (the reach cap keeps every
-// supporting leg within 0.93 of its length) but the IK stops in an SSP with a task out of
-// tolerance while a joint is on its limit - the swing leg's ankle pitch (+-1 rad) holding a flat
-// sole behind the body, the waist pitch, the adult's swing hip pitch on the 15 cm step-up.
+// Not yet passing (docs/IK.md, "Per walk"): the IK stops when the trailing foot lifts flat a foot
+// length or more behind the stance foot - its ankle pitch reaches -1 rad and the waist pitch
+// +1 rad; the heel lift (GaitOptions::heel_lift) and the null-space posture objective
+// (IkOptions::posture_gain) get further but not through.
 INSTANTIATE_TEST_SUITE_P(DISABLED_OpenWalks, EveryWalk,
                          ::testing::Values(WalkCase{"small_stairs", "small", "small_stairs.yaml"},
                                            WalkCase{"adult_stairs", "adult", "adult_stairs.yaml"},

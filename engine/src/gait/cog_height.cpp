@@ -47,7 +47,7 @@ double overheadNear(const terrain::Terrain& T, const lqsi::ZmpReference& zmp, do
 
 std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
                                       const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                      const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy) {
+                                      const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy, const HeelLiftOptions* heel_lift) {
   const auto& iv = schedule.intervals();
   const double radius = o.body_radius_m >= 0.0 ? o.body_radius_m : L.hip_width_m;
   const int n_steps = static_cast<int>(plan.steps.size());
@@ -88,7 +88,9 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
       const auto i = static_cast<std::size_t>(s.step);
       const Side st = s.stance, sw = otherSide(st);
       const Pose& S = feet[static_cast<std::size_t>(index(st))];
-      const Pose& A = feet[static_cast<std::size_t>(index(sw))];
+      const Pose A_flat = feet[static_cast<std::size_t>(index(sw))];
+      const double phi0 = heel_lift ? liftOffHeelPitch(*heel_lift, L, A_flat, S) : 0.0;
+      const Pose A = heelLiftPose(A_flat, phi0, L.foot_max_S.x());
       const Pose& B = footholds[i + 1][static_cast<std::size_t>(index(sw))];
       auto meanYaw = [](const Pose& a, const Pose& b) {
         const double ya = headingOf(a.R), yb = headingOf(b.R);
@@ -123,7 +125,7 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
 
 CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
                                    const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                   const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy) {
+                                   const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy, const HeelLiftOptions* heel_lift) {
   const CogHeightSpec& spec = plan.cog_height;
   const double duration = schedule.duration();
   const auto& iv = schedule.intervals();
@@ -141,7 +143,7 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
     for (std::size_t k = 1; k < pts.size(); ++k) cz.moveTo(pts[k].second, pts[k].first - std::max(0.0, pts[k - 1].first));
     if (cz.duration() < duration) cz.hold(duration - cz.duration());
   } else {
-    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o, cog_xy);
+    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o, cog_xy, heel_lift);
     // Transitions between consecutive targets, each at the DSP between them.
     cz = CogHeightTrajectory(targets.front());
     double t = 0.0;  // end of the curve built so far

@@ -10,6 +10,7 @@
 #include "walk/gait/leg_reach.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
+#include "walk/lqsi/zmp_reference.hpp"
 
 namespace walk::gait {
 
@@ -25,15 +26,26 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
   out.footholds = resolveFootholds(plan, initialFeet(plan, limits_));
   const lqsi::ZmpReference zmp = buildZmpReference(out.schedule, out.footholds, limits_);
   // Swing trajectories, one per step.
+  const HeelLiftOptions& hl = options_.heel_lift;
+  const double toe_x = limits_.foot_max_S.x();
   std::vector<SwingTrajectory> swings;
   swings.reserve(plan.steps.size());
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const Side side = plan.steps[i].side;
     const Pose& X0 = out.footholds[i][static_cast<std::size_t>(index(side))];
     const Pose& X1 = out.footholds[i + 1][static_cast<std::size_t>(index(side))];
+    const Pose& X_stance = out.footholds[i][static_cast<std::size_t>(index(otherSide(side)))];
     const SupportInterval& ssp = out.schedule.intervals()[static_cast<std::size_t>(out.schedule.sspOfStep(static_cast<int>(i)))];
     const double top = swingTopHeight(plan.terrain, limits_, side, X0, X1, plan.timing(i).swing_height_m, options_.swing);
-    swings.emplace_back(X0, X1, ssp.duration(), top, options_.swing);
+    ToeOff toe;
+    toe.toe_x_m = toe_x;
+    if (liftOffHeelPitch(hl, limits_, X0, X_stance) > 0.0) {
+      toe.start_pitch_rad = hl.lift_off_pitch_rad;
+      toe.pitch_rad = hl.peak_pitch_rad;
+      toe.peak_fraction = hl.peak_fraction;
+      toe.end_fraction = hl.end_fraction;
+    }
+    swings.emplace_back(X0, X1, ssp.duration(), top, options_.swing, toe);
   }
 
   // Reference samples, padded at the end so the LQSI plan ends at rest (section 4.4.1).
@@ -56,7 +68,7 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     const lqsi::ReferenceWindow window{rx, ry, czs, rz};
     lq.plan(Eigen::Vector3d(rx[0], 0.0, rx[0]), Eigen::Vector3d(ry[0], 0.0, ry[0]), window);
   };
-  CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height);
+  CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, {}, &hl);
   runLqsi(cz);
   if (plan.cog_height.mode == CogHeightMode::terrain && limits_.max_hip_to_sole_m > 0.0) {
     // Second pass: the terrain targets capped for the legs' reach, with the hips over the
@@ -66,7 +78,7 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     const CogXyPath path = [&xy, dt, n](double t) {
       return xy[static_cast<std::size_t>(std::clamp(static_cast<int>(std::lround(t / dt)), 0, n))];
     };
-    cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, path);
+    cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, path, &hl);
     runLqsi(cz);
   }
 
@@ -90,11 +102,35 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     g.X_WRightSole = base[1];
     if (st.phase == SupportPhase::ssp) {
       const SupportInterval& iv = out.schedule.intervals()[static_cast<std::size_t>(st.interval)];
-      const SwingTrajectory::State s = swings[static_cast<std::size_t>(st.step)].at(t - iv.t0_s);
+      const SwingTrajectory& sw = swings[static_cast<std::size_t>(st.step)];
+      const SwingTrajectory::State s = sw.at(t - iv.t0_s);
       const Side swing = otherSide(st.stance);
       (swing == Side::Left ? g.X_WLeftSole : g.X_WRightSole) = s.X_WSole;
       (swing == Side::Left ? g.v_WLeftSole : g.v_WRightSole) = s.v_WSole;
       (swing == Side::Left ? g.w_WLeftSole : g.w_WRightSole) = s.w_WSole;
+      g.heel_lift_rad[static_cast<std::size_t>(index(swing))] = sw.toeOffPitch(t - iv.t0_s);
+    } else if (st.step + 1 < n_steps) {
+      // DSP before step st.step + 1: its swing foot (the trailing one, not the stance) may lift
+      // its heel about the toe line before lift-off.
+      const SwingTrajectory& next = swings[static_cast<std::size_t>(st.step + 1)];
+      const double phi0 = next.toeOff().start_pitch_rad;
+      const SupportInterval& iv = out.schedule.intervals()[static_cast<std::size_t>(st.interval)];
+      const double u0 = 1.0 - hl.dsp_fraction, u = (t - iv.t0_s) / iv.duration();
+      if (phi0 > 0.0 && u > u0) {
+        const double s = lqsi::smoothStep9((u - u0) / hl.dsp_fraction);
+        const double ds = lqsi::smoothStep9Derivative((u - u0) / hl.dsp_fraction) / (hl.dsp_fraction * iv.duration());
+        const Side trail = otherSide(st.stance);
+        const std::size_t ti = static_cast<std::size_t>(index(trail));
+        const Pose X_flat = base[ti];
+        const Pose X = heelLiftPose(X_flat, phi0 * s, toe_x);
+        (trail == Side::Left ? g.X_WLeftSole : g.X_WRightSole) = X;
+        // Rotation about the (fixed) toe line: w along the sole's y axis, v = w x (p - p_toe).
+        const Eigen::Vector3d w = X_flat.R * Eigen::Vector3d(0.0, phi0 * ds, 0.0);
+        const Eigen::Vector3d p_toe = X_flat.p + X_flat.R * Eigen::Vector3d(toe_x, 0.0, 0.0);
+        (trail == Side::Left ? g.w_WLeftSole : g.w_WRightSole) = w;
+        (trail == Side::Left ? g.v_WLeftSole : g.v_WRightSole) = w.cross(X.p - p_toe);
+        g.heel_lift_rad[ti] = phi0 * s;
+      }
     }
     // ZMP and COG.
     g.p_WZmpRef = zmp.position(t);

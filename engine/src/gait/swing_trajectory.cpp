@@ -41,9 +41,32 @@ double swingTopHeight(const terrain::Terrain& terrain, const GaitLimits& limits,
   return highest + drop + swing_height_m;
 }
 
+double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
+                        const Pose& X_stance) {
+  if (!options.enabled) return 0.0;
+  const double behind = -(X_stance.inverse() * X_lift.p).x();
+  return behind > options.min_behind_fraction * limits.footLength() ? options.lift_off_pitch_rad : 0.0;
+}
+
+Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m) {
+  if (pitch_rad == 0.0) return X_W;
+  const double c = std::cos(pitch_rad), sn = std::sin(pitch_rad);
+  Pose out;
+  out.p = X_W.p + X_W.R * Eigen::Vector3d(toe_x_m * (1.0 - c), 0.0, toe_x_m * sn);
+  out.R = X_W.R * Eigen::AngleAxisd(pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return out;
+}
+
 SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
-                                 const SwingOptions& options)
-    : X0_(X_start), X1_(X_end), duration_s_(duration_s), top_z_m_(top_z_m), rise_(options.rise_fraction) {
+                                 const SwingOptions& options, const ToeOff& toe_off)
+    : X0_(X_start), X1_(X_end), duration_s_(duration_s), top_z_m_(top_z_m), rise_(options.rise_fraction),
+      toe_off_(toe_off) {
+  if (!(toe_off.start_pitch_rad >= 0.0 && toe_off.pitch_rad >= toe_off.start_pitch_rad && toe_off.pitch_rad < 1.5))
+    throw std::invalid_argument("SwingTrajectory: toe-off needs 0 <= start_pitch_rad <= pitch_rad < 1.5, got " +
+                                std::to_string(toe_off.start_pitch_rad) + ", " + std::to_string(toe_off.pitch_rad));
+  if (!(toe_off.peak_fraction > 0.0 && toe_off.peak_fraction < toe_off.end_fraction && toe_off.end_fraction <= 1.0))
+    throw std::invalid_argument("SwingTrajectory: toe-off needs 0 < peak_fraction < end_fraction <= 1, got " +
+                                std::to_string(toe_off.peak_fraction) + ", " + std::to_string(toe_off.end_fraction));
   if (!(duration_s > 0.0)) throw std::invalid_argument("SwingTrajectory: duration must be > 0");
   if (!(rise_ > 0.0 && rise_ <= 0.5)) throw std::invalid_argument("SwingTrajectory: rise_fraction must be in (0, 0.5]");
   if (!(top_z_m >= std::max(X_start.p.z(), X_end.p.z()))) {
@@ -53,6 +76,22 @@ SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double 
   const Eigen::AngleAxisd aa(X_start.R.transpose() * X_end.R);
   axis_R01_ = aa.axis();
   angle_R01_ = aa.angle();
+}
+
+double SwingTrajectory::toeOffPitch(double t_s, double* rate) const {
+  const double T = duration_s_, tau = std::clamp(t_s / T, 0.0, 1.0);
+  const double a = toe_off_.peak_fraction, b = toe_off_.end_fraction, phi = toe_off_.pitch_rad;
+  const double phi0 = toe_off_.start_pitch_rad;
+  double p = 0.0, dp = 0.0;
+  if (phi > 0.0 && tau < a) {
+    p = phi0 + (phi - phi0) * smoothStep9(tau / a);
+    dp = (phi - phi0) * smoothStep9Derivative(tau / a) / (a * T);
+  } else if (phi > 0.0 && tau < b) {
+    p = phi * (1.0 - smoothStep9((tau - a) / (b - a)));
+    dp = -phi * smoothStep9Derivative((tau - a) / (b - a)) / ((b - a) * T);
+  }
+  if (rate) *rate = dp;
+  return p;
 }
 
 SwingTrajectory::State SwingTrajectory::at(double t_s) const {
@@ -76,6 +115,20 @@ SwingTrajectory::State SwingTrajectory::at(double t_s) const {
   }
   st.X_WSole.R = X0_.R * Eigen::AngleAxisd(s * angle_R01_, axis_R01_).toRotationMatrix();
   st.w_WSole = X0_.R * axis_R01_ * (angle_R01_ * ds);
+  double dphi = 0.0;
+  const double phi = toeOffPitch(t_s, &dphi);
+  if (phi != 0.0 || dphi != 0.0) {
+    // Rotation about the toe line: R = R_b Ry(phi), p = p_b + R_b (t - Ry(phi) t), t = (toe_x, 0, 0).
+    const double c = std::cos(phi), sn = std::sin(phi), x = toe_off_.toe_x_m;
+    const Eigen::Vector3d d_B(x * (1.0 - c), 0.0, x * sn);            // t - Ry(phi) t
+    const Eigen::Vector3d dd_B(x * sn * dphi, 0.0, x * c * dphi);      // its rate (sole frame)
+    const Eigen::Matrix3d R_b = st.X_WSole.R;
+    const Eigen::Vector3d d_W = R_b * d_B;
+    st.X_WSole.p += d_W;
+    st.v_WSole += st.w_WSole.cross(d_W) + R_b * dd_B;
+    st.X_WSole.R = R_b * Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    st.w_WSole += R_b * Eigen::Vector3d(0.0, dphi, 0.0);
+  }
   return st;
 }
 

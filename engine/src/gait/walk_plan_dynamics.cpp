@@ -50,9 +50,13 @@ double signedDistanceToHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vecto
 
 namespace {
 
-void addFoot(const GaitLimits& limits, Side side, const Pose& X_WS, std::vector<Eigen::Vector2d>& pts) {
+// The foot's support corners: the whole sole rectangle, or only its toe line when the heel is
+// lifted (GaitSample::heel_lift_rad).
+void addFoot(const GaitLimits& limits, Side side, const Pose& X_WS, std::vector<Eigen::Vector2d>& pts,
+             bool toe_only = false) {
   const Eigen::Vector2d lo = limits.footMin(side), hi = limits.footMax(side);
   for (int c = 0; c < 4; ++c) {
+    if (toe_only && !(c & 1)) continue;
     const Eigen::Vector3d p_S((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), 0.0);
     pts.push_back((X_WS * p_S).head<2>());
   }
@@ -91,7 +95,10 @@ WalkDynamics walkDynamics(const Model& model, const GaitLimits& limits, const Ga
     out.tau.push_back(ne.tau);
     pts.clear();
     addFoot(limits, s.stance, s.sole(s.stance), pts);
-    if (s.phase == SupportPhase::dsp) addFoot(limits, otherSide(s.stance), s.sole(otherSide(s.stance)), pts);
+    if (s.phase == SupportPhase::dsp) {
+      const Side o = otherSide(s.stance);
+      addFoot(limits, o, s.sole(o), pts, s.heel_lift_rad[static_cast<std::size_t>(index(o))] > 0.0);
+    }
     out.support_margin_m.push_back(signedDistanceToHull(pts, p_zmp.head<2>()));
   }
   return out;

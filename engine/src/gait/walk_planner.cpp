@@ -111,6 +111,9 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
     solver.setOptions(options_.ik);
   }
   out.t_s.reserve(gait.samples.size());
+  // Reference of the IK's null-space objective (IkOptions::posture_gain): the first sample's
+  // posture, so the redundant joints (waist, arms, neck) come back to it instead of drifting.
+  const Eigen::VectorXd q_posture = out.q.back();
   Eigen::VectorXd q = out.q.back(), q_prev = q;
   for (std::size_t k = 1; k < gait.samples.size(); ++k) {
     const GaitSample& s = gait.samples[k];
@@ -120,6 +123,7 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
     req.X_WS = s.sole(s.stance);
     req.targets = targets;
     req.q_prev = &q_prev;
+    req.q_posture = &q_posture;
     req.dt_s = gait.dt_s;
     const ik::IkResult& r = solver.solve(req, q);
     record(s, q, r);

@@ -37,6 +37,7 @@ void checkOptions(const IkOptions& o) {
   if (!(o.regularisation >= 0.0)) bad("regularisation", o.regularisation);
   if (!(o.max_joint_weight >= 1.0)) bad("max_joint_weight", o.max_joint_weight);
   if (!(o.limit_margin_rad >= 0.0)) bad("limit_margin_rad", o.limit_margin_rad);
+  if (!(o.posture_gain >= 0.0 && o.posture_gain <= 1.0)) bad("posture_gain", o.posture_gain);
 }
 
 bool usesJointWeights(IkMethod m) { return m == IkMethod::Wln || m == IkMethod::Rwln; }
@@ -67,7 +68,14 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
       abs_dH_(nq_),
       abs_dH_prev_(Eigen::VectorXd::Zero(nq_)),
       q_try_(nq_),
+      q_mid_(nq_),
+      u_null_(nq_),
+      y_null_(m_),
       row_active_(m_, 1) {
+  for (int i = 0; i < nq_; ++i) {
+    const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
+    q_mid_(i) = 0.5 * (lim.q_min_rad + lim.q_max_rad);
+  }
   if (!model.hasLegs()) throw std::invalid_argument("WholeBodyIk: robot '" + model.name + "' has no legs");
   if (tasks_.tasks.empty()) throw std::invalid_argument("WholeBodyIk: the task set is empty");
   validateTaskSet(model, tasks_);
@@ -136,7 +144,7 @@ bool WholeBodyIk::allSatisfied() {
   return all;
 }
 
-void WholeBodyIk::solveStep() {
+void WholeBodyIk::solveStep(const Eigen::Ref<const Eigen::VectorXd>& q) {
   // J~ = S J W^-1/2, A = J~ J~^T (rows x rows).
   Jw_.noalias() = row_scale_.asDiagonal() * J_ * sqrt_winv_.asDiagonal();
   A_.noalias() = Jw_ * Jw_.transpose();
@@ -182,6 +190,17 @@ void WholeBodyIk::solveStep() {
     if (!row_active_[r]) y_(r) = 0.0;
   llt_.solveInPlace(y_);
   dq_.noalias() = Jw_.transpose() * y_;
+  if (options_.posture_gain > 0.0) {
+    // Null-space objective: u = k W^-1/2 (q_ref - q), dq_N = W^-1/2 (u - J~^T A^-1 J~ u).
+    const Eigen::VectorXd& q_ref = q_posture_ ? *q_posture_ : q_mid_;
+    u_null_ = options_.posture_gain * sqrt_winv_.cwiseProduct(q_ref - q);
+    y_null_.noalias() = Jw_ * u_null_;
+    for (int r = 0; r < m_; ++r)
+      if (!row_active_[r]) y_null_(r) = 0.0;
+    llt_.solveInPlace(y_null_);
+    u_null_.noalias() -= Jw_.transpose() * y_null_;
+    dq_ += u_null_;
+  }
   dq_.array() *= sqrt_winv_.array();
 }
 
@@ -216,6 +235,11 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
   if (request.q_prev && request.q_prev->size() != nq_)
     throw std::invalid_argument("WholeBodyIk::solve: q_prev has " + std::to_string(request.q_prev->size()) +
                                 " entries, expected " + std::to_string(nq_));
+  if (request.q_posture && request.q_posture->size() != nq_)
+    throw std::invalid_argument("WholeBodyIk::solve: q_posture has " + std::to_string(request.q_posture->size()) +
+                                " entries, expected " + std::to_string(nq_));
+  if (request.q_posture && !request.q_posture->allFinite())
+    throw std::invalid_argument("WholeBodyIk::solve: q_posture is not finite");
   if (!(request.dt_s > 0.0))
     throw std::invalid_argument("WholeBodyIk::solve: dt_s must be positive, got " + std::to_string(request.dt_s));
   for (int i = 0; i < nq_; ++i)
@@ -230,6 +254,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
   }
   stance_ = request.stance;
   dt_s_ = request.dt_s;
+  q_posture_ = request.q_posture;
   const bool momentum_on = request.q_prev != nullptr;
   if (momentum_on) dq_sample_ = q - *request.q_prev;
   else dq_sample_.setZero();
@@ -265,7 +290,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
     // Step with the interior guard: freeze any joint whose step would leave the interior.
     double alpha = 1.0;
     for (int pass = 0;; ++pass) {
-      solveStep();
+      solveStep(q);
       int frozen_now = 0;
       for (int i = 0; i < nq_; ++i) {
         const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
@@ -324,6 +349,18 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
     std::snprintf(buf, sizeof buf, "%s: %.3g from target after %d iterations (tolerance %.3g, kg m/s or kg m^2/s)",
                   label.c_str(), r.momentum, result_.iterations, options_.momentum_tolerance);
   fail(IkStatus::NotConverged, buf);
+  // Where it is stuck: the stance side and the joints within 0.02 rad of a limit.
+  result_.message += std::string("; stance ") + sideName(stance_);
+  bool any = false;
+  for (int i = 0; i < nq_; ++i) {
+    const Body& b = model.bodies[Model::bodyOfQ(i)];
+    const double lo = q(i) - b.limits.q_min_rad, hi = b.limits.q_max_rad - q(i);
+    if (std::min(lo, hi) >= 0.02) continue;
+    std::snprintf(buf, sizeof buf, "%s %s = %.3f rad (limit %.3f)", any ? "," : "; joints at a limit:",
+                  b.joint_name.c_str(), q(i), lo < hi ? b.limits.q_min_rad : b.limits.q_max_rad);
+    result_.message += buf;
+    any = true;
+  }
   return result_;
 }
 
@@ -337,10 +374,12 @@ double WholeBodyIk::manipulability(const Eigen::Ref<const Eigen::VectorXd>& q, S
   dq_sample_.setZero();
   evaluate(req, q, false);
   sqrt_winv_.setOnes();
-  const IkMethod saved = options_.method;
+  const IkOptions saved = options_;
   options_.method = IkMethod::Wln;  // no damping for the measurement
-  solveStep();
-  options_.method = saved;
+  options_.posture_gain = 0.0;
+  q_posture_ = nullptr;
+  solveStep(q);
+  options_ = saved;
   return result_.manipulability;
 }
 

@@ -13,7 +13,9 @@
 //             lift-off, the stance and landing leg at touch-down, the COG over the given
 //             horizontal COG path at those instants (a first LQSI pass, GaitGenerator). On a
 //             step-up the COG thus stays low until the weight is on the upper foot; on a
-//             step-down it is low before the lower foot lands;
+//             step-down it is low before the lower foot lands. A trailing foot that lifts its
+//             heel before lift-off (heel_lift, HeelLiftOptions) is reached at its heel-lifted
+//             sole origin (higher, slightly forward);
 //   profile   the plan's (t, c_z) knots joined by 9th-degree blends (zero slope at each knot).
 // Every blend is C^4, so the second difference of c_z that the LQSI uses (4-12) is smooth.
 #pragma once
@@ -23,6 +25,7 @@
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/support_schedule.hpp"
+#include "walk/gait/swing_trajectory.hpp"
 #include "walk/lqsi/zmp_reference.hpp"
 
 namespace walk::gait {
@@ -60,7 +63,7 @@ using CogXyPath = std::function<Eigen::Vector2d(double t_s)>;
 std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
                                       const Footholds& footholds, const lqsi::ZmpReference& zmp,
                                       const GaitLimits& limits, const CogHeightOptions& options = {},
-                                      const CogXyPath& cog_xy = {});
+                                      const CogXyPath& cog_xy = {}, const HeelLiftOptions* heel_lift = nullptr);
 
 // Builds c_z(t) over the schedule for the plan's mode. Throws PlanError when a terrain or
 // profile target leaves c_z - p_z outside [min_cog_height_m, max_cog_height_m] (naming the step
@@ -69,6 +72,6 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
 CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
                                    const Footholds& footholds, const lqsi::ZmpReference& zmp,
                                    const GaitLimits& limits, const CogHeightOptions& options = {},
-                                   const CogXyPath& cog_xy = {});
+                                   const CogXyPath& cog_xy = {}, const HeelLiftOptions* heel_lift = nullptr);
 
 }  // namespace walk::gait

@@ -5,6 +5,7 @@
 //   rest) for the horizontal COG (chapter 4) -> swing-foot trajectories -> GaitSample per dt.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "walk/gait/cog_height.hpp"
@@ -33,6 +34,10 @@ struct GaitSample {
   Eigen::Vector3d v_WCog = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_WCog = Eigen::Vector3d::Zero();  // x, y: w_k^2 (c - p) (4-5); z: from c_z(t)
   double yaw_WPelvis_rad = 0.0;  // pelvis / torso heading target: mean heading of the feet, unwrapped
+  // Heel-up pitch of each sole about its toe line (left, right), HeelLiftOptions: > 0 for a
+  // foot lifting its heel at the end of a DSP or early in its swing; in a DSP only its toe line
+  // supports.
+  std::array<double, 2> heel_lift_rad{0.0, 0.0};
 
   const Pose& sole(Side s) const { return s == Side::Left ? X_WLeftSole : X_WRightSole; }
 };
@@ -49,6 +54,7 @@ struct GaitOptions {
   lqsi::LqsiParams lqsi;          // dt_s here is the sample time of the trajectory
   double end_padding_s = 1.9;     // reference held at its end beyond the walk (preview + settle)
   SwingOptions swing;
+  HeelLiftOptions heel_lift;
   CogHeightOptions cog_height;
 };
 

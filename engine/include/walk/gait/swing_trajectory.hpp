@@ -7,6 +7,13 @@
 //               highest terrain under the foot along the straight path (blocks, stairs)
 //   orientation R(tau) = R0 exp(s(tau) log(R0^T R1)): yaw turns smoothly and the sole tilts to
 //               the surface normal of the landing point (slopes)
+//   toe-off     optionally (ToeOff) the sole pitches heel-up about its toe line early in the
+//               swing: R(tau) Ry(phi(tau)), the origin moved so that the toe line follows the
+//               flat sole's toe path (every point behind the toe rises, none sinks); phi goes
+//               from start_pitch_rad (the heel already lifted in the DSP before, heelLiftPose)
+//               to pitch_rad over [0, peak_fraction] and back to 0 at end_fraction (9th-degree
+//               blends). A trailing foot lifted behind the body then needs less ankle
+//               dorsiflexion than a flat sole.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,10 +36,47 @@ double swingTopHeight(const terrain::Terrain& terrain, const GaitLimits& limits,
                       const Pose& X_start, const Pose& X_end, double swing_height_m,
                       const SwingOptions& options = {});
 
+// Heel-up pitch of the swing sole about its toe line (see above). pitch_rad = 0: a flat sole.
+struct ToeOff {
+  double start_pitch_rad = 0.0; // heel-up pitch at lift-off (raised during the DSP before)
+  double pitch_rad = 0.0;       // peak heel-up pitch about the sole's y axis (>= start_pitch_rad)
+  double toe_x_m = 0.0;         // toe line: x of the foot's front edge in the sole frame
+  double peak_fraction = 0.25;  // of the SSP, when the pitch peaks
+  double end_fraction = 0.6;    // of the SSP, when the sole is back to the unpitched orientation
+};
+
+// Heel lift of a trailing foot (toe-off): a swing foot that lifts off more than
+// min_behind_fraction x foot length behind the stance foot (in the stance sole frame) first
+// raises its heel about its toe line over the last dsp_fraction of the DSP before (to
+// lift_off_pitch_rad at lift-off, the toe still on the ground), pitches on to peak_pitch_rad
+// early in the swing and is flat again by ToeOff::end_fraction (swing_trajectory.hpp). Without
+// it such a foot (stairs, the step onto a ramp: the feet a foot length apart) needs more ankle
+// dorsiflexion than the ankle has once it lifts flat behind the body.
+// Off by default (today's flat-sole gait); docs/IK.md "Open" has what it does on the stairs and
+// slope walks.
+struct HeelLiftOptions {
+  bool enabled = false;
+  double min_behind_fraction = 0.9;
+  double lift_off_pitch_rad = 0.5;
+  double peak_pitch_rad = 0.65;
+  double dsp_fraction = 0.6;
+  double peak_fraction = 0.25;   // ToeOff::peak_fraction
+  double end_fraction = 0.6;     // ToeOff::end_fraction
+};
+
+// Heel-up pitch at lift-off of a foot lifting from X_lift while the stance foot is at X_stance
+// (HeelLiftOptions): lift_off_pitch_rad, or 0 when disabled or not far enough behind.
+double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
+                        const Pose& X_stance);
+
+// The sole pose X_W with its heel lifted by pitch_rad about the toe line x = toe_x_m of the
+// sole frame (the toe line stays where it is): X_W Ry(pitch) with the origin raised and moved.
+Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m);
+
 class SwingTrajectory {
  public:
   SwingTrajectory(const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
-                  const SwingOptions& options = {});
+                  const SwingOptions& options = {}, const ToeOff& toe_off = {});
 
   struct State {
     Pose X_WSole;
@@ -43,12 +87,16 @@ class SwingTrajectory {
   State at(double t_s) const;
   double duration() const { return duration_s_; }
   double topHeight() const { return top_z_m_; }
+  const ToeOff& toeOff() const { return toe_off_; }
+  // Heel-up pitch phi and its rate at t_s since lift-off.
+  double toeOffPitch(double t_s, double* rate = nullptr) const;
 
  private:
   Pose X0_, X1_;
   double duration_s_, top_z_m_, rise_;
   Eigen::Vector3d axis_R01_;  // rotation R0^T R1 as axis (in the start frame) and angle
   double angle_R01_;
+  ToeOff toe_off_;
 };
 
 }  // namespace walk::gait

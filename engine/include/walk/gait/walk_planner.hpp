@@ -8,7 +8,8 @@
 // z (target 0 about the robot COG, i.e. about the stance sole the orbital term m ((c - p_S) x c_dot)_z
 // of the gait's COG velocity, so the target is continuous when the stance foot changes).
 // The first sample is solved from crouchGuess() (the zero posture is singular and on the knee
-// limit) with the momentum task off.
+// limit) with the momentum task off. Its posture is the reference of the IK's null-space
+// objective (IkOptions::posture_gain, off by default) for every later sample.
 #pragma once
 
 #include <string>

@@ -53,6 +53,14 @@ struct IkOptions {
   // Interior guard: every iterate keeps this distance from both limits (the joint is frozen for
   // an iteration whose step would cross it).
   double limit_margin_rad = 1e-6;
+  // Secondary objective in the null space of the tasks (Liegeois' projected gradient): every
+  // iteration also moves q by  dq_N = k W^-1/2 (I - J~^T (J~ J~^T + a I)^-1 J~) W^-1/2 (q_ref - q),
+  // the gradient of the posture cost 1/2 |q - q_ref|^2 scaled by the WLN metric and projected on
+  // the tasks' null space, so the redundant joints (waist, arms, neck) return towards q_ref
+  // without disturbing any task, instead of drifting to a limit. q_ref is IkRequest::q_posture,
+  // else the middle of each joint's range (joint-limit avoidance). k = posture_gain in [0, 1]:
+  // the share of the posture error removed per iteration; 0 switches it off.
+  double posture_gain = 0.0;
 };
 
 // Target of one task, the field used depends on the task kind (walk::TaskKind):
@@ -80,6 +88,9 @@ struct IkRequest {
   // nullptr switches the momentum tasks off for this solve (e.g. a static initial posture).
   const Eigen::VectorXd* q_prev = nullptr;
   double dt_s = 0.005;
+  // Reference posture of the null-space objective (IkOptions::posture_gain); nullptr: the middle
+  // of each joint's range.
+  const Eigen::VectorXd* q_posture = nullptr;
 };
 
 enum class IkStatus { Converged, NotConverged, JointLimitViolation };

@@ -14,6 +14,10 @@
 //      for this iteration (its column weighted out, W^-1 = 0) and the step re-solved, so every
 //      iterate stays strictly inside the limits by construction - nothing is clamped;
 //   5. q += dq.
+// With IkOptions::posture_gain k > 0, step 3 adds the null-space motion (Liegeois)
+//   dq_N = k W^-1/2 (I - J~^T (J~ J~^T + a I)^-1 J~) W^-1/2 (q_ref - q)
+// towards a reference posture (IkRequest::q_posture, else the joint-range middles), and the
+// guard of step 4 applies to the sum.
 // After the loop a final guard checks every joint against its limits and reports a violation
 // (joint name and value) instead of hiding it. A sample that does not reach every tolerance in
 // max_iterations returns NotConverged naming the task farthest outside its tolerance and by how
@@ -73,7 +77,7 @@ class WholeBodyIk {
  private:
   void evaluate(const IkRequest& request, const Eigen::Ref<const Eigen::VectorXd>& q, bool momentum_on);
   bool allSatisfied();
-  void solveStep();
+  void solveStep(const Eigen::Ref<const Eigen::VectorXd>& q);
   void fail(IkStatus status, const char* what);
   // Sets a JointLimitViolation result naming the first joint of q outside its limits.
   bool reportLimitViolation(const Eigen::Ref<const Eigen::VectorXd>& q, const char* when);
@@ -88,6 +92,8 @@ class WholeBodyIk {
   Eigen::MatrixXd J_, J_floating_, Jw_, A_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd row_scale_, e_, y_, dq_, dq_sample_, sqrt_winv_, w_, abs_dH_, abs_dH_prev_, q_try_;
+  Eigen::VectorXd q_mid_, u_null_, y_null_;  // null-space objective: range middles, scratch
+  const Eigen::VectorXd* q_posture_ = nullptr;
   std::vector<char> row_active_;
   IkResult result_;
   Side stance_ = Side::Left;
