@@ -50,3 +50,6 @@ if(WALK_BUILD_TESTS)
     "bad_missing_field.yaml|step 1: missing field 'side'"
     "bad_overlap.yaml|step 1: overlaps the other foot")
 endif()
+
+# walk-plan optimize-cz: the COG-height optimisation (walk_cog_opt).
+target_link_libraries(walk-plan PRIVATE walk_cog_opt)
