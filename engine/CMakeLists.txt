@@ -25,7 +25,7 @@ set(WALK_AREA_DEPS_gait walk_lqsi walk_ik walk_dynamics walk_terrain yaml-cpp)
 set(WALK_AREA_DEPS_sim walk_dynamics walk_terrain PkgConfig::BULLET)
 set(WALK_AREA_DEPS_control walk_gait walk_sim)
 set(WALK_AREA_DEPS_scenario walk_control walk_gait walk_terrain yaml-cpp nlohmann_json::nlohmann_json)
-set(WALK_AREA_DEPS_can walk_model)
+set(WALK_AREA_DEPS_can walk_model yaml-cpp)
 set(WALK_AREA_DEPS_cog_opt walk_gait walk_dynamics)
 
 add_library(walk_engine INTERFACE)

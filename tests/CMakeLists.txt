@@ -7,6 +7,7 @@ include(GoogleTest)
 set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
 set(WALK_TEST_LIBS_plot walk_plot)
+set(WALK_TEST_LIBS_can walk_gait)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})
@@ -45,8 +46,17 @@ file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
   target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_plot benchmark::benchmark_main)
+  if(TARGET walk_server)
+    target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp
+  endif()
   # Smoke run: every benchmark once, so a crash in a benchmark fails CI (timings come from
   # running walk-bench by hand, see docs/PERFORMANCE.md).
   add_test(NAME bench_smoke COMMAND walk-bench --benchmark_min_time=0.001 --benchmark_repetitions=1)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench)
+endif()
+
+# test_can spawns the CAN emulator tool once (tests/can/test_emulator_tool.cpp).
+if(TARGET test_can AND TARGET walk-can-emulator)
+  add_dependencies(test_can walk-can-emulator)
+  target_compile_definitions(test_can PRIVATE WALK_CAN_EMULATOR="$<TARGET_FILE:walk-can-emulator>")
 endif()

@@ -1,0 +1,34 @@
+# The walking server (issue 6): the DDS interface (IDL -> C types with idlc), the C++ library
+# walk_server (validation, control authority, session, loop clock, DDS endpoint, client helper) and
+# the executable walk-server. Uses Cyclone DDS 0.10 (C API).
+find_package(CycloneDDS REQUIRED)
+
+# Generated C types, wrapped in one static C library (the generated .c is not valid C++).
+idlc_generate(TARGET walk_dds_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/walk_msgs.idl DEFAULT_EXTENSIBILITY final)
+add_library(walk_dds_types STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/dds_types_anchor.c)
+target_link_libraries(walk_dds_types PRIVATE walk_dds_idl PUBLIC CycloneDDS::ddsc)
+target_include_directories(walk_dds_types PUBLIC $<TARGET_PROPERTY:walk_dds_idl,INTERFACE_INCLUDE_DIRECTORIES>)
+
+# A second type with a request topic's name, used by the tests to publish foreign samples.
+idlc_generate(TARGET walk_dds_test_idl FILES ${CMAKE_CURRENT_SOURCE_DIR}/idl/walk_test_msgs.idl DEFAULT_EXTENSIBILITY final)
+add_library(walk_dds_test_types STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/dds_types_anchor.c)
+target_link_libraries(walk_dds_test_types PRIVATE walk_dds_test_idl PUBLIC CycloneDDS::ddsc)
+target_include_directories(walk_dds_test_types PUBLIC $<TARGET_PROPERTY:walk_dds_test_idl,INTERFACE_INCLUDE_DIRECTORIES>)
+
+find_package(Threads REQUIRED)
+file(GLOB WALK_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+list(REMOVE_ITEM WALK_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+add_library(walk_server STATIC ${WALK_SERVER_SOURCES})
+target_include_directories(walk_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(walk_server PUBLIC walk_dds_types walk_gait walk_sim walk_terrain yaml-cpp Threads::Threads)
+foreach(area control scenario)
+  if(TARGET walk_${area})
+    target_link_libraries(walk_server PUBLIC walk_${area})
+  endif()
+endforeach()
+
+add_executable(walk-server ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
+target_link_libraries(walk-server PRIVATE walk_server CLI11::CLI11)
+
+# tests/server links the foreign type too (tests/CMakeLists.txt reads WALK_TEST_LIBS_<area>).
+set(WALK_TEST_LIBS_server walk_dds_test_types PARENT_SCOPE)

@@ -1,0 +1,103 @@
+#pragma once
+// A client of one server (robot namespace) over DDS: sends requests with its client id and
+// increasing sequence numbers, waits for their replies, and reads status, state, alarms and the
+// current scenario. Used by walk-cli, the tests and the benchmarks. Not thread safe: one thread
+// per Client.
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walk/server/dds_convert.hpp"
+#include "walk/server/requests.hpp"
+
+namespace walk::server {
+
+struct ClientOptions {
+  std::string robot = "walker";
+  std::uint32_t domain_id = 0;
+  std::string dds_config;  // empty: the embedded loopback configuration
+  std::string client_id;   // empty: "client-<pid>-<n>"
+};
+
+struct WalkingStatusMsg {
+  double t_s = 0.0;
+  std::uint64_t plan_id = 0;
+  std::uint8_t status = 0;
+  int steps_completed = 0, steps_total = 0;
+  double replan_latency_s = 0.0;
+  std::string detail;
+};
+
+struct FootstepStatusMsg {
+  double t_s = 0.0;
+  std::uint64_t plan_id = 0;
+  int step_index = -1;
+  std::uint8_t status = 0, side = 0;
+  Pose desired, actual;
+};
+
+struct AlarmMsg {
+  double t_s = 0.0;
+  std::uint8_t kind = 0;
+  std::string source, message;
+};
+
+struct StateMsg {
+  double t_s = 0.0;
+  std::uint64_t cycle = 0;
+  std::uint8_t mode = 0, support_phase = 0, stance_side = 0;
+  int step_index = -1, steps_total = 0;
+  Pose X_WPelvis;
+  std::vector<double> q, q_dot, tau;
+  Eigen::Vector3d p_WCogPlanned, p_WCogActual, p_WZmpRef, p_WZmpModel, p_WZmpMeasured;
+  bool zmp_measured_valid = false;
+};
+
+class Client {
+ public:
+  explicit Client(const ClientOptions& options);
+  ~Client();
+  Client(const Client&) = delete;
+  Client& operator=(const Client&) = delete;
+
+  const std::string& clientId() const { return options_.client_id; }
+  // True once the server's request readers and reply writer are matched.
+  bool waitForServer(double timeout_s);
+
+  // Sends the request with this client's id and the next sequence number (written into the
+  // request's header); returns the sequence number, 0 when the write failed.
+  std::uint64_t send(Request& request);
+  // The reply to `seq`, std::nullopt on timeout.
+  std::optional<Reply> waitReply(std::uint64_t seq, double timeout_s);
+  // send + waitReply.
+  std::optional<Reply> request(Request request, double timeout_s);
+  // Replies received so far for this client (taken from DDS), by sequence number.
+  std::size_t pollReplies();
+  std::size_t repliesReceived() const { return replies_received_; }
+
+  std::vector<WalkingStatusMsg> takeWalkingStatus();
+  std::vector<FootstepStatusMsg> takeFootstepStatus();
+  std::vector<AlarmMsg> takeAlarms();
+  // The newest state sample within timeout_s.
+  std::optional<StateMsg> latestState(double timeout_s);
+  std::optional<ScenarioInfo> scenario(double timeout_s);
+
+  // The DDS writer of a request kind (tests: deleting a client releases control).
+  dds_entity_t participant() const { return participant_; }
+
+ private:
+  ClientOptions options_;
+  dds_entity_t participant_ = 0;
+  dds_entity_t w_[5] = {};  // by RequestKind
+  dds_entity_t r_reply_ = 0, r_footstep_ = 0, r_walking_ = 0, r_state_ = 0, r_scenario_ = 0, r_alarm_ = 0;
+  dds_entity_t reply_ws_ = 0;
+  std::uint64_t next_seq_ = 1;
+  std::map<std::uint64_t, Reply> replies_;
+  std::size_t replies_received_ = 0;
+};
+
+}  // namespace walk::server

@@ -1,0 +1,32 @@
+#pragma once
+// Topic names and QoS of the DDS interface (docs/DDS.md). Topics are rt/<robot>/<name> (ROS 2's
+// mapping of /<robot>/<name>); the robot name is the namespace of one server.
+#include <dds/dds.h>
+
+#include <string>
+
+namespace walk::server::topics {
+
+inline constexpr const char* kScenarioRequest = "request/scenario";
+inline constexpr const char* kRouteRequest = "request/route";
+inline constexpr const char* kFootstepRequest = "request/footsteps";
+inline constexpr const char* kTerrainRequest = "request/terrain";
+inline constexpr const char* kCommandRequest = "request/command";
+inline constexpr const char* kReply = "reply";
+inline constexpr const char* kFootstepStatus = "status/footstep";
+inline constexpr const char* kWalkingStatus = "status/walking";
+inline constexpr const char* kScenario = "scenario";
+inline constexpr const char* kState = "state";
+inline constexpr const char* kAlarm = "alarm";
+
+inline std::string name(const std::string& robot, const char* topic) { return "rt/" + robot + "/" + topic; }
+
+// Each returns a new dds_qos_t (dds_delete_qos after use).
+dds_qos_t* requestQos();  // reliable, keep all, volatile; writers: automatic liveliness, 1 s lease
+dds_qos_t* replyQos();    // reliable, keep all, volatile
+dds_qos_t* statusQos();   // reliable, keep last 64, volatile
+dds_qos_t* stateQos();    // best effort, keep last 1, volatile
+dds_qos_t* scenarioQos(); // reliable, transient local, keep last 1 (late joiners get the current scenario)
+dds_qos_t* alarmQos();    // reliable, transient local, keep last 64
+
+}  // namespace walk::server::topics

@@ -1,0 +1,41 @@
+#pragma once
+// Stateless checks of a request, before it reaches the control loop: non-finite numbers, values
+// out of range, unknown enumeration values, empty or oversized strings and lists. The reason of a
+// rejection names the field and the value, e.g.
+//   "footstep_data_list[3].location[0] is nan"
+//   "execution_mode is 7, not 0 (override) or 1 (queue)"
+//   "footstep_data_list has 10000 footsteps, more than the limit of 1000"
+// Checks that need the server's state (unknown scenario or object id, the robot's reach, who holds
+// control) are made by the session and the control authority.
+#include <optional>
+#include <string>
+
+#include "walk/server/requests.hpp"
+
+namespace walk::server {
+
+struct ValidationLimits {
+  std::size_t max_footsteps = 1000;
+  std::size_t max_waypoints = 1000;
+  std::size_t max_id_length = 64;            // client and object ids
+  std::size_t max_name_length = 128;         // scenario names
+  std::size_t max_yaml_bytes = 1 << 20;      // inline scenario
+  double max_abs_coordinate_m = 1000.0;      // positions, waypoints, terrain centres
+  double max_step_length_m = 2.0;
+  double max_swing_height_m = 1.0;
+  double max_duration_s = 10.0;              // swing / transfer times
+  double max_cog_height_m = 5.0;
+  double max_object_size_m = 100.0;
+  double quaternion_norm_tolerance = 1e-3;   // |q| within 1 +- this
+};
+
+// std::nullopt when the request is well formed, else the reason.
+std::optional<std::string> validate(const Request& request, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const RequestHeader& header, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const LoadScenarioRequest& request, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const RouteRequest& request, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const FootstepRequest& request, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const TerrainEditRequest& request, const ValidationLimits& limits = {});
+std::optional<std::string> validate(const CommandRequest& request, const ValidationLimits& limits = {});
+
+}  // namespace walk::server

@@ -1,0 +1,95 @@
+#include "walk/server/loop_clock.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace walk::server {
+
+const char* clockModeName(ClockMode mode) { return mode == ClockMode::realtime ? "realtime" : "lockstep"; }
+
+std::int64_t monotonicNanoseconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+LoopClock::LoopClock(ClockMode mode, double period_s, std::size_t record_capacity)
+    : mode_(mode),
+      period_s_(period_s),
+      period_ns_(static_cast<std::int64_t>(std::llround(period_s * 1e9))),
+      jitter_s_(record_capacity, 0.0f),
+      work_s_(record_capacity, 0.0f) {
+  if (!(period_s > 0.0) || !std::isfinite(period_s))
+    throw std::invalid_argument("LoopClock: period_s is " + std::to_string(period_s) + ", not positive");
+  if (record_capacity == 0) throw std::invalid_argument("LoopClock: record_capacity must be positive");
+}
+
+void LoopClock::start() {
+  cycle_start_ns_ = monotonicNanoseconds();
+  next_deadline_ns_ = cycle_start_ns_ + period_ns_;
+  cycles_ = 0;
+  overruns_ = 0;
+}
+
+void LoopClock::waitNextCycle() {
+  const std::int64_t end = monotonicNanoseconds();
+  const std::uint64_t k = cycles_.load(std::memory_order_relaxed);
+  const std::size_t slot = k % work_s_.size();
+  work_s_[slot] = static_cast<float>((end - cycle_start_ns_) * 1e-9);
+  if (mode_ == ClockMode::lockstep) {
+    jitter_s_[slot] = 0.0f;
+    cycle_start_ns_ = end;
+    cycles_.store(k + 1, std::memory_order_relaxed);
+    return;
+  }
+  if (end > next_deadline_ns_) {
+    overruns_.fetch_add(1, std::memory_order_relaxed);
+    // Skip to the next deadline in the future.
+    const std::int64_t missed = (end - next_deadline_ns_) / period_ns_ + 1;
+    next_deadline_ns_ += missed * period_ns_;
+  }
+  timespec ts{static_cast<time_t>(next_deadline_ns_ / 1000000000LL), static_cast<long>(next_deadline_ns_ % 1000000000LL)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
+  }
+  const std::int64_t woke = monotonicNanoseconds();
+  jitter_s_[slot] = static_cast<float>((woke - next_deadline_ns_) * 1e-9);
+  cycle_start_ns_ = woke;
+  next_deadline_ns_ += period_ns_;
+  cycles_.store(k + 1, std::memory_order_relaxed);
+}
+
+LoopStats LoopClock::stats() const {
+  LoopStats s;
+  s.cycles = cycles_.load();
+  s.overruns = overruns_.load();
+  s.overrun_fraction = s.cycles ? double(s.overruns) / double(s.cycles) : 0.0;
+  const std::size_t n = std::min<std::size_t>(s.cycles, work_s_.size());
+  if (n == 0) return s;
+  auto pct = [&](const std::vector<float>& v, double& p50, double& p99, double& mx) {
+    std::vector<float> c(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(c.begin(), c.end());
+    p50 = c[n / 2];
+    p99 = c[std::min(n - 1, static_cast<std::size_t>(0.99 * double(n)))];
+    mx = c.back();
+  };
+  pct(jitter_s_, s.jitter_p50_s, s.jitter_p99_s, s.jitter_max_s);
+  pct(work_s_, s.work_p50_s, s.work_p99_s, s.work_max_s);
+  return s;
+}
+
+std::string LoopStats::summary() const {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%llu cycles, %llu overruns (%.4f %%), jitter p50 %.1f us p99 %.1f us max %.1f us, "
+                "work p50 %.1f us p99 %.1f us max %.1f us",
+                static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(overruns), 100.0 * overrun_fraction,
+                jitter_p50_s * 1e6, jitter_p99_s * 1e6, jitter_max_s * 1e6, work_p50_s * 1e6, work_p99_s * 1e6,
+                work_max_s * 1e6);
+  return buf;
+}
+
+}  // namespace walk::server

@@ -1,0 +1,70 @@
+// walk-server: holds one robot and its world in Bullet and serves it over DDS (docs/DDS.md).
+//   walk-server --robot walker --model small --scenario plans/small_flat_10 --clock realtime
+// All DDS traffic stays on loopback unless --dds-config names another configuration.
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "walk/server/dds_domain.hpp"
+#include "walk/server/server.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  walk::server::ServerOptions o;
+  std::string clock = "realtime", dds_config_file;
+  double duration_s = 0.0;
+  CLI::App app{"walk-server: one simulated robot behind the DDS interface (rt/<robot>/...)"};
+  app.add_option("--robot", o.robot, "robot namespace of the DDS topics")->capture_default_str();
+  app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
+  app.add_option("--dds-config", dds_config_file, "Cyclone DDS XML configuration file (default: embedded loopback)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--model", o.session.model, "robot description (meshes/<model>/<model>.urdf)")->capture_default_str();
+  app.add_option("--scenario", o.session.scenario, "initial scenario name (scenarios/<name>.yaml); default flat ground");
+  app.add_option("--scenarios-dir", o.session.scenarios_dir, "directory of scenario files");
+  app.add_option("--clock", clock, "realtime (wall clock) or lockstep (as fast as possible)")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+  app.add_option("--period", o.session.control_period_s, "control period [s]")->capture_default_str();
+  app.add_option("--physics-dt", o.session.physics_dt_s, "physics step [s]")->capture_default_str();
+  app.add_option("--state-rate", o.state_rate_hz, "state publication rate [Hz]")->capture_default_str();
+  app.add_option("--duration", duration_s, "stop after this many seconds of wall time (0: until SIGINT/SIGTERM)");
+  CLI11_PARSE(app, argc, argv);
+  o.clock = clock == "lockstep" ? walk::server::ClockMode::lockstep : walk::server::ClockMode::realtime;
+  if (!dds_config_file.empty()) o.dds_config = "file://" + dds_config_file;
+
+  try {
+    walk::server::Server server(o);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    server.start();
+    std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s\n", o.robot.c_str(),
+                o.session.model.c_str(), o.domain_id, o.dds_config.empty() ? "loopback" : o.dds_config.c_str(),
+                clock.c_str(), o.session.control_period_s);
+    std::fflush(stdout);
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!g_stop) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (duration_s > 0 && std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(duration_s)) break;
+    }
+    server.stop();
+    const auto& c = server.counters();
+    std::printf("walk-server: %s\n", server.loopStats().summary().c_str());
+    std::printf("walk-server: sim time %.3f s, requests %llu (invalid %llu, refused %llu, accepted %llu), states %llu\n",
+                server.simTime_s(), (unsigned long long)c.requests.load(), (unsigned long long)c.rejected_invalid.load(),
+                (unsigned long long)c.rejected_state.load(), (unsigned long long)c.accepted.load(),
+                (unsigned long long)c.states_published.load());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk-server: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
