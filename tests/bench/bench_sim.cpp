@@ -18,8 +18,9 @@ walk::sim::MotorParams servoMode(walk::sim::ServoMode mode) {
 }
 
 struct Standing {
-  explicit Standing(const walk::Model& model, walk::sim::ServoMode mode = walk::sim::ServoMode::Implicit)
-      : world(model, walk::terrain::Terrain()), motors(world, servoMode(mode)), sensors(world), command(model.nq()) {
+  explicit Standing(const walk::Model& model, walk::sim::ServoMode mode = walk::sim::ServoMode::Implicit,
+                    const walk::sim::WorldParams& params = {})
+      : world(model, walk::terrain::Terrain(), params), motors(world, servoMode(mode)), sensors(world), command(model.nq()) {
     const Eigen::VectorXd q0 = walk::sim::crouchedPosture(model);
     const walk::sim::StandingPlacement place = walk::sim::standingPlacement(model, q0);
     world.setRobotState(q0, Eigen::VectorXd::Zero(model.nq()), place.X_WPelvis);
@@ -47,10 +48,21 @@ int footContactPoints(const Standing& s, const walk::Model& model) {
   return s.world.bodyContact(model.legs[0].foot_body).points + s.world.bodyContact(model.legs[1].foot_body).points;
 }
 
+// Solver rows: "shared" = one M^-1 per step from the composite-rigid-body algorithm (the default,
+// WorldParams::shared_mass_matrix_rows), "unit" = M^-1 from n + 6 Bullet unit-impulse passes,
+// "bullet" = Bullet's own rows (one articulated-body pass per row).
+walk::sim::WorldParams rowParams(const std::string& rows) {
+  walk::sim::WorldParams p;
+  p.shared_mass_matrix_rows = rows != "bullet";
+  p.mass_matrix_method =
+      rows == "unit" ? walk::sim::MassMatrixMethod::BulletUnitImpulses : walk::sim::MassMatrixMethod::CompositeRigidBody;
+  return p;
+}
+
 void BM_PhysicsStep(benchmark::State& bench, const std::string& name,
-                    walk::sim::ServoMode mode = walk::sim::ServoMode::Implicit) {
+                    walk::sim::ServoMode mode = walk::sim::ServoMode::Implicit, const std::string& rows = "shared") {
   const walk::Model& model = robot(name);
-  Standing s(model, mode);
+  Standing s(model, mode, rowParams(rows));
   for (auto _ : bench) {
     s.motors.applyTorques();
     s.world.step();
@@ -82,6 +94,17 @@ BENCHMARK_CAPTURE(BM_PhysicsStep, adult_standing, std::string("adult"))->Name("P
 // solver): what the 24 implicit servo rows cost.
 BENCHMARK_CAPTURE(BM_PhysicsStep, small_standing_explicit_servo, std::string("small"), walk::sim::ServoMode::Explicit)
     ->Name("PhysicsStep/small_standing_explicit_servo")->Unit(benchmark::kMicrosecond);
+// The same small-robot step with Bullet's own solver rows, and with M^-1 from Bullet's unit
+// impulses: what the shared inverse inertia saves, and which way of getting it is faster.
+BENCHMARK_CAPTURE(BM_PhysicsStep, small_standing_bullet_rows, std::string("small"), walk::sim::ServoMode::Implicit,
+                  std::string("bullet"))
+    ->Name("PhysicsStep/small_standing_bullet_rows")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_PhysicsStep, small_standing_unit_impulse_rows, std::string("small"),
+                  walk::sim::ServoMode::Implicit, std::string("unit"))
+    ->Name("PhysicsStep/small_standing_unit_impulse_rows")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_PhysicsStep, adult_standing_bullet_rows, std::string("adult"), walk::sim::ServoMode::Implicit,
+                  std::string("bullet"))
+    ->Name("PhysicsStep/adult_standing_bullet_rows")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControlCycle, small_standing, std::string("small"))->Name("ControlCycle5ms/small_standing")->Unit(benchmark::kMicrosecond);
 // The adult's cycle: issue 5 asks for its 10-step walk at least 3x faster than real time (a cycle
 // within 5 ms / 3 = 1.67 ms, the walking controller included).

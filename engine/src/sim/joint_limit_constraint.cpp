@@ -5,6 +5,8 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "walk/sim/joint_coordinate_row.hpp"
+
 namespace walk::sim {
 
 namespace {
@@ -50,11 +52,17 @@ void JointLimitConstraint::addRow(int row, double distance_rad, btMultiBodyConst
   c.m_solverBodyIdB = data.m_fixedBodyId;
   c.m_orgConstraint = this;
   c.m_orgDofIndex = row;
-  const btVector3 zero(0, 0, 0);
   // Impulse in [0, max]: the solver raises it only while the row's velocity is below v_min.
-  fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, /*posError=*/0.0, info, 0.0,
-                          kImpulseMax, /*angConstraint=*/false, /*relaxation=*/1.0, /*isFriction=*/false,
-                          /*desiredVelocity=*/v_min);
+  if (response_ != nullptr) {
+    response_->update();
+    fillJointCoordinateRow(c, data, m_bodyA, m_linkA, jacobianA(row), 6 + m_bodyA->getLink(m_linkA).m_dofOffset,
+                           row == 0 ? 1.0 : -1.0, *response_, 0.0, kImpulseMax, v_min);
+  } else {
+    const btVector3 zero(0, 0, 0);
+    fillMultiBodyConstraint(c, data, jacobianA(row), nullptr, zero, zero, zero, zero, /*posError=*/0.0, info, 0.0,
+                            kImpulseMax, /*angConstraint=*/false, /*relaxation=*/1.0, /*isFriction=*/false,
+                            /*desiredVelocity=*/v_min);
+  }
 }
 
 void JointLimitConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,

@@ -5,6 +5,8 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "walk/sim/joint_coordinate_row.hpp"
+
 namespace walk::sim {
 
 ServoConstraint::ServoConstraint(btMultiBody* body, int link)
@@ -52,10 +54,16 @@ void ServoConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
     c.m_solverBodyIdB = data.m_fixedBodyId;
     c.m_orgConstraint = this;
     c.m_orgDofIndex = 0;
-    const btVector3 zero(0, 0, 0);
-    fillMultiBodyConstraint(c, data, jacobianA(0), nullptr, zero, zero, zero, zero, /*posError=*/0.0, info,
-                            -max_impulse, max_impulse, /*angConstraint=*/false, /*relaxation=*/1.0,
-                            /*isFriction=*/false, /*desiredVelocity=*/v_ref_);
+    if (response_ != nullptr) {
+      response_->update();
+      fillJointCoordinateRow(c, data, m_bodyA, m_linkA, jacobianA(0), 6 + m_bodyA->getLink(m_linkA).m_dofOffset, 1.0,
+                             *response_, -max_impulse, max_impulse, v_ref_);
+    } else {
+      const btVector3 zero(0, 0, 0);
+      fillMultiBodyConstraint(c, data, jacobianA(0), nullptr, zero, zero, zero, zero, /*posError=*/0.0, info,
+                              -max_impulse, max_impulse, /*angConstraint=*/false, /*relaxation=*/1.0,
+                              /*isFriction=*/false, /*desiredVelocity=*/v_ref_);
+    }
     // fillMultiBodyConstraint made a hard velocity constraint: m_jacDiagABInv = 1 / (M^-1)_jj and
     // m_rhs = (v_ref - qd_free) m_jacDiagABInv. Soften it with the compliance c = 1 / (C dt): the
     // solver's fixed point m_rhs - m_cfm lambda - (M^-1)_jj lambda m_jacDiagABInv = 0 then gives

@@ -11,6 +11,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "walk/sim/shared_response_solver.hpp"
+
 namespace walk::sim {
 
 struct World::FreeBody {
@@ -56,7 +58,13 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
-  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  if (params_.shared_mass_matrix_rows) {
+    auto shared = std::make_unique<SharedResponseSolver>();
+    shared_solver_ = shared.get();
+    solver_ = std::move(shared);
+  } else {
+    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  }
   world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(toBullet(params_.gravity_W));
   btContactSolverInfo& info = world_->getSolverInfo();
@@ -75,6 +83,10 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
   btMultiBody& m = *mb_.multibody;
   world_->addMultiBody(&m);
   shapes_ = buildRobotShapes(model, mb_, params_.robot_shapes);
+  if (shared_solver_ != nullptr) {
+    response_ = std::make_unique<MultiBodyResponse>(&m, params_.mass_matrix_method);
+    shared_solver_->setResponse(response_.get());
+  }
 
   const int n_slots = mb_.tree.size();
   for (int slot = 0; slot < n_slots; ++slot) {
@@ -99,6 +111,7 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
   servos_.resize(model.nq());
   for (int link = 0; link < m.getNumLinks(); ++link) {
     auto servo = std::make_unique<ServoConstraint>(&m, link);
+    servo->setSharedResponse(response_.get());
     world_->addMultiBodyConstraint(servo.get());
     servos_[mb_.q_index_of_link[link]] = std::move(servo);
   }
@@ -109,6 +122,7 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
       const btMultibodyLink& l = m.getLink(link);
       auto c = std::make_unique<JointLimitConstraint>(&m, link, l.m_jointLowerLimit, l.m_jointUpperLimit,
                                                       servos_[mb_.q_index_of_link[link]].get());
+      c->setSharedResponse(response_.get());
       world_->addMultiBodyConstraint(c.get());
       limits_[mb_.q_index_of_link[link]] = std::move(c);
     }
@@ -189,6 +203,7 @@ void World::addJointTorque(int q_index, double tau_Nm) {
 }
 
 void World::step() {
+  if (response_) response_->invalidate();  // the configuration changed since the last step
   world_->stepSimulation(params_.physics_dt_s, 0, params_.physics_dt_s);
   // Bullet keeps joint torques until they are cleared: they act for one step only.
   mb_.multibody->clearForcesAndTorques();

@@ -19,6 +19,9 @@ class JointLimitConstraint final : public btMultiBodyConstraint {
 
   // Torque the limits applied in the last solved step (positive pushes towards +q) [N m].
   double limitTorque(double dt_s) { return (getAppliedImpulse(0) - getAppliedImpulse(1)) / dt_s; }
+  // As ServoConstraint::setSharedResponse: rows respond through the step's shared M^-1 (null =
+  // Bullet's fillMultiBodyConstraint). The response must outlive this constraint.
+  void setSharedResponse(MultiBodyResponse* response) { response_ = response; }
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -32,6 +35,7 @@ class JointLimitConstraint final : public btMultiBodyConstraint {
               const btContactSolverInfo& info);
   double q_min_, q_max_;
   const ServoConstraint* servo_;
+  MultiBodyResponse* response_ = nullptr;
 };
 
 }  // namespace walk::sim

@@ -18,6 +18,8 @@
 // impulse e_j acts on the joint's child and, through the articulated dynamics, its parent.
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 
+#include "walk/sim/multibody_response.hpp"
+
 namespace walk::sim {
 
 class ServoConstraint final : public btMultiBodyConstraint {
@@ -32,6 +34,10 @@ class ServoConstraint final : public btMultiBodyConstraint {
   // Largest joint velocity change the servo row can cause in the current step (set when its row
   // is built; joint_limit_constraint.hpp uses it) [rad/s].
   double maxVelocityChange() const { return max_dv_; }
+  // With a response (the world's, WorldParams::shared_mass_matrix_rows) the row's velocity
+  // response is a column of the step's shared M^-1 instead of one articulated-body pass; null =
+  // Bullet's fillMultiBodyConstraint. The response must outlive this constraint.
+  void setSharedResponse(MultiBodyResponse* response) { response_ = response; }
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -41,6 +47,7 @@ class ServoConstraint final : public btMultiBodyConstraint {
   void debugDraw(class btIDebugDraw*) override {}
 
  private:
+  MultiBodyResponse* response_ = nullptr;
   double max_dv_ = 0.0;
   double v_ref_ = 0.0;
   double damping_ = 0.0;

@@ -21,6 +21,7 @@
 #include "walk/model/model.hpp"
 #include "walk/sim/contact_forces.hpp"
 #include "walk/sim/multibody_builder.hpp"
+#include "walk/sim/multibody_response.hpp"
 #include "walk/sim/robot_shapes.hpp"
 #include "walk/sim/joint_limit_constraint.hpp"
 #include "walk/sim/servo_constraint.hpp"
@@ -34,6 +35,10 @@ class btMultiBodyConstraintSolver;
 class btMultiBodyDynamicsWorld;
 class btMultiBodyLinkCollider;
 class btBoxShape;
+
+namespace walk::sim {
+class SharedResponseSolver;
+}
 
 namespace walk::sim {
 
@@ -51,6 +56,11 @@ struct WorldParams {
   double touch_distance_m = 0.001;    // a contact point this close counts as touching
   bool fixed_base = false;            // pelvis fixed in world (robot hung from a shaft, Fig. 7-15)
   bool joint_limits = true;           // enforce the URDF position limits
+  // Build the robot's solver rows (servos, limits, contacts on fixed terrain) from one inverse
+  // joint-space inertia per step (multibody_response.hpp, shared_response_solver.hpp) instead of
+  // one Bullet articulated-body pass per row. Same rows up to round-off; false = Bullet's own.
+  bool shared_mass_matrix_rows = true;
+  MassMatrixMethod mass_matrix_method = MassMatrixMethod::CompositeRigidBody;  // how M^-1 is obtained
 };
 
 class World {
@@ -125,6 +135,10 @@ class World {
   MultiBodyModel& multibody() { return mb_; }
   const MultiBodyModel& multibody() const { return mb_; }
   btMultiBodyDynamicsWorld& bullet() { return *world_; }
+  // The shared-response solver and the robot's per-step M^-1; null unless
+  // params().shared_mass_matrix_rows.
+  SharedResponseSolver* sharedResponseSolver() { return shared_solver_; }
+  MultiBodyResponse* sharedResponse() { return response_.get(); }
   const RobotShapes& robotShapes() const { return shapes_; }
 
  private:
@@ -140,6 +154,8 @@ class World {
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  SharedResponseSolver* shared_solver_ = nullptr;  // solver_ when it is one
+  std::unique_ptr<MultiBodyResponse> response_;
   std::unique_ptr<btMultiBodyDynamicsWorld> world_;
 
   MultiBodyModel mb_;
