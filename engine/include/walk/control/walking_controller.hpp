@@ -8,7 +8,31 @@
 // Contract used by the scenario runner (walk/scenario) and the server (server/): the members
 // below keep their meaning; the implementation may add options and accessors.
 // No allocation, lock or I/O in update() after start().
+//
+// One cycle k (gait sample k, period T = control_period_s = the gait's dt); docs/CONTROL.md:
+//  1. state estimate (cog_estimator.hpp): forward kinematics of the measured joints with the
+//     pelvis orientation of the IMU, translated so the stance sole sits on its planned foothold
+//     -> p_WCogEstimated; COG velocity by a filtered difference;
+//  2. pattern (PatternGenerator::Lqsi): the LQSI state [c, c_dot, p] per axis, advanced by the
+//     previous re-plan, is corrected from the measured ZMP (Fig. 4-5),
+//        p -= zmp_feedback_gain (p_measured - p_model)     (capped at 25 % of the foot length),
+//     and optionally [c, c_dot] += cog_feedback_gain ([c, c_dot]_estimated - [c, c_dot]); then the
+//     LQSI re-plans over the next horizon_s of the gait's ZMP reference and c_z
+//     (lqsi_controller.hpp) and its state at k+1 is the COG target. PatternGenerator::Preview runs
+//     Kajita's constant-height cart-table preview servo (z_c = mean c_z - p_z of the gait) with the
+//     same corrections (the ZMP one through its acceleration state);
+//  3. stabiliser (stabiliser.hpp, after Kajita et al. 2010): desired ZMP = model ZMP + DCM
+//     feedback, clamped into the support; foot damping control turns the ankles so the measured
+//     COP follows it; foot force difference control shares the load in DSP and raises a swing
+//     foot that lands early (landing control);
+//  4. whole-body IK (WholeBodyIk, task stack (3-39), warm-started from the previous command,
+//     ik_iterations Newton steps per cycle) for the COG target, the planned (corrected) feet and
+//     the hands;
+//  5. command: q_target = IK posture + ankle corrections, q_dot_target = its difference over T,
+//     tau_ff = Newton-Euler of the planned motion (planned_torques.hpp, precomputed in start()),
+//     gains kp = effort_max / saturation_error_rad, kd = kp damping_time_s (sim::servoGains).
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -17,12 +41,53 @@
 #include "walk/model/model.hpp"
 #include "walk/sim/sensors.hpp"
 
+namespace walk::ik {
+class WholeBodyIk;
+struct IkTaskTarget;
+}  // namespace walk::ik
+namespace walk::lqsi {
+class LqsiController;
+class PreviewController;
+struct PreviewAxisState;
+}  // namespace walk::lqsi
+
 namespace walk::control {
+
+enum class PatternGenerator { Lqsi, Preview };
+const char* patternGeneratorName(PatternGenerator p);  // "LQSI", "preview"
 
 struct ControllerOptions {
   double control_period_s = 0.005;
   bool zmp_feedback = true;  // LQSI state corrected from the measured ZMP (Fig. 4-5)
   bool stabiliser = true;    // ZMP / COG feedback and landing control on top of the pattern
+
+  // --- pattern generator ---------------------------------------------------------------------
+  PatternGenerator pattern = PatternGenerator::Lqsi;
+  double horizon_s = 1.9;            // LQSI receding horizon (1.6 s preview + 0.3 s settling)
+  double zmp_feedback_gain = 1.0;    // p -= gain (measured - model ZMP) per cycle (capped at 25 % foot length)
+  double cog_feedback_gain = 0.0;    // fraction of (estimated - model) COG added to [c, c_dot] per cycle
+
+  // --- stabiliser ----------------------------------------------------------------------------
+  double dcm_gain = 1.0;             // desired ZMP = model + (1 + dcm_gain / w) (DCM_est - DCM_model), capped
+  double max_zmp_offset_m = -1.0;    // cap of that offset; < 0: 25 % of the foot length
+  double support_margin_m = -1.0;    // desired COP kept this far inside the foot; < 0: 10 % of its width
+  double ankle_damping_time_s = 0.08;  // foot damping: ankle rate = (tau_d - tau_m) / (kp_ankle T)
+  double ankle_return_time_s = 0.5;    // leak of the ankle correction back to 0
+  double max_ankle_correction_rad = 0.08;
+  double force_difference_time_s = 0.1;   // foot force difference control: dz' = df_err / (K T), K = W / (0.05 L)
+  double force_return_time_s = 0.3;
+  double max_foot_height_correction_m = -1.0;  // < 0: 2 % of the leg length
+  double dcm_filter_cutoff_hz = 15.0;  // first-order filter of the estimated COG velocity
+
+  // --- IK and servo --------------------------------------------------------------------------
+  int ik_iterations = 1;             // Newton steps per cycle (min and max; warm-started)
+  std::vector<std::string> limb_frames;   // hand tasks (small robot: l_hand, r_hand); default by robot
+  bool limb_frames_default = true;   // true: {"l_hand","r_hand"} for the small robot, none else
+  bool angular_momentum_task = true;  // the L_z row of (3-39) in the IK (and the feed-forward plan)
+  double posture_gain = 0.0;         // IK null-space pull towards the first posture (IkOptions::posture_gain)
+  bool feedforward_torque = true;    // Newton-Euler of the planned motion
+  double saturation_error_rad = 0.1; // kp = effort_max / this (sim::servoGains)
+  double damping_time_s = 0.05;      // kd = kp * this
 };
 
 // What happened in one control cycle (reports, plots, the server's state topic).
@@ -39,14 +104,24 @@ struct CycleRecord {
   Eigen::Vector3d p_WZmpMeasured = Eigen::Vector3d::Zero();    // from the foot F/T sensors
   bool zmp_measured_valid = false;
   int ik_iterations = 0;
+  // Added by the implementation:
+  Eigen::Vector3d p_WZmpDesired = Eigen::Vector3d::Zero();     // the stabiliser's ZMP target
+  Eigen::Vector2d ankle_correction_rad[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // (roll, pitch) per foot
+  double foot_height_correction_m[2] = {0.0, 0.0};
 };
 
 class WalkingController {
  public:
+  // Keeps a reference to `model` (the controller's own model: its masses may differ from the
+  // simulated robot's). Throws std::invalid_argument for a model without legs or bad options.
   WalkingController(const Model& model, ControllerOptions options = {});
+  ~WalkingController();
+  WalkingController(const WalkingController&) = delete;
+  WalkingController& operator=(const WalkingController&) = delete;
 
   // Starts a gait from the robot's current joint positions (the gait begins where the robot
-  // stands). Allocates what update() needs.
+  // stands). Allocates what update() needs. Throws std::invalid_argument when the gait's dt is not
+  // the control period, q_now has the wrong size, or the planned motion fails in the IK.
   void start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now);
   // One control cycle.
   void update(const hw::JointState& joints, const sim::SensorReadings& sensors, hw::JointCommand& command);
@@ -56,6 +131,31 @@ class WalkingController {
   bool failed() const;         // the IK or a check stopped the walk; error() says why
   const std::string& error() const;
   const CycleRecord& lastRecord() const;
+
+  // --- added accessors -------------------------------------------------------------------------
+  const ControllerOptions& options() const { return options_; }
+  const Model& model() const { return model_; }
+  int cycle() const { return k_; }
+  // The posture of the gait's first sample (the whole-body IK from a crouch, as WalkPlanner):
+  // where the robot should stand before start(). Valid after start(), or call initialPosture().
+  static Eigen::VectorXd initialPosture(const Model& model, const gait::GaitTrajectory& gait,
+                                        const ControllerOptions& options = {});
+  // Joint gains written with every command.
+  const Eigen::VectorXd& kp() const { return kp_; }
+  const Eigen::VectorXd& kd() const { return kd_; }
+
+ private:
+  struct Impl;
+  void fail(const char* what);
+
+  const Model& model_;
+  ControllerOptions options_;
+  Eigen::VectorXd kp_, kd_;
+  Impl* impl_ = nullptr;
+  int k_ = 0;
+  bool started_ = false, finished_ = false, failed_ = false;
+  std::string error_;
+  CycleRecord record_;
 };
 
 }  // namespace walk::control

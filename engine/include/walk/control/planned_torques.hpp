@@ -1,0 +1,29 @@
+#pragma once
+// Feed-forward joint torques of a planned walk: Newton-Euler (2-19..2-28, 2.4.2) of the planned
+// joint trajectory (velocities and accelerations by central differences), with the stance foot as
+// the base. In DSP the ground wrench is shared between the feet: the other foot carries the share
+// of the vertical load given by where the ZMP reference lies on the segment between the two foot
+// centres (alpha = left share, 1 on the left centre), as a force at its foot centre, and
+//     tau = tau_NE(base foot) - J_c^T f_other
+// with J_c the F-Jacobian of that point (base foot held): each foot's pressure stays near its
+// centre instead of both feet pressing at the common ZMP.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "walk/gait/gait_generator.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/model/model.hpp"
+
+namespace walk::control {
+
+// Left foot's share of the vertical load implied by the ZMP reference of a sample: 1 / 0 in SSP
+// (left / right stance), the position of the ZMP between the foot centres in DSP.
+double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& s);
+
+// tau[k] (nq) per sample of `q` (the planned joint positions, one per gait sample, >= 3).
+// Throws std::invalid_argument on a size mismatch.
+std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::GaitLimits& limits,
+                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q);
+
+}  // namespace walk::control

@@ -1,0 +1,60 @@
+#include "walk/control/planned_torques.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "walk/dynamics/newton_euler.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/kinematics/frame_jacobian.hpp"
+
+namespace walk::control {
+
+double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& s) {
+  if (s.phase == gait::SupportPhase::ssp) return s.stance == Side::Left ? 1.0 : 0.0;
+  const Eigen::Vector2d cl = limits.footCenter(Side::Left), cr = limits.footCenter(Side::Right);
+  const Eigen::Vector3d p_L = s.X_WLeftSole * Eigen::Vector3d(cl.x(), cl.y(), 0.0);
+  const Eigen::Vector3d p_R = s.X_WRightSole * Eigen::Vector3d(cr.x(), cr.y(), 0.0);
+  const Eigen::Vector2d d = (p_L - p_R).head<2>();
+  const double len2 = d.squaredNorm();
+  if (len2 < 1e-12) return 0.5;
+  return std::clamp((s.p_WZmpRef - p_R).head<2>().dot(d) / len2, 0.0, 1.0);
+}
+
+std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::GaitLimits& limits,
+                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q) {
+  const std::size_t n = gait.samples.size();
+  if (q.size() != n || n < 3)
+    throw std::invalid_argument("plannedTorques: " + std::to_string(q.size()) + " postures for " + std::to_string(n) +
+                                " gait samples (need equal counts, at least 3)");
+  const double dt = gait.dt_s;
+  KinematicsData kin(model);
+  NewtonEulerData ne(model);
+  std::vector<Eigen::VectorXd> tau(n, Eigen::VectorXd::Zero(model.nq()));
+  Eigen::VectorXd qd(model.nq()), qdd(model.nq());
+  Eigen::MatrixXd Jc(3, model.nq());
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t a = std::clamp<std::size_t>(k, 1, n - 2);  // end samples copy their neighbours
+    qd = (q[a + 1] - q[a - 1]) / (2.0 * dt);
+    qdd = (q[a + 1] - 2.0 * q[a] + q[a - 1]) / (dt * dt);
+    const gait::GaitSample& s = gait.samples[k];
+    const Side base = s.stance, other = otherSide(base);
+    forwardKinematicsFixedFoot(model, q[k], base, s.sole(base), kin);
+    newtonEulerFixedFoot(model, kin, qd, qdd, base, ne);
+    tau[k] = ne.tau;
+    if (s.phase == gait::SupportPhase::dsp) {
+      // The other foot carries its share of the vertical load at its centre (no moment there):
+      // tau = tau_NE - J_c^T f_other, J_c the F-Jacobian (base foot held) of that point.
+      const double alpha = leftLoadFraction(limits, s);
+      const double share = other == Side::Left ? alpha : 1.0 - alpha;
+      const Eigen::Vector2d c = limits.footCenter(other);
+      const Eigen::Vector3d p_c = s.sole(other) * Eigen::Vector3d(c.x(), c.y(), 0.0);
+      pointJacobian(model, kin, model.legs[index(other)].foot_body, p_c, JacobianRoot::fixedFoot(base),
+                    JacobianRows::Position, Jc);
+      tau[k] -= Jc.transpose() * (share * ne.ground.f_W);
+    }
+  }
+  return tau;
+}
+
+}  // namespace walk::control

@@ -1,0 +1,423 @@
+#include "walk/control/walking_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <stdexcept>
+
+#include "walk/control/cog_estimator.hpp"
+#include "walk/control/planned_torques.hpp"
+#include "walk/control/stabiliser.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/walk_planner.hpp"
+#include "walk/ik/whole_body_ik.hpp"
+#include "walk/kinematics/global_jacobian.hpp"
+#include "walk/lqsi/lqsi_controller.hpp"
+#include "walk/lqsi/preview_control.hpp"
+#include "walk/sim/joint_gains.hpp"
+
+namespace walk::control {
+
+const char* patternGeneratorName(PatternGenerator p) { return p == PatternGenerator::Lqsi ? "LQSI" : "preview"; }
+
+namespace {
+
+std::vector<std::string> limbFramesFor(const Model& model, const ControllerOptions& o) {
+  if (!o.limb_frames_default) return o.limb_frames;
+  // The small robot's walk keeps its true ZMP inside only with the hands following the COG (docs/IK.md).
+  if (model.name == "small") return {"l_hand", "r_hand"};
+  return {};
+}
+
+gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerOptions& o) {
+  gait::WalkPlannerOptions p;
+  p.limb_frames = limbFramesFor(model, o);
+  // The adult's walk needs WLN weights without Chan & Dubey's switch (docs/IK.md); the small
+  // robot's plans are solved with the switch.
+  if (model.name != "small") p.ik.wln_direction_rule = false;
+  // The plan is only the feed-forward torques: a sample whose momentum row stays off its target
+  // by a little (small_turn_90 at 1.765 s: 0.005 kg m^2/s) is good enough.
+  p.ik.momentum_tolerance = 2e-2;
+  p.ik.posture_gain = o.posture_gain;
+  p.angular_momentum_task = o.angular_momentum_task;
+  return p;
+}
+
+// The planner's task stack (3-39): stance orientation, swing pose, limbs, COG, [L_z].
+TaskSet taskSetFor(const Model& model, const gait::WalkPlannerOptions& p) {
+  TaskSet t = makeBipedTaskSet(model, p.limb_frames);
+  if (!p.angular_momentum_task) t.tasks.pop_back();
+  else t.tasks.back().weight = p.angular_momentum_weight;
+  return t;
+}
+
+Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
+
+}  // namespace
+
+struct WalkingController::Impl {
+  Impl(const Model& model, const ControllerOptions& o)
+      : limits(gait::gaitLimitsFromModel(model)),
+        planner_options(plannerOptionsFor(model, o)),
+        tasks(taskSetFor(model, planner_options)),
+        estimator(model, o.control_period_s, o.dcm_filter_cutoff_hz) {
+    ik::IkOptions io = planner_options.ik;
+    io.min_iterations = o.ik_iterations;
+    io.max_iterations = o.ik_iterations + 4;
+    io.position_tolerance_m = 1e-3;
+    io.orientation_tolerance_rad = 5e-3;
+    io.momentum_tolerance = 5e-2;
+    ik = std::make_unique<ik::WholeBodyIk>(model, tasks, io);
+    targets.resize(tasks.tasks.size());
+    n_limbs = static_cast<int>(tasks.tasks.size()) - (planner_options.angular_momentum_task ? 4 : 3);
+    cog_task = 2 + n_limbs;
+    lz_task = planner_options.angular_momentum_task ? cog_task + 1 : -1;
+    limb_offset_P.assign(n_limbs, Eigen::Vector3d::Zero());
+  }
+
+  gait::GaitLimits limits;
+  gait::WalkPlannerOptions planner_options;
+  TaskSet tasks;
+  std::unique_ptr<ik::WholeBodyIk> ik;
+  std::vector<ik::IkTaskTarget> targets;
+  int n_limbs = 0, cog_task = 0, lz_task = 0;
+  std::vector<Eigen::Vector3d> limb_offset_P;
+  CogEstimator estimator;
+  std::unique_ptr<Stabiliser> stabiliser;
+
+  gait::GaitTrajectory gait;
+  std::vector<Eigen::VectorXd> tau_plan;
+  // Reference arrays padded with their last value beyond the walk (the horizon reads past the end).
+  std::vector<double> rx, ry, cz, pz;
+  int horizon = 0;
+  std::unique_ptr<lqsi::LqsiController> lqsi;
+  std::unique_ptr<lqsi::PreviewController> preview;
+  lqsi::PreviewAxisState pv_x, pv_y;
+  Eigen::Vector3d sx = Eigen::Vector3d::Zero(), sy = Eigen::Vector3d::Zero();  // LQSI [c, c_dot, p]
+  Eigen::VectorXd q_ik, q_ik_prev;
+  Eigen::VectorXd q_posture;                        // null-space reference (the first planned posture)
+  Eigen::Vector3d p_model_k = Eigen::Vector3d::Zero();   // the pattern's ZMP at the current sample
+  double max_zmp_offset_m = 0.0;                     // cap of the ZMP error fed back
+  std::array<int, 2> ankle_pitch_q{}, ankle_roll_q{};
+};
+
+WalkingController::WalkingController(const Model& model, ControllerOptions options)
+    : model_(model), options_(std::move(options)) {
+  if (!model.hasLegs()) throw std::invalid_argument("WalkingController: robot '" + model.name + "' has no legs");
+  if (!(options_.control_period_s > 0.0))
+    throw std::invalid_argument("WalkingController: control_period_s must be positive, got " +
+                                std::to_string(options_.control_period_s));
+  if (options_.ik_iterations < 1)
+    throw std::invalid_argument("WalkingController: ik_iterations must be at least 1, got " +
+                                std::to_string(options_.ik_iterations));
+  if (!(options_.horizon_s > 0.0)) throw std::invalid_argument("WalkingController: horizon_s must be positive");
+  sim::GainParams gp;
+  gp.saturation_error_rad = options_.saturation_error_rad;
+  gp.damping_time_s = options_.damping_time_s;
+  const sim::JointGains g = sim::servoGains(model, gp);
+  kp_ = g.kp;
+  kd_ = g.kd;
+  impl_ = new Impl(model, options_);
+  for (int s = 0; s < 2; ++s) {
+    impl_->ankle_pitch_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnklePitch)]);
+    impl_->ankle_roll_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnkleRoll)]);
+  }
+  StabiliserParams sp;
+  sp.dcm_gain = options_.dcm_gain;
+  sp.max_zmp_offset_m = options_.max_zmp_offset_m >= 0.0 ? options_.max_zmp_offset_m : 0.25 * impl_->limits.footLength();
+  sp.support_margin_m = options_.support_margin_m >= 0.0 ? options_.support_margin_m : 0.1 * impl_->limits.footWidth();
+  sp.ankle_damping_time_s = options_.ankle_damping_time_s;
+  sp.ankle_return_time_s = options_.ankle_return_time_s;
+  sp.max_ankle_correction_rad = options_.max_ankle_correction_rad;
+  sp.force_difference_time_s = options_.force_difference_time_s;
+  sp.force_return_time_s = options_.force_return_time_s;
+  sp.max_foot_height_correction_m = options_.max_foot_height_correction_m >= 0.0 ? options_.max_foot_height_correction_m
+                                                                                 : 0.02 * impl_->limits.leg_length_m;
+  impl_->stabiliser = std::make_unique<Stabiliser>(
+      impl_->limits, sp, options_.control_period_s, model.total_mass_kg * 9.81, impl_->limits.leg_length_m,
+      kp_(impl_->ankle_pitch_q[0]), kp_(impl_->ankle_roll_q[0]));
+}
+
+WalkingController::~WalkingController() { delete impl_; }
+
+Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait::GaitTrajectory& gait,
+                                                  const ControllerOptions& options) {
+  if (gait.samples.empty()) throw std::invalid_argument("WalkingController::initialPosture: the gait has no samples");
+  gait::GaitTrajectory first;
+  first.dt_s = gait.dt_s;
+  first.samples.assign(gait.samples.begin(), gait.samples.begin() + 1);
+  const gait::WalkPlan plan = gait::WalkPlanner(model, plannerOptionsFor(model, options)).plan(first);
+  if (!plan.success) throw std::invalid_argument("WalkingController::initialPosture: " + plan.message);
+  return plan.q.front();
+}
+
+void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now) {
+  Impl& m = *impl_;
+  if (std::abs(gait.dt_s - options_.control_period_s) > 1e-9)
+    throw std::invalid_argument("WalkingController::start: the gait's dt " + std::to_string(gait.dt_s) +
+                                " s differs from the control period " + std::to_string(options_.control_period_s) + " s");
+  if (gait.samples.size() < 3)
+    throw std::invalid_argument("WalkingController::start: the gait has " + std::to_string(gait.samples.size()) +
+                                " samples, need at least 3");
+  if (q_now.size() != model_.nq())
+    throw std::invalid_argument("WalkingController::start: q_now has " + std::to_string(q_now.size()) +
+                                " entries, robot '" + model_.name + "' has " + std::to_string(model_.nq()) + " joints");
+  m.gait = gait;
+  // The planned motion (offline, for the feed-forward torques and the limb offsets).
+  const gait::WalkPlan plan = gait::WalkPlanner(model_, m.planner_options).plan(gait);
+  if (!plan.success) throw std::invalid_argument("WalkingController::start: the planned walk fails: " + plan.message);
+  m.tau_plan = plannedTorques(model_, m.limits, gait, plan.q);
+  {
+    KinematicsData kin(model_);
+    forwardKinematicsFixedFoot(model_, plan.q.front(), gait.samples[0].stance, gait.samples[0].sole(gait.samples[0].stance),
+                               kin);
+    const Eigen::Matrix3d R_WP = yawRotation(gait.samples[0].yaw_WPelvis_rad);
+    for (int l = 0; l < m.n_limbs; ++l) {
+      const Task& t = m.tasks.tasks[2 + l];
+      const Eigen::Vector3d p = t.frame >= 0 ? kin.X_WF[t.frame].p : kin.X_WB[t.body].p;
+      m.limb_offset_P[l] = R_WP.transpose() * (p - kin.p_WCog);
+    }
+  }
+  // Reference arrays, padded by the horizon.
+  const int n = static_cast<int>(gait.samples.size());
+  m.horizon = std::max(2, static_cast<int>(std::lround(options_.horizon_s / gait.dt_s)));
+  lqsi::PreviewParams pp;
+  pp.dt_s = gait.dt_s;
+  double mean_h = 0.0;
+  for (const gait::GaitSample& s : gait.samples) mean_h += s.p_WCog.z() - s.p_WZmpRef.z();
+  pp.cog_height_m = mean_h / n;
+  m.preview = std::make_unique<lqsi::PreviewController>(pp);
+  const int pad = std::max(m.horizon, m.preview->previewSamples()) + 2;
+  m.rx.resize(n + pad);
+  m.ry.resize(n + pad);
+  m.cz.resize(n + pad);
+  m.pz.resize(n + pad);
+  for (int k = 0; k < n + pad; ++k) {
+    const gait::GaitSample& s = gait.samples[std::min(k, n - 1)];
+    m.rx[k] = s.p_WZmpRef.x();
+    m.ry[k] = s.p_WZmpRef.y();
+    m.cz[k] = s.p_WCog.z();
+    m.pz[k] = s.p_WZmpRef.z();
+  }
+  m.max_zmp_offset_m = 0.25 * m.limits.footLength();
+  lqsi::LqsiParams lp;
+  lp.dt_s = gait.dt_s;
+  m.lqsi = std::make_unique<lqsi::LqsiController>(lp, m.horizon);
+  const gait::GaitSample& s0 = gait.samples[0];
+  m.sx = Eigen::Vector3d(s0.p_WCog.x(), s0.v_WCog.x(), s0.p_WZmpModel.x());
+  m.sy = Eigen::Vector3d(s0.p_WCog.y(), s0.v_WCog.y(), s0.p_WZmpModel.y());
+  m.p_model_k = s0.p_WZmpModel;
+  m.pv_x = {};
+  m.pv_y = {};
+  m.pv_x.x = Eigen::Vector3d(s0.p_WCog.x(), s0.v_WCog.x(), s0.a_WCog.x());
+  m.pv_y.x = Eigen::Vector3d(s0.p_WCog.y(), s0.v_WCog.y(), s0.a_WCog.y());
+  m.q_posture = plan.q.front();
+  m.q_ik = q_now;
+  m.q_ik_prev = q_now;
+  m.ik->resetJointWeightHistory();
+  m.estimator.reset(s0.p_WCog, s0.v_WCog);
+  m.stabiliser->reset();
+  k_ = 0;
+  started_ = true;
+  finished_ = false;
+  failed_ = false;
+  error_.clear();
+  error_.reserve(512);
+  record_ = CycleRecord{};
+}
+
+void WalkingController::fail(const char* what) {
+  failed_ = true;
+  error_ = what;
+}
+
+void WalkingController::update(const hw::JointState& joints, const sim::SensorReadings& sensors,
+                               hw::JointCommand& command) {
+  Impl& m = *impl_;
+  const int nq = model_.nq();
+  if (joints.size() != nq || command.size() != nq)
+    throw std::invalid_argument("WalkingController::update: joint state / command sized for another robot");
+  if (!started_) throw std::invalid_argument("WalkingController::update: start() was not called");
+  const int n = static_cast<int>(m.gait.samples.size());
+  const double T = options_.control_period_s, g = 9.81;
+  if (finished_ || failed_) {
+    // Hold the last command (the final posture).
+    command.q_target = m.q_ik;
+    command.q_dot_target.setZero();
+    command.tau_ff = options_.feedforward_torque ? m.tau_plan.back() : Eigen::VectorXd::Zero(nq);
+    command.kp = kp_;
+    command.kd = kd_;
+    return;
+  }
+  const gait::GaitSample& s = m.gait.samples[k_];
+  const gait::GaitSample& s1 = m.gait.samples[k_ + 1];
+
+  // 1. State estimate (encoders + IMU, anchored at the planned stance sole).
+  m.estimator.update(joints.q, sensors.R_WImu, s.stance, s.sole(s.stance));
+  const Eigen::Vector3d& c_est = m.estimator.p_WCog();
+  const Eigen::Vector3d& v_est = m.estimator.v_WCog();
+  const bool zmp_valid = sensors.zmp.valid;
+  const Eigen::Vector3d p_meas = sensors.zmp.p_W;
+
+  // 2. Pattern: correct the state at k, re-plan, take the state at k + 1.
+  Eigen::Vector2d c_model_k, v_model_k;
+  Eigen::Vector3d p_model1 = s1.p_WZmpRef, c_cmd = s1.p_WCog;
+  // ZMP feedback (Fig. 4-5): the LQSI state p is moved against the ZMP error,
+  //   p_k -= zmp_feedback_gain (p_measured - p_model),
+  // so the re-planned COG accelerates (c_ddot = w^2 (c - p), 4-5) the way that brings the
+  // measured ZMP back (p = c - c_ddot / w^2): a measured ZMP ahead of the model gives a COG that
+  // accelerates forward. The re-plan then returns p to the reference within a few samples
+  // (Q >> R), so the correction acts as an acceleration feedback of about w^2 gain (p_m - p).
+  // (Moving p towards the measurement instead, as an observer would, is positive feedback on a
+  // position-controlled robot: it made the small robot fall at a gain of 0.3.)
+  if (options_.zmp_feedback && zmp_valid) {
+    Eigen::Vector2d e = (p_meas - m.p_model_k).head<2>();
+    const double norm = e.norm();
+    if (norm > m.max_zmp_offset_m) e *= m.max_zmp_offset_m / norm;
+    if (options_.pattern == PatternGenerator::Lqsi) {
+      m.sx.z() -= options_.zmp_feedback_gain * e.x();
+      m.sy.z() -= options_.zmp_feedback_gain * e.y();
+    } else {
+      // The cart-table ZMP p = c - (z_c/g) c_ddot: the same shift through c_ddot.
+      const double g_zc = g / m.preview->params().cog_height_m;
+      m.pv_x.x.z() += options_.zmp_feedback_gain * e.x() * g_zc;
+      m.pv_y.x.z() += options_.zmp_feedback_gain * e.y() * g_zc;
+    }
+  }
+  const int len = (options_.pattern == PatternGenerator::Lqsi ? m.horizon : m.preview->previewSamples()) + 1;
+  const std::span<const double> wx(m.rx.data() + k_, len), wy(m.ry.data() + k_, len);
+  if (options_.pattern == PatternGenerator::Lqsi) {
+    if (options_.cog_feedback_gain > 0.0) {
+      m.sx.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.x(), v_est.x()) - m.sx.head<2>());
+      m.sy.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.y(), v_est.y()) - m.sy.head<2>());
+    }
+    c_model_k = Eigen::Vector2d(m.sx.x(), m.sy.x());
+    v_model_k = Eigen::Vector2d(m.sx.y(), m.sy.y());
+    const std::size_t ulen = static_cast<std::size_t>(len);
+    lqsi::ReferenceWindow w{wx, wy, std::span<const double>(m.cz.data() + k_, ulen),
+                            std::span<const double>(m.pz.data() + k_, ulen)};
+    if (k_ > 0) w.cog_z_before_m = m.cz[k_ - 1];
+    const lqsi::LqsiController::AxisStates next = m.lqsi->replanAndAdvance(m.sx, m.sy, w);
+    m.sx = next.x;
+    m.sy = next.y;
+    c_cmd.x() = m.sx.x();
+    c_cmd.y() = m.sy.x();
+    p_model1.x() = m.sx.z();
+    p_model1.y() = m.sy.z();
+  } else {
+    if (options_.cog_feedback_gain > 0.0) {
+      m.pv_x.x.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.x(), v_est.x()) - m.pv_x.x.head<2>());
+      m.pv_y.x.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.y(), v_est.y()) - m.pv_y.x.head<2>());
+    }
+    c_model_k = Eigen::Vector2d(m.pv_x.x.x(), m.pv_y.x.x());
+    v_model_k = Eigen::Vector2d(m.pv_x.x.y(), m.pv_y.x.y());
+    m.preview->step(m.pv_x, wx);
+    m.preview->step(m.pv_y, wy);
+    c_cmd.x() = m.pv_x.x.x();
+    c_cmd.y() = m.pv_y.x.x();
+    p_model1.x() = m.preview->zmp(m.pv_x.x);
+    p_model1.y() = m.preview->zmp(m.pv_y.x);
+  }
+  m.p_model_k = p_model1;
+
+  // 3. Stabiliser: DCM feedback into the desired ZMP, foot damping and force difference control.
+  const double h = std::max(1e-3, s1.p_WCog.z() - s1.p_WZmpRef.z());
+  const double omega = std::sqrt(std::max(1e-3, (g + s1.a_WCog.z()) / h));
+  Eigen::Vector3d p_des = p_model1;
+  if (options_.stabiliser) {
+    const Eigen::Vector2d dcm_est = c_est.head<2>() + v_est.head<2>() / omega;
+    const Eigen::Vector2d dcm_model = c_model_k + v_model_k / omega;
+    p_des = m.stabiliser->desiredZmp(p_model1, dcm_est, dcm_model, omega);
+    m.stabiliser->update(s1, p_des, sensors);
+  }
+
+  // 4. Whole-body IK for sample k + 1 (targets as WalkPlanner, COG from the pattern).
+  const Eigen::Matrix3d R_WP = yawRotation(s1.yaw_WPelvis_rad);
+  const Side stance = s1.stance, swing = otherSide(stance);
+  Pose X_WS = s1.sole(stance), X_WSw = s1.sole(swing);
+  if (options_.stabiliser) {
+    X_WS.p.z() += m.stabiliser->footHeightCorrection(stance);
+    X_WSw.p.z() += m.stabiliser->footHeightCorrection(swing);
+  }
+  m.targets[0].R_RF = R_WP.transpose() * X_WS.R;
+  m.targets[1].p_W = X_WSw.p;
+  m.targets[1].R_W = X_WSw.R;
+  for (int l = 0; l < m.n_limbs; ++l) m.targets[2 + l].p_W = c_cmd + R_WP * m.limb_offset_P[l];
+  m.targets[m.cog_task].p_W = c_cmd;
+  if (m.lz_task >= 0) {
+    const Eigen::Vector3d d = s1.p_WCog - s1.sole(stance).p;
+    m.targets[m.lz_task].momentum_W = Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s1.v_WCog).z());
+  }
+  ik::IkRequest req;
+  req.stance = stance;
+  req.X_WS = X_WS;
+  req.targets = m.targets;
+  req.q_prev = &m.q_ik_prev;
+  req.q_posture = &m.q_posture;
+  req.dt_s = T;
+  m.q_ik_prev = m.q_ik;
+  const ik::IkResult& r = m.ik->solve(req, m.q_ik);
+  if (r.status == ik::IkStatus::JointLimitViolation) {
+    fail("whole-body IK: a joint left its limits");
+    return;
+  }
+  double worst_m = 0.0;
+  for (const ik::IkTaskResidual& res : r.residuals) worst_m = std::max(worst_m, res.position_m);
+  if (worst_m > 0.01) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "whole-body IK at t = %.3f s: a task is %.1f mm from its target", s1.t_s, worst_m * 1e3);
+    fail(buf);
+    return;
+  }
+
+  // 5. Command.
+  command.q_target = m.q_ik;
+  command.q_dot_target = (m.q_ik - m.q_ik_prev) / T;
+  if (options_.stabiliser) {
+    const KinematicsData& kin = m.ik->kinematics();
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector2d& phi = m.stabiliser->ankleCorrection(static_cast<Side>(side));
+      const Pose& X = side == index(stance) ? X_WS : X_WSw;
+      const int qp = m.ankle_pitch_q[side], qr = m.ankle_roll_q[side];
+      const double sp = kin.z_W[Model::bodyOfQ(qp)].dot(X.R.col(1)) >= 0.0 ? 1.0 : -1.0;
+      const double sr = kin.z_W[Model::bodyOfQ(qr)].dot(X.R.col(0)) >= 0.0 ? 1.0 : -1.0;
+      command.q_target(qp) += sp * phi.y();
+      command.q_target(qr) += sr * phi.x();
+    }
+  }
+  if (options_.feedforward_torque) command.tau_ff = m.tau_plan[k_ + 1];
+  else command.tau_ff.setZero();
+  command.kp = kp_;
+  command.kd = kd_;
+
+  // Record.
+  record_.t_s = s1.t_s;
+  record_.phase = s1.phase;
+  record_.stance = s1.stance;
+  record_.step = s1.step;
+  record_.p_WCogPlanned = s1.p_WCog;
+  record_.p_WCogCommanded = c_cmd;
+  record_.p_WCogEstimated = c_est;
+  record_.p_WZmpRef = s1.p_WZmpRef;
+  record_.p_WZmpModel = p_model1;
+  record_.p_WZmpMeasured = p_meas;
+  record_.zmp_measured_valid = zmp_valid;
+  record_.ik_iterations = r.iterations;
+  record_.p_WZmpDesired = p_des;
+  for (int side = 0; side < 2; ++side) {
+    record_.ankle_correction_rad[side] = m.stabiliser->ankleCorrection(static_cast<Side>(side));
+    record_.foot_height_correction_m[side] = m.stabiliser->footHeightCorrection(static_cast<Side>(side));
+  }
+  ++k_;
+  if (k_ >= n - 1) finished_ = true;
+}
+
+bool WalkingController::running() const { return started_ && !finished_ && !failed_; }
+bool WalkingController::finished() const { return finished_; }
+bool WalkingController::failed() const { return failed_; }
+const std::string& WalkingController::error() const { return error_; }
+const CycleRecord& WalkingController::lastRecord() const { return record_; }
+
+}  // namespace walk::control

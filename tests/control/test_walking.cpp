@@ -1,0 +1,162 @@
+// Closed-loop walks in Bullet (issue 5): the WalkingController walks the shipped plans in the
+// simulated world (5 ms control cycle, 1 kHz physics, F/T noise 0.5 N / 0.02 N m filtered at 20 Hz).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "control_test_helpers.hpp"
+
+namespace walk::control::test {
+namespace {
+
+void print(const char* name, const WalkResult& r) {
+  std::printf("%s: fell %d %s, controller failed %d %s, finished %d at t = %.3f s, final sole error L %.1f mm R %.1f mm, "
+              "|measured ZMP - reference| mean %.2f mm max %.2f mm over %d cycles\n",
+              name, r.fell, r.fall_text.c_str(), r.controller_failed, r.controller_error.c_str(), r.finished, r.t_end_s,
+              r.final_foot_error_m[0] * 1e3, r.final_foot_error_m[1] * 1e3, r.zmp_error_mean_m * 1e3,
+              r.zmp_error_max_m * 1e3, r.zmp_samples);
+}
+
+void expectCompleted(const WalkResult& r) {
+  EXPECT_FALSE(r.fell) << r.fall_text;
+  EXPECT_FALSE(r.controller_failed) << r.controller_error;
+  EXPECT_TRUE(r.finished);
+  EXPECT_LT(r.final_foot_error_m[0], 0.05);
+  EXPECT_LT(r.final_foot_error_m[1], 0.05);
+}
+
+const Model& robotNamed(const std::string& name) {
+  return name == "small" ? walk::test::smallRobot() : walk::test::adultRobot();
+}
+
+struct WalkCase {
+  std::string name, robot, plan;
+  bool angular_momentum_task = true;
+};
+
+void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.name; }
+
+class ClosedLoopWalk : public ::testing::TestWithParam<WalkCase> {};
+
+TEST_P(ClosedLoopWalk, CompletesWithoutFallingAndEndsOnTheFootholds) {
+  const WalkCase& c = GetParam();
+  WalkSetup setup;
+  setup.plan_file = planPath(c.plan);
+  setup.sim_model = &robotNamed(c.robot);
+  setup.options.angular_momentum_task = c.angular_momentum_task;
+  const WalkResult r = runWalk(setup);
+  print(c.name.c_str(), r);
+  expectCompleted(r);
+}
+
+// small_turn_90 without the L_z task: over a 90-degree turn the zero-spin target winds the waist
+// yaw onto its limit (-1.0 rad) and the planned walk stops at t = 3.24 s (docs/CONTROL.md).
+INSTANTIATE_TEST_SUITE_P(Plans, ClosedLoopWalk,
+                         ::testing::Values(WalkCase{"small_flat", "small", "small_flat_10.yaml"},
+                                           WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"},
+                                           WalkCase{"small_turn", "small", "small_turn_90.yaml", false}),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(ClosedLoopWalk, SmallRobotWalksOnAModelWithMassesOffByUpTo10Percent) {
+  const Model& truth = walk::test::smallRobot();
+  const Model wrong = perturbedMasses(truth, 0.10, 2026);
+  double max_rel = 0.0;
+  for (std::size_t b = 0; b < truth.bodies.size(); ++b)
+    max_rel = std::max(max_rel, std::abs(wrong.bodies[b].mass_kg / truth.bodies[b].mass_kg - 1.0));
+  EXPECT_GT(max_rel, 0.08);  // the perturbation is real
+  EXPECT_LE(max_rel, 0.10);
+  std::printf("controller model: %.4f kg (Bullet: %.4f kg), largest link mass error %.1f %%\n", wrong.total_mass_kg,
+              truth.total_mass_kg, max_rel * 100.0);
+  WalkSetup setup;
+  setup.plan_file = planPath("small_flat_10.yaml");
+  setup.sim_model = &truth;
+  setup.controller_model = &wrong;
+  const WalkResult r = runWalk(setup);
+  print("small_flat, masses off", r);
+  expectCompleted(r);
+}
+
+TEST(ClosedLoopWalk, SmallRobotWalksWithThePreviewPatternGenerator) {
+  WalkSetup setup;
+  setup.plan_file = planPath("small_flat_10.yaml");
+  setup.sim_model = &walk::test::smallRobot();
+  setup.options.pattern = PatternGenerator::Preview;
+  const WalkResult r = runWalk(setup);
+  print("small_flat, preview pattern", r);
+  expectCompleted(r);
+}
+
+// Must-show 3: ZMP feedback into the LQSI (Fig. 4-5) lowers the ZMP tracking error.
+TEST(ZmpFeedback, LowersTheMeasuredZmpErrorOfTheSmallRobot) {
+  WalkSetup setup;
+  setup.plan_file = planPath("small_flat_10.yaml");
+  setup.sim_model = &walk::test::smallRobot();
+  const WalkResult on = runWalk(setup);
+  setup.options.zmp_feedback = false;
+  const WalkResult off = runWalk(setup);
+  setup.options.stabiliser = false;
+  const WalkResult none = runWalk(setup);
+  print("feedback on", on);
+  print("feedback off", off);
+  print("feedback and stabiliser off", none);
+  expectCompleted(on);
+  expectCompleted(off);
+  EXPECT_LT(on.zmp_error_mean_m, off.zmp_error_mean_m);
+  EXPECT_TRUE(none.fell) << "without ZMP feedback and stabiliser the small robot was expected to fall";
+}
+
+// Must-show 4 (Table 7-4 form): mean absolute joint tracking error per leg joint.
+TEST(JointTracking, LegJointsFollowTheirTargetsOnTheFlatWalk) {
+  for (const char* robot : {"small", "adult"}) {
+    const Model& model = robotNamed(robot);
+    WalkSetup setup;
+    setup.plan_file = planPath(std::string(robot) + "_flat_10.yaml");
+    setup.sim_model = &model;
+    const WalkResult r = runWalk(setup);
+    expectCompleted(r);
+    std::printf("%s: mean |q_measured - q_target| per leg joint [deg]\n", robot);
+    for (int s = 0; s < 2; ++s)
+      for (int j = 0; j < 6; ++j) {
+        const int q = Model::qIndex(model.legs[s].body[j]);
+        const double e = r.joint_error_mean_rad[q];
+        std::printf("  %-16s %.3f\n", model.bodies[model.legs[s].body[j]].joint_name.c_str(), e * 180.0 / M_PI);
+        EXPECT_LT(e, 0.05) << model.bodies[model.legs[s].body[j]].joint_name;
+      }
+  }
+}
+
+TEST(WalkingController, UpdateDoesNotAllocateAfterStart) {
+  WalkSetup setup;
+  setup.plan_file = planPath("small_flat_10.yaml");
+  setup.sim_model = &walk::test::smallRobot();
+  WalkRig rig(setup);
+  for (int i = 0; i < 40; ++i) rig.cycle();  // Bullet's contact arrays reach their size
+  long n = 0;
+  for (int i = 0; i < 400; ++i) {  // through the first steps (SSP, DSP, stance changes)
+    rig.motors.read(rig.state);
+    n += walk::test::allocationsDuring([&] { rig.controller.update(rig.state, rig.sensors->readings(), rig.command); });
+    rig.motors.write(rig.command);
+    rig.runner->runCycle();
+  }
+  EXPECT_EQ(n, 0);
+  EXPECT_TRUE(rig.controller.running()) << rig.controller.error();
+}
+
+TEST(WalkingController, RejectsAGaitOfAnotherPeriodAndWrongSizes) {
+  const Model& model = walk::test::smallRobot();
+  const gait::FootstepPlan plan = gait::loadFootstepPlan(planPath("small_flat_10.yaml"));
+  const gait::GaitTrajectory gait = gait::GaitGenerator(gait::gaitLimitsFromModel(model)).generate(plan);
+  ControllerOptions o;
+  o.control_period_s = 0.01;
+  WalkingController c10(model, o);
+  EXPECT_THROW(c10.start(gait, Eigen::VectorXd::Zero(model.nq())), std::invalid_argument);
+  WalkingController c(model);
+  EXPECT_THROW(c.start(gait, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  ControllerOptions bad;
+  bad.ik_iterations = 0;
+  EXPECT_THROW(WalkingController(model, bad), std::invalid_argument);
+  EXPECT_FALSE(c.running());
+}
+
+}  // namespace
+}  // namespace walk::control::test
