@@ -121,7 +121,7 @@ TEST(SwingTrajectory, LandingOrientationFollowsTheSlope) {
     EXPECT_LT((X.R.col(2) - n).norm(), 1e-9);
     if (std::abs(std::acos(X.R(2, 2)) - slope) < 1e-9) ++on_slope;
   }
-  EXPECT_EQ(on_slope, 6);  // the steps at x = 0.20 ... 0.45 land on the ramp
+  EXPECT_EQ(on_slope, 7);  // the steps at x = 0.20 ... 0.49 land on the ramp
 }
 
 // Toe-off: the sole pitches heel-up about its toe line; the toe line follows the flat sole's toe
@@ -160,4 +160,60 @@ TEST(SwingTrajectory, ToeOffPivotsAboutTheToeLine) {
   EXPECT_LT((lifted.p - pitched.at(0.0).X_WSole.p).norm(), 1e-12);
   EXPECT_LT((lifted.R - pitched.at(0.0).X_WSole.R).norm(), 1e-12);
   EXPECT_THROW(SwingTrajectory(X0, X1, 0.55, 0.045, {}, ToeOff{0.5, 0.3, 0.06, 0.25, 0.6}), std::invalid_argument);
+}
+
+// On a ramp the slope-following swing (SwingOptions::follow_slope) keeps the foot clear of the
+// surface by the swing height at its top, and rises far less than the plateau above the ramp's
+// highest point; on flat ground it is the same trajectory as the plateau one.
+TEST(SwingTrajectory, FollowsTheSlopeLineOnARampAndClearsIt) {
+  const GaitLimits& L = smallLimits();
+  const FootstepPlan plan = loadFootstepPlan(scenarioPath("small_slope_10deg.yaml"));
+  const Footholds f = resolveFootholds(plan, initialFeet(plan, L));
+  SwingOptions follow;
+  follow.follow_slope = true;
+  int on_ramp = 0;
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const Side s = plan.steps[i].side;
+    const Pose& X0 = f[i][static_cast<std::size_t>(index(s))];
+    const Pose& X1 = f[i + 1][static_cast<std::size_t>(index(s))];
+    const StepTiming t = plan.timing(i);
+    const double T = t.step_time_s - t.dsp_time_s;
+    const double plateau = swingTopHeight(plan.terrain, L, s, X0, X1, t.swing_height_m);
+    const SwingTrajectory flat_top(X0, X1, T, plateau);
+    if (!swingFollowsSlope(X0, X1, follow)) {
+      const SwingTrajectory same(X0, X1, T, plateau, follow);
+      for (int k = 0; k <= 50; ++k) EXPECT_LT((same.at(k * T / 50).X_WSole.p - flat_top.at(k * T / 50).X_WSole.p).norm(), 1e-12);
+      continue;
+    }
+    ++on_ramp;
+    const double H = swingLiftAboveLine(plan.terrain, L, s, X0, X1, t.swing_height_m, follow);
+    EXPECT_GE(H, t.swing_height_m);
+    const SwingTrajectory sw(X0, X1, T, H, follow);
+    EXPECT_TRUE(sw.followsSlope());
+    EXPECT_LT((sw.at(0.0).X_WSole.p - X0.p).norm(), 1e-12);
+    EXPECT_LT((sw.at(T).X_WSole.p - X1.p).norm(), 1e-12);
+    double highest = -INFINITY, highest_plateau = -INFINITY;
+    for (int k = 0; k <= 200; ++k) {
+      const double tk = k * T / 200, tau = tk / T;
+      const auto st = sw.at(tk);
+      highest = std::max(highest, st.X_WSole.p.z());
+      highest_plateau = std::max(highest_plateau, flat_top.at(tk).X_WSole.p.z());
+      const double c = clearance(plan.terrain, L, s, st.X_WSole);
+      // Never into the ramp (the plan's z values are rounded to 0.1 mm: its soles are up to
+      // 0.03 mm inside the surface, which the swing reaches at touch-down).
+      EXPECT_GT(c, -5e-5) << "step " << i << " t " << tk;
+      // At the top: the swing height, to 0.1 mm (the lift is taken on samples of the path; at the
+      // ramp's top edge the measured shortfall is 0.04 mm).
+      if (tau >= follow.rise_fraction && tau <= 1.0 - follow.rise_fraction)
+        EXPECT_GE(c, t.swing_height_m - 1e-4) << "step " << i << " t " << tk;
+      // Velocity consistent with the position (central difference).
+      if (k > 0 && k < 200) {
+        const double h = 1e-6;
+        const Eigen::Vector3d v = (sw.at(tk + h).X_WSole.p - sw.at(tk - h).X_WSole.p) / (2 * h);
+        EXPECT_LT((v - st.v_WSole).norm(), 1e-5) << "step " << i << " t " << tk;
+      }
+    }
+    EXPECT_LT(highest, highest_plateau - 1e-3) << "step " << i;
+  }
+  EXPECT_GE(on_ramp, 3);
 }

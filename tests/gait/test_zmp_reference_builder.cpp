@@ -78,3 +78,36 @@ TEST(ZmpReferenceBuilder, IsC2AcrossEveryJoin) {
   for (double t = h; t < b.zmp.duration() - h; t += 0.01) peak_acc = std::max(peak_acc, acc(t).norm());
   EXPECT_GT(peak_acc, 1.0);  // the reference does move (so the join checks are not trivial)
 }
+
+// ZmpShiftOptions: before a far-trailing lift-off (the stairs' risers) the DSP moves the ZMP only
+// to a point behind the stance sole's centre, and the SSP sweeps it on to the centre; the steps
+// whose trailing foot is close (the first step from the feet side by side) are unchanged.
+TEST(ZmpReferenceBuilder, KeepsTheZmpBackBeforeAFarTrailingLiftOff) {
+  const GaitLimits& L = smallLimits();
+  const FootstepPlan plan = loadFootstepPlan(scenarioPath("small_stairs.yaml"));
+  const SupportSchedule schedule(plan);
+  const Footholds f = resolveFootholds(plan, initialFeet(plan, L));
+  ZmpShiftOptions shift;
+  shift.rear_fraction = 0.2;
+  const lqsi::ZmpReference plain = buildZmpReference(schedule, f, L);
+  const lqsi::ZmpReference shifted = buildZmpReference(schedule, f, L, shift);
+  int rear = 0;
+  for (const SupportInterval& iv : schedule.intervals()) {
+    if (iv.phase != SupportPhase::ssp) continue;
+    const auto& feet = f[static_cast<std::size_t>(iv.step)];
+    const Pose& S = feet[static_cast<std::size_t>(index(iv.stance))];
+    const Pose& A = feet[static_cast<std::size_t>(index(otherSide(iv.stance)))];
+    const bool far = -(S.inverse() * A.p).x() > shift.min_behind_fraction * L.footLength();
+    const Eigen::Vector3d centre = soleCenter(L, iv.stance, S);
+    const Eigen::Vector3d p0 = shifted.position(iv.t0_s), p_end = shifted.position(iv.t1_s);
+    EXPECT_LT((p_end - centre).norm(), 1e-9);  // at the centre by the end of the SSP
+    if (far && iv.step > 0) {
+      ++rear;
+      EXPECT_NEAR((S.inverse() * p0).x(), L.footCenter(iv.stance).x() - shift.rear_fraction * L.footLength(), 1e-9);
+      EXPECT_NEAR((S.inverse() * p0).y(), L.footCenter(iv.stance).y(), 1e-9);
+    } else {
+      EXPECT_LT((p0 - plain.position(iv.t0_s)).norm(), 1e-9);
+    }
+  }
+  EXPECT_GE(rear, 4);
+}

@@ -71,6 +71,7 @@ void expectTasksMet(const Model& model, const GaitTrajectory& gait, const WalkPl
 
 struct WalkCase {
   std::string name, robot, plan_file;
+  bool terrain_gait = false;  // test::terrainGaitOptions (heel lift, slope-following swing)
   friend void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.name << " (" << c.plan_file << ")"; }
 };
 
@@ -80,7 +81,8 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
   const WalkCase& c = GetParam();
   const Model& model = robot(c.robot);
   const FootstepPlan fp = loadFootstepPlan(test::planPath(c.plan_file));
-  const test::Walk w = test::runWalk(model, fp, test::walkOptionsFor(c.robot));
+  const test::Walk w = test::runWalk(model, fp, test::walkOptionsFor(c.robot),
+                                     c.terrain_gait ? test::terrainGaitOptions(c.robot) : GaitOptions{});
   ASSERT_TRUE(w.plan.success) << w.plan.message << legReach(model, w.plan, w.gait, w.plan.size() - 1);
   ASSERT_EQ(w.plan.size(), w.gait.samples.size());
   const ik::IkOptions tol;
@@ -117,15 +119,16 @@ INSTANTIATE_TEST_SUITE_P(Walks, EveryWalk,
                                            WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"}),
                          [](const auto& info) { return info.param.name; });
 
-// Not yet passing (docs/IK.md, "Per walk"): the IK stops when the trailing foot lifts flat a foot
-// length or more behind the stance foot - its ankle pitch reaches -1 rad and the waist pitch
-// +1 rad; the heel lift (GaitOptions::heel_lift) and the null-space posture objective
-// (IkOptions::posture_gain) get further but not through.
+// Not yet passing (docs/IK.md, "Per walk"), run with the heel lift and the slope-following swing
+// (test::terrainGaitOptions): the small stairs stop at the trailing ankle / waist pitch limits
+// (the trailing foot a foot length behind); the adult stairs and both slopes are solved at every
+// sample but their true ZMP leaves the support polygon (the heel lift in short DSPs, joint
+// accelerations where the swing ankle reaches its limit).
 INSTANTIATE_TEST_SUITE_P(DISABLED_OpenWalks, EveryWalk,
-                         ::testing::Values(WalkCase{"small_stairs", "small", "small_stairs.yaml"},
-                                           WalkCase{"adult_stairs", "adult", "adult_stairs.yaml"},
-                                           WalkCase{"small_slope", "small", "small_slope_10deg.yaml"},
-                                           WalkCase{"adult_slope", "adult", "adult_slope_10deg.yaml"}),
+                         ::testing::Values(WalkCase{"small_stairs", "small", "small_stairs.yaml", true},
+                                           WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", true},
+                                           WalkCase{"small_slope", "small", "small_slope_10deg.yaml", true},
+                                           WalkCase{"adult_slope", "adult", "adult_slope_10deg.yaml", true}),
                          [](const auto& info) { return info.param.name; });
 
 // Fig. 3-19: the z angular-momentum task, using the waist and the arms, reduces the yaw moment

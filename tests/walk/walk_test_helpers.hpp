@@ -33,16 +33,29 @@ inline WalkPlannerOptions walkOptionsFor(const std::string& robot_name) {
   return o;
 }
 
+// Gait settings of the stairs and slope walks (docs/IK.md, "Per walk"): the trailing foot's
+// heel lift (toe-off) and, on ramps, the slope-following swing. The adult's slope steps (0.2-0.25 m,
+// under 0.9 foot lengths) lift the heel from half a foot length behind. The flat walks use the
+// defaults (neither triggers there).
+inline GaitOptions terrainGaitOptions(const std::string& robot_name) {
+  GaitOptions o;
+  o.heel_lift.enabled = true;
+  if (robot_name == "adult") o.heel_lift.min_behind_fraction = 0.5;
+  o.swing.follow_slope = true;
+  return o;
+}
+
 struct Walk {
   GaitLimits limits;
   GaitTrajectory gait;
   WalkPlan plan;
 };
 
-inline Walk runWalk(const Model& model, const FootstepPlan& footsteps, const WalkPlannerOptions& options = {}) {
+inline Walk runWalk(const Model& model, const FootstepPlan& footsteps, const WalkPlannerOptions& options = {},
+                    const GaitOptions& gait_options = {}) {
   Walk w;
   w.limits = gaitLimitsFromModel(model);
-  w.gait = GaitGenerator(w.limits).generate(footsteps);
+  w.gait = GaitGenerator(w.limits, gait_options).generate(footsteps);
   w.plan = WalkPlanner(model, options).plan(w.gait);
   return w;
 }

@@ -24,7 +24,7 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
   out.dt_s = dt;
   out.schedule = SupportSchedule(plan);
   out.footholds = resolveFootholds(plan, initialFeet(plan, limits_));
-  const lqsi::ZmpReference zmp = buildZmpReference(out.schedule, out.footholds, limits_);
+  const lqsi::ZmpReference zmp = buildZmpReference(out.schedule, out.footholds, limits_, options_.zmp_shift);
   // Swing trajectories, one per step.
   const HeelLiftOptions& hl = options_.heel_lift;
   const double toe_x = limits_.foot_max_S.x();
@@ -36,7 +36,10 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     const Pose& X1 = out.footholds[i + 1][static_cast<std::size_t>(index(side))];
     const Pose& X_stance = out.footholds[i][static_cast<std::size_t>(index(otherSide(side)))];
     const SupportInterval& ssp = out.schedule.intervals()[static_cast<std::size_t>(out.schedule.sspOfStep(static_cast<int>(i)))];
-    const double top = swingTopHeight(plan.terrain, limits_, side, X0, X1, plan.timing(i).swing_height_m, options_.swing);
+    const double h = plan.timing(i).swing_height_m;
+    const double top = swingFollowsSlope(X0, X1, options_.swing)
+                           ? swingLiftAboveLine(plan.terrain, limits_, side, X0, X1, h, options_.swing)
+                           : swingTopHeight(plan.terrain, limits_, side, X0, X1, h, options_.swing);
     ToeOff toe;
     toe.toe_x_m = toe_x;
     if (liftOffHeelPitch(hl, limits_, X0, X_stance) > 0.0) {

@@ -41,6 +41,34 @@ double swingTopHeight(const terrain::Terrain& terrain, const GaitLimits& limits,
   return highest + drop + swing_height_m;
 }
 
+bool swingFollowsSlope(const Pose& X_start, const Pose& X_end, const SwingOptions& options) {
+  constexpr double kTilted = 1e-6;  // 1 - cos(tilt)
+  return options.follow_slope && (X_start.R(2, 2) < 1.0 - kTilted || X_end.R(2, 2) < 1.0 - kTilted);
+}
+
+double swingLiftAboveLine(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
+                          const Pose& X_start, const Pose& X_end, double swing_height_m,
+                          const SwingOptions& options) {
+  const Eigen::Vector2d lo = limits.footMin(side), hi = limits.footMax(side);
+  const Eigen::Vector3d local[5] = {{hi.x(), hi.y(), 0.0}, {hi.x(), lo.y(), 0.0}, {lo.x(), lo.y(), 0.0},
+                                    {lo.x(), hi.y(), 0.0}, {0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0}};
+  const Eigen::AngleAxisd aa(X_start.R.transpose() * X_end.R);
+  // 4x denser than the plateau's sampling: the line passes close to an edge of the terrain (the
+  // ramp's top) that a plateau clears by construction.
+  const int n = 4 * std::max(2, options.path_samples);
+  double need = 0.0;  // how far the terrain rises above the foot's corners on the line
+  for (int k = 0; k <= n; ++k) {
+    const double u = static_cast<double>(k) / n;
+    const Eigen::Vector3d p = X_start.p + u * (X_end.p - X_start.p);
+    const Eigen::Matrix3d R = X_start.R * Eigen::AngleAxisd(u * aa.angle(), aa.axis()).toRotationMatrix();
+    for (const auto& c : local) {
+      const Eigen::Vector3d corner = p + R * c;
+      need = std::max(need, terrain.groundHeight(corner.x(), corner.y(), corner.z() + 0.5) - corner.z());
+    }
+  }
+  return need + swing_height_m;
+}
+
 double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
                         const Pose& X_stance) {
   if (!options.enabled) return 0.0;
@@ -69,7 +97,12 @@ SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double 
                                 std::to_string(toe_off.peak_fraction) + ", " + std::to_string(toe_off.end_fraction));
   if (!(duration_s > 0.0)) throw std::invalid_argument("SwingTrajectory: duration must be > 0");
   if (!(rise_ > 0.0 && rise_ <= 0.5)) throw std::invalid_argument("SwingTrajectory: rise_fraction must be in (0, 0.5]");
-  if (!(top_z_m >= std::max(X_start.p.z(), X_end.p.z()))) {
+  follow_slope_ = swingFollowsSlope(X_start, X_end, options);
+  if (follow_slope_ && !(top_z_m >= 0.0)) {
+    throw std::invalid_argument("SwingTrajectory: the lift above the start-to-end line must be >= 0, got " +
+                                std::to_string(top_z_m) + " m");
+  }
+  if (!follow_slope_ && !(top_z_m >= std::max(X_start.p.z(), X_end.p.z()))) {
     throw std::invalid_argument("SwingTrajectory: top height " + std::to_string(top_z_m) +
                                 " m is below the start or end");
   }
@@ -102,7 +135,19 @@ SwingTrajectory::State SwingTrajectory::at(double t_s) const {
   st.X_WSole.p.head<2>() = X0_.p.head<2>() + s * (X1_.p.head<2>() - X0_.p.head<2>());
   st.v_WSole.head<2>() = ds * (X1_.p.head<2>() - X0_.p.head<2>());
   const double a = rise_;
-  if (tau <= a) {
+  if (follow_slope_) {
+    // Start-to-end line at the horizontal progress plus the lift H b(tau).
+    double b = 1.0, db = 0.0;
+    if (tau <= a) {
+      b = smoothStep9(tau / a), db = smoothStep9Derivative(tau / a) / (a * T);
+    } else if (tau >= 1.0 - a) {
+      const double u = (tau - (1.0 - a)) / a;
+      b = 1.0 - smoothStep9(u), db = -smoothStep9Derivative(u) / (a * T);
+    }
+    const double dz = X1_.p.z() - X0_.p.z();
+    st.X_WSole.p.z() = X0_.p.z() + dz * s + top_z_m_ * b;
+    st.v_WSole.z() = dz * ds + top_z_m_ * db;
+  } else if (tau <= a) {
     const double u = tau / a;
     st.X_WSole.p.z() = X0_.p.z() + (top_z_m_ - X0_.p.z()) * smoothStep9(u);
     st.v_WSole.z() = (top_z_m_ - X0_.p.z()) * smoothStep9Derivative(u) / (a * T);

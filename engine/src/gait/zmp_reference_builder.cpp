@@ -10,6 +10,11 @@ Eigen::Vector3d soleCenter(const GaitLimits& limits, Side side, const Pose& X_WS
 
 lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Footholds& footholds,
                                      const GaitLimits& limits) {
+  return buildZmpReference(schedule, footholds, limits, ZmpShiftOptions{});
+}
+
+lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Footholds& footholds,
+                                     const GaitLimits& limits, const ZmpShiftOptions& shift) {
   auto middle = [&](const std::array<Pose, 2>& feet) -> Eigen::Vector3d {
     return 0.5 * (soleCenter(limits, Side::Left, feet[0]) + soleCenter(limits, Side::Right, feet[1]));
   };
@@ -18,6 +23,18 @@ lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Foot
   };
   const auto& iv = schedule.intervals();
   const int last_step = static_cast<int>(footholds.size()) - 2;
+  // The rear point of the stance foot when the foot swinging from `feet` next lifts off far
+  // behind it, else its centre.
+  auto target = [&](const std::array<Pose, 2>& feet, Side stance, bool* rear) -> Eigen::Vector3d {
+    const Pose& S = feet[static_cast<std::size_t>(index(stance))];
+    const Pose& A = feet[static_cast<std::size_t>(index(otherSide(stance)))];
+    const double behind = -(S.inverse() * A.p).x();
+    *rear = shift.rear_fraction > 0.0 && behind > shift.min_behind_fraction * limits.footLength();
+    const Eigen::Vector2d c = limits.footCenter(stance);
+    const double back = *rear ? shift.rear_fraction * limits.footLength() : 0.0;
+    return S * Eigen::Vector3d(c.x() - back, c.y(), 0.0);
+  };
+  bool sweep = false;  // the SSP that follows moves the ZMP from the rear point to the centre
   lqsi::ZmpReference ref(middle(footholds.front()));
   for (const SupportInterval& s : iv) {
     if (s.step < 0) {  // initial DSP
@@ -25,10 +42,20 @@ lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Foot
     } else if (s.step > last_step) {  // final DSP
       ref.hold(s.duration());
     } else if (s.phase == SupportPhase::ssp) {
-      ref.hold(s.duration());
+      if (sweep) {
+        const double d = shift.sweep_fraction * s.duration();
+        ref.moveTo(under(footholds[static_cast<std::size_t>(s.step)], s.stance), d).hold(s.duration() - d);
+      } else {
+        ref.hold(s.duration());
+      }
+      sweep = false;
     } else {  // DSP after step s.step: the weight moves to the next stance foot
       const auto& feet = footholds[static_cast<std::size_t>(s.step + 1)];
-      ref.moveTo(s.step == last_step ? middle(feet) : under(feet, s.stance), s.duration());
+      if (s.step == last_step) {
+        ref.moveTo(middle(feet), s.duration());
+      } else {
+        ref.moveTo(target(feet, s.stance, &sweep), s.duration());
+      }
     }
   }
   return ref;

@@ -13,6 +13,7 @@
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/support_schedule.hpp"
 #include "walk/gait/swing_trajectory.hpp"
+#include "walk/gait/zmp_reference_builder.hpp"
 #include "walk/lqsi/lqsi_controller.hpp"
 #include "walk/model/pose.hpp"
 
@@ -56,6 +57,7 @@ struct GaitOptions {
   SwingOptions swing;
   HeelLiftOptions heel_lift;
   CogHeightOptions cog_height;
+  ZmpShiftOptions zmp_shift;      // ZMP kept back before a far-trailing lift-off (zmp_reference_builder.hpp)
 };
 
 class GaitGenerator {

@@ -5,6 +5,13 @@
 //   vertical    rises to z_top over tau in [0, a], stays there, descends to z1 over [1 - a, 1]
 //               (each a 9th-degree blend; a = rise_fraction), z_top = swing height above the
 //               highest terrain under the foot along the straight path (blocks, stairs)
+//               With SwingOptions::follow_slope and a tilted start or end sole (a ramp), the
+//               vertical is instead z(tau) = z0 + (z1 - z0) s(tau) + H b(tau): the straight
+//               line from the start to the end height at the horizontal progress, plus a lift
+//               H b(tau) (b rises 0 -> 1 over [0, a], holds, falls back over [1 - a, 1]) with
+//               H = swing height above the terrain relative to that line (swingLiftAboveLine):
+//               on a uniform ramp the sole keeps the swing height above the surface instead
+//               of rising to the plateau above the ramp's highest point
 //   orientation R(tau) = R0 exp(s(tau) log(R0^T R1)): yaw turns smoothly and the sole tilts to
 //               the surface normal of the landing point (slopes)
 //   toe-off     optionally (ToeOff) the sole pitches heel-up about its toe line early in the
@@ -27,7 +34,22 @@ namespace walk::gait {
 struct SwingOptions {
   double rise_fraction = 0.35;  // a above: share of the SSP spent rising (and descending), < 0.5
   int path_samples = 24;        // terrain samples along the straight path for z_top
+  // On a ramp (a tilted start or end sole) the swing follows the start-to-end line with a lift
+  // above it (see above) instead of a plateau at z_top. Flat ground: the same trajectory. Off by
+  // default (docs/IK.md "Open": the walk tests turn it on for the slope walks).
+  bool follow_slope = false;
 };
+
+// True when the swing from X_start to X_end follows the slope line (SwingOptions::follow_slope
+// and a start or end sole whose z axis is not vertical).
+bool swingFollowsSlope(const Pose& X_start, const Pose& X_end, const SwingOptions& options = {});
+
+// The lift H above the straight start-to-end line (position and orientation interpolated with
+// the path parameter) at which every corner of the foot rectangle is swing_height_m above the
+// terrain under it, at every sample of the path; >= swing_height_m.
+double swingLiftAboveLine(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
+                          const Pose& X_start, const Pose& X_end, double swing_height_m,
+                          const SwingOptions& options = {});
 
 // The top height of the sole origin: swing_height_m above the highest of the start, the end
 // and the terrain under the foot rectangle (corners and centre) along the straight path, plus
@@ -75,6 +97,8 @@ Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m);
 
 class SwingTrajectory {
  public:
+  // top_z_m: the plateau height (swingTopHeight), or, when swingFollowsSlope(X_start, X_end,
+  // options), the lift H above the start-to-end line (swingLiftAboveLine).
   SwingTrajectory(const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
                   const SwingOptions& options = {}, const ToeOff& toe_off = {});
 
@@ -86,7 +110,8 @@ class SwingTrajectory {
   // t_s since lift-off, clamped to [0, duration].
   State at(double t_s) const;
   double duration() const { return duration_s_; }
-  double topHeight() const { return top_z_m_; }
+  double topHeight() const { return top_z_m_; }   // the constructor's top_z_m
+  bool followsSlope() const { return follow_slope_; }
   const ToeOff& toeOff() const { return toe_off_; }
   // Heel-up pitch phi and its rate at t_s since lift-off.
   double toeOffPitch(double t_s, double* rate = nullptr) const;
@@ -94,6 +119,7 @@ class SwingTrajectory {
  private:
   Pose X0_, X1_;
   double duration_s_, top_z_m_, rise_;
+  bool follow_slope_ = false;
   Eigen::Vector3d axis_R01_;  // rotation R0^T R1 as axis (in the start frame) and angle
   double angle_R01_;
   ToeOff toe_off_;

@@ -14,10 +14,25 @@
 
 namespace walk::gait {
 
+// Far-trailing steps (stairs, the step onto a ramp): when the foot that swings next lifts off
+// more than min_behind_fraction x foot length behind the stance foot (in the stance sole frame),
+// the DSP before that swing moves the ZMP only to a point rear_fraction x foot length behind
+// the stance sole's centre, and the SSP moves it on to the centre (a 9th-degree join over
+// sweep_fraction of the SSP, then held). The COG, following the ZMP, stays back over the
+// trailing foot at lift-off, so the trailing leg (its ankle dorsiflexion) is less stretched.
+// rear_fraction = 0: the reference of section 7.3 (held at the centre through the SSP).
+struct ZmpShiftOptions {
+  double rear_fraction = 0.0;
+  double min_behind_fraction = 0.9;
+  double sweep_fraction = 0.6;
+};
+
 // Centre of the foot rectangle of a sole pose, in world (on the sole plane).
 Eigen::Vector3d soleCenter(const GaitLimits& limits, Side side, const Pose& X_WSole);
 
 lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Footholds& footholds,
                                      const GaitLimits& limits);
+lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Footholds& footholds,
+                                     const GaitLimits& limits, const ZmpShiftOptions& shift);
 
 }  // namespace walk::gait
