@@ -1,0 +1,16 @@
+# walk-sim: the headless scenario runner (issue 5). Thin: the run logic is walk::scenario::ScenarioRun
+# in the engine; this tool only reads arguments, prints the table and writes the report and plots.
+file(GLOB WALK_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(walk-sim ${WALK_SIM_SOURCES})
+target_link_libraries(walk-sim PRIVATE walk_scenario walk_plot CLI11::CLI11)
+
+if(WALK_BUILD_TESTS)
+  # A bad scenario file exits non-zero naming the file and the field.
+  add_test(NAME walk_sim_rejects_bad_scenario
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-sim>
+      -DIN=${CMAKE_SOURCE_DIR}/tests/scenario/data/bad_field.yaml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/walk_sim_bad.out
+      "-DREGEX=bad_field.yaml: expect: field 'goal_tolerance_m' = -1 must be > 0"
+      -P ${CMAKE_SOURCE_DIR}/tests/scenario/expect_failure.cmake)
+  set_tests_properties(walk_sim_rejects_bad_scenario PROPERTIES LABELS scenario)
+endif()

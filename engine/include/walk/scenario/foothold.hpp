@@ -1,0 +1,33 @@
+// Whether a foot placed at (x, y, yaw) stands wholly on one support surface of the terrain: the
+// sole rectangle (GaitLimits) sampled at its corners, edge midpoints and centre, every sample on
+// the support plane found under the sole frame (within a tolerance). A foot
+// that straddles an edge (part on a tread, part on the riser below) or that would sink into a
+// taller object fails, and the result names the object and the corner. No allocation.
+#pragma once
+
+#include <string>
+
+#include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/terrain/terrain.hpp"
+
+namespace walk::scenario {
+
+struct FootholdFit {
+  bool ok = false;
+  double z_m = 0.0;                        // support height under the sole frame (x, y)
+  int object = -1;                         // terrain object of the support (-1: ground plane)
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitZ();
+  int bad_sample = -1;                     // first sample not on that support (0..3 corners)
+  int bad_object = -1;                     // the support under that sample (-1: ground plane)
+  double height_mismatch_m = 0.0;          // that sample's support height - the plane's height there
+};
+
+// Samples: 0 rear-right, 1 front-right, 2 front-left, 3 rear-left, 4..7 edge midpoints, 8 centre.
+const char* footSampleName(int sample);
+
+// tolerance_m: allowed height difference between a sample's support and the foot's plane.
+FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits& limits, Side side, double x_m,
+                        double y_m, double yaw_rad, double tolerance_m = 1e-3);
+
+}  // namespace walk::scenario

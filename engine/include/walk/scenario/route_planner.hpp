@@ -1,0 +1,100 @@
+// Route planner: waypoints with headings -> a footstep plan over the current terrain (issue 5,
+// used by the server of issue 6 for route requests and re-plans).
+//
+// The middle of the feet moves through motion primitives: per waypoint, when it is farther than
+// Route::face_travel_min_m, a turn on the spot to face the direction of travel, a straight walk,
+// and a turn to the waypoint's heading; a nearer waypoint is one holonomic move (sideways,
+// backwards and turning at once). A primitive is cut into N equal increments, N the smallest
+// that keeps every step within the step length (forward / back), side step and turn limits;
+// the feet alternate, each landing at its nominal place (half the foot separation beside the
+// middle) for the next increment, and a primitive ends with the trailing foot closing beside
+// the other. The foot that opens a turn or a side step leads when the alternation allows.
+//
+// Each foothold: z and tilt from the terrain under the sole frame (the gait tilts the sole to
+// the surface normal); the sole rectangle must lie on one support plane (foothold.hpp), so a
+// foot never straddles a stair edge: on a translation the foothold is shifted along the
+// direction of travel (nearest first, backward or forward, while it still makes progress) to
+// the nearest place that fits. Every step is checked against the robot (gait_limits.hpp): step
+// up/down, relative yaw, lateral separation (legs do not cross), feet not overlapping, 3D
+// distance within a fraction of the reach, and, with the COG midway between the soles, both legs
+// reaching their soles at the robot's minimum COG height with the knee bent (leg_reach.hpp).
+// A primitive whose steps fail those checks at the nominal places is retried with twice the
+// increments (up to 16x); what still fails is a RouteError naming the waypoint, the foot, the
+// place and the reason.
+//
+// plan() writes into a caller's vector and allocates nothing once that vector has capacity.
+#pragma once
+
+#include <array>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/scenario/scenario.hpp"
+#include "walk/terrain/terrain.hpp"
+
+namespace walk::scenario {
+
+struct RouteError : std::runtime_error {
+  RouteError(int waypoint_index, const std::string& message);
+  int waypoint = -1;  // -1: the route as a whole
+};
+
+// Default step limits as fractions of the robot's geometry (GaitLimits), used where the route's
+// RouteLimits leaves a value unset.
+struct RoutePlannerOptions {
+  double step_length_fraction = 0.25;   // x leg length: small 0.051 m, adult 0.18 m
+  double back_step_fraction = 0.12;     // x leg length
+  double side_step_fraction = 0.12;     // x leg length
+  double turn_step_rad = 0.3927;        // 22.5 degrees, capped by GaitLimits::max_relative_yaw_rad
+  double foot_separation_fraction = 1.0;  // x hip width
+  // Terrain-adjusted steps may be longer than the nominal step, up to this x the reach.
+  double max_reach_fraction = 0.75;
+  double shift_resolution_m = 0.005;    // foothold search along the direction of travel
+  double max_shift_foot_lengths = 1.2;  // how far the search goes
+  double min_progress_fraction = 0.2;   // a shifted step advances >= this x one increment
+  double height_tolerance_m = 1e-3;     // sole plane vs support height
+  int max_steps = 4000;                 // a route needing more is rejected
+};
+
+struct RouteRequest {
+  std::array<gait::FootPlacement, 2> feet;  // where the feet are now (index(Side))
+  std::span<const Waypoint> waypoints;
+  RouteLimits limits;                        // overrides of the defaults (negative: default)
+  double face_travel_min_m = 0.15;
+};
+
+// Resolved limits of one request (for tests and reports).
+struct StepLimits {
+  double step_length_m = 0, back_step_m = 0, side_step_m = 0, turn_step_rad = 0, foot_separation_m = 0;
+  double max_distance_m = 0;  // 3D sole-to-sole, terrain-adjusted steps included
+};
+
+class RoutePlanner {
+ public:
+  explicit RoutePlanner(gait::GaitLimits limits, RoutePlannerOptions options = {});
+
+  StepLimits resolveLimits(const RouteLimits& overrides) const;
+
+  // Clears `steps` and fills it with the footsteps of the route over `terrain`. Throws RouteError.
+  void plan(const RouteRequest& request, const terrain::Terrain& terrain,
+            std::vector<gait::FootstepPlanStep>& steps) const;
+
+  // A whole footstep plan: the route's steps from `feet`, the given timing and COG height, the
+  // terrain copied in.
+  gait::FootstepPlan planFootsteps(const Route& route, const std::array<gait::FootPlacement, 2>& feet,
+                                   const terrain::Terrain& terrain, const gait::PlanDefaults& timing,
+                                   const gait::CogHeightSpec& cog_height) const;
+
+  const gait::GaitLimits& limits() const { return limits_; }
+  const RoutePlannerOptions& options() const { return options_; }
+
+ private:
+  gait::GaitLimits limits_;
+  RoutePlannerOptions options_;
+};
+
+}  // namespace walk::scenario

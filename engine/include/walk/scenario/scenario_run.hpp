@@ -1,0 +1,116 @@
+// One scenario run in Bullet, stepped control cycle by control cycle (the headless runner and the
+// server both drive it): the robot's true model in the World, the planner's model (optionally
+// with mass error) in the gait and the WalkingController, simulated motors, sensors, fall
+// detection and SimRunner.
+//
+// Construction: resolves the footsteps (the scenario's plan, or the RoutePlanner over the
+// terrain from the start pose), applies a height sweep (4-59), generates the gait
+// (GaitGenerator), solves the posture of the gait's first sample (WalkingController::
+// initialPosture) and places the robot there with its soles on the gait's initial footholds,
+// then starts the controller. step() runs one cycle: motors.read -> controller.update ->
+// motors.write -> SimRunner::runCycle; after the gait the last command is held for
+// SimSettings::settle_s. The run ends at a fall, a controller failure, or the end of settling.
+// step() does not allocate (the log is reserved for the whole run).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "walk/control/walking_controller.hpp"
+#include "walk/gait/gait_generator.hpp"
+#include "walk/scenario/expectations.hpp"
+#include "walk/scenario/scenario.hpp"
+#include "walk/sim/sim_runner.hpp"
+
+namespace walk::scenario {
+
+// One logged control cycle (plots, reports).
+struct CycleLog {
+  double t_s = 0.0;
+  int step = -1;
+  Eigen::Vector3d p_WCogPlanned, p_WCogCommanded, p_WCogEstimated, p_WCogBullet;
+  Eigen::Vector3d p_WZmpRef, p_WZmpModel, p_WZmpMeasured;
+  bool zmp_measured_valid = false;
+};
+
+// Mean absolute joint tracking error |q_target - q| per leg joint over the walk (Table 7-4).
+struct JointTracking {
+  std::array<std::string, 12> joint;     // l_hip_yaw .. l_ankle_roll, r_hip_yaw .. r_ankle_roll
+  std::array<double, 12> mean_abs_error_rad{};
+  int samples = 0;
+};
+
+struct RunOptions {
+  // Extra simulated time beyond the gait and settle_s before the run is stopped as timed out.
+  double timeout_margin_s = 5.0;
+  // Overrides of the scenario's controller settings (height sweep: the pattern).
+  std::optional<Pattern> pattern;
+  bool log = true;  // keep the per-cycle log
+};
+
+class ScenarioRun {
+ public:
+  // Throws ScenarioError (footstep plan, route or gait rejected, naming the scenario) or the
+  // controller's std::invalid_argument.
+  explicit ScenarioRun(const Scenario& scenario, const RunOptions& options = {});
+  ~ScenarioRun();
+  ScenarioRun(const ScenarioRun&) = delete;
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  // One control cycle; returns false once the run has ended (then it does nothing).
+  bool step();
+  // Steps until the end.
+  void runToEnd();
+  bool done() const { return done_; }
+
+  // What was measured so far (final feet middle: now).
+  RunOutcome outcome() const;
+  Verdict verdict() const { return checkExpectations(scenario_.expect, outcome()); }
+
+  const Scenario& scenario() const { return scenario_; }
+  const gait::FootstepPlan& plan() const { return plan_; }
+  const gait::GaitTrajectory& gait() const { return gait_; }
+  const std::vector<CycleLog>& log() const { return log_; }
+  JointTracking jointTracking() const;
+  const control::WalkingController& controller() const { return *controller_; }
+  sim::World& world() { return *world_; }
+  const Model& trueModel() const { return *true_model_; }
+  const Model& plannerModel() const { return *planner_model_; }
+  Waypoint goal() const { return goal_; }
+  double time() const;
+  // Largest |c_z''| of the gait (the height sweep's actual max COG acceleration).
+  double maxCogZAccel_mps2() const;
+  // Total mass of the planner's model over the true one.
+  double plannerMassRatio() const;
+
+ private:
+  void placeRobot(const Eigen::VectorXd& q);
+  Eigen::Vector2d feetMiddle(double* heading_rad) const;
+
+  Scenario scenario_;
+  RunOptions options_;
+  std::unique_ptr<Model> true_model_, planner_model_;
+  gait::FootstepPlan plan_;
+  gait::GaitTrajectory gait_;
+  Waypoint goal_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<sim::SimulatedMotors> motors_;
+  std::unique_ptr<sim::Sensors> sensors_;
+  std::unique_ptr<sim::FallDetector> fall_;
+  std::unique_ptr<sim::SimRunner> runner_;
+  std::unique_ptr<control::WalkingController> controller_;
+  hw::JointState state_;
+  hw::JointCommand command_;
+  std::vector<CycleLog> log_;
+  JointTracking tracking_;  // names and sample count; the sums are in tracking_sum_
+  std::array<double, 12> tracking_sum_{};
+  std::array<int, 12> leg_q_{};
+  ZmpErrorStats zmp_error_;
+  bool done_ = false, completed_ = false, have_command_ = false;
+  double t_end_s_ = 0.0, t_timeout_s_ = 0.0, t_finished_s_ = -1.0;
+};
+
+}  // namespace walk::scenario

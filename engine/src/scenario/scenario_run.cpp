@@ -1,0 +1,274 @@
+// One scenario run in Bullet, cycle by cycle (scenario_run.hpp).
+#include "walk/scenario/scenario_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/plan_validation.hpp"
+#include "walk/gait/support_schedule.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/model/urdf_loader.hpp"
+#include "walk/scenario/mass_error.hpp"
+#include "walk/scenario/route_planner.hpp"
+
+namespace walk::scenario {
+
+namespace {
+
+control::PatternGenerator toPattern(Pattern p) {
+  return p == Pattern::lqsi ? control::PatternGenerator::Lqsi : control::PatternGenerator::Preview;
+}
+
+constexpr std::array<LegJoint, 6> kLegJoints = {LegJoint::HipYaw,     LegJoint::HipRoll,    LegJoint::HipPitch,
+                                               LegJoint::KneePitch,  LegJoint::AnklePitch, LegJoint::AnkleRoll};
+
+// The feet beside each other at the zero-posture sole offsets around `start`, on the terrain.
+std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gait::GaitLimits& L,
+                                               const terrain::Terrain& terrain) {
+  const Eigen::Vector2d mid = 0.5 * (L.p_PelvisLeftSole_xy + L.p_PelvisRightSole_xy);
+  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
+  std::array<gait::FootPlacement, 2> feet;
+  for (Side side : {Side::Left, Side::Right}) {
+    const Eigen::Vector2d d = (side == Side::Left ? L.p_PelvisLeftSole_xy : L.p_PelvisRightSole_xy) - mid;
+    gait::FootPlacement& f = feet[static_cast<std::size_t>(index(side))];
+    f.x_m = start.x_m + c * d.x() - s * d.y();
+    f.y_m = start.y_m + s * d.x() + c * d.y();
+    f.z_m = terrain.groundHeight(f.x_m, f.y_m);
+    f.yaw_rad = start.yaw_rad;
+  }
+  return feet;
+}
+
+}  // namespace
+
+ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
+    : scenario_(scenario), options_(options) {
+  const std::string& where = scenario_.source.empty() ? scenario_.name : scenario_.source;
+  try {
+    true_model_ = std::make_unique<Model>(loadUrdf(robotUrdfPath(scenario_.robot)));
+  } catch (const std::exception& e) {
+    throw ScenarioError(where + ": robot '" + scenario_.robot + "': " + e.what());
+  }
+  planner_model_ = std::make_unique<Model>(
+      perturbMasses(*true_model_, scenario_.mass_error.fraction, scenario_.mass_error.seed));
+  const gait::GaitLimits limits = gait::gaitLimitsFromModel(*planner_model_);
+
+  // Footsteps.
+  try {
+    if (scenario_.route) {
+      const auto feet = feetAtStart(scenario_.start, limits, scenario_.terrain);
+      plan_ = RoutePlanner(limits).planFootsteps(*scenario_.route, feet, scenario_.terrain, *scenario_.timing,
+                                                 *scenario_.cog_height);
+      const Waypoint& last = scenario_.route->waypoints.back();
+      goal_ = last;
+    } else {
+      plan_ = *scenario_.plan;
+      if (!plan_.initial_left || !plan_.initial_right) {
+        const auto feet = scenario_.start_given ? feetAtStart(scenario_.start, limits, plan_.terrain)
+                                                : gait::initialFeet(plan_, limits);
+        plan_.initial_left = feet[0];
+        plan_.initial_right = feet[1];
+      }
+    }
+  } catch (const RouteError& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+  if (scenario_.height_sweep) {
+    const gait::SupportSchedule schedule(plan_);
+    const double ground = 0.5 * (plan_.initial_left->z_m + plan_.initial_right->z_m);
+    plan_.cog_height = heightSweepProfile(*scenario_.height_sweep, schedule.intervals().front().t1_s,
+                                          schedule.intervals().back().t0_s, ground);
+  }
+
+  // Gait.
+  gait::GaitOptions gait_options;
+  gait_options.lqsi.dt_s = scenario_.sim.control_period_s;
+  try {
+    gait_ = gait::GaitGenerator(limits, gait_options).generate(plan_);
+  } catch (const gait::PlanError& e) {
+    throw ScenarioError(where + ": the footstep plan is rejected: " + e.what());
+  }
+  if (!scenario_.route) {
+    const auto& last = gait_.footholds.back();
+    goal_.x_m = 0.5 * (last[0].p.x() + last[1].p.x());
+    goal_.y_m = 0.5 * (last[0].p.y() + last[1].p.y());
+  }
+  if (scenario_.expect.goal) goal_ = *scenario_.expect.goal;
+
+  // Controller and the robot standing at the gait's first posture.
+  control::ControllerOptions copts;
+  copts.control_period_s = scenario_.sim.control_period_s;
+  copts.zmp_feedback = scenario_.controller.zmp_feedback;
+  copts.stabiliser = scenario_.controller.stabiliser;
+  copts.pattern = toPattern(options_.pattern.value_or(scenario_.controller.pattern));
+  Eigen::VectorXd q0;
+  try {
+    q0 = control::WalkingController::initialPosture(*planner_model_, gait_, copts);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+  sim::WorldParams wp;
+  wp.physics_dt_s = scenario_.sim.physics_dt_s;
+  world_ = std::make_unique<sim::World>(*true_model_, plan_.terrain, wp);
+  placeRobot(q0);
+  motors_ = std::make_unique<sim::SimulatedMotors>(*world_);
+  sim::SensorParams sp;
+  sp.force_noise_N = scenario_.sim.force_noise_N;
+  sp.torque_noise_Nm = scenario_.sim.torque_noise_Nm;
+  sp.ft_cutoff_hz = scenario_.sim.ft_cutoff_hz;
+  sp.seed = scenario_.sim.sensor_seed;
+  sensors_ = std::make_unique<sim::Sensors>(*world_, sp);
+  {
+    const Pose X_WP = world_->pelvisPose();
+    const double pelvis_height = X_WP.p.z() - world_->terrain().groundHeight(X_WP.p.x(), X_WP.p.y(), X_WP.p.z());
+    fall_ = std::make_unique<sim::FallDetector>(*world_, pelvis_height);
+  }
+  runner_ = std::make_unique<sim::SimRunner>(*world_, *motors_, *sensors_, fall_.get(), scenario_.sim.control_period_s);
+  controller_ = std::make_unique<control::WalkingController>(*planner_model_, copts);
+  try {
+    controller_->start(gait_, q0);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+  const int n = true_model_->nq();
+  state_ = hw::JointState(n);
+  command_ = hw::JointCommand(n);
+  command_.q_target = q0;
+  command_.kp = controller_->kp();
+  command_.kd = controller_->kd();
+
+  for (Side s : {Side::Left, Side::Right}) {
+    for (std::size_t j = 0; j < kLegJoints.size(); ++j) {
+      const std::size_t i = static_cast<std::size_t>(index(s)) * 6 + j;
+      const int body = true_model_->legs[static_cast<std::size_t>(index(s))].body[static_cast<std::size_t>(kLegJoints[j])];
+      leg_q_[i] = Model::qIndex(body);
+      tracking_.joint[i] = true_model_->bodies[static_cast<std::size_t>(body)].joint_name;
+    }
+  }
+  t_end_s_ = gait_.duration();
+  t_timeout_s_ = t_end_s_ + scenario_.sim.settle_s + options_.timeout_margin_s;
+  if (options_.log) {
+    log_.reserve(static_cast<std::size_t>(std::ceil(t_timeout_s_ / scenario_.sim.control_period_s)) + 16);
+  }
+}
+
+ScenarioRun::~ScenarioRun() = default;
+
+void ScenarioRun::placeRobot(const Eigen::VectorXd& q) {
+  KinematicsData kin(*true_model_);
+  const gait::GaitSample& s0 = gait_.samples.front();
+  forwardKinematicsFixedFoot(*true_model_, q, s0.stance, s0.sole(s0.stance), kin);
+  world_->setRobotState(q, Eigen::VectorXd::Zero(true_model_->nq()), kin.X_WB[0]);
+}
+
+double ScenarioRun::time() const { return world_->time(); }
+
+bool ScenarioRun::step() {
+  if (done_) return false;
+  motors_->read(state_);
+  if (have_command_ && !completed_) {
+    for (std::size_t i = 0; i < leg_q_.size(); ++i) {
+      tracking_sum_[i] += std::abs(command_.q_target[leg_q_[i]] - state_.q[leg_q_[i]]);
+    }
+    ++tracking_.samples;
+  }
+  if (!completed_) {
+    controller_->update(state_, sensors_->readings(), command_);
+    if (controller_->failed()) {
+      done_ = true;
+      return false;
+    }
+    const control::CycleRecord& r = controller_->lastRecord();
+    if (r.zmp_measured_valid) zmp_error_.add(r.p_WZmpRef, r.p_WZmpMeasured);
+    if (options_.log) {
+      CycleLog c;
+      c.t_s = r.t_s;
+      c.step = r.step;
+      c.p_WCogPlanned = r.p_WCogPlanned;
+      c.p_WCogCommanded = r.p_WCogCommanded;
+      c.p_WCogEstimated = r.p_WCogEstimated;
+      c.p_WCogBullet = world_->cog_W();
+      c.p_WZmpRef = r.p_WZmpRef;
+      c.p_WZmpModel = r.p_WZmpModel;
+      c.p_WZmpMeasured = r.p_WZmpMeasured;
+      c.zmp_measured_valid = r.zmp_measured_valid;
+      if (log_.size() < log_.capacity()) log_.push_back(c);
+    }
+    if (controller_->finished()) {
+      completed_ = true;
+      t_finished_s_ = world_->time();
+    }
+  }
+  motors_->write(command_);
+  have_command_ = true;
+  runner_->runCycle();
+  if (fall_->fallen()) done_ = true;
+  if (completed_ && world_->time() >= t_finished_s_ + scenario_.sim.settle_s - 1e-9) done_ = true;
+  if (world_->time() >= t_timeout_s_) done_ = true;
+  return !done_;
+}
+
+void ScenarioRun::runToEnd() {
+  while (step()) {
+  }
+}
+
+Eigen::Vector2d ScenarioRun::feetMiddle(double* heading_rad) const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double sx = 0.0, sy = 0.0;
+  for (Side s : {Side::Left, Side::Right}) {
+    const Leg& leg = true_model_->legs[static_cast<std::size_t>(index(s))];
+    const Frame& f = true_model_->frames[static_cast<std::size_t>(leg.sole_frame)];
+    const Pose X_WS = world_->bodyPose(f.body) * f.X_BF;
+    sum += X_WS.p.head<2>();
+    sx += X_WS.R(0, 0);
+    sy += X_WS.R(1, 0);
+  }
+  if (heading_rad) *heading_rad = std::atan2(sy, sx);
+  return 0.5 * sum;
+}
+
+RunOutcome ScenarioRun::outcome() const {
+  RunOutcome o;
+  if (fall_->fallen()) {
+    const sim::FallReport& f = *fall_->report();
+    o.fell = true;
+    char buf[256];
+    if (f.reason == sim::FallReport::Reason::LinkContact) {
+      std::snprintf(buf, sizeof buf, "t = %.3f s: link '%s' touched '%s'", f.t_s, f.link.c_str(), f.terrain_id.c_str());
+    } else {
+      std::snprintf(buf, sizeof buf, "t = %.3f s: the pelvis dropped to %.3f m above the ground", f.t_s,
+                    f.pelvis_height_m);
+    }
+    o.fall_description = buf;
+  }
+  o.completed = completed_;
+  o.controller_failed = controller_->failed();
+  o.controller_error = controller_->error();
+  o.timed_out = done_ && !completed_ && !o.fell && !o.controller_failed;
+  o.goal = goal_;
+  o.final_feet_middle = feetMiddle(&o.final_heading_rad);
+  o.zmp_error = zmp_error_;
+  o.sim_time_s = world_->time();
+  return o;
+}
+
+JointTracking ScenarioRun::jointTracking() const {
+  JointTracking t = tracking_;
+  for (std::size_t i = 0; i < t.mean_abs_error_rad.size(); ++i) {
+    t.mean_abs_error_rad[i] = t.samples > 0 ? tracking_sum_[i] / t.samples : 0.0;
+  }
+  return t;
+}
+
+double ScenarioRun::maxCogZAccel_mps2() const {
+  double m = 0.0;
+  for (const gait::GaitSample& s : gait_.samples) m = std::max(m, std::abs(s.a_WCog.z()));
+  return m;
+}
+
+double ScenarioRun::plannerMassRatio() const { return planner_model_->total_mass_kg / true_model_->total_mass_kg; }
+
+}  // namespace walk::scenario
