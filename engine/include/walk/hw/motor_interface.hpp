@@ -25,6 +25,7 @@ enum JointFault : std::uint32_t {
   kFaultCommunication = 1u << 2,    // no fresh reading from the motor node (hardware backends)
   kFaultOverTemperature = 1u << 3,  // reported by the motor node (hardware backends)
   kFaultEncoder = 1u << 4,          // encoder error reported by the motor node
+  kFaultDrive = 1u << 5,            // the motor node is in its fault state (EMCY: over-current, following error)
 };
 
 struct JointState {

@@ -1,0 +1,93 @@
+#pragma once
+// A robot's CAN configuration (YAML, format in docs/CAN.md): the control period, the drive mode,
+// heartbeat timing, and several buses, each with its joints (joint name -> node id) and the motor
+// behind each joint (DC motor + gearbox + encoder, section 7.2.2), the node's PID gains and limits.
+//
+//   robot: small
+//   control_period_s: 0.005
+//   mode: csp                      # csp (cyclic synchronous position) | ip (interpolated, 0x60C4 FIFO of 4)
+//   heartbeat_period_s: 0.05       # producer time written to 0x1017 of every node
+//   heartbeat_timeout_factor: 2.0  # consumer time = factor x producer time (alarm within 3 periods)
+//   max_bus_load: 0.8
+//   defaults: {motor: {...}, gains: {kp: .., ki: .., kd: ..}, following_error_rad: 0.2}
+//   buses:
+//     - {name: left_leg, interface: can0, bitrate_bps: 1000000,
+//        joints: [{joint: l_hip_yaw, node: 1, motor: {...}}, ...]}
+#include <string>
+#include <vector>
+
+#include "walk/model/model.hpp"
+
+namespace walk::can {
+
+enum class DriveMode { CyclicSyncPosition, InterpolatedPosition };
+
+struct MotorModelParams {
+  double gear_ratio = 200.0;
+  double efficiency = 0.7;                 // gearbox efficiency (motor -> joint)
+  double kt_Nm_per_A = 0.008;              // torque constant = back-EMF constant [V s/rad]
+  double resistance_ohm = 3.0;
+  double supply_V = 12.0;
+  double rotor_inertia_kgm2 = 5e-7;        // at the motor shaft
+  double load_inertia_kgm2 = 0.0;          // extra inertia at the joint (the load torque carries the rest)
+  double viscous_Nms_per_rad = 0.02;       // at the joint
+  double coulomb_Nm = 0.03;                // at the joint
+  int encoder_counts_per_rev = 2048;       // quadrature counts per motor revolution
+  double current_limit_A = 4.0;            // over-current fault when exceeded for over_current_time_s
+  double over_current_time_s = 0.01;
+  double countsPerRad() const;             // at the joint
+  double ratedTorqueNm() const;            // stall torque at the joint: eta N kt V / R
+};
+
+struct PidGains {
+  double kp = 60.0;   // N m/rad
+  double ki = 300.0;  // N m/(rad s)
+  double kd = 0.6;    // N m s/rad
+};
+
+struct JointCanConfig {
+  std::string joint;
+  int node = 0;
+  int q_index = -1;              // in the model's configuration order (resolveJoints)
+  MotorModelParams motor;
+  PidGains gains;
+  double following_error_rad = 0.2;
+  double following_error_time_s = 0.02;
+  double q_min_rad = -3.14, q_max_rad = 3.14;  // software limits (from the model by resolveJoints)
+  double home_switch_rad = 0.0;  // where the mechanism's home switch sits (emulator, homing)
+};
+
+struct BusConfig {
+  std::string name;
+  std::string interface;         // SocketCAN interface tried first (e.g. can0)
+  double bitrate_bps = 1e6;
+  std::vector<JointCanConfig> joints;
+};
+
+struct CanConfig {
+  std::string robot;
+  double control_period_s = 0.005;
+  DriveMode mode = DriveMode::CyclicSyncPosition;
+  int ip_buffer_size = 4;                 // 0x60C4 sub 2: the dissertation's FIFO of 4 future setpoints
+  double heartbeat_period_s = 0.05;
+  double heartbeat_timeout_factor = 2.0;
+  double max_bus_load = 0.8;
+  double status_event_rate_hz = 10.0;     // budget of event TPDO2 (statusword) per node (inhibit time)
+  double sdo_budget_frames_per_s = 200.0; // budget for SDO traffic per bus (request + response = 2)
+  std::vector<BusConfig> buses;
+  int numJoints() const;
+};
+
+// Throws std::invalid_argument naming the field (and bus / joint) that is wrong.
+CanConfig parseCanConfig(const std::string& yaml_text);
+CanConfig loadCanConfig(const std::string& path);
+
+// Fills q_index and the software limits of every joint from the model; throws
+// std::invalid_argument for an unknown joint, a joint on two buses, or a model joint on no bus
+// when `require_all` is set.
+void resolveJoints(CanConfig& config, const Model& model, bool require_all = true);
+
+// A configuration with `n_joints` joints named j0.. on one bus (nodes 1..n), for bus arithmetic.
+CanConfig uniformConfig(int n_joints, double rate_hz, double bitrate_bps = 1e6);
+
+}  // namespace walk::can

@@ -1,0 +1,95 @@
+#pragma once
+// The server's `can` motor backend: hw::MotorInterface over one CanopenMaster per bus of the
+// robot's CAN configuration (same interface as walk::sim::SimulatedMotors).
+//
+//   write(): joint targets (and feed-forward torques) go into each bus's RPDOs, then the SYNC;
+//            changed gains (kp, kd) go to the nodes by expedited SDO (0x2100), at bulk priority.
+//   read():  encoder positions, velocities and torques from the TPDOs of the last SYNC;
+//            fault bits: kFaultCommunication (node lost, silent or not ready), kFaultDrive (EMCY /
+//            drive fault).
+// Safe stop: any alarm (a node silent for longer than the heartbeat consumer time, an EMCY, a drive
+// fault) latches a safe stop: every node holds the position read when the alarm came (halt bit
+// set), the caller's commands are ignored, safeStopped() is true and alarmText() says why. When the
+// node returns (boot-up: configured and enabled again; EMCY cleared) the alarm clears; a lost node
+// is brought up again by itself, a faulted drive needs acknowledgeFaults() (fault reset).
+// acknowledgeFaults() releases the safe stop once no alarm is left and every node is ready.
+//
+// Time: lockstep, t_s = cycles x control period (the emulator advances on each SYNC); otherwise
+// the steady clock.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "walk/can/bus_load.hpp"
+#include "walk/can/can_config.hpp"
+#include "walk/can/candump_log.hpp"
+#include "walk/can/canopen_master.hpp"
+#include "walk/hw/motor_interface.hpp"
+
+namespace walk::can {
+
+struct CanMotorsOptions {
+  MasterOptions master;
+  std::string log_path;                     // candump log of all buses ("" = none)
+  std::vector<std::string> hub_addresses;   // per bus, for the user-space transport (default "@walk-can-<bus>")
+};
+
+class CanMotors final : public hw::MotorInterface {
+ public:
+  // `config` must be resolved against the model (resolveJoints) and cover joints 0..n_joints-1;
+  // checks the bus load (throws std::invalid_argument with the numbers above the limit); opens
+  // each bus with openTransport (SocketCAN if its interface exists, else the hub).
+  CanMotors(const CanConfig& config, int n_joints, CanMotorsOptions options = {});
+  // With transports given (one per bus, in the configuration's order).
+  CanMotors(const CanConfig& config, int n_joints, std::vector<std::unique_ptr<CanTransport>> transports, CanMotorsOptions options = {});
+
+  int numJoints() const override { return n_; }
+  void read(hw::JointState& state) override;
+  void write(const hw::JointCommand& command) override;
+
+  // Runs hold cycles (write + read) until every node is ready; false after max_cycles.
+  bool start(int max_cycles = 1000);
+  // IP mode: one more set-point into every node's FIFO, without a SYNC.
+  void pushSetpoint(const hw::JointCommand& command);
+
+  bool safeStopped() const { return safe_stop_; }
+  const std::string& alarmText() const { return alarm_text_; }
+  double alarmTime_s() const { return alarm_t_s_; }
+  bool anyAlarm() const;
+  bool allReady() const;
+  // Fault reset to every faulted drive; releases the safe stop when nothing is left to report.
+  bool acknowledgeFaults();
+
+  double time_s() const;
+  const std::vector<BusLoad>& busLoads() const { return loads_; }
+  int numBuses() const { return static_cast<int>(masters_.size()); }
+  CanopenMaster& master(int bus) { return *masters_[static_cast<std::size_t>(bus)]; }
+  const std::vector<std::string>& transportReasons() const { return reasons_; }
+
+ private:
+  struct JointRef {
+    int bus = -1, k = -1;
+  };
+  void init(std::vector<std::unique_ptr<CanTransport>> transports);
+  void checkCommand(const hw::JointCommand& c) const;
+  void setTargets(const hw::JointCommand& c);
+  void updateSafeStop();
+
+  CanConfig config_;
+  int n_;
+  CanMotorsOptions options_;
+  std::vector<BusLoad> loads_;
+  std::unique_ptr<CandumpWriter> log_;
+  std::vector<std::unique_ptr<CanopenMaster>> masters_;
+  std::vector<std::string> reasons_;
+  std::vector<JointRef> joints_;
+  std::vector<std::string> joint_names_;
+  Eigen::VectorXd q_last_, q_hold_, kp_sent_, kd_sent_;
+  bool safe_stop_ = false;
+  std::string alarm_text_;
+  double alarm_t_s_ = 0.0;
+  long long cycles_ = 0;
+  double t0_wall_s_ = 0.0;
+};
+
+}  // namespace walk::can
