@@ -1,10 +1,11 @@
 // The whole COG-height optimisation of Table 5-1's walk on the adult robot (issue budget 1.2 s),
-// and one evaluation + gradient of the pipeline.
+// one evaluation + gradient of the pipeline, and the real-time database lookup (budget 50 us).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "robots.hpp"
+#include "walk/cog_opt/cz_database.hpp"
 #include "walk/cog_opt/cz_optimizer.hpp"
 #include "walk/gait/footstep_plan.hpp"
 
@@ -35,5 +36,20 @@ void BM_CzEvaluateAndGradient(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CzEvaluateAndGradient)->Unit(benchmark::kMillisecond);
+
+// One lookup with interpolation on the stored adult table (a query inside a cell: 8 corners).
+void BM_CzDatabaseLookup(benchmark::State& state) {
+  static const walk::cog_opt::CzDatabase db =
+      walk::cog_opt::loadCzDatabase(std::string(WALK_SOURCE_DIR) + "/scenarios/cz_database/cz_database.json");
+  const walk::cog_opt::CzLookup lookup(db.robot("adult"));
+  std::vector<double> cz(static_cast<std::size_t>(lookup.knots()));
+  walk::cog_opt::CzQuery q{0.083, 0.031, 1.87};
+  for (auto _ : state) {
+    lookup.lookup(q, cz);
+    benchmark::DoNotOptimize(cz.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_CzDatabaseLookup)->Unit(benchmark::kNanosecond);
 
 }  // namespace

@@ -2,7 +2,9 @@
 // against central finite differences.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -46,32 +48,63 @@ TEST(LqsiAdjoint, SolvesTheSameProblemAsTheLqsiController) {
   }
 }
 
-TEST(LqsiAdjoint, GradientMatchesFiniteDifferences) {
-  LqsiCase c = lqsiCase(400);
+// Worst relative error of LqsiAdjoint::gradient against central differences (Richardson-extrapolated,
+// so the O(h^2) truncation of a single difference, ~1e-5 here because one sample of c_z moves the
+// second difference a_k by h / T^2, does not mask a defect) at the given samples.
+double lqsiGradientError(const LqsiCase& c, const std::vector<int>& samples, unsigned seed) {
+  const int n = static_cast<int>(c.cz.size()) - 1;
   lqsi::LqsiParams p;
-  LqsiAdjoint a(p, 400);
-  std::mt19937 rng(3);
+  LqsiAdjoint a(p, n);
+  std::mt19937 rng(seed);
   std::normal_distribution<double> N01;
-  std::vector<Eigen::Vector3d> gx(401), gy(401);
+  std::vector<Eigen::Vector3d> gx(static_cast<std::size_t>(n + 1)), gy(gx.size());
   for (auto& v : gx) v = Eigen::Vector3d(N01(rng), N01(rng), N01(rng));
   for (auto& v : gy) v = Eigen::Vector3d(N01(rng), N01(rng), N01(rng));
   auto phi = [&](const std::vector<double>& cz) {
     a.solve(c.rx, c.ry, cz, c.pz);
     double s = 0.0;
-    for (int k = 0; k <= 400; ++k) s += gx[k].dot(a.stateX(k)) + gy[k].dot(a.stateY(k));
+    for (int k = 0; k <= n; ++k) s += gx[k].dot(a.stateX(k)) + gy[k].dot(a.stateY(k));
     return s;
   };
-  phi(c.cz);
-  std::vector<double> g(401, 0.0);
-  a.gradient(gx, gy, g);
-  for (int k : {0, 1, 2, 57, 200, 333, 398, 399, 400}) {
+  auto central = [&](int k, double h) {
     std::vector<double> cp = c.cz, cm = c.cz;
-    const double h = 1e-6;
     cp[k] += h;
     cm[k] -= h;
-    const double fd = (phi(cp) - phi(cm)) / (2 * h);
-    EXPECT_NEAR(g[k], fd, 1e-4 * (std::abs(fd) + 1.0)) << "sample " << k;  // worst seen: 1.6e-5 at sample 1
+    return (phi(cp) - phi(cm)) / (2 * h);
+  };
+  phi(c.cz);
+  std::vector<double> g(static_cast<std::size_t>(n + 1), 0.0);
+  a.gradient(gx, gy, g);
+  double worst = 0.0;
+  for (int k : samples) {
+    const double h = 1e-6;
+    const double fd = (4.0 * central(k, 0.5 * h) - central(k, h)) / 3.0;
+    const double rel = std::abs(g[k] - fd) / (std::abs(fd) + 1.0);
+    worst = std::max(worst, rel);
+    EXPECT_LT(rel, 1e-7) << "sample " << k << " of " << n << ": adjoint " << g[k] << ", finite difference " << fd;
   }
+  return worst;
+}
+
+TEST(LqsiAdjoint, GradientMatchesFiniteDifferences) {
+  const double worst = lqsiGradientError(lqsiCase(400), {0, 1, 2, 57, 200, 333, 398, 399, 400}, 3);
+  std::printf("LQSI adjoint, 2 s: worst relative error %.3g\n", worst);
+}
+
+// A walk-length horizon (9.5 s) that starts at rest: the pendulum's unstable mode must not carry
+// rounding error back to the first samples (the multipliers come from the value function).
+TEST(LqsiAdjoint, GradientMatchesFiniteDifferencesAtTheStartOfALongHorizon) {
+  LqsiCase c;
+  const int n = 1900;
+  for (int k = 0; k <= n; ++k) {
+    const double t = k * 0.005;
+    c.rx.push_back(t < 1.0 ? 0.0 : 0.1 * std::tanh(t - 1.0));
+    c.ry.push_back(t < 1.0 ? 0.0 : 0.05 * std::sin(3.0 * (t - 1.0)));
+    c.cz.push_back(0.68 + 0.01 * std::sin(2.0 * t));
+    c.pz.push_back(0.0);
+  }
+  const double worst = lqsiGradientError(c, {0, 1, 2, 3, 9, 30, 100, 950, 1899, 1900}, 5);
+  std::printf("LQSI adjoint, 9.5 s: worst relative error %.3g\n", worst);
 }
 
 TEST(NewtonEulerAdjoint, VectorJacobianProductsMatchFiniteDifferences) {
@@ -107,9 +140,9 @@ TEST(NewtonEulerAdjoint, VectorJacobianProductsMatchFiniteDifferences) {
   }
 }
 
-// Samples are drawn from t >= 0.5 s: in the first 0.35 s of the standing start the adjoint and the
-// finite difference disagree (60% at 45 ms decaying to 3% at 0.35 s); see docs/COG_HEIGHT_OPT.md.
-TEST(CzPipeline, GradientMatchesFiniteDifferencesOfTheWholeChainAt20SamplesAfterTheStart) {
+// 20 random samples over the whole walk, one in each twentieth (so the standing start is always
+// among them, where the LQSI multipliers used to lose accuracy).
+TEST(CzPipeline, GradientMatchesFiniteDifferencesOfTheWholeChainAt20RandomSamples) {
   const Model& model = test::adultRobot();
   CzPipelineOptions o;
   o.newton_tolerance = 1e-13;
@@ -123,11 +156,12 @@ TEST(CzPipeline, GradientMatchesFiniteDifferencesOfTheWholeChainAt20SamplesAfter
   std::vector<double> g(static_cast<std::size_t>(n));
   pipe.gradient(g);
   std::mt19937 rng(2012);
-  std::uniform_int_distribution<int> pick(100, n - 1);
+  const int stratum = n / 20;
+  std::uniform_int_distribution<int> pick(0, stratum - 1);
   int worst_k = -1;
   double worst = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
-    const int k = pick(rng);
+    const int k = trial * stratum + pick(rng);
     const double h = 2e-6;
     std::vector<double> cp = cz, cm = cz;
     cp[k] += h;
@@ -140,7 +174,7 @@ TEST(CzPipeline, GradientMatchesFiniteDifferencesOfTheWholeChainAt20SamplesAfter
     if (rel > worst) worst = rel, worst_k = k;
     EXPECT_LT(rel, 0.01) << "sample " << k << ": adjoint " << g[k] << ", finite difference " << fd;
   }
-  std::printf("worst relative error %.3g at sample %d\n", worst, worst_k);
+  std::printf("whole chain: worst relative error %.3g at sample %d (t = %.3f s)\n", worst, worst_k, worst_k * pipe.dt());
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
-// Section 5.4 on the adult robot: Table 5-1's walk. The cost converges; the optimised c_z is
-// cheaper than the best constant c_z (Fig. 5-4); joints stay in limits.
+// Section 5.4 on the adult robot: Table 5-1's walk with the section 5.4 weights. The best constant
+// c_z (Fig. 5-4, found by a scan) is an interior optimum with the knees bent; from it the
+// optimiser converges to a c_z that is cheaper and, over the two strides (the dissertation's
+// training window, 2-6 s), higher on average; joints stay inside their limits.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 
 #include "cog_opt_test_helpers.hpp"
@@ -12,39 +15,89 @@
 namespace walk::cog_opt {
 namespace {
 
+struct ConstantScan {
+  double best_cz_m = 0.0, best_cost = std::numeric_limits<double>::infinity();
+  double highest_feasible_cz_m = 0.0;
+};
+
+// Cost of constant c_z over [lo, hi] in steps of `step` (Fig. 5-4, blue curve).
+void scanConstant(CzPipeline& pipe, double lo, double hi, double step, ConstantScan& s, bool print) {
+  std::vector<double> cz(static_cast<std::size_t>(pipe.samples()));
+  for (double c = lo; c <= hi + 1e-9; c += step) {
+    std::fill(cz.begin(), cz.end(), c);
+    const CzEvaluation& e = pipe.evaluate(cz);
+    if (print)
+      std::printf("constant c_z %.3f m: %s cost %.6g (tau %.6g, H %.6g)\n", c, e.ok ? "" : "FAILS", e.cost, e.torque_cost, e.limit_cost);
+    if (!e.ok) continue;
+    s.highest_feasible_cz_m = std::max(s.highest_feasible_cz_m, c);
+    if (e.cost < s.best_cost) s.best_cost = e.cost, s.best_cz_m = c;
+  }
+}
+
+double minKnee(const Model& model, const CzPipeline& pipe) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const Eigen::VectorXd& q : pipe.q())
+    for (int side = 0; side < 2; ++side) m = std::min(m, q(Model::qIndex(model.legs[side].body[static_cast<int>(LegJoint::KneePitch)])));
+  return m;
+}
+
 TEST(Table51, OptimisedHeightIsHigherAndCheaperThanTheBestConstant) {
   const Model& model = test::adultRobot();
   CzPipeline pipe(model, test::table51Plan());
   const auto n = static_cast<std::size_t>(pipe.samples());
-  // Fig. 5-4: cost of constant c_z.
-  double best_cost = std::numeric_limits<double>::infinity(), best_cz = 0.0;
-  std::vector<double> cz(n);
-  for (double c = 0.60; c <= 0.761; c += 0.005) {
-    std::fill(cz.begin(), cz.end(), c);
+  // Fig. 5-4: coarse scan, then 1 mm steps around the best.
+  ConstantScan coarse;
+  scanConstant(pipe, 0.62, 0.77, 0.01, coarse, true);
+  ASSERT_TRUE(std::isfinite(coarse.best_cost));
+  ConstantScan fine;
+  scanConstant(pipe, coarse.best_cz_m - 0.009, coarse.best_cz_m + 0.009, 0.001, fine, false);
+  const double best_cz = fine.best_cz_m, best_cost = fine.best_cost;
+  // An interior optimum: both neighbours (1 mm) are feasible and dearer, and the knees stay bent.
+  std::vector<double> cz(n, best_cz);
+  ASSERT_TRUE(pipe.evaluate(cz).ok);
+  const double knee_at_best = minKnee(model, pipe);
+  for (double d : {-0.001, 0.001}) {
+    std::fill(cz.begin(), cz.end(), best_cz + d);
     const CzEvaluation& e = pipe.evaluate(cz);
-    std::printf("constant c_z %.3f m: %s cost %.6g (tau %.6g, H %.6g)\n", c, e.ok ? "" : "FAILS", e.cost, e.torque_cost, e.limit_cost);
-    if (e.ok && e.cost < best_cost) best_cost = e.cost, best_cz = c;
+    ASSERT_TRUE(e.ok) << "neighbour " << best_cz + d << " m of the best constant fails: " << e.message;
+    EXPECT_GT(e.cost, best_cost) << best_cz + d;
   }
-  ASSERT_TRUE(std::isfinite(best_cost));
+  EXPECT_GT(knee_at_best, 0.15) << "the best constant c_z straightens a knee to " << knee_at_best << " rad";
+
   const CzOptimizationResult r = optimizeCz(pipe, best_cz);
-  for (std::size_t i = 0; i < r.cost_per_iteration.size(); ++i) std::printf("iteration %zu cost %.8g\n", i, r.cost_per_iteration[i]);
+  for (std::size_t i = 0; i < r.cost_per_iteration.size(); ++i)
+    std::printf("iteration %zu cost %.8g (tau %.8g, H %.8g)\n", i, r.cost_per_iteration[i], r.torque_cost_per_iteration[i],
+                r.limit_cost_per_iteration[i]);
   EXPECT_TRUE(r.converged) << r.message;
-  const double last = r.cost_per_iteration.back();
   for (std::size_t i = 1; i < r.cost_per_iteration.size(); ++i) EXPECT_LE(r.cost_per_iteration[i], r.cost_per_iteration[i - 1]);
-  const double mean = std::accumulate(r.cz_m.begin(), r.cz_m.end(), 0.0) / static_cast<double>(n);
-  std::printf("best constant %.3f m cost %.6g; optimised mean %.4f m cost %.6g after %zu iterations, %d evaluations\n", best_cz,
-              best_cost, mean, last, r.cost_per_iteration.size() - 1, r.evaluations);
+  const double last = r.cost_per_iteration.back();
+  // Means over the whole walk and over the two strides (first lift-off to the final DSP).
+  const auto& iv = pipe.gait().schedule.intervals();
+  const double t0 = iv[1].t0_s, t1 = iv.back().t0_s;
+  double sum_walk = 0.0;
+  int count_walk = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * pipe.dt();
+    if (t >= t0 - 1e-9 && t <= t1 + 1e-9) sum_walk += r.cz_m[k], ++count_walk;
+  }
+  const double mean_strides = sum_walk / count_walk;
+  const double mean_all = std::accumulate(r.cz_m.begin(), r.cz_m.end(), 0.0) / static_cast<double>(n);
+  std::printf("best constant %.3f m (highest feasible %.3f m, min knee %.3f rad) cost %.6g\n", best_cz, fine.highest_feasible_cz_m,
+              knee_at_best, best_cost);
+  std::printf("optimised: cost %.6g (%.2f%% cheaper) after %zu iterations, %d evaluations; mean c_z %.4f m over %.1f-%.1f s, "
+              "%.4f m over the whole walk\n",
+              last, 100.0 * (best_cost - last) / best_cost, r.cost_per_iteration.size() - 1, r.evaluations, mean_strides, t0, t1, mean_all);
   EXPECT_LT(last, best_cost);
-  // Fig. 5-4's second claim (mean above the best constant) is not met here: the optimum sits on
-  // the IK-feasibility boundary near the straight knee (see docs/COG_HEIGHT_OPT.md).
-  // Joints inside their limits at every sample (the pipeline's final evaluate is the optimum).
+  EXPECT_GT(mean_strides, best_cz);
+  // Joints strictly inside their limits at every sample (the pipeline's final evaluate is the optimum).
   const CzEvaluation& e = pipe.evaluate(r.cz_m);
   ASSERT_TRUE(e.ok) << e.message;
   for (const Eigen::VectorXd& q : pipe.q())
     for (int i = 0; i < model.nq(); ++i) {
       const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-      EXPECT_TRUE(q(i) >= lim.q_min_rad && q(i) <= lim.q_max_rad) << model.bodies[Model::bodyOfQ(i)].joint_name;
+      EXPECT_TRUE(q(i) > lim.q_min_rad && q(i) < lim.q_max_rad) << model.bodies[Model::bodyOfQ(i)].joint_name;
     }
+  std::printf("optimised min knee %.3f rad\n", minKnee(model, pipe));
 }
 
 }  // namespace

@@ -86,8 +86,8 @@ void LqsiAdjoint::solve(std::span<const double> rx, std::span<const double> ry, 
   }
   xs_[0] = Eigen::Vector3d(rx[0], 0.0, rx[0]);
   ys_[0] = Eigen::Vector3d(ry[0], 0.0, ry[0]);
-  linearPass(std::span<const Eigen::Vector3d>(qx_.data(), len), xs_, ux_);
-  linearPass(std::span<const Eigen::Vector3d>(qy_.data(), len), ys_, uy_);
+  linearPass(std::span<const Eigen::Vector3d>(qx_.data(), len), xs_, ux_, lx_);
+  linearPass(std::span<const Eigen::Vector3d>(qy_.data(), len), ys_, uy_, ly_);
 }
 
 void LqsiAdjoint::backwardGains() {
@@ -113,7 +113,8 @@ void LqsiAdjoint::backwardGains() {
   }
 }
 
-void LqsiAdjoint::linearPass(std::span<const Eigen::Vector3d> q, std::vector<Eigen::Vector3d>& x, std::vector<double>& u) {
+void LqsiAdjoint::linearPass(std::span<const Eigen::Vector3d> q, std::vector<Eigen::Vector3d>& x, std::vector<double>& u,
+                             std::vector<Eigen::Vector3d>& lambda) {
   const int n = n_;
   // Value function V_k = 1/2 x^T S_k x + s_k^T x: s_k = q_k + A^T s_{k+1} - K^T (B^T s_{k+1}).
   sv_[n] = q[n];
@@ -125,22 +126,18 @@ void LqsiAdjoint::linearPass(std::span<const Eigen::Vector3d> q, std::vector<Eig
     u[k] = -K_[k].dot(x[k]) - B_[k].dot(sv_[k + 1]) / G_[k];  // (4-25)
     x[k + 1] = A_[k] * x[k] + B_[k] * u[k];
   }
-}
-
-void LqsiAdjoint::multipliers(const std::vector<Eigen::Vector3d>& x, std::span<const Eigen::Vector3d> q,
-                              std::vector<Eigen::Vector3d>& lambda) const {
-  // Stationarity of J + sum lambda_{k+1}^T (A_k x_k + B_k u_k - x_{k+1}) in x_k, the cost written
-  // on the state increments x_{k+1} - x_k (4-23).
-  const int n = n_;
+  // Multipliers of the constraints x_{k+1} = A_k x_k + B_k u_k, the cost written on the state
+  // increments (4-23). Stationarity in x_k gives the backward recursion
+  //   lambda_k = Qx (2 x_k - x_{k-1} - x_{k+1}) + C^T Q p_k + q_k + A_k^T lambda_{k+1},
+  // but A_k^T carries the pendulum's unstable mode backwards: the rounding error of lambda_n
+  // grows through the whole walk, and the derivative was wrong near the start (41% at 15 ms).
+  // The same multipliers from the value function, where the closed loop A - B K contracts:
+  //   lambda_k = grad V_k(x_k) + Qx (x_k - x_{k-1}) = S_k x_k + s_k + Qx (x_k - x_{k-1})
+  // (with the cost on x_k, u_k the multiplier is grad V_k; the increment form moves the term
+  // Qx (x_k - x_{k-1}) of stage k-1 onto x_k). At k = n it is the stationarity condition itself.
   const Eigen::Matrix3d& Qx = params_.Qx;
-  const double Q = params_.Q;
-  lambda[n] = Qx * (x[n] - x[n - 1]) + S_inf_ * x[n] + q[n];
-  for (int k = n - 1; k >= 1; --k) {
-    Eigen::Vector3d l = Qx * (2.0 * x[k] - x[k - 1] - x[k + 1]) + q[k] + A_[k].transpose() * lambda[k + 1];
-    l(2) += Q * x[k](2);
-    lambda[k] = l;
-  }
-  lambda[0].setZero();
+  for (int k = 1; k <= n; ++k) lambda[k] = S_[k] * x[k] + sv_[k] + Qx * (x[k] - x[k - 1]);
+  lambda[0].setZero();  // x_0 is fixed; lambda_0 enters no derivative
 }
 
 void LqsiAdjoint::gradient(std::span<const Eigen::Vector3d> gx, std::span<const Eigen::Vector3d> gy, std::span<double> out) {
@@ -148,17 +145,13 @@ void LqsiAdjoint::gradient(std::span<const Eigen::Vector3d> gx, std::span<const 
   const std::size_t len = static_cast<std::size_t>(n) + 1;
   if (gx.size() != len || gy.size() != len || out.size() != len)
     throw std::invalid_argument("LqsiAdjoint::gradient: expected " + std::to_string(len) + " entries per span");
-  multipliers(xs_, std::span<const Eigen::Vector3d>(qx_.data(), len), lx_);
-  multipliers(ys_, std::span<const Eigen::Vector3d>(qy_.data(), len), ly_);
   // Adjoint LQ problems: linear state cost -dPhi/dx, x_0 held.
   for (std::size_t k = 0; k < len; ++k) q_work_[k] = -gx[k];
   dx_[0].setZero();
-  linearPass(std::span<const Eigen::Vector3d>(q_work_.data(), len), dx_, dux_);
-  multipliers(dx_, std::span<const Eigen::Vector3d>(q_work_.data(), len), dlx_);
+  linearPass(std::span<const Eigen::Vector3d>(q_work_.data(), len), dx_, dux_, dlx_);
   for (std::size_t k = 0; k < len; ++k) q_work_[k] = -gy[k];
   dy_[0].setZero();
-  linearPass(std::span<const Eigen::Vector3d>(q_work_.data(), len), dy_, duy_);
-  multipliers(dy_, std::span<const Eigen::Vector3d>(q_work_.data(), len), dly_);
+  linearPass(std::span<const Eigen::Vector3d>(q_work_.data(), len), dy_, duy_, dly_);
 
   const double T = params_.dt_s, g = params_.gravity_mps2;
   const double inv_T2 = 1.0 / (T * T);

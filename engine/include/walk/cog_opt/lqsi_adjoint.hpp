@@ -13,7 +13,8 @@
 //   dPhi/dA_k = -(lambda_{k+1} dx_k^T + dlambda_{k+1} x_k^T),
 //   dPhi/dB_k = -(lambda_{k+1} du_k + dlambda_{k+1} u_k),     dPhi/dS_inf = -dx_n x_n^T,
 // where (dx, du, dlambda) solves the same LQ problem with the linear state cost -dPhi/dx_k and
-// x_0 fixed (one more Riccati-gain pass), and lambda, dlambda follow from stationarity in x_k.
+// x_0 fixed (one more Riccati-gain pass), and lambda, dlambda are the value-function gradients
+// (S_k x_k + s_k, shifted to the increment form), not the unstable backward stationarity recursion.
 // The chain to c_z goes through dA/dw^2, dB/dw^2 (analytic series), w_k^2 and the
 // second-difference stencil; dS_inf/dw^2 is a central difference of the stationary Riccati
 // solution (one scalar, two DARE solves).
@@ -52,11 +53,10 @@ class LqsiAdjoint {
 
  private:
   void backwardGains();
-  // Value-function linear terms and forward pass for one axis and linear costs q (n+1 entries).
-  void linearPass(std::span<const Eigen::Vector3d> q, std::vector<Eigen::Vector3d>& x, std::vector<double>& u);
-  // Multipliers of the difference-cost form from stationarity in x_k.
-  void multipliers(const std::vector<Eigen::Vector3d>& x, std::span<const Eigen::Vector3d> q,
-                   std::vector<Eigen::Vector3d>& lambda) const;
+  // Value-function linear terms, forward pass and constraint multipliers for one axis and linear
+  // state costs q (n+1 entries); x[0] is the given initial state.
+  void linearPass(std::span<const Eigen::Vector3d> q, std::vector<Eigen::Vector3d>& x, std::vector<double>& u,
+                  std::vector<Eigen::Vector3d>& lambda);
 
   lqsi::LqsiParams params_;
   int max_n_;
