@@ -5,6 +5,7 @@
 
 #include "robots.hpp"
 #include "ik_test_setup.hpp"
+#include "walk/ik/joint_limit_weights.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/momentum.hpp"
 
@@ -161,6 +162,20 @@ TEST(WholeBodyIk, BadInputIsRejectedWithWhatIsWrong) {
   IkOptions bad;
   bad.position_tolerance_m = 0.0;
   EXPECT_THROW(WholeBodyIk(model, tasks, bad), std::invalid_argument);
+  IkOptions bad_weights;
+  bad_weights.posture_weights = Eigen::VectorXd::Ones(3);
+  try {
+    WholeBodyIk w(model, tasks, bad_weights);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("posture_weights has 3 entries"), std::string::npos) << e.what();
+  }
+  bad_weights.posture_weights = Eigen::VectorXd::Ones(model.nq());
+  bad_weights.posture_weights(2) = -1.0;
+  EXPECT_THROW(WholeBodyIk(model, tasks, bad_weights), std::invalid_argument);
+  IkOptions bad_blend;
+  bad_blend.wln_direction_blend = -0.1;
+  EXPECT_THROW(WholeBodyIk(model, tasks, bad_blend), std::invalid_argument);
   IkOptions conventional;
   conventional.form = JacobianForm::Conventional;
   try {
@@ -356,6 +371,34 @@ TEST(WholeBodyIk, NotConvergedMessageNamesTheStanceAndTheJointsAtALimit) {
   ASSERT_EQ(r.status, IkStatus::NotConverged);
   EXPECT_NE(r.message.find("; stance left"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("; joints at a limit: waist_pitch = "), std::string::npos) << r.message;
+}
+
+// The blended direction rule: the hard rule far from the turning point, half the weight at it,
+// and no jump of the weight in between.
+TEST(JointLimitWeights, BlendedDirectionRuleIsContinuousThroughTheTurningPoint) {
+  Eigen::VectorXd abs_dH(1), prev(1), w(1), w_hard(1);
+  prev(0) = 10.0;
+  abs_dH(0) = 11.0;  // toward the limit by 10 %: beyond the 5 % blend, the full weight
+  blendedChanDubeyWeights(abs_dH, prev, 0.05, w);
+  chanDubeyWeights(abs_dH, prev, w_hard);
+  EXPECT_DOUBLE_EQ(w(0), w_hard(0));
+  abs_dH(0) = 9.0;  // away from it
+  blendedChanDubeyWeights(abs_dH, prev, 0.05, w);
+  EXPECT_DOUBLE_EQ(w(0), 1.0);
+  abs_dH(0) = 10.0;  // the turning point
+  blendedChanDubeyWeights(abs_dH, prev, 0.05, w);
+  EXPECT_DOUBLE_EQ(w(0), 6.0);
+  double last = 1.0;
+  for (double a = 9.4; a <= 10.6; a += 0.01) {
+    abs_dH(0) = a;
+    blendedChanDubeyWeights(abs_dH, prev, 0.05, w);
+    EXPECT_GE(w(0), last - 1e-12) << a;
+    EXPECT_LT(w(0) - last, 0.5) << a;
+    last = w(0);
+  }
+  blendedChanDubeyWeights(abs_dH, prev, 0.0, w);  // blend 0: the hard rule
+  chanDubeyWeights(abs_dH, prev, w_hard);
+  EXPECT_EQ(w(0), w_hard(0));
 }
 
 }  // namespace

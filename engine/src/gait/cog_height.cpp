@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "walk/gait/heel_lift.hpp"
 #include "walk/gait/leg_reach.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
 
@@ -89,7 +90,9 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
       const Side st = s.stance, sw = otherSide(st);
       const Pose& S = feet[static_cast<std::size_t>(index(st))];
       const Pose A_flat = feet[static_cast<std::size_t>(index(sw))];
-      const double phi0 = heel_lift ? liftOffHeelPitch(*heel_lift, L, A_flat, S) : 0.0;
+      const double phi0 = !heel_lift ? 0.0
+                          : j > 0    ? dspHeelLift(*heel_lift, L, A_flat, S, zmp, iv[j - 1]).lift_off_pitch_rad
+                                     : liftOffHeelPitch(*heel_lift, L, A_flat, S);
       const Pose A = heelLiftPose(A_flat, phi0, L.foot_max_S.x());
       const Pose& B = footholds[i + 1][static_cast<std::size_t>(index(sw))];
       auto meanYaw = [](const Pose& a, const Pose& b) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <numbers>
 
+#include "walk/gait/heel_lift.hpp"
 #include "walk/gait/leg_reach.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
@@ -30,6 +31,8 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
   const double toe_x = limits_.foot_max_S.x();
   std::vector<SwingTrajectory> swings;
   swings.reserve(plan.steps.size());
+  // Per step: where in the DSP before it (fraction u0 of that DSP) the trailing heel starts to rise.
+  std::vector<double> lift_u0(plan.steps.size(), 1.0 - hl.dsp_fraction);
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
     const Side side = plan.steps[i].side;
     const Pose& X0 = out.footholds[i][static_cast<std::size_t>(index(side))];
@@ -42,9 +45,16 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
                            : swingTopHeight(plan.terrain, limits_, side, X0, X1, h, options_.swing);
     ToeOff toe;
     toe.toe_x_m = toe_x;
+    const int ssp_index = out.schedule.sspOfStep(static_cast<int>(i));
+    const DspHeelLift lift = ssp_index > 0 ? dspHeelLift(hl, limits_, X0, X_stance, zmp,
+                                                         out.schedule.intervals()[static_cast<std::size_t>(ssp_index - 1)])
+                                           : DspHeelLift{liftOffHeelPitch(hl, limits_, X0, X_stance), 1.0 - hl.dsp_fraction};
     if (liftOffHeelPitch(hl, limits_, X0, X_stance) > 0.0) {
-      toe.start_pitch_rad = hl.lift_off_pitch_rad;
-      toe.pitch_rad = hl.peak_pitch_rad;
+      toe.start_pitch_rad = lift.lift_off_pitch_rad;  // 0: lifts off flat, the heel rises in the swing
+      lift_u0[i] = lift.start_fraction;
+      toe.pitch_rad = hl.after_zmp_passes_toe && lift.lift_off_pitch_rad <= 0.0 && !hl.swing_lift_after_flat_lift_off
+                          ? 0.0
+                          : hl.peak_pitch_rad;
       toe.peak_fraction = hl.peak_fraction;
       toe.end_fraction = hl.end_fraction;
     }
@@ -118,10 +128,11 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
       const SwingTrajectory& next = swings[static_cast<std::size_t>(st.step + 1)];
       const double phi0 = next.toeOff().start_pitch_rad;
       const SupportInterval& iv = out.schedule.intervals()[static_cast<std::size_t>(st.interval)];
-      const double u0 = 1.0 - hl.dsp_fraction, u = (t - iv.t0_s) / iv.duration();
+      const double u0 = lift_u0[static_cast<std::size_t>(st.step + 1)], u = (t - iv.t0_s) / iv.duration();
       if (phi0 > 0.0 && u > u0) {
-        const double s = lqsi::smoothStep9((u - u0) / hl.dsp_fraction);
-        const double ds = lqsi::smoothStep9Derivative((u - u0) / hl.dsp_fraction) / (hl.dsp_fraction * iv.duration());
+        const double span = 1.0 - u0;
+        const double s = lqsi::smoothStep9((u - u0) / span);
+        const double ds = lqsi::smoothStep9Derivative((u - u0) / span) / (span * iv.duration());
         const Side trail = otherSide(st.stance);
         const std::size_t ti = static_cast<std::size_t>(index(trail));
         const Pose X_flat = base[ti];

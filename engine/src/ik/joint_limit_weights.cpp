@@ -1,5 +1,6 @@
 #include "walk/ik/joint_limit_weights.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,6 +36,23 @@ void jointLimitGradientAbs(const Model& model, const Eigen::Ref<const Eigen::Vec
 void chanDubeyWeights(const Eigen::Ref<const Eigen::VectorXd>& abs_dH, const Eigen::Ref<const Eigen::VectorXd>& abs_dH_prev,
                       Eigen::Ref<Eigen::VectorXd> w) {
   for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = abs_dH(i) > abs_dH_prev(i) ? 1.0 + abs_dH(i) : 1.0;
+}
+
+void blendedChanDubeyWeights(const Eigen::Ref<const Eigen::VectorXd>& abs_dH, const Eigen::Ref<const Eigen::VectorXd>& abs_dH_prev,
+                             double blend, Eigen::Ref<Eigen::VectorXd> w) {
+  if (!(blend > 0.0)) {
+    chanDubeyWeights(abs_dH, abs_dH_prev, w);
+    return;
+  }
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    if (abs_dH(i) <= 0.0) {
+      w(i) = 1.0;
+      continue;
+    }
+    const double r = (abs_dH(i) - abs_dH_prev(i)) / (blend * abs_dH(i));
+    const double x = std::clamp(0.5 * (r + 1.0), 0.0, 1.0);
+    w(i) = 1.0 + abs_dH(i) * x * x * (3.0 - 2.0 * x);
+  }
 }
 
 }  // namespace walk::ik

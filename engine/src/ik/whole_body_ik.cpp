@@ -38,6 +38,7 @@ void checkOptions(const IkOptions& o) {
   if (!(o.max_joint_weight >= 1.0)) bad("max_joint_weight", o.max_joint_weight);
   if (!(o.limit_margin_rad >= 0.0)) bad("limit_margin_rad", o.limit_margin_rad);
   if (!(o.posture_gain >= 0.0 && o.posture_gain <= 1.0)) bad("posture_gain", o.posture_gain);
+  if (!(o.wln_direction_blend >= 0.0)) bad("wln_direction_blend", o.wln_direction_blend);
 }
 
 bool usesJointWeights(IkMethod m) { return m == IkMethod::Wln || m == IkMethod::Rwln; }
@@ -93,6 +94,13 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
 
 void WholeBodyIk::setOptions(const IkOptions& options) {
   checkOptions(options);
+  if (options.posture_weights.size() != 0 && options.posture_weights.size() != nq_)
+    throw std::invalid_argument("IkOptions::posture_weights has " + std::to_string(options.posture_weights.size()) +
+                                " entries, the model has " + std::to_string(nq_) + " joints");
+  for (Eigen::Index i = 0; i < options.posture_weights.size(); ++i)
+    if (!(options.posture_weights(i) >= 0.0))
+      throw std::invalid_argument("IkOptions::posture_weights(" + std::to_string(i) + ") = " +
+                                  std::to_string(options.posture_weights(i)) + " (must be >= 0)");
   if (options.form == JacobianForm::Conventional)
     for (size_t t = 0; t < tasks_.tasks.size(); ++t)
       if (isMomentumTask(tasks_.tasks[t].kind))
@@ -194,6 +202,7 @@ void WholeBodyIk::solveStep(const Eigen::Ref<const Eigen::VectorXd>& q) {
     // Null-space objective: u = k W^-1/2 (q_ref - q), dq_N = W^-1/2 (u - J~^T A^-1 J~ u).
     const Eigen::VectorXd& q_ref = q_posture_ ? *q_posture_ : q_mid_;
     u_null_ = options_.posture_gain * sqrt_winv_.cwiseProduct(q_ref - q);
+    if (options_.posture_weights.size() == nq_) u_null_.array() *= options_.posture_weights.array();
     y_null_.noalias() = Jw_ * u_null_;
     for (int r = 0; r < m_; ++r)
       if (!row_active_[r]) y_null_(r) = 0.0;
@@ -280,7 +289,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
     // Joint weights (2-13..2-16).
     if (weighted) {
       jointLimitGradientAbs(model, q, options_.max_joint_weight, abs_dH_);
-      if (options_.wln_direction_rule) chanDubeyWeights(abs_dH_, abs_dH_prev_, w_);
+      if (options_.wln_direction_rule) blendedChanDubeyWeights(abs_dH_, abs_dH_prev_, options_.wln_direction_blend, w_);
       else w_ = abs_dH_.array() + 1.0;
       abs_dH_prev_ = abs_dH_;
       sqrt_winv_ = w_.cwiseInverse().cwiseSqrt();

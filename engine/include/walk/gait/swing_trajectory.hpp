@@ -84,6 +84,18 @@ struct HeelLiftOptions {
   double dsp_fraction = 0.6;
   double peak_fraction = 0.25;   // ToeOff::peak_fraction
   double end_fraction = 0.6;     // ToeOff::end_fraction
+  // Tie the DSP lift to the ZMP reference (gait_generator.cpp): the heel starts to rise only once
+  // the reference ZMP is toe_line_margin_m ahead of the trailing foot's toe line (a heel-lifted
+  // foot supports on that line only) and rises over the rest of the DSP; where that rest is
+  // shorter than min_dsp_lift_s (a fast lift's accelerations move the true ZMP far) the foot
+  // lifts off flat and raises its heel early in the swing only (ToeOff from 0 to peak_pitch_rad).
+  // Off: the fixed last dsp_fraction of the DSP.
+  bool after_zmp_passes_toe = false;
+  double toe_line_margin_m = 0.01;
+  double min_dsp_lift_s = 0.15;
+  // With after_zmp_passes_toe, whether a foot that lifts off flat (the DSP too short after the
+  // crossing) still raises its heel in the swing (ToeOff 0 -> peak_pitch_rad), or keeps it flat.
+  bool swing_lift_after_flat_lift_off = true;
 };
 
 // Heel-up pitch at lift-off of a foot lifting from X_lift while the stance foot is at X_stance

@@ -48,6 +48,9 @@ struct IkOptions {
   // false weights every joint 1 + |dH/dq| always. The switch makes the weights, and so a
   // warm-started joint trajectory, jump between samples near a limit; the walk planner uses false.
   bool wln_direction_rule = true;
+  // With the direction rule: > 0 blends it over this relative change of |dH/dq| per iterate
+  // (blendedChanDubeyWeights) so the weights change continuously; 0 is the hard switch.
+  double wln_direction_blend = 0.0;
   // WLN: |dH/dq| is capped here, so a joint at a limit has a large but finite weight.
   double max_joint_weight = 1e8;
   // Interior guard: every iterate keeps this distance from both limits (the joint is frozen for
@@ -61,6 +64,9 @@ struct IkOptions {
   // else the middle of each joint's range (joint-limit avoidance). k = posture_gain in [0, 1]:
   // the share of the posture error removed per iteration; 0 switches it off.
   double posture_gain = 0.0;
+  // Per-joint weight of that objective (size nq, each >= 0; empty: every joint 1): e.g. only the
+  // waist pulled back towards q_ref, the other joints left free.
+  Eigen::VectorXd posture_weights;
 };
 
 // Target of one task, the field used depends on the task kind (walk::TaskKind):

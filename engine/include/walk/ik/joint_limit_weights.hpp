@@ -28,4 +28,12 @@ void jointLimitGradientAbs(const Model& model, const Eigen::Ref<const Eigen::Vec
 void chanDubeyWeights(const Eigen::Ref<const Eigen::VectorXd>& abs_dH, const Eigen::Ref<const Eigen::VectorXd>& abs_dH_prev,
                       Eigen::Ref<Eigen::VectorXd> w);
 
+// The direction rule blended over a relative change: with r_i = (abs_dH_i - abs_dH_prev_i) /
+// (blend abs_dH_i), w_i = 1 + |dH_i| b(r_i), b rising smoothly (cubic) from 0 at r <= -1 (moving
+// away from the limit) to 1 at r >= 1 (toward it), 1/2 at the turning point. The weights then
+// change continuously along a smooth joint trajectory instead of jumping by |dH_i| where a joint
+// turns back from a limit. blend <= 0: chanDubeyWeights. No allocation.
+void blendedChanDubeyWeights(const Eigen::Ref<const Eigen::VectorXd>& abs_dH, const Eigen::Ref<const Eigen::VectorXd>& abs_dH_prev,
+                             double blend, Eigen::Ref<Eigen::VectorXd> w);
+
 }  // namespace walk::ik
