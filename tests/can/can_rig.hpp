@@ -30,7 +30,9 @@ inline CanConfig smallConfig() {
 
 class Rig {
  public:
-  explicit Rig(const CanConfig& config, EmulatorOptions options = {}) : config_(config), emulator_(config, options) {
+  // With `plant`, the nodes drive it (hardware in the loop, bullet_joint_plant.hpp).
+  explicit Rig(const CanConfig& config, EmulatorOptions options = {}, ExternalPlant* plant = nullptr) : config_(config), emulator_(config, options) {
+    if (plant) emulator_.attachPlant(*plant);
     for (const BusConfig& b : config.buses) {
       addresses_.push_back(BusHub::uniqueAddress(b.name));
       hubs_.push_back(std::make_unique<BusHub>(addresses_.back(), b.bitrate_bps));

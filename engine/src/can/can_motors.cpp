@@ -1,6 +1,8 @@
 // The `can` motor backend (can_motors.hpp).
 #include "walk/can/can_motors.hpp"
 
+#include <array>
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -134,10 +136,12 @@ void CanMotors::read(hw::JointState& s) {
   if (s.size() != n_ || s.q_dot.size() != n_ || s.tau.size() != n_ || static_cast<int>(s.fault.size()) != n_)
     throw std::invalid_argument("CanMotors::read: state for " + std::to_string(s.size()) + " joints, backend has " + std::to_string(n_));
   const double t = time_s();
-  for (auto& m : masters_) {
-    m->receive(t);
-    m->supervise(t);
-  }
+  std::array<CanopenMaster*, 16> ms{};
+  const int nb = std::min<int>(static_cast<int>(masters_.size()), 16);
+  for (int b = 0; b < nb; ++b) ms[static_cast<std::size_t>(b)] = masters_[static_cast<std::size_t>(b)].get();
+  CanopenMaster::receiveAll(ms.data(), nb, t);  // one poll() over all buses
+  for (std::size_t b = static_cast<std::size_t>(nb); b < masters_.size(); ++b) masters_[b]->receive(t);
+  for (auto& m : masters_) m->supervise(t);
   s.t_s = t;
   for (int j = 0; j < n_; ++j) {
     const JointRef r = joints_[static_cast<std::size_t>(j)];

@@ -1,6 +1,8 @@
 // The CANopen master of one bus (canopen_master.hpp).
 #include "walk/can/canopen_master.hpp"
 
+#include <poll.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -279,26 +281,23 @@ void CanopenMaster::handle(const CanFrame& f, double now_s) {
   }
 }
 
-void CanopenMaster::receive(double now_s) {
-  const double start = wallNow_s();
-  const int rx_before = static_cast<int>(stats_.rx_frames);
-  double rest_deadline = -1.0;
-  for (;;) {
-    for (int n; (n = transport_->receiveBatch(rx_, rx_t_, kRxBatch)) > 0;)
-      for (int i = 0; i < n; ++i) handle(rx_[i], now_s);
-    if (!options_.lockstep || !waitingForNodes()) break;
-    const double now = wallNow_s();
-    const bool answered = static_cast<int>(stats_.rx_frames) > rx_before;
-    if (answered && rest_deadline < 0) rest_deadline = now + options_.lockstep_rest_timeout_s;
-    const double deadline = answered ? rest_deadline : start + options_.lockstep_timeout_s;
-    if (now >= deadline) {
-      ++stats_.lockstep_timeouts;
-      for (MasterNode& n : nodes_)
-        if (!n.fresh && (n.phase == NodePhase::Starting || n.phase == NodePhase::Enabling || n.phase == NodePhase::Ready)) n.stale = true;  // not waited for until it speaks again
-      break;
-    }
-    transport_->waitReadable(deadline - now);
+int CanopenMaster::drain(double now_s) {
+  int total = 0;
+  for (int n; (n = transport_->receiveBatch(rx_, rx_t_, kRxBatch)) > 0;) {
+    for (int i = 0; i < n; ++i) handle(rx_[i], now_s);
+    total += n;
+    if (n < kRxBatch) break;  // the socket was empty: no second (empty) recvmmsg
   }
+  return total;
+}
+
+void CanopenMaster::markStale() {
+  ++stats_.lockstep_timeouts;
+  for (MasterNode& n : nodes_)
+    if (!n.fresh && (n.phase == NodePhase::Starting || n.phase == NodePhase::Enabling || n.phase == NodePhase::Ready)) n.stale = true;  // not waited for until it speaks again
+}
+
+void CanopenMaster::continueSdo(double now_s) {
   // SDO responses may have freed a node for its next request.
   bool more = false;
   for (MasterNode& n : nodes_) {
@@ -308,6 +307,65 @@ void CanopenMaster::receive(double now_s) {
     }
   }
   if (more) flush();
+}
+
+void CanopenMaster::receive(double now_s) {
+  CanopenMaster* self = this;
+  receiveAll(&self, 1, now_s);
+}
+
+void CanopenMaster::receiveAll(CanopenMaster* const* masters, int n_masters, double now_s) {
+  constexpr int kMaxBuses = 16;
+  if (n_masters > kMaxBuses) {  // more buses than one poll set: one after the other
+    for (int k = 0; k < n_masters; k += kMaxBuses) receiveAll(masters + k, std::min(kMaxBuses, n_masters - k), now_s);
+    return;
+  }
+  const double start = wallNow_s();
+  std::array<std::uint64_t, kMaxBuses> rx_before{};
+  std::array<double, kMaxBuses> rest_deadline{};
+  std::array<bool, kMaxBuses> waiting{};
+  std::array<pollfd, kMaxBuses> fds{};
+  std::array<int, kMaxBuses> which{};
+  for (int k = 0; k < n_masters; ++k) {
+    rx_before[static_cast<std::size_t>(k)] = masters[k]->stats_.rx_frames;
+    rest_deadline[static_cast<std::size_t>(k)] = -1.0;
+    // A bus that waits for its nodes is read when poll() says so (right after the SYNC nothing
+    // is there yet: no empty recvmmsg); the others are drained once.
+    waiting[static_cast<std::size_t>(k)] = masters[k]->options_.lockstep && masters[k]->waitingForNodes();
+    if (!waiting[static_cast<std::size_t>(k)]) masters[k]->drain(now_s);
+  }
+  for (;;) {
+    const double now = wallNow_s();
+    int n_fds = 0;
+    double next_deadline = 1e300;
+    for (int k = 0; k < n_masters; ++k) {
+      const auto K = static_cast<std::size_t>(k);
+      if (!waiting[K]) continue;
+      CanopenMaster& m = *masters[k];
+      const bool answered = m.stats_.rx_frames > rx_before[K];
+      if (answered && rest_deadline[K] < 0) rest_deadline[K] = now + m.options_.lockstep_rest_timeout_s;
+      const double deadline = answered ? rest_deadline[K] : start + m.options_.lockstep_timeout_s;
+      if (now >= deadline) {
+        m.markStale();
+        waiting[K] = false;
+        continue;
+      }
+      next_deadline = std::min(next_deadline, deadline);
+      fds[static_cast<std::size_t>(n_fds)] = {m.transport_->fd(), POLLIN, 0};
+      which[static_cast<std::size_t>(n_fds)] = k;
+      ++n_fds;
+    }
+    if (n_fds == 0) break;
+    const int ms = static_cast<int>(std::ceil(std::max(0.0, next_deadline - now) * 1e3));
+    if (poll(fds.data(), static_cast<nfds_t>(n_fds), ms) <= 0) continue;  // deadlines are checked above
+    for (int i = 0; i < n_fds; ++i) {
+      if (!(fds[static_cast<std::size_t>(i)].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      CanopenMaster& m = *masters[which[static_cast<std::size_t>(i)]];
+      m.drain(now_s);
+      waiting[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])] = m.waitingForNodes();
+    }
+  }
+  for (int k = 0; k < n_masters; ++k) masters[k]->continueSdo(now_s);
 }
 
 void CanopenMaster::supervise(double now_s) {

@@ -49,11 +49,28 @@ MotorNode::MotorNode(const JointCanConfig& joint, const CanConfig& robot, bool l
 double MotorNode::measuredPosition() const { return encoderCounts() / counts_per_rad_; }
 
 std::int32_t MotorNode::encoderCounts() const {
-  return static_cast<std::int32_t>(std::floor((motor_.q() + encoder_offset_rad_) * counts_per_rad_));
+  return static_cast<std::int32_t>(std::floor((plantQ() + encoder_offset_rad_) * counts_per_rad_));
+}
+
+void MotorNode::setExternalPlant(JointPlant* plant) {
+  external_ = plant;
+  sync_pending_ = false;
+  q_ref_ = q_from_ = q_to_ = measuredPosition();
+  q_meas_prev_ = q_ref_;
+  q_dot_filtered_ = 0.0;
+  integral_ = 0.0;
+}
+
+void MotorNode::drivePlant(double voltage_V, double dt_s) {
+  if (external_) {
+    external_->drive(voltage_V, dt_s);
+    return;
+  }
+  for (int k = 0; k < substeps_; ++k) motor_.step(voltage_V, tau_load_, dt_s / substeps_);
 }
 
 void MotorNode::setMechanismPosition(double q_rad, double encoder_error_rad) {
-  motor_.reset(q_rad);
+  if (!external_) motor_.reset(q_rad);  // an external mechanism is placed by its owner
   encoder_offset_rad_ = encoder_error_rad;
   q_ref_ = q_from_ = q_to_ = measuredPosition();
   q_meas_prev_ = q_ref_;
@@ -219,7 +236,7 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
     homing_attained_ = false;
     if (homing_method_ == 35 || homing_method_ == 37 || homing_speed_counts_s_ == 0) {  // current position is home
       runSecondary(SecondaryState::SetEncoder);
-      encoder_offset_rad_ = home_offset_counts_ / counts_per_rad_ - motor_.q();
+      encoder_offset_rad_ = home_offset_counts_ / counts_per_rad_ - plantQ();
       homing_active_ = false;
       homing_attained_ = homed_ = true;
       q_ref_ = q_from_ = q_to_ = measuredPosition();
@@ -277,9 +294,9 @@ void MotorNode::pid(double dt, std::vector<CanFrame>& out) {
   double tau = gains_.kp * e + gains_.ki * integral_ + gains_.kd * (q_dot_ref - q_dot_filtered_) + tau_ff_;
   tau = std::clamp(tau, -tau_max, tau_max);
   const double V = motor_.voltageFor(tau, q_dot_filtered_);
-  for (int k = 0; k < substeps_; ++k) motor_.step(V, tau_load_, dt / substeps_);
+  drivePlant(V, dt);
   // Protection (the node's own supervision).
-  const double i_meas = fault_ == NodeFault::OverCurrent ? 2.0 * cfg_.motor.current_limit_A : motor_.current();
+  const double i_meas = fault_ == NodeFault::OverCurrent ? 2.0 * cfg_.motor.current_limit_A : current();
   over_current_s_ = std::abs(i_meas) > cfg_.motor.current_limit_A ? over_current_s_ + dt : 0.0;
   if (over_current_s_ >= cfg_.motor.over_current_time_s) enterFault(kEmcyOverCurrent, out);
   const bool beyond = std::abs(e) * counts_per_rad_ > following_window_counts_;
@@ -291,11 +308,11 @@ void MotorNode::pid(double dt, std::vector<CanFrame>& out) {
 }
 
 void MotorNode::homing(double dt, std::vector<CanFrame>& out) {
-  const double dir = cfg_.home_switch_rad >= motor_.q() ? 1.0 : -1.0;
+  const double dir = cfg_.home_switch_rad >= plantQ() ? 1.0 : -1.0;
   q_to_ = q_from_ = q_ref_ + dir * homing_speed_counts_s_ / counts_per_rad_ * dt;
   segment_t_ = period_s_;
   pid(dt, out);
-  if ((motor_.q() - cfg_.home_switch_rad) * dir >= 0.0) {  // the home switch closes
+  if ((plantQ() - cfg_.home_switch_rad) * dir >= 0.0) {  // the home switch closes
     runSecondary(SecondaryState::SetEncoder);
     encoder_offset_rad_ = home_offset_counts_ / counts_per_rad_ - cfg_.home_switch_rad;
     homing_active_ = false;
@@ -314,7 +331,7 @@ void MotorNode::tick(std::vector<CanFrame>& out) {
     case PrimaryState::MechanismInit: homing(pid_dt_, out); break;
     case PrimaryState::Idle:
       // H-bridge off: no current, the joint moves under its load and friction.
-      for (int k = 0; k < substeps_; ++k) motor_.step(motor_.voltageFor(0.0, motor_.qDot()), tau_load_, pid_dt_ / substeps_);
+      drivePlant(motor_.voltageFor(0.0, velocity()), pid_dt_);
       q_ref_ = q_from_ = q_to_ = measuredPosition();
       q_meas_prev_ = q_ref_;
       break;
@@ -329,6 +346,20 @@ void MotorNode::tick(std::vector<CanFrame>& out) {
 void MotorNode::advance(double dt_s, std::vector<CanFrame>& out) {
   const int n = static_cast<int>(std::floor(dt_s / pid_dt_ + 1e-9));
   for (int k = 0; k < n; ++k) tick(out);
+}
+
+void MotorNode::sendFeedback(std::vector<CanFrame>& out) {
+  sync_pending_ = false;
+  if (fault_ == NodeFault::LostNode) return;
+  runSecondary(SecondaryState::ReadSensors);
+  q_dot_sample_ = q_dot_filtered_;
+  tau_sample_ = primary_ == PrimaryState::Idle ? 0.0 : motorTorque();
+  if (nmt_ != NmtState::Operational) return;
+  std::uint8_t d[8];
+  putU32(d, static_cast<std::uint32_t>(encoderCounts()));
+  putU16(d + 4, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(std::lround(q_dot_sample_ * 1e3), -32767L, 32767L))));
+  putU16(d + 6, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(std::lround(tau_sample_ / rated_torque_ * 1e3), -32767L, 32767L))));
+  emit(makeFrame(kTpdo1Base + static_cast<std::uint32_t>(cfg_.node), d, 8), out);
 }
 
 void MotorNode::onSync(std::vector<CanFrame>& out) {
@@ -352,18 +383,11 @@ void MotorNode::onSync(std::vector<CanFrame>& out) {
     }
     tau_ff_ = tau_ff_pending_;
   };
-  auto sample = [&] {
-    runSecondary(SecondaryState::ReadSensors);
-    q_dot_sample_ = q_dot_filtered_;
-    tau_sample_ = primary_ == PrimaryState::Idle ? 0.0 : motor_.jointTorque();
-    if (nmt_ != NmtState::Operational) return;
-    std::uint8_t d[8];
-    putU32(d, static_cast<std::uint32_t>(encoderCounts()));
-    putU16(d + 4, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(std::lround(q_dot_sample_ * 1e3), -32767L, 32767L))));
-    putU16(d + 6, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::clamp(std::lround(tau_sample_ / rated_torque_ * 1e3), -32767L, 32767L))));
-    emit(makeFrame(kTpdo1Base + static_cast<std::uint32_t>(cfg_.node), d, 8), out);
-  };
-  if (lockstep_) {
+  auto sample = [&] { sendFeedback(out); };
+  if (lockstep_ && external_) {
+    latch();
+    sync_pending_ = true;  // the emulator runs the ticks with the plant, then sendFeedback
+  } else if (lockstep_) {
     latch();
     advance(period_s_, out);
     if (fault_ != NodeFault::LostNode) sample();
@@ -391,7 +415,7 @@ bool MotorNode::sdoWrite(std::uint16_t index, std::uint8_t sub, std::uint32_t v,
     }
     case kSetEncoder:
       runSecondary(SecondaryState::SetEncoder);
-      encoder_offset_rad_ = i32 / counts_per_rad_ - motor_.q();
+      encoder_offset_rad_ = i32 / counts_per_rad_ - plantQ();
       q_ref_ = q_from_ = q_to_ = measuredPosition();
       q_meas_prev_ = q_ref_;
       return true;
@@ -491,7 +515,10 @@ void MotorNode::handle(const CanFrame& f, std::vector<CanFrame>& out) {
   const std::uint32_t id = frameId(f);
   if (fault_ == NodeFault::LostNode) {
     // Powered off: nothing is received; only the mechanism's time goes on (lockstep SYNC).
-    if (id == kSyncId && lockstep_) advance(period_s_, out);
+    if (id == kSyncId && lockstep_) {
+      if (external_) sync_pending_ = true;  // its ticks run with the plant's steps
+      else advance(period_s_, out);
+    }
     return;
   }
   if (id == kNmtId) {

@@ -45,6 +45,40 @@ void NodeEmulator::flush(int bus) {
   out.clear();
 }
 
+void NodeEmulator::attachPlant(ExternalPlant& plant) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!options_.lockstep) throw std::invalid_argument("NodeEmulator::attachPlant: an external plant needs lockstep (free running has no common clock)");
+  const double step = plant.stepTime_s();
+  const double ticks = step * options_.pid_rate_hz;
+  const double steps = config_.control_period_s / step;
+  if (!(step > 0.0) || std::abs(ticks - std::round(ticks)) > 1e-6 || std::round(ticks) < 1 || std::abs(steps - std::round(steps)) > 1e-6 || std::round(steps) < 1)
+    throw std::invalid_argument("NodeEmulator::attachPlant: plant step " + std::to_string(step) + " s must be a whole number of PID ticks (" +
+                                std::to_string(options_.pid_rate_hz) + " Hz) and divide the control period " + std::to_string(config_.control_period_s) + " s");
+  ticks_per_plant_step_ = static_cast<int>(std::lround(ticks));
+  plant_steps_per_period_ = static_cast<int>(std::lround(steps));
+  for (Entry& e : nodes_) e.node.setExternalPlant(&plant.joint(e.node.config().q_index));
+  plant_ = &plant;
+}
+
+std::uint64_t NodeEmulator::plantCycles() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return plant_cycles_;
+}
+
+void NodeEmulator::runPlantCycleIfSynced() {
+  if (!plant_ || nodes_.empty()) return;
+  for (const Entry& e : nodes_)
+    if (!e.node.syncPending()) return;
+  for (int s = 0; s < plant_steps_per_period_; ++s) {
+    for (int t = 0; t < ticks_per_plant_step_; ++t)
+      for (Entry& e : nodes_) e.node.tickExternal(outbox_[static_cast<std::size_t>(e.bus)]);
+    plant_->step();
+  }
+  for (Entry& e : nodes_) e.node.sendFeedback(outbox_[static_cast<std::size_t>(e.bus)]);
+  ++plant_cycles_;
+  for (int b = 0; b < static_cast<int>(transports_.size()); ++b) flush(b);
+}
+
 void NodeEmulator::powerOn() {
   std::lock_guard<std::mutex> lock(mutex_);
   for (Entry& e : nodes_) e.node.powerOn(outbox_[static_cast<std::size_t>(e.bus)]);
@@ -91,6 +125,7 @@ int NodeEmulator::pollOnce(double timeout_s) {
     }
     flush(static_cast<int>(b));
   }
+  runPlantCycleIfSynced();
   return handled;
 }
 
@@ -142,9 +177,9 @@ NodeSnapshot NodeEmulator::snapshot(int q_index) const {
   s.q_true_rad = n.truePosition();
   s.q_measured_rad = n.measuredPosition();
   s.q_ref_rad = n.reference();
-  s.q_dot_rad_s = n.motor().qDot();
-  s.current_A = n.motor().current();
-  s.tau_Nm = n.motor().jointTorque();
+  s.q_dot_rad_s = n.velocity();
+  s.current_A = n.current();
+  s.tau_Nm = n.motorTorque();
   s.primary = n.primary();
   s.last_secondary = n.lastSecondary();
   s.drive = n.driveState();

@@ -111,6 +111,10 @@ class CanopenMaster {
   void sendSetpoints(double now_s);
   void sendCycle(double now_s);
   void receive(double now_s);
+  // receive() of several buses at once: every bus is drained, then one poll() waits on all the
+  // buses still waiting for their nodes (one wake-up serves every bus whose frames came in),
+  // each bus with its own lockstep deadlines.
+  static void receiveAll(CanopenMaster* const* masters, int n, double now_s);
   void supervise(double now_s);
 
   // Expedited SDO (queued, Bulk priority). False when the node's request ring is full.
@@ -132,6 +136,9 @@ class CanopenMaster {
   std::uint16_t controlwordFor(MasterNode& n);
   void rpdo(MasterNode& n);
   bool waitingForNodes() const;
+  int drain(double now_s);
+  void markStale();
+  void continueSdo(double now_s);
 
   BusConfig bus_;
   CanConfig config_;

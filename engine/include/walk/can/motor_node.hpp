@@ -23,6 +23,9 @@
 //
 // Lockstep: on a SYNC the node first advances its time by one control period, then samples and
 // sends its TPDOs, so the master's reading after a SYNC is the state one period later.
+// With an external plant (setExternalPlant, hardware in the loop) a SYNC only latches the set-point
+// and marks the node syncPending(); the emulator then runs the ticks of all nodes interleaved with
+// the plant's physics steps (tickExternal) and has each node send its feedback (sendFeedback).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -31,6 +34,7 @@
 #include "walk/can/canopen.hpp"
 #include "walk/can/dc_motor.hpp"
 #include "walk/can/frame.hpp"
+#include "walk/can/joint_plant.hpp"
 
 namespace walk::can {
 
@@ -61,6 +65,13 @@ class MotorNode {
   void advance(double dt_s, std::vector<CanFrame>& out);
 
   void setLoadTorque(double tau_Nm) { tau_load_ = tau_Nm; }
+  // Drives `plant` instead of the node's own motor model (nullptr: back to the own model). The
+  // plant must outlive the node; the encoder then reads plant->position().
+  void setExternalPlant(JointPlant* plant);
+  bool syncPending() const { return sync_pending_; }
+  // External plant: one PID tick (5 kHz) / the TPDO1 after the control period's ticks.
+  void tickExternal(std::vector<CanFrame>& out) { tick(out); }
+  void sendFeedback(std::vector<CanFrame>& out);
   // Puts the mechanism at q_rad at rest; the encoder reads q_rad + encoder_error_rad.
   void setMechanismPosition(double q_rad, double encoder_error_rad = 0.0);
   void injectFault(NodeFault f, std::vector<CanFrame>& out);
@@ -72,7 +83,10 @@ class MotorNode {
   double measuredPosition() const;
   double reference() const { return q_ref_; }
   std::int32_t encoderCounts() const;
-  const DcMotorGearbox& motor() const { return motor_; }
+  const DcMotorGearbox& motor() const { return motor_; }   // the own motor model
+  double velocity() const { return external_ ? external_->velocity() : motor_.qDot(); }
+  double current() const { return external_ ? external_->current() : motor_.current(); }
+  double motorTorque() const { return external_ ? external_->jointTorque() : motor_.jointTorque(); }
   PrimaryState primary() const { return primary_; }
   SecondaryState lastSecondary() const { return last_secondary_; }
   canopen::DriveState driveState() const { return drive_; }
@@ -102,6 +116,8 @@ class MotorNode {
   bool sdoRead(std::uint16_t index, std::uint8_t sub, std::uint32_t& value, int& size, std::uint32_t& abort_code);
   void latchSetpoint(std::int32_t target_counts);
   void updatePrimary();
+  double plantQ() const { return external_ ? external_->position() : motor_.q(); }
+  void drivePlant(double voltage_V, double dt_s);
   bool transmitting() const { return fault_ != NodeFault::LostNode && fault_ != NodeFault::Silence; }
 
   JointCanConfig cfg_;
@@ -112,6 +128,8 @@ class MotorNode {
   const double counts_per_rad_;
   const double rated_torque_;
   DcMotorGearbox motor_;
+  JointPlant* external_ = nullptr;
+  bool sync_pending_ = false;
 
   // Object dictionary (the configurable part).
   PidGains gains_;

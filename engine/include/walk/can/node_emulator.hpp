@@ -7,6 +7,12 @@
 // each), so a test is deterministic whatever the machine's load. Free running: nodes advance by the
 // wall clock between polls.
 //
+// Hardware in the loop (attachPlant): the nodes drive an external plant (a physics world) instead
+// of their own motor models. Lockstep only: when every bus has had its SYNC, the emulator runs the
+// control period as round(period / plant step) plant steps, each after round(pid_rate_hz x step)
+// PID ticks of every node (5 kHz ticks, 1 kHz physics: 5 ticks per step), then every node sends its
+// TPDO1. So all joints of the robot move together, whatever order the buses' SYNCs arrive in.
+//
 // The control calls (load torques, faults, inspection) are thread-safe: a test runs run() in a
 // thread and drives the emulator from another.
 #include <memory>
@@ -15,6 +21,7 @@
 #include <vector>
 
 #include "walk/can/can_config.hpp"
+#include "walk/can/joint_plant.hpp"
 #include "walk/can/motor_node.hpp"
 #include "walk/can/transport.hpp"
 
@@ -46,6 +53,12 @@ class NodeEmulator {
 
   // The transport of bus `bus` (index in config.buses). Call for every bus before run()/pollOnce().
   void attach(int bus, std::unique_ptr<CanTransport> transport);
+  // Every node drives plant->joint(q_index) from now on (plant outlives the emulator's use of it).
+  // Throws std::invalid_argument when not lockstep, std::out_of_range for a joint the plant lacks,
+  // and for a plant step that is not a whole number of PID ticks or control periods of steps.
+  void attachPlant(ExternalPlant& plant);
+  // Control periods run against the external plant so far.
+  std::uint64_t plantCycles() const;
   // Every node sends its boot-up message.
   void powerOn();
   // Handles what arrived (waiting up to timeout_s) and, free running, advances time. Returns frames handled.
@@ -69,6 +82,7 @@ class NodeEmulator {
   Entry& entry(int q_index);
   const Entry& entry(int q_index) const;
   void flush(int bus);
+  void runPlantCycleIfSynced();
 
   CanConfig config_;
   EmulatorOptions options_;
@@ -79,6 +93,9 @@ class NodeEmulator {
   std::vector<std::vector<CanFrame>> outbox_;
   mutable std::mutex mutex_;
   double last_wall_s_ = -1.0;
+  ExternalPlant* plant_ = nullptr;
+  int plant_steps_per_period_ = 0, ticks_per_plant_step_ = 0;
+  std::uint64_t plant_cycles_ = 0;
 };
 
 }  // namespace walk::can
