@@ -22,7 +22,8 @@ double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& 
 }
 
 std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::GaitLimits& limits,
-                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q) {
+                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q,
+                                            std::vector<Eigen::Vector3d>* p_WZmpMultibody) {
   const std::size_t n = gait.samples.size();
   if (q.size() != n || n < 3)
     throw std::invalid_argument("plannedTorques: " + std::to_string(q.size()) + " postures for " + std::to_string(n) +
@@ -33,6 +34,7 @@ std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::Gait
   std::vector<Eigen::VectorXd> tau(n, Eigen::VectorXd::Zero(model.nq()));
   Eigen::VectorXd qd(model.nq()), qdd(model.nq());
   Eigen::MatrixXd Jc(3, model.nq());
+  if (p_WZmpMultibody != nullptr) p_WZmpMultibody->assign(n, Eigen::Vector3d::Zero());
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = std::clamp<std::size_t>(k, 1, n - 2);  // end samples copy their neighbours
     qd = (q[a + 1] - q[a - 1]) / (2.0 * dt);
@@ -42,6 +44,14 @@ std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::Gait
     forwardKinematicsFixedFoot(model, q[k], base, s.sole(base), kin);
     newtonEulerFixedFoot(model, kin, qd, qdd, base, ne);
     tau[k] = ne.tau;
+    if (p_WZmpMultibody != nullptr) {
+      // Ground wrench in the stance sole's axes, moment about the sole origin.
+      const Pose& X_WS = s.sole(base);
+      const Eigen::Vector3d f_S = X_WS.R.transpose() * ne.ground.f_W;
+      const Eigen::Vector3d n_S = X_WS.R.transpose() * (ne.ground.n_W + (ne.ground.p_W - X_WS.p).cross(ne.ground.f_W));
+      (*p_WZmpMultibody)[k] =
+          f_S.z() > 1e-9 ? X_WS * Eigen::Vector3d(-n_S.y() / f_S.z(), n_S.x() / f_S.z(), 0.0) : Eigen::Vector3d(s.p_WZmpRef);
+    }
     if (s.phase == gait::SupportPhase::dsp) {
       // The other foot carries its share of the vertical load at its centre (no moment there):
       // tau = tau_NE - J_c^T f_other, J_c the F-Jacobian (base foot held) of that point.

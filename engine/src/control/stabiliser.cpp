@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "walk/control/planned_torques.hpp"
 
@@ -19,12 +20,23 @@ Stabiliser::Stabiliser(const gait::GaitLimits& limits, const StabiliserParams& p
       !(params.force_difference_time_s > 0.0) || !(params.force_return_time_s > 0.0))
     throw std::invalid_argument("Stabiliser: the damping and return times must be positive");
   K_force_ = weight_N / (0.05 * leg_length_m);
+  force_alpha_ = params.force_filter_cutoff_hz > 0.0
+                     ? period_s / (1.0 / (2.0 * M_PI * params.force_filter_cutoff_hz) + period_s)
+                     : 1.0;
+}
+
+void Stabiliser::setForceStiffness(double K_N_per_m) {
+  if (!(K_N_per_m > 0.0))
+    throw std::invalid_argument("Stabiliser: force difference stiffness must be positive, got " +
+                                std::to_string(K_N_per_m) + " N/m");
+  K_force_ = K_N_per_m;
 }
 
 void Stabiliser::reset() {
   phi_[0].setZero();
   phi_[1].setZero();
   dz_ = 0.0;
+  have_forces_ = false;
 }
 
 Eigen::Vector3d Stabiliser::desiredZmp(const Eigen::Vector3d& p_WZmpModel, const Eigen::Vector2d& dcm_est,
@@ -84,8 +96,12 @@ void Stabiliser::update(const gait::GaitSample& s, const Eigen::Vector3d& p_WZmp
   }
   double rate = -dz_ / params_.force_return_time_s;
   if (params_.force_difference_control) {
-    const double f_L = r.in_contact[0] ? r.cop[0].normal_force_N : 0.0;
-    const double f_R = r.in_contact[1] ? r.cop[1].normal_force_N : 0.0;
+    for (int i = 0; i < 2; ++i) {
+      const double f = r.in_contact[i] ? r.cop[i].normal_force_N : 0.0;
+      f_filtered_[i] = have_forces_ ? f_filtered_[i] + force_alpha_ * (f - f_filtered_[i]) : f;
+    }
+    have_forces_ = true;
+    const double f_L = f_filtered_[0], f_R = f_filtered_[1];
     const double df_m = f_L - f_R, df_d = (2.0 * alpha_d - 1.0) * (f_L + f_R);
     rate += (df_d - df_m) / (K_force_ * params_.force_difference_time_s);
   }

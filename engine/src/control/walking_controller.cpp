@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "walk/control/cog_estimator.hpp"
+#include "walk/control/leg_stiffness.hpp"
 #include "walk/control/planned_torques.hpp"
 #include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -54,6 +55,26 @@ TaskSet taskSetFor(const Model& model, const gait::WalkPlannerOptions& p) {
 }
 
 Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
+
+// Whole-body (locked) rotational inertia about the vertical axis through the COG [kg m^2]:
+// sum over the bodies of (R I_Com R^T)_zz + m (r_x^2 + r_y^2), r = body COM - COG. No allocation.
+double verticalInertiaAboutCog(const Model& model, const KinematicsData& kin) {
+  double I = 0.0;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    const Eigen::Vector3d r_z = kin.X_WB[b].R.row(2).transpose();  // world z in body axes
+    const Eigen::Vector3d r = kin.p_WBcom[b] - kin.p_WCog;
+    I += r_z.dot(body.I_Com_B * r_z) + body.mass_kg * r.head<2>().squaredNorm();
+  }
+  return I;
+}
+
+// True when the gait's pelvis heading changes (a turn).
+bool gaitTurns(const gait::GaitTrajectory& gait) {
+  for (const gait::GaitSample& s : gait.samples)
+    if (std::abs(std::remainder(s.yaw_WPelvis_rad - gait.samples.front().yaw_WPelvis_rad, 2.0 * M_PI)) > 1e-6) return true;
+  return false;
+}
 
 }  // namespace
 
@@ -133,6 +154,7 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
   sp.max_ankle_correction_rad = options_.max_ankle_correction_rad;
   sp.force_difference_time_s = options_.force_difference_time_s;
   sp.force_return_time_s = options_.force_return_time_s;
+  sp.force_filter_cutoff_hz = options_.force_filter_cutoff_hz;
   sp.max_foot_height_correction_m = options_.max_foot_height_correction_m >= 0.0 ? options_.max_foot_height_correction_m
                                                                                  : 0.02 * impl_->limits.leg_length_m;
   impl_->stabiliser = std::make_unique<Stabiliser>(
@@ -166,9 +188,19 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
                                 " entries, robot '" + model_.name + "' has " + std::to_string(model_.nq()) + " joints");
   m.gait = gait;
   // The planned motion (offline, for the feed-forward torques and the limb offsets).
-  const gait::WalkPlan plan = gait::WalkPlanner(model_, m.planner_options).plan(gait);
+  // The feed-forward plan: WalkPlanner's L_z target is zero spin, which winds the waist yaw onto
+  // its limit on a turn (small_turn_90 stops at 3.24 s), so a turning gait is planned without
+  // the L_z row; the controller's own IK keeps it with the heading's spin (update()).
+  gait::WalkPlannerOptions po = m.planner_options;
+  if (gaitTurns(gait)) po.angular_momentum_task = false;
+  const gait::WalkPlan plan = gait::WalkPlanner(model_, po).plan(gait);
   if (!plan.success) throw std::invalid_argument("WalkingController::start: the planned walk fails: " + plan.message);
-  m.tau_plan = plannedTorques(model_, m.limits, gait, plan.q);
+  std::vector<Eigen::Vector3d> p_mb;
+  m.tau_plan = plannedTorques(model_, m.limits, gait, plan.q, &p_mb);
+  if (options_.force_difference_stiffness_N_m > 0.0) m.stabiliser->setForceStiffness(options_.force_difference_stiffness_N_m);
+  else if (options_.force_difference_stiffness_N_m < 0.0)
+    m.stabiliser->setForceStiffness(0.5 * (legVerticalStiffness(model_, plan.q.front(), kp_, Side::Left) +
+                                           legVerticalStiffness(model_, plan.q.front(), kp_, Side::Right)));
   {
     KinematicsData kin(model_);
     forwardKinematicsFixedFoot(model_, plan.q.front(), gait.samples[0].stance, gait.samples[0].sole(gait.samples[0].stance),
@@ -194,10 +226,14 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.ry.resize(n + pad);
   m.cz.resize(n + pad);
   m.pz.resize(n + pad);
+  const double cg = options_.multibody_zmp_correction_gain;
   for (int k = 0; k < n + pad; ++k) {
-    const gait::GaitSample& s = gait.samples[std::min(k, n - 1)];
-    m.rx[k] = s.p_WZmpRef.x();
-    m.ry[k] = s.p_WZmpRef.y();
+    const int j = std::min(k, n - 1);
+    const gait::GaitSample& s = gait.samples[j];
+    // Second stage: p_ref - gain (p_multibody - p_ref) (none on the padding beyond the walk).
+    const Eigen::Vector3d d = k < n ? Eigen::Vector3d(cg * (p_mb[j] - s.p_WZmpRef)) : Eigen::Vector3d::Zero();
+    m.rx[k] = s.p_WZmpRef.x() - d.x();
+    m.ry[k] = s.p_WZmpRef.y() - d.y();
     m.cz[k] = s.p_WCog.z();
     m.pz[k] = s.p_WZmpRef.z();
   }
@@ -347,8 +383,16 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   for (int l = 0; l < m.n_limbs; ++l) m.targets[2 + l].p_W = c_cmd + R_WP * m.limb_offset_P[l];
   m.targets[m.cog_task].p_W = c_cmd;
   if (m.lz_task >= 0) {
+    // L_z about the stance sole (3-34): the COG's orbital part m (d x v)_z, plus the spin of the
+    // turning heading, I_zz psi_dot (I_zz the whole body's vertical inertia about the COG at the
+    // last IK posture, psi the gait's pelvis heading). With the spin part 0 (zero-spin, as
+    // WalkPlanner) the IK keeps the upper body from turning with the pelvis and the waist yaw
+    // winds onto its limit over a 90-degree turn.
     const Eigen::Vector3d d = s1.p_WCog - s1.sole(stance).p;
-    m.targets[m.lz_task].momentum_W = Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s1.v_WCog).z());
+    const double yaw_rate = std::remainder(s1.yaw_WPelvis_rad - s.yaw_WPelvis_rad, 2.0 * M_PI) / T;
+    const double spin = yaw_rate != 0.0 ? verticalInertiaAboutCog(model_, m.ik->kinematics()) * yaw_rate : 0.0;
+    m.targets[m.lz_task].momentum_W =
+        Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s1.v_WCog).z() + spin);
   }
   ik::IkRequest req;
   req.stance = stance;
@@ -413,6 +457,8 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   ++k_;
   if (k_ >= n - 1) finished_ = true;
 }
+
+double WalkingController::forceDifferenceStiffness() const { return impl_->stabiliser->forceStiffness(); }
 
 bool WalkingController::running() const { return started_ && !finished_ && !failed_; }
 bool WalkingController::finished() const { return finished_; }

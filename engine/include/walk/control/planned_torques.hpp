@@ -22,8 +22,13 @@ namespace walk::control {
 double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& s);
 
 // tau[k] (nq) per sample of `q` (the planned joint positions, one per gait sample, >= 3).
+// If p_WZmpMultibody is given it receives, per sample, the ZMP of the planned multibody motion:
+// the point of the stance sole's plane where the Newton-Euler ground wrench has no horizontal
+// moment (p = p_S + (-n_y, n_x) / f_z in sole-plane coordinates, flat sole), which differs from
+// the gait's point-mass ZMP reference by the effect of the links' angular momentum.
 // Throws std::invalid_argument on a size mismatch.
 std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::GaitLimits& limits,
-                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q);
+                                            const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q,
+                                            std::vector<Eigen::Vector3d>* p_WZmpMultibody = nullptr);
 
 }  // namespace walk::control

@@ -14,7 +14,10 @@
 //  - foot force difference control (DSP load sharing, and landing control: a swing foot that
 //    touches early carries force it should not and is raised):
 //        dz' = (df_d - df_m) / (K T_f) - dz / T_rf,   df = f_L - f_R,  df_d = (2 alpha_d - 1)(f_L + f_R),
-//    K = weight / (0.05 leg length); the left sole is moved by -dz/2, the right by +dz/2.
+//    K the plant gain d(f_L - f_R)/dz: by default weight / (0.05 leg length); the walking controller
+//    sets the legs' vertical servo stiffness (leg_stiffness.hpp) with setForceStiffness(), which
+//    for the adult's stiff servos is ~10x more (with the default K that loop made the adult hop
+//    between its feet while standing). The left sole is moved by -dz/2, the right by +dz/2.
 // No allocation.
 #include <array>
 
@@ -36,6 +39,9 @@ struct StabiliserParams {
   double force_difference_time_s = 0.1;  // T_f
   double force_return_time_s = 0.3;      // T_rf
   double max_foot_height_correction_m = 0.004;
+  // First-order low-pass of the foot normal forces that the force difference control reads
+  // [Hz]; <= 0: none. (The raw per-step contact forces of an unfiltered F/T sensor jitter.)
+  double force_filter_cutoff_hz = 20.0;
   bool ankle_control = true;
   bool force_difference_control = true;
 };
@@ -47,6 +53,9 @@ class Stabiliser {
              double leg_length_m, double kp_ankle_pitch, double kp_ankle_roll);
 
   void reset();
+  // Plant gain K of the force difference control [N/m]. Throws std::invalid_argument if <= 0.
+  void setForceStiffness(double K_N_per_m);
+  double forceStiffness() const { return K_force_; }
   // Desired ZMP from the pattern's ZMP and the DCM error (x, y; z copied from p_model).
   Eigen::Vector3d desiredZmp(const Eigen::Vector3d& p_WZmpModel, const Eigen::Vector2d& dcm_est,
                              const Eigen::Vector2d& dcm_model, double omega) const;
@@ -68,6 +77,9 @@ class Stabiliser {
   double T_, weight_N_, K_force_, kp_pitch_, kp_roll_;
   std::array<Eigen::Vector2d, 2> phi_{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double dz_ = 0.0;
+  double force_alpha_ = 1.0;
+  double f_filtered_[2] = {0.0, 0.0};
+  bool have_forces_ = false;
 };
 
 }  // namespace walk::control

@@ -64,8 +64,13 @@ struct ControllerOptions {
   // --- pattern generator ---------------------------------------------------------------------
   PatternGenerator pattern = PatternGenerator::Lqsi;
   double horizon_s = 1.9;            // LQSI receding horizon (1.6 s preview + 0.3 s settling)
-  double zmp_feedback_gain = 1.0;    // p -= gain (measured - model ZMP) per cycle (capped at 25 % foot length)
+  double zmp_feedback_gain = 0.3;    // p -= gain (measured - model ZMP) per cycle (capped at 25 % foot length)
   double cog_feedback_gain = 0.0;    // fraction of (estimated - model) COG added to [c, c_dot] per cycle
+  // Two-stage pattern (Kajita's second preview stage, feed-forward): the ZMP reference the pattern
+  // tracks is moved by -gain (p_multibody - p_ref), p_multibody the ZMP of the planned multibody
+  // motion (planned_torques.hpp), so the point-mass pattern makes room for the links' angular
+  // momentum. 0: off.
+  double multibody_zmp_correction_gain = 1.0;
 
   // --- stabiliser ----------------------------------------------------------------------------
   double dcm_gain = 1.0;             // desired ZMP = model + (1 + dcm_gain / w) (DCM_est - DCM_model), capped
@@ -74,8 +79,12 @@ struct ControllerOptions {
   double ankle_damping_time_s = 0.08;  // foot damping: ankle rate = (tau_d - tau_m) / (kp_ankle T)
   double ankle_return_time_s = 0.5;    // leak of the ankle correction back to 0
   double max_ankle_correction_rad = 0.08;
-  double force_difference_time_s = 0.1;   // foot force difference control: dz' = df_err / (K T), K = W / (0.05 L)
+  double force_difference_time_s = 0.015; // foot force difference control: dz' = df_err / (K T) (K below)
   double force_return_time_s = 0.3;
+  double force_filter_cutoff_hz = 20.0;  // low-pass of the foot forces that loop reads; <= 0: none
+  // Plant gain of that loop, d(f_L - f_R)/dz [N/m]; < 0: the legs' vertical servo stiffness at
+  // the gait's first posture (leg_stiffness.hpp), 0: weight / (0.05 leg length).
+  double force_difference_stiffness_N_m = -1.0;
   double max_foot_height_correction_m = -1.0;  // < 0: 2 % of the leg length
   double dcm_filter_cutoff_hz = 15.0;  // first-order filter of the estimated COG velocity
 
@@ -143,6 +152,8 @@ class WalkingController {
   // Joint gains written with every command.
   const Eigen::VectorXd& kp() const { return kp_; }
   const Eigen::VectorXd& kd() const { return kd_; }
+  // Plant gain of the foot force difference control in use [N/m] (set in start()).
+  double forceDifferenceStiffness() const;
 
  private:
   struct Impl;
