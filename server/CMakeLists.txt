@@ -32,3 +32,9 @@ target_link_libraries(walk-server PRIVATE walk_server CLI11::CLI11)
 
 # tests/server links the foreign type too (tests/CMakeLists.txt reads WALK_TEST_LIBS_<area>).
 set(WALK_TEST_LIBS_server walk_dds_test_types PARENT_SCOPE)
+
+# The tools that start their own server find the one built with this tree.
+target_compile_definitions(walk_server PRIVATE WALK_SERVER_EXECUTABLE="$<TARGET_FILE:walk-server>")
+if(TARGET walk_plot)
+  target_link_libraries(walk_server PUBLIC walk_plot)
+endif()

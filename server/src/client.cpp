@@ -159,7 +159,8 @@ std::optional<Reply> Client::request(Request request, double timeout_s) {
 std::vector<WalkingStatusMsg> Client::takeWalkingStatus() {
   std::vector<WalkingStatusMsg> out;
   takeAll<walk_msg_dds__WalkingStatus_>(r_walking_, [&](const walk_msg_dds__WalkingStatus_& m) {
-    out.push_back({m.time, m.plan_id, m.status, m.steps_completed, m.steps_total, m.replan_latency, str(m.detail)});
+    out.push_back({m.time, m.plan_id, m.status, m.steps_completed, m.steps_total, m.replan_latency, str(m.detail),
+                   m.zmp_error_mean, m.zmp_error_max, m.zmp_error_samples});
   });
   return out;
 }
@@ -194,6 +195,8 @@ std::optional<StateMsg> Client::latestState(double timeout_s) {
       s.step_index = m.step_index;
       s.steps_total = m.steps_total;
       s.X_WPelvis = fromDds(m.base);
+      s.X_WSole[0] = fromDds(m.sole[0]);
+      s.X_WSole[1] = fromDds(m.sole[1]);
       s.q.assign(m.q._buffer, m.q._buffer + m.q._length);
       s.q_dot.assign(m.q_dot._buffer, m.q_dot._buffer + m.q_dot._length);
       s.tau.assign(m.tau._buffer, m.tau._buffer + m.tau._length);

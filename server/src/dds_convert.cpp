@@ -189,6 +189,9 @@ dds_return_t writeWalkingStatus(dds_entity_t writer, const Event& e) {
   m.steps_total = e.steps_total;
   m.replan_latency = e.replan_latency_s;
   m.detail = const_cast<char*>(e.text.c_str());
+  m.zmp_error_mean = e.zmp_error_mean_m;
+  m.zmp_error_max = e.zmp_error_max_m;
+  m.zmp_error_samples = e.zmp_error_samples;
   return dds_write(writer, &m);
 }
 
@@ -230,6 +233,8 @@ dds_return_t writeState(dds_entity_t writer, const StateSample& s, walk_msg_dds_
       m.foot_wrench[f].force[i] = s.foot_wrench[f][i];
       m.foot_wrench[f].torque[i] = s.foot_wrench[f][3 + i];
     }
+  toDds(s.X_WSole[0], m.sole[0]);
+  toDds(s.X_WSole[1], m.sole[1]);
   return dds_write(writer, &m);
 }
 

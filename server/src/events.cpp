@@ -11,6 +11,7 @@ const char* walking_status::name(std::uint8_t v) {
     case kAborted: return "aborted";
     case kFell: return "fell";
     case kReplanned: return "replanned";
+    case kFailed: return "failed";
     default: return "unknown";
   }
 }

@@ -23,6 +23,7 @@ const char* command::name(std::uint8_t value) {
     case kTakeControl: return "take_control";
     case kReleaseControl: return "release_control";
     case kPing: return "ping";
+    case kRun: return "run";
     default: return "unknown";
   }
 }

@@ -70,7 +70,9 @@ Server::Server(const ServerOptions& options) : options_(options) {
     throw std::runtime_error("state_rate_hz must be positive");
   ensureDomain(options_.domain_id, options_.dds_config);
   dds_ = std::make_unique<Dds>(options_.request_queue_capacity);
-  session_ = std::make_unique<Session>(options_.session, dds_->events);
+  SessionOptions so = options_.session;
+  so.async_planning = options_.clock == ClockMode::realtime;  // never stall the real-time loop
+  session_ = std::make_unique<Session>(so, dds_->events);
   dds_->states = std::make_unique<SpscQueue<StateSample>>(16, StateSample(session_->model().nq()));
   clock_ = std::make_unique<LoopClock>(options_.clock, session_->controlPeriod_s());
 
@@ -146,35 +148,43 @@ LoopStats Server::loopStats() const { return clock_->stats(); }
 void Server::handle(ReceivedRequest& r) {
   Dds& d = *dds_;
   const RequestHeader& h = headerOf(r.request);
-  std::optional<std::string> reason;
+  ReplyTo to;
+  to.client_id.set(h.client_id);
+  to.seq = h.seq;
+  to.kind = static_cast<std::uint8_t>(kindOf(r.request));
+  to.valid = true;
+  HandlerResult result;
   if (const auto* c = std::get_if<CommandRequest>(&r.request)) {
     switch (c->command) {
       case command::kPing: break;
-      case command::kTakeControl: reason = d.authority.take(h.client_id, r.publication_handle); break;
-      case command::kReleaseControl: reason = d.authority.release(h.client_id); break;
+      case command::kTakeControl: result.reason = d.authority.take(h.client_id, r.publication_handle); break;
+      case command::kReleaseControl: result.reason = d.authority.release(h.client_id); break;
       default:
-        reason = d.authority.authorize(h.client_id, r.publication_handle);
-        if (!reason) {
-          if (c->command == command::kPause) reason = session_->pause();
-          else if (c->command == command::kResume) reason = session_->resume();
-          else reason = session_->abort();
+        result.reason = d.authority.authorize(h.client_id, r.publication_handle);
+        if (!result.reason) {
+          if (c->command == command::kPause) result = session_->pause(r.arrival_s);
+          else if (c->command == command::kResume) result = session_->resume(r.arrival_s, to);
+          else if (c->command == command::kRun) result = session_->run(r.arrival_s, to);
+          else result = session_->abort(r.arrival_s);
         }
     }
   } else {
-    reason = d.authority.authorize(h.client_id, r.publication_handle);
-    if (!reason) {
-      if (const auto* s = std::get_if<LoadScenarioRequest>(&r.request)) reason = session_->loadScenario(*s);
-      else if (const auto* rt = std::get_if<RouteRequest>(&r.request)) reason = session_->route(*rt, r.arrival_s);
-      else if (const auto* f = std::get_if<FootstepRequest>(&r.request)) reason = session_->footsteps(*f, r.arrival_s);
-      else if (const auto* t = std::get_if<TerrainEditRequest>(&r.request)) reason = session_->terrainEdit(*t);
+    result.reason = d.authority.authorize(h.client_id, r.publication_handle);
+    if (!result.reason) {
+      if (const auto* s = std::get_if<LoadScenarioRequest>(&r.request)) result = session_->loadScenario(*s);
+      else if (const auto* rt = std::get_if<RouteRequest>(&r.request)) result = session_->route(*rt, r.arrival_s, to);
+      else if (const auto* f = std::get_if<FootstepRequest>(&r.request)) result = session_->footsteps(*f, r.arrival_s, to);
+      else if (const auto* t = std::get_if<TerrainEditRequest>(&r.request)) result = session_->terrainEdit(*t, r.arrival_s);
     }
   }
+  if (result.deferred) return;  // the session replies when the plan is ready or rejected
+  const std::optional<std::string>& reason = result.reason;
   Event e;
   e.type = Event::Type::reply;
   e.t_s = session_->time();
-  e.client_id.set(h.client_id);
+  e.client_id = to.client_id;
   e.seq = h.seq;
-  e.request_kind = static_cast<std::uint8_t>(kindOf(r.request));
+  e.request_kind = to.kind;
   e.accepted = !reason;
   e.text.set(reason ? *reason : std::string("accepted"));
   (reason ? counters_.rejected_state : counters_.accepted)++;

@@ -1,116 +1,227 @@
 #include "walk/server/session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <thread>
 
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
-#include "walk/server/route_footsteps.hpp"
-#include "walk/server/scenario_loader.hpp"
-#include "walk/sim/standing_pose.hpp"
+#include "walk/scenario/mass_error.hpp"
+#include "walk/server/session_scenario.hpp"
+#include "walk/sim/fall_detector.hpp"
+#include "walk/sim/sensors.hpp"
+#include "walk/sim/sim_runner.hpp"
+#include "walk/sim/simulated_motors.hpp"
+#include "walk/sim/world.hpp"
 
 namespace walk::server {
 namespace {
 
-sim::WorldParams worldParams(double dt) {
-  sim::WorldParams p;
-  p.physics_dt_s = dt;
-  return p;
-}
-
-gait::GaitOptions gaitOptions(double period) {
-  gait::GaitOptions o;
-  o.lqsi.dt_s = period;
+control::ControllerOptions controllerOptions(const scenario::Scenario& s, double period) {
+  control::ControllerOptions o;
+  o.control_period_s = period;
+  o.zmp_feedback = s.controller.zmp_feedback;
+  o.stabiliser = s.controller.stabiliser;
+  o.pattern = s.controller.pattern == scenario::Pattern::lqsi ? control::PatternGenerator::Lqsi
+                                                               : control::PatternGenerator::Preview;
   return o;
 }
 
+// The feet beside each other at the zero-posture sole offsets around `start` (as ScenarioRun).
+std::array<gait::FootPlacement, 2> feetAtStart(const scenario::StartPose& start, const gait::GaitLimits& L,
+                                               const terrain::Terrain& terrain) {
+  const Eigen::Vector2d mid = 0.5 * (L.p_PelvisLeftSole_xy + L.p_PelvisRightSole_xy);
+  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
+  std::array<gait::FootPlacement, 2> feet;
+  for (Side side : {Side::Left, Side::Right}) {
+    const Eigen::Vector2d d = (side == Side::Left ? L.p_PelvisLeftSole_xy : L.p_PelvisRightSole_xy) - mid;
+    gait::FootPlacement& f = feet[static_cast<std::size_t>(index(side))];
+    f.x_m = start.x_m + c * d.x() - s * d.y();
+    f.y_m = start.y_m + s * d.x() + c * d.y();
+    f.z_m = terrain.groundHeight(f.x_m, f.y_m);
+    f.yaw_rad = start.yaw_rad;
+  }
+  return feet;
+}
 
 }  // namespace
 
 // The simulated robot of one scenario.
 struct Session::Rig {
-  Rig(const Model& model, const SessionScenario& scenario, const sim::JointGains& gains, double period, double dt)
-      : q0(sim::crouchedPosture(model)),
-        placement(sim::standingPlacement(model, q0, scenario.start_xy_m,
-                                         scenario.terrain.groundHeight(scenario.start_xy_m.x(), scenario.start_xy_m.y()))),
-        world(model, scenario.terrain, worldParams(dt)),
+  Rig(const Model& model, const scenario::Scenario& s, double physics_dt_s)
+      : world(model, s.terrain, [&] {
+          sim::WorldParams p;
+          p.physics_dt_s = physics_dt_s;
+          return p;
+        }()),
         motors(world),
-        sensors(world),
-        fall(world, placement.pelvis_height_m),
-        runner(world, motors, sensors, &fall, period),
+        sensors(world, [&] {
+          sim::SensorParams p;
+          p.force_noise_N = s.sim.force_noise_N;
+          p.torque_noise_Nm = s.sim.torque_noise_Nm;
+          p.ft_cutoff_hz = s.sim.ft_cutoff_hz;
+          p.seed = s.sim.sensor_seed;
+          return p;
+        }()),
         command(model.nq()),
         state(model.nq()),
-        q_dot_zero(Eigen::VectorXd::Zero(model.nq())),
         prev_fault(static_cast<std::size_t>(model.nq()), 0u),
-        last_alarm_t(static_cast<std::size_t>(model.nq()), -1e9) {
-    world.setRobotState(q0, q_dot_zero, placement.X_WPelvis);
-    command.q_target = q0;
-    command.kp = gains.kp;
-    command.kd = gains.kd;
-    motors.write(command);
-  }
-  Eigen::VectorXd q0;
-  sim::StandingPlacement placement;
+        last_alarm_t(static_cast<std::size_t>(model.nq()), -1e9) {}
   sim::World world;
   sim::SimulatedMotors motors;
   sim::Sensors sensors;
-  sim::FallDetector fall;
-  sim::SimRunner runner;
+  std::unique_ptr<sim::FallDetector> fall;
+  std::unique_ptr<sim::SimRunner> runner;
   hw::JointCommand command;
   hw::JointState state;
-  Eigen::VectorXd q_dot_zero;
   std::vector<std::uint32_t> prev_fault;
   std::vector<double> last_alarm_t;
   bool fall_reported = false;
 };
 
-// A planned walk being played.
-struct Session::ActivePlan {
+// The walk the active controller executes.
+struct Session::Walk {
   std::uint64_t id = 0;
-  gait::FootstepPlan plan;
-  gait::GaitTrajectory gait;
-  gait::WalkPlan walk;
-  std::size_t k = 0;
+  PlanKind kind = PlanKind::steps;
+  bool abort = false;
+  std::shared_ptr<const gait::GaitTrajectory> gait;
+  std::vector<gait::FootstepPlanStep> steps;
+  std::optional<scenario::Route> route;
+  gait::PlanDefaults defaults;
+  gait::CogHeightSpec cog_height;
   int last_started = -1, last_completed = -1;
-  Eigen::VectorXd q_from;  // blend start
-  int blend_cycles = 0, blend_done = 0;
-  double arrival_s = 0.0, latency_s = 0.0;
-  bool replan = false;
-  int stepCount() const { return static_cast<int>(plan.steps.size()); }
+  bool end_reported = false, failure_reported = false;
+  int stepCount() const { return static_cast<int>(steps.size()); }
 };
 
 Session::Session(const SessionOptions& options, EventQueue& events)
-    : options_(options),
-      events_(events),
-      model_(loadUrdf(robotUrdfPath(options.model))),
-      limits_(gait::gaitLimitsFromModel(model_)),
-      generator_(limits_, gaitOptions(options.control_period_s)),
-      planner_(model_),
-      gains_(sim::servoGains(model_)) {
+    : options_(options), events_(events), model_(loadUrdf(robotUrdfPath(options.model))) {
   if (options_.scenarios_dir.empty()) options_.scenarios_dir = std::string(WALK_DATA_DIR) + "/scenarios";
-  if (options_.scenario.empty()) {
-    scenario_.name = "flat";
-    scenario_.yaml = "terrain: []\n";
-  } else {
-    scenario_ = loadNamedScenario(options_.scenarios_dir, options_.scenario, model_.name);
-  }
-  build(scenario_);
+  scenario::Scenario s = options_.scenario.empty() ? defaultScenario(model_.name)
+                                                   : loadNamedScenario(options_.scenarios_dir, options_.scenario, model_.name);
+  build(s);
+  scenario_ = std::move(s);
+  if (options_.async_planning) planner_ = std::make_unique<PlannerThread>();
 }
 
-Session::~Session() = default;
+Session::~Session() {
+  planner_.reset();  // joins the planner thread before the controllers go
+}
 
-void Session::build(const SessionScenario& scenario) {
-  rig_ = std::make_unique<Rig>(model_, scenario, gains_, options_.control_period_s, options_.physics_dt_s);
-  active_.reset();
-  pending_override_.reset();
-  queued_plan_.reset();
-  retired_.reset();
-  pause_requested_ = paused_ = abort_requested_ = false;
-  info_.name = scenario.name;
+void Session::build(const scenario::Scenario& s) {
+  if (std::abs(s.sim.control_period_s - options_.control_period_s) > 1e-12)
+    throw std::runtime_error("scenario '" + s.name + "': sim.control_period_s " + std::to_string(s.sim.control_period_s) +
+                             " s differs from the server's control period " + std::to_string(options_.control_period_s) + " s");
+  // A job in flight uses the spare controller and the generator: wait for it.
+  while (in_flight_ && planner_ && !waiting_) {
+    PlanResult r;
+    if (planner_->poll(r)) in_flight_ = false;
+    else std::this_thread::yield();
+  }
+  in_flight_ = false;
+  waiting_ = false;
+  in_flight_intent_.reset();
+  pending_.reset();
+  ready_.reset();
+  ready_intent_.reset();
+  walk_.reset();
+  paused_ = false;
+  paused_steps_.clear();
+  paused_route_.reset();
+  walked_since_load_ = false;
+  zmp_error_ = {};
+
+  planner_model_ = std::make_unique<Model>(scenario::perturbMasses(model_, s.mass_error.fraction, s.mass_error.seed));
+  limits_ = gait::gaitLimitsFromModel(*planner_model_);
+  gait::GaitOptions go;
+  go.lqsi.dt_s = options_.control_period_s;
+  generator_ = std::make_unique<gait::GaitGenerator>(limits_, go);
+  route_planner_ = std::make_unique<scenario::RoutePlanner>(limits_);
+  const control::ControllerOptions copts = controllerOptions(s, options_.control_period_s);
+  for (auto& c : controllers_) c = std::make_unique<control::WalkingController>(*planner_model_, copts);
+  active_ = 0;
+  controller_started_ = false;
+
+  // Defaults of footstep and route requests: the scenario's timing and COG height, else those of
+  // the robot's shipped route scenario, else scaled from the robot's leg.
+  const double L = limits_.leg_length_m;
+  request_defaults_ = gait::PlanDefaults{};
+  request_defaults_.step_time_s = 0.5 * std::sqrt(L / 0.2);
+  request_defaults_.dsp_time_s = 0.1 * std::sqrt(L / 0.2);
+  request_defaults_.swing_height_m = 0.07 * L;
+  request_cog_height_ = gait::CogHeightSpec{};
+  request_cog_height_.mode = gait::CogHeightMode::terrain;
+  request_cog_height_.height_m = 0.89 * limits_.zero_posture_cog_height_m;
+  try {
+    const scenario::Scenario r = scenario::loadScenario(options_.scenarios_dir + "/" + model_.name + "_route.yaml");
+    if (r.timing) request_defaults_ = *r.timing;
+    if (r.cog_height) request_cog_height_.height_m = r.cog_height->height_m;
+  } catch (const std::exception&) {
+    // No shipped route scenario for this robot: the scaled defaults stay.
+  }
+  if (s.timing) request_defaults_ = *s.timing;
+  if (s.plan) request_defaults_ = s.plan->defaults;
+  if (s.cog_height && s.cog_height->mode != gait::CogHeightMode::profile) request_cog_height_.height_m = s.cog_height->height_m;
+  if (s.plan && s.plan->cog_height.mode != gait::CogHeightMode::profile) request_cog_height_.height_m = s.plan->cog_height.height_m;
+  request_cog_height_.mode = gait::CogHeightMode::terrain;  // requests walk over any terrain
+
+  // Where the robot starts and in which posture: the first sample of the scenario's own gait
+  // (as ScenarioRun), or of a step in place for a scenario without a walk.
+  if (s.plan && s.plan->initial_left && s.plan->initial_right && !s.start_given)
+    start_feet_ = {*s.plan->initial_left, *s.plan->initial_right};
+  else if (s.plan && !s.start_given)
+    start_feet_ = gait::initialFeet(*s.plan, limits_);
+  else
+    start_feet_ = feetAtStart(s.start, limits_, s.terrain);
+  gait::FootstepPlan posture_plan;
+  posture_plan.robot = planner_model_->name;
+  posture_plan.terrain = s.terrain;
+  posture_plan.defaults = s.plan ? s.plan->defaults : (s.timing ? *s.timing : request_defaults_);
+  posture_plan.cog_height = s.plan ? s.plan->cog_height : (s.cog_height ? *s.cog_height : request_cog_height_);
+  if (posture_plan.cog_height.mode == gait::CogHeightMode::profile) posture_plan.cog_height = request_cog_height_;
+  posture_plan.initial_left = start_feet_[0];
+  posture_plan.initial_right = start_feet_[1];
+  posture_plan.steps = {gait::FootstepPlanStep{Side::Right, start_feet_[1], {}, {}, {}, {}}};
+  gait::GaitTrajectory posture_gait;
+  try {
+    posture_gait = generator_->generate(posture_plan);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("scenario '" + s.name + "': the start pose is rejected: " + e.what());
+  }
+  Eigen::VectorXd q0;
+  try {
+    q0 = control::WalkingController::initialPosture(*planner_model_, posture_gait, copts);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("scenario '" + s.name + "': no standing posture: " + e.what());
+  }
+
+  rig_.reset();
+  rig_ = std::make_unique<Rig>(model_, s, s.sim.physics_dt_s);
+  {
+    KinematicsData kin(model_);
+    const gait::GaitSample& s0 = posture_gait.samples.front();
+    forwardKinematicsFixedFoot(model_, q0, s0.stance, s0.sole(s0.stance), kin);
+    rig_->world.setRobotState(q0, Eigen::VectorXd::Zero(model_.nq()), kin.X_WB[0]);
+  }
+  const Pose X_WP = rig_->world.pelvisPose();
+  rig_->fall = std::make_unique<sim::FallDetector>(
+      rig_->world, X_WP.p.z() - rig_->world.terrain().groundHeight(X_WP.p.x(), X_WP.p.y(), X_WP.p.z()));
+  rig_->runner = std::make_unique<sim::SimRunner>(rig_->world, rig_->motors, rig_->sensors, rig_->fall.get(),
+                                                  options_.control_period_s);
+  rig_->command.q_target = q0;
+  rig_->command.q_dot_target.setZero();
+  rig_->command.tau_ff.setZero();
+  rig_->command.kp = controllers_[0]->kp();
+  rig_->command.kd = controllers_[0]->kd();
+  rig_->motors.write(rig_->command);
+
+  info_.name = s.name;
   info_.model = model_.name;
-  info_.yaml = scenario.yaml;
+  info_.yaml = s.source;
   ++info_.revision;
   scenario_changed_ = true;
 }
@@ -118,13 +229,14 @@ void Session::build(const SessionScenario& scenario) {
 double Session::time() const { return rig_->world.time(); }
 const terrain::Terrain& Session::terrain() const { return rig_->world.terrain(); }
 
+bool Session::walking() const { return walk_ && controller_started_ && controllers_[active_]->running(); }
+
 std::uint8_t Session::mode() const {
-  if (rig_->fall.fallen()) return robot_mode::kFallen;
-  if (active_) return paused_ ? robot_mode::kPaused : robot_mode::kWalking;
+  if (rig_->fall->fallen()) return robot_mode::kFallen;
+  if (paused_) return robot_mode::kPaused;
+  if (walking() && !(walk_->kind == PlanKind::stop && walk_->end_reported)) return robot_mode::kWalking;
   return robot_mode::kStanding;
 }
-
-int Session::stepsCompleted() const { return steps_completed_total_; }
 
 Pose Session::solePose(Side side) const {
   const Leg& leg = model_.legs[index(side)];
@@ -144,165 +256,368 @@ void Session::emitWalking(std::uint8_t status, std::uint64_t plan_id, double lat
   e.t_s = time();
   e.plan_id = plan_id;
   e.status = status;
-  e.steps_completed = active_ ? active_->last_completed + 1 : 0;
-  e.steps_total = active_ ? active_->stepCount() : 0;
+  e.steps_completed = walk_ ? walk_->last_completed + 1 : 0;
+  e.steps_total = walk_ ? walk_->stepCount() : 0;
   e.replan_latency_s = latency_s;
+  e.zmp_error_mean_m = zmp_error_.mean_m();
+  e.zmp_error_max_m = zmp_error_.max_m();
+  e.zmp_error_samples = zmp_error_.count();
   e.text.set(detail);
   emit(e);
 }
 
-// ---- requests ---------------------------------------------------------------------------------
-
-std::optional<std::string> Session::loadScenario(const LoadScenarioRequest& r) {
-  try {
-    if (r.reset) {
-      build(scenario_);
-      return std::nullopt;
-    }
-    SessionScenario s = r.name.empty() ? parseSessionScenario("", r.yaml, model_.name, options_.scenarios_dir)
-                                       : loadNamedScenario(options_.scenarios_dir, r.name, model_.name);
-    build(s);
-    scenario_ = std::move(s);
-    return std::nullopt;
-  } catch (const std::exception& e) {
-    return std::string(e.what());
-  }
+void Session::replyTo(const ReplyTo& to, const std::optional<std::string>& reason) {
+  if (!to.valid) return;
+  Event e;
+  e.type = Event::Type::reply;
+  e.t_s = time();
+  e.client_id = to.client_id;
+  e.seq = to.seq;
+  e.request_kind = to.kind;
+  e.accepted = !reason;
+  e.text.set(reason ? *reason : std::string("accepted"));
+  emit(e);
 }
 
-std::array<gait::FootPlacement, 2> Session::plannedStartFeet() const {
+std::array<gait::FootPlacement, 2> Session::standingFeet() const {
   std::array<gait::FootPlacement, 2> feet;
-  if (active_) {
-    // The footholds once the step in progress has landed.
-    const std::size_t j = static_cast<std::size_t>(active_->last_started + 1);
-    const auto& fh = active_->gait.footholds.at(std::min(j, active_->gait.footholds.size() - 1));
-    for (int s = 0; s < 2; ++s)
-      feet[s] = {fh[s].p.x(), fh[s].p.y(), fh[s].p.z(), gait::headingOf(fh[s].R)};
-    return feet;
-  }
   for (Side side : {Side::Left, Side::Right}) {
     const Pose X = solePose(side);
-    feet[index(side)] = {X.p.x(), X.p.y(), terrain().groundHeight(X.p.x(), X.p.y(), X.p.z() + 0.01),
-                         gait::headingOf(X.R)};
+    feet[index(side)] = {X.p.x(), X.p.y(), terrain().groundHeight(X.p.x(), X.p.y(), X.p.z() + 0.01), gait::headingOf(X.R)};
   }
   return feet;
 }
 
-gait::FootstepPlan Session::planFromRequest(const FootstepRequest& r) const {
-  gait::FootstepPlan plan;
-  plan.robot = model_.name;
-  const double L = limits_.leg_length_m;
-  const double ssp_default = r.default_swing_time_s > 0 ? r.default_swing_time_s : 0.4 * std::sqrt(L / 0.2);
-  const double dsp_default = r.default_transfer_time_s > 0 ? r.default_transfer_time_s : 0.1 * std::sqrt(L / 0.2);
-  plan.defaults.step_time_s = ssp_default + dsp_default;
-  plan.defaults.dsp_time_s = dsp_default;
-  plan.defaults.swing_height_m = 0.1 * L;
-  if (r.final_transfer_time_s > 0) plan.defaults.final_dsp_s = r.final_transfer_time_s;
-  plan.cog_height.mode = gait::CogHeightMode::terrain;
-  plan.cog_height.height_m = 0.89 * limits_.zero_posture_cog_height_m;
-  for (const Footstep& f : r.steps) {
-    gait::FootstepPlanStep s;
-    s.side = f.side == robot_side::kLeft ? Side::Left : Side::Right;
-    const Eigen::Quaterniond q(f.quat_WSole_xyzw[3], f.quat_WSole_xyzw[0], f.quat_WSole_xyzw[1], f.quat_WSole_xyzw[2]);
-    s.placement = {f.p_WSole.x(), f.p_WSole.y(), f.p_WSole.z(), gait::headingOf(q.normalized().toRotationMatrix())};
-    if (f.swing_height_m > 0) s.swing_height_m = f.swing_height_m;
-    if (f.swing_time_s > 0 || f.transfer_time_s > 0) {
-      const double ssp = f.swing_time_s > 0 ? f.swing_time_s : ssp_default;
-      const double dsp = f.transfer_time_s > 0 ? f.transfer_time_s : dsp_default;
-      s.step_time_s = ssp + dsp;
-      s.dsp_time_s = dsp;
-    }
-    if (f.has_cog_height) s.cog_height_m = f.cog_height_m;
-    plan.steps.push_back(s);
-  }
-  return plan;
+std::vector<gait::FootstepPlanStep> Session::remainingSteps(int k) const {
+  std::vector<gait::FootstepPlanStep> out;
+  if (!walk_ || !walk_->gait) return out;
+  const auto& g = *walk_->gait;
+  const int kk = std::clamp(k, 0, static_cast<int>(g.samples.size()) - 1);
+  const int first = std::max(0, g.samples[kk].step + 1);
+  for (int j = first; j < walk_->stepCount(); ++j) out.push_back(walk_->steps[j]);
+  return out;
 }
 
-std::unique_ptr<Session::ActivePlan> Session::makePlan(const gait::FootstepPlan& plan_in, std::string& error) const {
-  auto p = std::make_unique<ActivePlan>();
-  p->plan = plan_in;
-  p->plan.terrain = terrain();
-  const auto feet = plannedStartFeet();
-  p->plan.initial_left = feet[index(Side::Left)];
-  p->plan.initial_right = feet[index(Side::Right)];
-  if (active_) p->plan.defaults.initial_dsp_s = std::max(0.3, p->plan.defaults.dsp_time_s);
+std::optional<scenario::Route> Session::remainingRoute() const {
+  if (!walk_ || !walk_->route) return std::nullopt;
+  scenario::Route r = *walk_->route;
+  const Pose l = solePose(Side::Left), rr = solePose(Side::Right);
+  const Eigen::Vector2d m = 0.5 * (l.p + rr.p).head<2>();
+  auto xy = [](const scenario::Waypoint& w) { return Eigen::Vector2d(w.x_m, w.y_m); };
+  // Waypoints already passed: on the way to the next one, nearer to it than the passed one is.
+  while (r.waypoints.size() > 1 && (m - xy(r.waypoints[1])).norm() < (xy(r.waypoints[0]) - xy(r.waypoints[1])).norm())
+    r.waypoints.erase(r.waypoints.begin());
+  return r;
+}
+
+gait::FootstepPlanStep Session::stepFromRequest(const Footstep& f, const FootstepRequest& r) const {
+  gait::FootstepPlanStep s;
+  s.side = f.side == robot_side::kLeft ? Side::Left : Side::Right;
+  const Eigen::Quaterniond q(f.quat_WSole_xyzw[3], f.quat_WSole_xyzw[0], f.quat_WSole_xyzw[1], f.quat_WSole_xyzw[2]);
+  s.placement = {f.p_WSole.x(), f.p_WSole.y(), f.p_WSole.z(), gait::headingOf(q.normalized().toRotationMatrix())};
+  if (f.swing_height_m > 0) s.swing_height_m = f.swing_height_m;
+  const double ssp_default = r.default_swing_time_s > 0 ? r.default_swing_time_s
+                                                        : request_defaults_.step_time_s - request_defaults_.dsp_time_s;
+  const double dsp_default = r.default_transfer_time_s > 0 ? r.default_transfer_time_s : request_defaults_.dsp_time_s;
+  if (f.swing_time_s > 0 || f.transfer_time_s > 0 || r.default_swing_time_s > 0 || r.default_transfer_time_s > 0) {
+    const double ssp = f.swing_time_s > 0 ? f.swing_time_s : ssp_default;
+    const double dsp = f.transfer_time_s > 0 ? f.transfer_time_s : dsp_default;
+    s.step_time_s = ssp + dsp;
+    s.dsp_time_s = dsp;
+  }
+  if (f.has_cog_height) s.cog_height_m = f.cog_height_m;
+  return s;
+}
+
+// ---- requests ---------------------------------------------------------------------------------
+
+HandlerResult Session::loadScenario(const LoadScenarioRequest& r) {
+  scenario::Scenario s;
   try {
-    p->gait = generator_.generate(p->plan);
-  } catch (const gait::PlanError& e) {
-    error = std::string("footsteps rejected by the planner: ") + e.what();
-    return nullptr;
+    s = r.reset ? scenario_
+                : (r.name.empty() ? parseInlineScenario(r.yaml, model_.name, options_.scenarios_dir)
+                                  : loadNamedScenario(options_.scenarios_dir, r.name, model_.name));
   } catch (const std::exception& e) {
-    error = std::string("gait generation failed: ") + e.what();
-    return nullptr;
+    return HandlerResult::rejected(e.what());
   }
-  p->walk = planner_.plan(p->gait);
-  if (!p->walk.success || p->walk.q.size() < 2) {
-    error = "whole-body IK failed: " + p->walk.message;
-    return nullptr;
+  try {
+    build(s);
+  } catch (const std::exception& e) {
+    build(scenario_);  // the previous scenario again (it loaded before)
+    return HandlerResult::rejected(e.what());
   }
-  p->q_from = rig_->command.q_target;
-  p->blend_cycles = static_cast<int>(std::lround(0.1 / options_.control_period_s));
-  return p;
+  scenario_ = std::move(s);
+  return HandlerResult::ok();
 }
 
-std::optional<std::string> Session::startOrQueue(gait::FootstepPlan plan, std::uint8_t mode, double arrival_s) {
-  if (rig_->fall.fallen()) return std::string("the robot has fallen: reset or load a scenario first");
-  if (mode == execution_mode::kQueue && active_) {
-    if (queued_plan_) {
-      // Append to the queue.
-      for (auto& s : plan.steps) queued_plan_->steps.push_back(s);
-    } else {
-      queued_plan_ = std::move(plan);
-      queued_arrival_s_ = arrival_s;
+HandlerResult Session::submit(Intent intent) {
+  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: reset or load a scenario first");
+  if (!planner_) {
+    // Lockstep: plan now; the reply carries the verdict.
+    in_flight_intent_ = std::move(intent);
+    in_flight_ = true;
+    if (!dispatch(*in_flight_intent_)) return HandlerResult::rejected("the plan could not be dispatched");
+    return {sync_error_, false};
+  }
+  if (pending_) replyTo(pending_->reply, std::string("superseded by a newer request before it was planned"));
+  pending_ = std::move(intent);
+  if (!in_flight_) {
+    in_flight_intent_ = std::move(*pending_);
+    pending_.reset();
+    in_flight_ = true;
+    dispatch(*in_flight_intent_);
+  }
+  return {std::nullopt, true};
+}
+
+bool Session::dispatch(Intent& it) {
+  Rig& rig = *rig_;
+  PlanJob job;
+  job.id = next_plan_id_++;
+  job.kind = it.kind;
+  job.arrival_s = it.arrival_s;
+  const double T = options_.control_period_s;
+  int lead = 0;
+  if (walking()) {
+    const control::WalkingController& c = *controllers_[active_];
+    const int n = static_cast<int>(walk_->gait->samples.size());
+    if (planner_) lead = static_cast<int>(std::ceil(options_.replan_lead_s * (1 << std::min(it.attempts, 4)) / T));
+    // The take-over is at a double support: the landing of the step in progress (the controller's
+    // start() plans the motion from a standing posture and cannot begin in a swing).
+    const auto& g = *walk_->gait;
+    int k = std::min(c.cycle() + lead, n - 2);
+    while (k < n - 2 && g.samples[static_cast<std::size_t>(k)].phase == gait::SupportPhase::ssp) ++k;
+    if (planner_ && k - c.cycle() > lead + 1) {
+      // Dispatched `lead` cycles before the take-over, so that the posture predicted for it is near.
+      it.wait_until_cycle = k - lead;
+      waiting_ = true;
+      return true;
     }
-    return std::nullopt;
-  }
-  std::string error;
-  auto p = makePlan(plan, error);
-  if (!p) return error;
-  p->id = next_plan_id_++;
-  p->arrival_s = arrival_s;
-  p->latency_s = monotonicSeconds() - arrival_s;
-  last_plan_latency_s_ = p->latency_s;
-  queued_plan_.reset();  // override clears the queue
-  if (active_ && !paused_) {
-    p->replan = true;
-    pending_override_ = std::move(p);
-    emitWalking(walking_status::kReplanned, pending_override_->id, pending_override_->latency_s,
-                "new plan ready; it takes over at the next double support");
+    job.running = walk_->gait;
+    job.k_splice = k;
+    lead = job.k_splice - c.cycle();
+    it.dispatch_cycle = c.cycle();
+    if (it.queue) {
+      std::vector<gait::FootstepPlanStep> steps = remainingSteps(job.k_splice);
+      steps.insert(steps.end(), it.steps.begin(), it.steps.end());
+      it.steps = std::move(steps);
+      it.queue = false;
+    }
+    if (it.kind == PlanKind::stop) it.steps = remainingSteps(job.k_splice);  // kept by a pause
   } else {
-    retired_ = std::move(active_);
-    active_ = std::move(p);
-    paused_ = pause_requested_ = abort_requested_ = false;
-    emitWalking(walking_status::kStarted, active_->id, active_->latency_s, "walking");
+    job.standing_feet = it.from_scenario_start && !walked_since_load_ ? start_feet_ : standingFeet();
   }
-  return std::nullopt;
+  it.base = job.running;
+  job.plan.robot = planner_model_->name;
+  job.plan.defaults = it.defaults;
+  job.plan.cog_height = it.cog_height;
+  job.plan.terrain = rig.world.terrain();
+  if (it.kind == PlanKind::steps) job.plan.steps = it.steps;
+  job.route = it.route;
+  job.height_sweep = it.height_sweep;
+  job.stop_ramp_s = std::max(0.3, it.defaults.dsp_time_s);
+  job.q_now = rig.command.q_target + (lead * T) * rig.command.q_dot_target;
+  job.controller = controllers_[1 - active_].get();
+  job.generator = generator_.get();
+  job.route_planner = route_planner_.get();
+  if (!planner_) {
+    sync_error_ = take(runPlanJob(job));
+    handOver();
+    return true;
+  }
+  if (!planner_->submit(std::move(job))) {
+    in_flight_ = false;
+    replyTo(it.reply, std::string("server busy: the planner queue is full, send it again"));
+    in_flight_intent_.reset();
+    return false;
+  }
+  return true;
 }
 
-std::optional<std::string> Session::footsteps(const FootstepRequest& r, double arrival_s) {
-  return startOrQueue(planFromRequest(r), r.execution_mode, arrival_s);
+std::optional<std::string> Session::take(PlanResult&& r) {
+  in_flight_ = false;
+  Intent it = std::move(*in_flight_intent_);
+  in_flight_intent_.reset();
+  std::optional<std::string> reason;
+  if (rig_->fall->fallen()) {
+    reason = "the robot has fallen: reset or load a scenario first";
+  } else if (!r.ok) {
+    reason = r.error;
+    if (it.terrain_replan) {
+      emitWalking(walking_status::kFailed, walk_ ? walk_->id : 0, 0.0,
+                  "terrain edit: re-plan failed, stopping in double support: " + r.error);
+      stop_after_failed_replan_ = true;  // the old plan runs into the edited terrain: abort it
+    }
+  } else if (r.spliced && (!walking() || walk_->gait != it.base)) {
+    // The walk changed while this was planned: plan again from the current state.
+    ++it.attempts;
+    if (it.attempts > 4) {
+      reason = "re-plan failed: the walk kept changing while it was planned";
+    } else {
+      in_flight_intent_ = std::move(it);
+      in_flight_ = true;
+      dispatch(*in_flight_intent_);
+      return std::nullopt;
+    }
+  } else {
+    ready_ = std::move(r);
+    ready_intent_ = std::move(it);
+  }
+  if (planner_) {
+    if (reason) replyTo(it.reply, reason);
+    else if (ready_intent_) replyTo(ready_intent_->reply, std::nullopt);
+  }
+  return reason;
 }
 
-std::optional<std::string> Session::route(const RouteRequest& r, double arrival_s) {
-  RouteStepOptions o;
-  o.step_length_m = r.step_length_m > 0 ? r.step_length_m : 0.25 * limits_.leg_length_m;
-  const auto feet = plannedStartFeet();
-  const double dx = feet[0].x_m - feet[1].x_m, dy = feet[0].y_m - feet[1].y_m;
-  o.lateral_separation_m = std::max(std::hypot(dx, dy), limits_.min_lateral_separation_m);
-  o.max_turn_per_step_rad = std::min(0.3, 0.5 * limits_.max_relative_yaw_rad);
-  FootstepRequest as_steps;
-  as_steps.header = r.header;
-  as_steps.execution_mode = r.execution_mode;
-  gait::FootstepPlan plan = planFromRequest(as_steps);
-  plan.steps = routeFootsteps(r.waypoints, feet, terrain(), o);
-  if (plan.steps.empty()) return std::string("route: the waypoints are where the robot stands (no footsteps)");
-  if (plan.steps.size() > 1000)
-    return "route needs " + std::to_string(plan.steps.size()) + " footsteps, more than the limit of 1000";
-  return startOrQueue(std::move(plan), r.execution_mode, arrival_s);
+void Session::handOver() {
+  if (!ready_) return;
+  PlanResult& r = *ready_;
+  if (r.spliced) {
+    if (!walking() || walk_->gait != ready_intent_->base) {
+      // Walk ended or changed (the controller finished or failed) before the take-over.
+      Intent it = std::move(*ready_intent_);
+      ready_.reset();
+      ready_intent_.reset();
+      it.reply.valid = false;  // already replied
+      ++it.attempts;
+      if (it.attempts <= 4 && !rig_->fall->fallen()) {
+        in_flight_intent_ = std::move(it);
+        in_flight_ = true;
+        dispatch(*in_flight_intent_);
+      }
+      return;
+    }
+    const int k = controllers_[active_]->cycle();
+    if (k < r.k_splice) return;  // not yet
+    if (k > r.k_splice) {        // missed the take-over sample: plan again with more lead
+      Intent it = std::move(*ready_intent_);
+      ready_.reset();
+      ready_intent_.reset();
+      it.reply.valid = false;
+      ++it.attempts;
+      if (it.attempts <= 4) {
+        in_flight_intent_ = std::move(it);
+        in_flight_ = true;
+        dispatch(*in_flight_intent_);
+      } else {
+        emitWalking(walking_status::kFailed, walk_->id, 0.0, "re-plan missed its take-over sample 4 times");
+      }
+      return;
+    }
+  }
+  Intent it = std::move(*ready_intent_);
+  ready_intent_.reset();
+  if (!planner_ && r.spliced && it.dispatch_cycle != r.k_splice) {
+    // Lockstep: planned at the request, taking over at the landing; start the controller again
+    // from the posture it takes over (between cycles, the clock waits).
+    try {
+      controllers_[1 - active_]->start(*r.gait, rig_->command.q_target);
+    } catch (const std::exception& e) {
+      emitWalking(walking_status::kFailed, walk_->id, 0.0, std::string("re-plan: controller: ") + e.what());
+      ready_.reset();
+      return;
+    }
+  }
+  active_ = 1 - active_;
+  controller_started_ = true;
+  auto w = std::make_unique<Walk>();
+  w->id = r.id;
+  w->kind = r.kind;
+  w->abort = it.abort;
+  w->gait = r.gait;
+  w->steps = r.kind == PlanKind::stop ? std::vector<gait::FootstepPlanStep>{} : std::move(r.steps);
+  if (r.carried_step >= 0 && walk_) {
+    w->steps.insert(w->steps.begin(), walk_->steps.at(static_cast<std::size_t>(r.carried_step)));
+    w->last_started = 0;
+  }
+  w->route = it.route;
+  if (r.kind == PlanKind::stop && walk_) w->route = walk_->route;
+  w->defaults = it.defaults;
+  w->cog_height = it.cog_height;
+  if (!r.spliced) zmp_error_ = {};
+  walk_ = std::move(w);
+  walked_since_load_ = true;
+  last_gait_latency_s_ = r.gait_ready_s - r.arrival_s;
+  last_plan_latency_s_ = r.ready_s - r.arrival_s;
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "plan ready %.2f ms after the request (gait %.2f ms, controller start %.2f ms)",
+                1e3 * last_plan_latency_s_, 1e3 * last_gait_latency_s_, 1e3 * (r.ready_s - r.gait_ready_s));
+  if (r.kind == PlanKind::stop) {
+    if (!it.abort) {
+      paused_steps_ = std::move(it.steps);
+      paused_route_ = walk_->route;
+    } else {
+      paused_steps_.clear();
+      paused_route_.reset();
+    }
+  } else {
+    paused_ = false;
+  }
+  if (r.spliced) {
+    ++replans_;
+    emitWalking(walking_status::kReplanned, walk_->id, last_plan_latency_s_, detail);
+  }
+  if (r.kind != PlanKind::stop) emitWalking(walking_status::kStarted, walk_->id, last_plan_latency_s_, detail);
+  ready_.reset();
 }
 
-std::optional<std::string> Session::terrainEdit(const TerrainEditRequest& r) {
+HandlerResult Session::footsteps(const FootstepRequest& r, double arrival_s, const ReplyTo& reply) {
+  Intent it;
+  it.kind = PlanKind::steps;
+  it.arrival_s = arrival_s;
+  it.reply = reply;
+  it.defaults = request_defaults_;
+  if (r.final_transfer_time_s > 0) it.defaults.final_dsp_s = r.final_transfer_time_s;
+  it.cog_height = request_cog_height_;
+  it.queue = r.execution_mode == execution_mode::kQueue && walking();
+  for (const Footstep& f : r.steps) it.steps.push_back(stepFromRequest(f, r));
+  return submit(std::move(it));
+}
+
+HandlerResult Session::route(const RouteRequest& r, double arrival_s, const ReplyTo& reply) {
+  if (r.execution_mode == execution_mode::kQueue && walking())
+    return HandlerResult::rejected("route: execution_mode 1 (queue) is not supported while walking; use 0 (override)");
+  Intent it;
+  it.kind = PlanKind::route;
+  it.arrival_s = arrival_s;
+  it.reply = reply;
+  it.defaults = request_defaults_;
+  it.cog_height = request_cog_height_;
+  scenario::Route route;
+  for (const Waypoint& w : r.waypoints) route.waypoints.push_back({w.x_m, w.y_m, w.yaw_rad});
+  if (r.step_length_m > 0) route.limits.step_length_m = r.step_length_m;
+  it.route = std::move(route);
+  return submit(std::move(it));
+}
+
+bool Session::touchesPath(const terrain::Terrain& before, const terrain::Terrain& after) const {
+  if (!walk_ || !walk_->gait) return false;
+  const auto& g = *walk_->gait;
+  const int k = std::clamp(controllers_[active_]->cycle(), 0, static_cast<int>(g.samples.size()) - 1);
+  const int first = std::max(0, g.samples[k].step + 1);
+  const double half_length = 0.5 * limits_.footLength();
+  auto changed = [&](const Eigen::Vector3d& p) {
+    return std::abs(after.groundHeight(p.x(), p.y()) - before.groundHeight(p.x(), p.y())) > 1e-3;
+  };
+  for (int j = first; j < walk_->stepCount() && j + 1 < static_cast<int>(g.footholds.size()); ++j) {
+    const int side = index(walk_->steps[j].side);
+    const Pose& from = g.footholds[j][side];
+    const Pose& to = g.footholds[j + 1][side];
+    for (int i = 0; i <= 8; ++i) {
+      const Eigen::Vector3d p = from.p + (i / 8.0) * (to.p - from.p);
+      const Eigen::Vector3d ahead = (i < 4 ? from.R : to.R).col(0) * half_length;
+      if (changed(p) || changed(p + ahead) || changed(p - ahead)) return true;
+    }
+  }
+  return false;
+}
+
+HandlerResult Session::terrainEdit(const TerrainEditRequest& r, double arrival_s) {
+  const terrain::Terrain before = terrain();
   try {
     if (r.action == terrain_action::kAdd) {
+      if (terrain().find(r.object_id)) return HandlerResult::rejected("object_id '" + r.object_id + "' already exists");
       terrain::TerrainObject o;
       if (r.object_type == terrain_type::kSlope) {
         o = terrain::TerrainObject::ramp(r.object_id, r.center_m.head<2>(), r.size_m.x(), r.size_m.y(), r.height_start_m,
@@ -312,177 +627,230 @@ std::optional<std::string> Session::terrainEdit(const TerrainEditRequest& r) {
                                         r.object_type == terrain_type::kOverhead ? terrain::ObjectType::overhead
                                                                                  : terrain::ObjectType::box);
       }
-      if (terrain().find(r.object_id)) return "object_id '" + r.object_id + "' already exists";
       rig_->world.addTerrainObject(o);
     } else if (r.action == terrain_action::kMove) {
-      if (!terrain().find(r.object_id)) return "object_id '" + r.object_id + "' is not a terrain object";
+      if (!terrain().find(r.object_id)) return HandlerResult::rejected("object_id '" + r.object_id + "' is not a terrain object");
       rig_->world.moveTerrainObject(r.object_id, r.delta_m, r.delta_yaw_rad);
     } else {
-      if (!terrain().find(r.object_id)) return "object_id '" + r.object_id + "' is not a terrain object";
+      if (!terrain().find(r.object_id)) return HandlerResult::rejected("object_id '" + r.object_id + "' is not a terrain object");
       rig_->world.removeTerrainObject(r.object_id);
     }
   } catch (const std::exception& e) {
-    return std::string(e.what());
+    return HandlerResult::rejected(e.what());
   }
   ++info_.revision;
   scenario_changed_ = true;
-  return std::nullopt;
+  if (walking() && walk_->kind != PlanKind::stop && touchesPath(before, terrain())) {
+    Intent it;
+    it.arrival_s = arrival_s;
+    it.terrain_replan = true;
+    it.defaults = walk_->defaults;
+    it.cog_height = walk_->cog_height;
+    if (walk_->route) {
+      it.kind = PlanKind::route;
+      it.route = remainingRoute();
+    } else {
+      // The remaining footholds on the edited terrain.
+      it.kind = PlanKind::steps;
+      it.steps = remainingSteps(controllers_[active_]->cycle());
+      for (auto& s : it.steps) s.placement.z_m = terrain().groundHeight(s.placement.x_m, s.placement.y_m);
+      it.queue = false;
+    }
+    const HandlerResult h = submit(std::move(it));
+    (void)h;  // the edit is applied either way; a failed re-plan is reported on the walking status
+  }
+  return HandlerResult::ok();
 }
 
-std::optional<std::string> Session::pause() {
-  if (rig_->fall.fallen()) return std::string("the robot has fallen: nothing to pause");
-  if (!active_) return std::string("pause: the robot is not walking");
-  if (paused_) return std::string("pause: already paused");
-  pause_requested_ = true;
-  return std::nullopt;
+HandlerResult Session::pause(double arrival_s) {
+  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: nothing to pause");
+  if (paused_) return HandlerResult::rejected("pause: already paused");
+  if (!walking()) return HandlerResult::rejected("pause: the robot is not walking");
+  if (walk_->kind == PlanKind::stop) return HandlerResult::rejected("pause: the robot is already stopping");
+  Intent it;
+  it.kind = PlanKind::stop;
+  it.abort = false;
+  it.arrival_s = arrival_s;
+  it.defaults = walk_->defaults;
+  it.cog_height = walk_->cog_height;
+  const HandlerResult h = submit(std::move(it));
+  return h.deferred ? HandlerResult::ok() : h;
 }
 
-std::optional<std::string> Session::resume() {
-  if (rig_->fall.fallen()) return std::string("the robot has fallen: a plan never resumes after a fall");
-  if (!active_ || (!paused_ && !pause_requested_)) return std::string("resume: the robot is not paused");
-  pause_requested_ = false;
+HandlerResult Session::resume(double arrival_s, const ReplyTo& reply) {
+  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: a plan never resumes after a fall");
+  const bool stopping = walking() && walk_->kind == PlanKind::stop && !walk_->abort;
+  if (!paused_ && !stopping) return HandlerResult::rejected("resume: the robot is not paused");
+  Intent it;
+  it.arrival_s = arrival_s;
+  it.reply = reply;
+  it.defaults = walk_ ? walk_->defaults : request_defaults_;
+  it.cog_height = walk_ ? walk_->cog_height : request_cog_height_;
+  if (paused_route_) {
+    it.kind = PlanKind::route;
+    it.route = remainingRoute();
+    if (!it.route) it.route = paused_route_;
+  } else {
+    it.kind = PlanKind::steps;
+    it.steps = paused_steps_;
+  }
+  if (it.kind == PlanKind::steps && it.steps.empty()) {
+    paused_ = false;
+    emitWalking(walking_status::kResumed, walk_ ? walk_->id : 0, 0.0, "resumed: no steps were left");
+    return HandlerResult::ok();
+  }
+  const std::uint64_t id = walk_ ? walk_->id : 0;
+  HandlerResult h = submit(std::move(it));
+  if (!h.reason) emitWalking(walking_status::kResumed, id, 0.0, "resumed: the remaining steps are planned");
+  return h;
+}
+
+HandlerResult Session::abort(double arrival_s) {
+  if (pending_) {
+    replyTo(pending_->reply, std::string("aborted before it was planned"));
+    pending_.reset();
+  }
+  paused_steps_.clear();
+  paused_route_.reset();
   if (paused_) {
     paused_ = false;
-    emitWalking(walking_status::kResumed, active_->id, 0.0, "resumed");
+    emitWalking(walking_status::kAborted, walk_ ? walk_->id : 0, 0.0, "aborted in double support; queue cleared");
+    return HandlerResult::ok();
   }
-  return std::nullopt;
+  if (!walking() || (walk_->kind == PlanKind::stop && walk_->abort)) return HandlerResult::ok();
+  if (walk_->kind == PlanKind::stop) {  // a pause in progress becomes an abort
+    walk_->abort = true;
+    return HandlerResult::ok();
+  }
+  Intent it;
+  it.kind = PlanKind::stop;
+  it.abort = true;
+  it.arrival_s = arrival_s;
+  it.defaults = walk_->defaults;
+  it.cog_height = walk_->cog_height;
+  const HandlerResult h = submit(std::move(it));
+  return h.deferred ? HandlerResult::ok() : h;
 }
 
-std::optional<std::string> Session::abort() {
-  queued_plan_.reset();
-  pending_override_.reset();
-  if (active_) {
-    abort_requested_ = true;
-    if (paused_) {  // already in double support
-      emitWalking(walking_status::kAborted, active_->id, 0.0, "aborted in double support; queue cleared");
-      retired_ = std::move(active_);
-      paused_ = pause_requested_ = abort_requested_ = false;
-    }
+Session::Intent Session::walkIntent() const {
+  const scenario::Scenario& s = scenario_;
+  Intent it;
+  it.from_scenario_start = true;
+  if (s.route) {
+    it.kind = PlanKind::route;
+    it.route = s.route;
+    it.defaults = s.timing ? *s.timing : request_defaults_;
+    it.cog_height = s.cog_height ? *s.cog_height : request_cog_height_;
+  } else {
+    it.kind = PlanKind::steps;
+    it.steps = s.plan->steps;
+    it.defaults = s.plan->defaults;
+    it.cog_height = s.plan->cog_height;
   }
-  return std::nullopt;
+  it.height_sweep = s.height_sweep;
+  return it;
+}
+
+HandlerResult Session::run(double arrival_s, const ReplyTo& reply) {
+  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: reset or load a scenario first");
+  if (!scenario_.plan && !scenario_.route)
+    return HandlerResult::rejected("run: scenario '" + scenario_.name + "' has no plan or route");
+  if (walking()) return HandlerResult::rejected("run: the robot is walking; abort first");
+  Intent it = walkIntent();
+  it.arrival_s = arrival_s;
+  it.reply = reply;
+  return submit(std::move(it));
 }
 
 // ---- cycles -----------------------------------------------------------------------------------
 
 void Session::beginCycle() {
-  retired_.reset();
-  if (!active_ && queued_plan_ && !rig_->fall.fallen()) {
-    gait::FootstepPlan plan = std::move(*queued_plan_);
-    queued_plan_.reset();
-    std::string error;
-    auto p = makePlan(plan, error);
-    if (!p) {
-      Event e;
-      e.type = Event::Type::walking;
-      e.t_s = time();
-      e.status = walking_status::kAborted;
-      e.text.set("queued plan rejected: " + error);
-      emit(e);
-      return;
-    }
-    p->id = next_plan_id_++;
-    p->latency_s = monotonicSeconds() - queued_arrival_s_;
-    active_ = std::move(p);
-    emitWalking(walking_status::kStarted, active_->id, active_->latency_s, "queued plan started");
+  if (stop_after_failed_replan_ && !in_flight_) {
+    stop_after_failed_replan_ = false;
+    abort(monotonicSeconds());
   }
-}
-
-void Session::switchTo(std::unique_ptr<ActivePlan> plan) {
-  retired_ = std::move(active_);
-  active_ = std::move(plan);
-  active_->q_from = rig_->command.q_target;
+  if (planner_) {
+    if (waiting_ && in_flight_intent_ &&
+        (!walking() || controllers_[active_]->cycle() >= in_flight_intent_->wait_until_cycle)) {
+      waiting_ = false;
+      dispatch(*in_flight_intent_);
+    }
+    PlanResult r;
+    while (in_flight_ && !waiting_ && planner_->poll(r)) take(std::move(r));
+    if (!in_flight_ && pending_ && !ready_) {
+      in_flight_intent_ = std::move(*pending_);
+      pending_.reset();
+      in_flight_ = true;
+      dispatch(*in_flight_intent_);
+    }
+  }
+  handOver();
 }
 
 void Session::step() {
   Rig& rig = *rig_;
   rig.motors.read(rig.state);
-  const bool fallen = rig.fall.fallen();
-  if (active_ && !fallen) {
-    ActivePlan& a = *active_;
-    const gait::GaitSample& s = a.gait.samples[std::min(a.k, a.gait.samples.size() - 1)];
-    const int n = a.stepCount();
-    if (s.step >= 0 && s.step < n) {
-      if (s.phase == gait::SupportPhase::ssp && s.step > a.last_started) {
-        a.last_started = s.step;
-        Event e;
-        e.type = Event::Type::footstep;
-        e.t_s = time();
-        e.plan_id = a.id;
-        e.step_index = s.step;
-        e.status = footstep_status::kStarted;
-        const Side side = a.plan.steps[s.step].side;
-        e.side = static_cast<std::uint8_t>(index(side));
-        e.desired = a.gait.footholds[s.step + 1][index(side)];
-        e.actual = solePose(side);
-        emit(e);
-      } else if (s.phase == gait::SupportPhase::dsp && s.step == a.last_started && s.step > a.last_completed) {
-        a.last_completed = s.step;
-        ++steps_completed_total_;
-        Event e;
-        e.type = Event::Type::footstep;
-        e.t_s = time();
-        e.plan_id = a.id;
-        e.step_index = s.step;
-        e.status = footstep_status::kCompleted;
-        const Side side = a.plan.steps[s.step].side;
-        e.side = static_cast<std::uint8_t>(index(side));
-        e.desired = a.gait.footholds[s.step + 1][index(side)];
-        e.actual = solePose(side);
-        emit(e);
+  const bool fallen = rig.fall->fallen();
+  if (controller_started_ && !fallen) {
+    control::WalkingController& c = *controllers_[active_];
+    const bool ran = c.running();
+    c.update(rig.state, rig.sensors.readings(), rig.command);
+    if (ran && walk_) {
+      Walk& w = *walk_;
+      const control::CycleRecord& rec = c.lastRecord();
+      if (rec.zmp_measured_valid && !c.failed()) zmp_error_.add(rec.p_WZmpRef, rec.p_WZmpMeasured);
+      const int n = w.stepCount();
+      if (!c.failed() && rec.step >= 0 && rec.step < n) {
+        const bool start = rec.phase == gait::SupportPhase::ssp && rec.step > w.last_started;
+        const bool done = rec.phase == gait::SupportPhase::dsp && rec.step == w.last_started && rec.step > w.last_completed;
+        if (start || done) {
+          if (start) w.last_started = rec.step;
+          if (done) {
+            w.last_completed = rec.step;
+            ++steps_completed_total_;
+          }
+          Event e;
+          e.type = Event::Type::footstep;
+          e.t_s = time();
+          e.plan_id = w.id;
+          e.step_index = rec.step;
+          e.status = start ? footstep_status::kStarted : footstep_status::kCompleted;
+          const Side side = w.steps[static_cast<std::size_t>(rec.step)].side;
+          e.side = static_cast<std::uint8_t>(index(side));
+          e.desired = w.gait->footholds[static_cast<std::size_t>(rec.step + 1)][index(side)];
+          e.actual = solePose(side);
+          emit(e);
+        }
+      }
+      if (c.failed() && !w.failure_reported) {
+        w.failure_reported = true;
+        char msg[300];
+        std::snprintf(msg, sizeof msg, "controller stopped: %s", c.error().c_str());
+        emitWalking(walking_status::kFailed, w.id, 0.0, msg);
+      } else if (w.kind == PlanKind::stop && !w.end_reported && rec.phase == gait::SupportPhase::dsp && rec.step >= n) {
+        w.end_reported = true;
+        if (w.abort) {
+          emitWalking(walking_status::kAborted, w.id, 0.0, "aborted in double support; queue cleared");
+        } else {
+          paused_ = true;
+          emitWalking(walking_status::kPaused, w.id, 0.0, "paused in double support");
+        }
+      } else if (c.finished() && w.kind != PlanKind::stop && !w.end_reported) {
+        w.end_reported = true;
+        emitWalking(walking_status::kCompleted, w.id, 0.0, "plan completed");
       }
     }
-    const bool in_dsp = s.phase == gait::SupportPhase::dsp;
-    const bool landed = s.step < 0 || s.step == a.last_completed || s.step >= n;
-    if (in_dsp && landed && pending_override_) {
-      const std::uint64_t id = pending_override_->id;
-      const double latency = pending_override_->latency_s;
-      switchTo(std::move(pending_override_));
-      emitWalking(walking_status::kStarted, id, latency, "replanned walk took over");
-    } else if (in_dsp && landed && abort_requested_) {
-      emitWalking(walking_status::kAborted, a.id, 0.0, "aborted in double support; queue cleared");
-      retired_ = std::move(active_);
-      abort_requested_ = pause_requested_ = paused_ = false;
-    } else if (in_dsp && landed && pause_requested_ && !paused_) {
-      paused_ = true;
-      pause_requested_ = false;
-      emitWalking(walking_status::kPaused, a.id, 0.0, "paused in double support");
-    }
-  }
-  if (active_ && !fallen && !paused_) {
-    ActivePlan& a = *active_;
-    const double dt = a.gait.dt_s;
-    const auto& q = a.walk.q;
-    const std::size_t k = std::min(a.k, q.size() - 1);
-    if (a.blend_done < a.blend_cycles) {
-      // Smooth blend (3 s^2 - 2 s^3) from the held targets to the plan's first postures.
-      const double t = double(++a.blend_done) / a.blend_cycles;
-      const double w = t * t * (3.0 - 2.0 * t);
-      rig.command.q_target = (1.0 - w) * a.q_from + w * q[k];
-      rig.command.q_dot_target.setZero();
-    } else {
-      rig.command.q_target = q[k];
-      if (k + 1 < q.size())
-        rig.command.q_dot_target = (q[k + 1] - q[k]) / dt;
-      else
-        rig.command.q_dot_target.setZero();
-      ++a.k;
-      if (a.k >= q.size()) {
-        rig.command.q_dot_target.setZero();
-        emitWalking(walking_status::kCompleted, a.id, 0.0, "plan completed");
-        retired_ = std::move(active_);
-      }
-    }
-  } else if (paused_ || fallen) {
+  } else if (fallen) {
     rig.command.q_dot_target.setZero();
   }
   rig.motors.write(rig.command);
-  rig.runner.runCycle();
+  rig.runner->runCycle();
   ++cycle_;
 
   // Alarms (section 6.3's highest class): a fall, a joint at its limit, a motor fault.
-  if (rig.fall.fallen() && !rig.fall_reported) {
+  if (rig.fall->fallen() && !rig.fall_reported) {
     rig.fall_reported = true;
-    const auto& f = *rig.fall.report();
+    const auto& f = *rig.fall->report();
     Event e;
     e.type = Event::Type::alarm;
     e.t_s = time();
@@ -493,12 +861,8 @@ void Session::step() {
                   f.link.c_str(), f.terrain_id.empty() ? "" : " touched ", f.terrain_id.c_str(), f.pelvis_height_m);
     e.text.set(msg);
     emit(e);
-    if (active_) {
-      emitWalking(walking_status::kFell, active_->id, 0.0, msg);
-      retired_ = std::move(active_);
-    }
-    pending_override_.reset();  // frees; a fall ends the walk (not a steady-state path)
-    paused_ = pause_requested_ = abort_requested_ = false;
+    emitWalking(walking_status::kFell, walk_ ? walk_->id : 0, 0.0, msg);
+    paused_ = false;
   }
   for (int j = 0; j < rig.state.size(); ++j) {
     const std::uint32_t f = rig.state.fault[j];
@@ -528,6 +892,8 @@ void Session::fillState(StateSample& out) const {
   out.cycle = cycle_;
   out.mode = mode();
   out.X_WPelvis = rig.world.pelvisPose();
+  out.X_WSole[0] = solePose(Side::Left);
+  out.X_WSole[1] = solePose(Side::Right);
   out.q = rig.state.q;
   out.q_dot = rig.state.q_dot;
   out.tau = rig.state.tau;
@@ -539,23 +905,21 @@ void Session::fillState(StateSample& out) const {
     out.foot_wrench[s].head<3>() = r.ft_A[s].force;
     out.foot_wrench[s].tail<3>() = r.ft_A[s].torque;
   }
-  if (active_) {
-    const auto& a = *active_;
-    const auto& g = a.gait.samples[std::min(a.k, a.gait.samples.size() - 1)];
-    out.support_phase = g.phase == gait::SupportPhase::ssp ? 1 : 0;
-    out.stance_side = static_cast<std::uint8_t>(index(g.stance));
-    out.step_index = g.step;
-    out.steps_total = a.stepCount();
-    out.p_WCogPlanned = g.p_WCog;
-    out.p_WZmpRef = g.p_WZmpRef;
-    out.p_WZmpModel = g.p_WZmpModel;
+  if (walking()) {
+    const control::CycleRecord& rec = controllers_[active_]->lastRecord();
+    out.support_phase = rec.phase == gait::SupportPhase::ssp ? 1 : 0;
+    out.stance_side = static_cast<std::uint8_t>(index(rec.stance));
+    out.step_index = rec.step;
+    out.steps_total = walk_->stepCount();
+    out.p_WCogPlanned = rec.p_WCogPlanned;
+    out.p_WZmpRef = rec.p_WZmpRef;
+    out.p_WZmpModel = rec.p_WZmpModel;
   } else {
     // Standing: the reference is the midpoint of the soles at the measured COG height.
     out.support_phase = 0;
     out.step_index = -1;
     out.steps_total = 0;
-    const Pose l = solePose(Side::Left), rr = solePose(Side::Right);
-    const Eigen::Vector3d mid = 0.5 * (l.p + rr.p);
+    const Eigen::Vector3d mid = 0.5 * (out.X_WSole[0].p + out.X_WSole[1].p);
     out.p_WCogPlanned = Eigen::Vector3d(mid.x(), mid.y(), out.p_WCogActual.z());
     out.p_WZmpRef = mid;
     out.p_WZmpModel = mid;

@@ -160,9 +160,9 @@ Reason validate(const TerrainEditRequest& r, const ValidationLimits& limits) {
 
 Reason validate(const CommandRequest& r, const ValidationLimits& limits) {
   if (auto e = validate(r.header, limits)) return e;
-  if (r.command > command::kPing)
+  if (r.command > command::kRun)
     return "command is " + std::to_string(int(r.command)) +
-           ", not 0 (pause), 1 (resume), 2 (abort), 3 (take control), 4 (release control) or 5 (ping)";
+           ", not 0 (pause), 1 (resume), 2 (abort), 3 (take control), 4 (release control), 5 (ping) or 6 (run)";
   return std::nullopt;
 }
 

@@ -2,8 +2,14 @@
 // participants, the server in lockstep). Each iteration sends one request and waits for its reply.
 //   ServerPingReply          a ping: DDS thread -> SPSC queue -> control loop (start of a cycle) -> reply
 //   ServerInvalidReply       a malformed footstep list: rejected by the DDS thread's validation
-//   ServerFootstepPlanReply  a valid 4-step plan: planned (gait + LQSI + IK) by the control loop,
-//                            replied after the plan is ready (then aborted so the robot stands)
+//   ServerFootstepPlanReply  a valid 4-step plan from standing: planned by the control loop (gait,
+//                            controller start), replied after the plan is ready (then reset)
+//   SessionReplanWhileWalking  live re-planning without DDS: while a route is walked, every 30
+//                            cycles a new 6-step plan overrides it (Session in lockstep mode: the
+//                            job runs in the handler). Counters: plan_p50_us / plan_p99_us from the
+//                            request's arrival to the plan ready (gait generated + spliced + the
+//                            spare WalkingController started on it), gait_p50_us / gait_p99_us to
+//                            the gait ready (GaitGenerator + splice + LQSI re-plan) only.
 // p50 / p99 come from --benchmark_repetitions with the aggregates, or from the counters
 // p50_us / p99_us reported per run (percentiles of the iterations' latencies).
 #include <benchmark/benchmark.h>
@@ -17,6 +23,7 @@
 #include "walk/server/client.hpp"
 #include "walk/server/dds_domain.hpp"
 #include "walk/server/server.hpp"
+#include "walk/server/session.hpp"
 
 namespace {
 
@@ -114,5 +121,76 @@ void BM_ServerFootstepPlanReply(benchmark::State& state) {
       true);
 }
 BENCHMARK(BM_ServerFootstepPlanReply)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+
+void BM_SessionReplanWhileWalking(benchmark::State& state) {
+  EventQueue events(1 << 16);
+  SessionOptions so;
+  Session session(so, events);
+  std::vector<double> plan_us, gait_us;
+  ReplyTo none;
+  auto startRoute = [&] {
+    RouteRequest r;
+    r.waypoints = {{0.6, 0.0, 0.0}};
+    return !session.route(r, monotonicSeconds(), none).reason;
+  };
+  if (!startRoute()) {
+    state.SkipWithError("the route does not plan");
+    return;
+  }
+  for (int i = 0; i < 400; ++i) {
+    session.beginCycle();
+    session.step();
+  }
+  Event e;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (int i = 0; i < 30; ++i) {
+      session.beginCycle();
+      session.step();
+      while (events.pop(e)) {
+      }
+    }
+    if (session.mode() != robot_mode::kWalking) {
+      LoadScenarioRequest reset;
+      reset.reset = true;
+      session.loadScenario(reset);
+      startRoute();
+      for (int i = 0; i < 400; ++i) {
+        session.beginCycle();
+        session.step();
+      }
+    }
+    StateSample st(session.model().nq());
+    session.fillState(st);
+    const double x = std::max(st.X_WSole[0].p.x(), st.X_WSole[1].p.x()) + 0.03;
+    FootstepRequest r;
+    for (int k = 0; k < 6; ++k) {
+      Footstep f;
+      f.side = k % 2 == 0 ? robot_side::kRight : robot_side::kLeft;
+      f.p_WSole = {x + 0.03 * std::min(k, 4), f.side == robot_side::kLeft ? 0.0433 : -0.0433, 0.0};
+      r.steps.push_back(f);
+    }
+    state.ResumeTiming();
+    const auto h = session.footsteps(r, monotonicSeconds(), none);
+    state.PauseTiming();
+    if (h.reason) {
+      state.SkipWithError(("re-plan rejected: " + *h.reason).c_str());
+      break;
+    }
+    plan_us.push_back(1e6 * session.lastPlanLatency_s());
+    gait_us.push_back(1e6 * session.lastGaitLatency_s());
+    state.ResumeTiming();
+  }
+  auto pct = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+  };
+  state.counters["plan_p50_us"] = pct(plan_us, 0.5);
+  state.counters["plan_p99_us"] = pct(plan_us, 0.99);
+  state.counters["gait_p50_us"] = pct(gait_us, 0.5);
+  state.counters["gait_p99_us"] = pct(gait_us, 0.99);
+  state.counters["replans"] = static_cast<double>(plan_us.size());
+}
+BENCHMARK(BM_SessionReplanWhileWalking)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
 
 }  // namespace

@@ -5,6 +5,7 @@
 // per Client.
 #include <dds/dds.h>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -30,6 +31,8 @@ struct WalkingStatusMsg {
   int steps_completed = 0, steps_total = 0;
   double replan_latency_s = 0.0;
   std::string detail;
+  double zmp_error_mean_m = 0.0, zmp_error_max_m = 0.0;
+  int zmp_error_samples = 0;
 };
 
 struct FootstepStatusMsg {
@@ -52,6 +55,7 @@ struct StateMsg {
   std::uint8_t mode = 0, support_phase = 0, stance_side = 0;
   int step_index = -1, steps_total = 0;
   Pose X_WPelvis;
+  std::array<Pose, 2> X_WSole;  // measured sole frames (left, right)
   std::vector<double> q, q_dot, tau;
   Eigen::Vector3d p_WCogPlanned, p_WCogActual, p_WZmpRef, p_WZmpModel, p_WZmpMeasured;
   bool zmp_measured_valid = false;

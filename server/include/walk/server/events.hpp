@@ -16,7 +16,7 @@ namespace walk::server {
 
 namespace walking_status {
 constexpr std::uint8_t kStarted = 0, kCompleted = 1, kPaused = 2, kResumed = 3, kAborted = 4, kFell = 5,
-                       kReplanned = 6;
+                       kReplanned = 6, kFailed = 7;
 const char* name(std::uint8_t value);
 }
 namespace footstep_status {
@@ -60,6 +60,9 @@ struct Event {
   Pose desired, actual;
   int steps_completed = 0, steps_total = 0;
   double replan_latency_s = 0.0;
+  // walking: the walk's |measured ZMP - reference| statistics so far (xy) [m]
+  double zmp_error_mean_m = 0.0, zmp_error_max_m = 0.0;
+  int zmp_error_samples = 0;
   // alarm
   std::uint8_t alarm_kind = 0;
   FixedText<72> source;
@@ -76,6 +79,7 @@ struct StateSample {
   std::uint8_t stance_side = 0;
   int step_index = -1, steps_total = 0;
   Pose X_WPelvis;
+  std::array<Pose, 2> X_WSole;  // measured sole frames (left, right)
   Eigen::VectorXd q, q_dot, tau;
   Eigen::Vector3d p_WCogPlanned = Eigen::Vector3d::Zero(), p_WCogActual = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WZmpRef = Eigen::Vector3d::Zero(), p_WZmpModel = Eigen::Vector3d::Zero(),

@@ -27,7 +27,8 @@ namespace terrain_type {
 constexpr std::uint8_t kBox = 0, kSlope = 1, kOverhead = 2;
 }
 namespace command {
-constexpr std::uint8_t kPause = 0, kResume = 1, kAbort = 2, kTakeControl = 3, kReleaseControl = 4, kPing = 5;
+constexpr std::uint8_t kPause = 0, kResume = 1, kAbort = 2, kTakeControl = 3, kReleaseControl = 4, kPing = 5,
+                       kRun = 6;  // walk the loaded scenario's plan or route
 const char* name(std::uint8_t value);  // "pause", ..., "unknown"
 }
 

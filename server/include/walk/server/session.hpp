@@ -1,60 +1,74 @@
 #pragma once
-// One robot in its world: the scenario (terrain, start), the Bullet world with simulated motors,
-// sensors and fall detection, and the walk being executed. The server's control thread owns it:
-//   - request handlers (loadScenario ... abort) run between cycles and may allocate (planning);
-//     they return the reason of a rejection that needs the session's state (unknown scenario or
-//     object id, a plan beyond the robot's reach, the robot has fallen);
-//   - beginCycle() does the between-cycle work (starting a queued plan);
-//   - step() is one control cycle and does not allocate;
-//   - fillState() copies the state into a sample sized for the robot (no allocation).
-// Events (footstep / walking status, alarms) go to the event queue given at construction.
+// One robot in its world, walked by the closed-loop controller (walk::control::WalkingController).
+// The server's control thread owns it:
+//   - request handlers (loadScenario ... run) run between cycles and may allocate; a request
+//     that needs a plan becomes a job (plan_job.hpp). In lockstep mode the job runs at once and
+//     the reply carries its verdict; in real-time mode (SessionOptions::async_planning) it runs on
+//     the planner thread, the reply is sent when the plan is ready or rejected (deferred), and
+//     the control loop keeps running the current walk meanwhile;
+//   - beginCycle() takes finished jobs and hands a ready plan over at its take-over sample;
+//   - step() is one control cycle (motors read -> controller update -> motors write -> physics,
+//     sensors, fall detection, events) and does not allocate;
+//   - fillState() copies the state into a sample sized for the robot.
 //
-// Walking: a footstep plan (or the footsteps of a route, route_footsteps.hpp) becomes a gait
-// (walk::gait::GaitGenerator: SSP/DSP schedule, ZMP reference, LQSI COG) and a joint trajectory
-// (walk::gait::WalkPlanner, whole-body IK per sample) that step() plays through the motors' servos
-// (the open-loop pattern; walk::control::WalkingController replaces the playback once it exists).
-// A plan given while walking (override) is planned at once from the footholds of the step in
-// progress and takes over at its landing (walking status "replanned" with the latency from the
-// request's arrival to the plan being ready); a queued plan starts when the current one ends.
-// Pause stops at the next double support; abort finishes the step in progress, stops in double
-// support and clears the queue; after a fall no plan runs until the scenario is reset or loaded.
+// Walking (docs/SERVER.md): footsteps and routes (walk::scenario::RoutePlanner over the current
+// terrain) become a gait through GaitGenerator; WalkingController::start() runs off the control
+// step and update() every cycle. A new plan, a queued plan, a route or a terrain edit touching the
+// remaining path while walking re-plans the remaining steps from the footholds of the step in
+// progress: the new gait continues the running one from the take-over sample (gait_splice.hpp:
+// the rest of the step in progress, then the new steps, the COG re-planned by the LQSI from the
+// running state) and a second controller started on it takes over at that sample (the next cycle
+// in lockstep; lead time replan_lead_s in real time). Status "replanned" carries the latency from
+// the request's arrival to the plan being ready (gait generated, controller started).
+// Pause: the step in progress finishes and the robot holds double support (the remaining steps
+// are kept); resume re-plans them from there; abort: the same stop, the queue cleared. After a fall
+// no plan runs until the scenario is reset or loaded.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "walk/control/walking_controller.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/gait_limits.hpp"
-#include "walk/gait/walk_planner.hpp"
 #include "walk/model/model.hpp"
+#include "walk/scenario/expectations.hpp"
+#include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/scenario.hpp"
 #include "walk/server/events.hpp"
+#include "walk/server/plan_job.hpp"
 #include "walk/server/requests.hpp"
 #include "walk/server/spsc_queue.hpp"
-#include "walk/sim/fall_detector.hpp"
-#include "walk/sim/joint_gains.hpp"
-#include "walk/sim/sensors.hpp"
-#include "walk/sim/sim_runner.hpp"
-#include "walk/sim/simulated_motors.hpp"
-#include "walk/sim/world.hpp"
 
 namespace walk::server {
 
 using EventQueue = SpscQueue<Event>;
 
 struct SessionOptions {
-  std::string model = "small";       // robot description: meshes/<model>/<model>.urdf
-  std::string scenarios_dir;         // empty: <source>/scenarios
-  std::string scenario;              // initial scenario name; empty: flat ground
+  std::string model = "small";   // robot description: meshes/<model>/<model>.urdf
+  std::string scenarios_dir;     // empty: <source>/scenarios
+  std::string scenario;          // initial scenario name; empty: flat ground
   double control_period_s = 0.005;
   double physics_dt_s = 0.001;
+  bool async_planning = false;   // plan on the planner thread (real-time clock)
+  double replan_lead_s = 0.05;   // async: take-over this long after the request is dispatched
 };
 
-// A scenario as the session uses it (scenario_loader.hpp).
-struct SessionScenario {
-  std::string name;
-  std::string yaml;
-  terrain::Terrain terrain;
-  Eigen::Vector2d start_xy_m = Eigen::Vector2d::Zero();  // midpoint between the feet
+// Where a deferred reply goes.
+struct ReplyTo {
+  FixedText<72> client_id;
+  std::uint64_t seq = 0;
+  std::uint8_t kind = 0;
+  bool valid = false;
+};
+
+struct HandlerResult {
+  std::optional<std::string> reason;  // rejected with this reason
+  bool deferred = false;              // the reply follows when the plan is ready or rejected
+  static HandlerResult ok() { return {}; }
+  static HandlerResult rejected(std::string r) { return {std::move(r), false}; }
 };
 
 class Session {
@@ -63,13 +77,15 @@ class Session {
   Session(const SessionOptions& options, EventQueue& events);
   ~Session();
 
-  std::optional<std::string> loadScenario(const LoadScenarioRequest& request);
-  std::optional<std::string> footsteps(const FootstepRequest& request, double arrival_s);
-  std::optional<std::string> route(const RouteRequest& request, double arrival_s);
-  std::optional<std::string> terrainEdit(const TerrainEditRequest& request);
-  std::optional<std::string> pause();
-  std::optional<std::string> resume();
-  std::optional<std::string> abort();
+  HandlerResult loadScenario(const LoadScenarioRequest& request);
+  HandlerResult footsteps(const FootstepRequest& request, double arrival_s, const ReplyTo& reply);
+  HandlerResult route(const RouteRequest& request, double arrival_s, const ReplyTo& reply);
+  HandlerResult terrainEdit(const TerrainEditRequest& request, double arrival_s);
+  HandlerResult pause(double arrival_s);
+  HandlerResult resume(double arrival_s, const ReplyTo& reply);
+  HandlerResult abort(double arrival_s);
+  // Walks the loaded scenario's plan or route (what walk-scenarios runs).
+  HandlerResult run(double arrival_s, const ReplyTo& reply);
 
   void beginCycle();
   void step();
@@ -77,51 +93,98 @@ class Session {
 
   const Model& model() const { return model_; }
   const ScenarioInfo& scenarioInfo() const { return info_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
   bool scenarioChanged() { const bool c = scenario_changed_; scenario_changed_ = false; return c; }
   double time() const;
   std::uint64_t cycle() const { return cycle_; }
   std::uint8_t mode() const;
-  int stepsCompleted() const;
+  int stepsCompleted() const { return steps_completed_total_; }
   double controlPeriod_s() const { return options_.control_period_s; }
-  // Latency of the last plan (request arrival to plan ready) [s]; < 0 before the first plan.
+  // Latencies of the last plan that became ready [s] (< 0 before the first): request arrival to
+  // the gait generated, and to the controller started on it (plan ready).
+  double lastGaitLatency_s() const { return last_gait_latency_s_; }
   double lastPlanLatency_s() const { return last_plan_latency_s_; }
+  int replans() const { return replans_; }
+  bool planning() const { return in_flight_ || pending_.has_value() || ready_.has_value(); }
   const terrain::Terrain& terrain() const;
 
  private:
   struct Rig;
-  struct ActivePlan;
+  struct Walk;
+  struct Intent {
+    PlanKind kind = PlanKind::steps;
+    bool abort = false;          // stop: abort (else pause)
+    bool terrain_replan = false;  // caused by a terrain edit
+    std::vector<gait::FootstepPlanStep> steps;
+    std::optional<scenario::Route> route;
+    std::optional<scenario::HeightSweep> height_sweep;
+    gait::PlanDefaults defaults;
+    gait::CogHeightSpec cog_height;
+    double arrival_s = 0.0;
+    ReplyTo reply;
+    int attempts = 0;
+    bool from_scenario_start = false;
+    bool queue = false;  // steps: appended to the remaining steps of the walk
+    std::shared_ptr<const gait::GaitTrajectory> base;  // the running gait the job spliced onto
+    int dispatch_cycle = 0;     // the running controller's cycle when the job was made
+    int wait_until_cycle = -1;  // async: dispatched once the running controller reaches this cycle
+  };
 
-  void build(const SessionScenario& scenario);
-  std::optional<std::string> startOrQueue(gait::FootstepPlan plan, std::uint8_t execution_mode, double arrival_s);
-  std::unique_ptr<ActivePlan> makePlan(const gait::FootstepPlan& plan, std::string& error) const;
-  gait::FootstepPlan planFromRequest(const FootstepRequest& request) const;
-  std::array<gait::FootPlacement, 2> plannedStartFeet() const;
+  void build(const scenario::Scenario& s);
+  HandlerResult submit(Intent intent);
+  bool dispatch(Intent& intent);          // builds the job and runs / queues it
+  std::optional<std::string> take(PlanResult&& result);  // a finished job; the reason of a rejection
+  void handOver();                        // swaps in the ready plan at its take-over sample
+  void replyTo(const ReplyTo& to, const std::optional<std::string>& reason);
+  std::vector<gait::FootstepPlanStep> remainingSteps(int k) const;
+  std::optional<scenario::Route> remainingRoute() const;
+  std::array<gait::FootPlacement, 2> standingFeet() const;
+  bool walking() const;
+  bool touchesPath(const terrain::Terrain& before, const terrain::Terrain& after) const;
+  gait::FootstepPlanStep stepFromRequest(const Footstep& f, const FootstepRequest& r) const;
   Pose solePose(Side side) const;
   void emit(const Event& event);
   void emitWalking(std::uint8_t status, std::uint64_t plan_id, double latency_s, std::string_view detail);
-  void switchTo(std::unique_ptr<ActivePlan> plan);
+  Intent walkIntent() const;  // the loaded scenario's walk
 
   SessionOptions options_;
   EventQueue& events_;
   Model model_;
+  std::unique_ptr<Model> planner_model_;
   gait::GaitLimits limits_;
-  gait::GaitGenerator generator_;
-  gait::WalkPlanner planner_;
-  sim::JointGains gains_;
-  SessionScenario scenario_;
+  std::unique_ptr<gait::GaitGenerator> generator_;
+  std::unique_ptr<scenario::RoutePlanner> route_planner_;
+  std::array<std::unique_ptr<control::WalkingController>, 2> controllers_;
+  int active_ = 0;
+  bool controller_started_ = false;
+  scenario::Scenario scenario_;
+  gait::PlanDefaults request_defaults_;
+  gait::CogHeightSpec request_cog_height_;
   ScenarioInfo info_;
   bool scenario_changed_ = true;
   std::unique_ptr<Rig> rig_;
+  std::unique_ptr<PlannerThread> planner_;
 
-  std::unique_ptr<ActivePlan> active_, pending_override_;
-  std::unique_ptr<ActivePlan> retired_;  // finished in step(), freed in beginCycle()
-  std::optional<gait::FootstepPlan> queued_plan_;  // planned when the active plan ends
-  double queued_arrival_s_ = 0.0;
+  std::unique_ptr<Walk> walk_;
+  std::optional<Intent> pending_;                 // waiting for the planner
+  std::optional<Intent> in_flight_intent_;
+  bool in_flight_ = false;
+  std::optional<PlanResult> ready_;              // ready, waiting for its take-over sample
+  std::optional<Intent> ready_intent_;
+  std::vector<gait::FootstepPlanStep> paused_steps_;  // kept by a pause for resume
+  std::optional<scenario::Route> paused_route_;
+  bool paused_ = false;
   std::uint64_t next_plan_id_ = 1;
-  bool pause_requested_ = false, paused_ = false, abort_requested_ = false;
   std::uint64_t cycle_ = 0;
-  double last_plan_latency_s_ = -1.0;
+  double last_gait_latency_s_ = -1.0, last_plan_latency_s_ = -1.0;
+  int replans_ = 0;
   int steps_completed_total_ = 0;
+  bool walked_since_load_ = false;
+  std::array<gait::FootPlacement, 2> start_feet_{};
+  scenario::ZmpErrorStats zmp_error_;
+  std::optional<std::string> sync_error_;
+  bool stop_after_failed_replan_ = false;
+  bool waiting_ = false;  // in_flight_intent_ waits for its dispatch cycle
 };
 
 }  // namespace walk::server

@@ -1,0 +1,82 @@
+#pragma once
+// One (re-)planning job and the thread that runs them (live re-planning, docs/SERVER.md).
+//
+// A job is a snapshot taken by the control thread between cycles: the running gait (shared,
+// immutable) and the sample where the new gait takes over, or the standing feet; the steps, or
+// the route to plan over a copy of the current terrain (walk::scenario::RoutePlanner), or a stop;
+// the timing and COG height; the posture expected at the take-over. runPlanJob() plans the
+// footsteps (route), generates the gait (GaitGenerator: SSP/DSP schedule, ZMP reference, COG
+// height, LQSI), splices it onto the running gait (gait_splice.hpp) and starts the spare
+// WalkingController on it (start() allocates and runs the planned motion for the feed-forward
+// torques). In real-time mode PlannerThread runs jobs off the control thread: jobs in and results
+// out through SPSC queues, a semaphore wakes the worker; the control loop never waits for it.
+#include <array>
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <semaphore>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "walk/control/walking_controller.hpp"
+#include "walk/gait/gait_generator.hpp"
+#include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/scenario.hpp"
+#include "walk/server/spsc_queue.hpp"
+
+namespace walk::server {
+
+enum class PlanKind : std::uint8_t { steps, route, stop };
+
+struct PlanJob {
+  std::uint64_t id = 0;
+  PlanKind kind = PlanKind::steps;
+  double arrival_s = 0.0;  // monotonicSeconds() when the request arrived
+  std::shared_ptr<const gait::GaitTrajectory> running;  // null: the robot stands
+  int k_splice = 0;                                      // running's sample where the new gait begins
+  std::array<gait::FootPlacement, 2> standing_feet{};    // when standing (index(Side))
+  gait::FootstepPlan plan;  // defaults, cog_height, terrain (a copy); steps for PlanKind::steps
+  std::optional<scenario::Route> route;
+  std::optional<scenario::HeightSweep> height_sweep;
+  double stop_ramp_s = 0.3, stop_hold_s = 1.0;
+  Eigen::VectorXd q_now;  // joint targets expected at the take-over (the controller's warm start)
+  // Shared with the control thread only through this job (the spare controller is not in use).
+  control::WalkingController* controller = nullptr;
+  const gait::GaitGenerator* generator = nullptr;
+  const scenario::RoutePlanner* route_planner = nullptr;
+};
+
+struct PlanResult {
+  std::uint64_t id = 0;
+  bool ok = false;
+  std::string error;
+  PlanKind kind = PlanKind::steps;
+  std::shared_ptr<const gait::GaitTrajectory> gait;
+  std::vector<gait::FootstepPlanStep> steps;  // the new gait's steps (the carried step first)
+  int carried_step = -1;                      // running's step carried over as step 0
+  int k_splice = 0;
+  bool spliced = false;
+  double arrival_s = 0.0, gait_ready_s = 0.0, ready_s = 0.0;  // monotonic
+};
+
+PlanResult runPlanJob(const PlanJob& job);
+
+class PlannerThread {
+ public:
+  PlannerThread();
+  ~PlannerThread();
+  PlannerThread(const PlannerThread&) = delete;
+  PlannerThread& operator=(const PlannerThread&) = delete;
+  bool submit(PlanJob&& job);      // control thread; false when the queue is full
+  bool poll(PlanResult& out);      // control thread
+ private:
+  void run();
+  SpscQueue<PlanJob> jobs_{4};
+  SpscQueue<PlanResult> results_{4};
+  std::counting_semaphore<64> wake_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace walk::server

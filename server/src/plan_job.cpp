@@ -1,0 +1,138 @@
+#include "walk/server/plan_job.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "walk/gait/foot_pose.hpp"
+#include "walk/gait/support_schedule.hpp"
+#include "walk/server/gait_splice.hpp"
+#include "walk/server/requests.hpp"
+
+namespace walk::server {
+namespace {
+
+gait::FootPlacement placementOf(const Pose& X) {
+  return {X.p.x(), X.p.y(), X.p.z(), gait::headingOf(X.R)};
+}
+
+int landingSample(const gait::GaitTrajectory& g, int k) {
+  int j = k;
+  while (j + 1 < static_cast<int>(g.samples.size()) && g.samples[j].phase == gait::SupportPhase::ssp) ++j;
+  return j;
+}
+
+}  // namespace
+
+PlanResult runPlanJob(const PlanJob& job) {
+  PlanResult r;
+  r.id = job.id;
+  r.kind = job.kind;
+  r.arrival_s = job.arrival_s;
+  r.k_splice = job.k_splice;
+  try {
+    std::array<gait::FootPlacement, 2> feet = job.standing_feet;
+    if (job.running) {
+      const auto& fh = footholdsAfterSample(*job.running, job.k_splice);
+      feet = {placementOf(fh[0]), placementOf(fh[1])};
+    }
+    gait::GaitTrajectory tail;
+    gait::FootstepPlan plan = job.plan;
+    if (job.kind == PlanKind::stop) {
+      if (!job.running) throw std::invalid_argument("stop: the robot is not walking");
+      const gait::GaitTrajectory& g = *job.running;
+      const gait::GaitSample& land = g.samples[static_cast<std::size_t>(landingSample(g, job.k_splice))];
+      const auto& fh = footholdsAfterSample(g, job.k_splice);
+      tail = standingTail(fh, land.p_WZmpRef, land.p_WCog.z(), land.yaw_WPelvis_rad, land.stance, g.dt_s,
+                          job.stop_ramp_s, job.stop_ramp_s + job.stop_hold_s);
+      plan.steps.clear();
+    } else {
+      if (job.kind == PlanKind::route) {
+        scenario::RouteRequest rr;
+        rr.feet = feet;
+        rr.waypoints = job.route->waypoints;
+        rr.limits = job.route->limits;
+        rr.face_travel_min_m = job.route->face_travel_min_m;
+        try {
+          job.route_planner->plan(rr, plan.terrain, plan.steps);
+        } catch (const scenario::RouteError& e) {
+          throw std::invalid_argument(std::string("route: ") + e.what());
+        }
+        if (plan.steps.empty()) throw std::invalid_argument("route: the waypoints are where the robot stands (no footsteps)");
+        if (plan.steps.size() > 1000)
+          throw std::invalid_argument("route needs " + std::to_string(plan.steps.size()) +
+                                      " footsteps, more than the limit of 1000");
+      }
+      plan.initial_left = feet[0];
+      plan.initial_right = feet[1];
+      // At a splice the tail's initial DSP is the double support after the step in progress.
+      if (job.running) plan.defaults.initial_dsp_s = std::max(0.3, plan.defaults.dsp_time_s);
+      if (job.height_sweep) {
+        const gait::SupportSchedule schedule(plan);
+        plan.cog_height = scenario::heightSweepProfile(*job.height_sweep, schedule.intervals().front().t1_s,
+                                                       schedule.intervals().back().t0_s,
+                                                       0.5 * (feet[0].z_m + feet[1].z_m));
+      }
+      try {
+        tail = job.generator->generate(plan);
+      } catch (const gait::PlanError& e) {
+        throw std::invalid_argument(std::string("footsteps rejected by the planner: ") + e.what());
+      }
+    }
+    std::shared_ptr<gait::GaitTrajectory> g;
+    if (job.running) {
+      SpliceResult s = spliceGait(*job.running, job.k_splice, tail, job.generator->options().lqsi);
+      r.carried_step = s.carried_step;
+      r.spliced = true;
+      g = std::make_shared<gait::GaitTrajectory>(std::move(s.gait));
+    } else {
+      g = std::make_shared<gait::GaitTrajectory>(std::move(tail));
+    }
+    r.steps = std::move(plan.steps);
+    r.gait_ready_s = monotonicSeconds();
+    try {
+      job.controller->start(*g, job.q_now);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("controller: ") + e.what());
+    }
+    r.gait = std::move(g);
+    r.ready_s = monotonicSeconds();
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.ok = false;
+    r.error = e.what();
+    r.ready_s = monotonicSeconds();
+    if (r.gait_ready_s == 0.0) r.gait_ready_s = r.ready_s;
+  }
+  return r;
+}
+
+PlannerThread::PlannerThread() : thread_([this] { run(); }) {}
+
+PlannerThread::~PlannerThread() {
+  stop_ = true;
+  wake_.release();
+  thread_.join();
+}
+
+bool PlannerThread::submit(PlanJob&& job) {
+  if (!jobs_.push(std::move(job))) return false;
+  wake_.release();
+  return true;
+}
+
+bool PlannerThread::poll(PlanResult& out) { return results_.pop(out); }
+
+void PlannerThread::run() {
+  PlanJob job;
+  while (!stop_.load()) {
+    wake_.acquire();
+    while (jobs_.pop(job)) {
+      PlanResult r = runPlanJob(job);
+      job = PlanJob{};
+      while (!results_.push(std::move(r)) && !stop_.load()) std::this_thread::yield();
+    }
+  }
+}
+
+}  // namespace walk::server
