@@ -38,20 +38,27 @@ build() {
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
-# The main job. Until the walking server exists (issue 6): both robot models, then the LQSI
-# pattern generator against the preview controller under COG-height change (Fig. 4-25), then
-# a 10-step walk of the small robot planned to joint angles (gait, LQSI, whole-body IK).
+# The main job: the server demo, then the small robot walks in Bullet, closed loop (LQSI with
+# measured-ZMP feedback, stabiliser, whole-body IK per 5 ms cycle), on flat ground and through a 90-degree turn, and the
+# adult walks 10 steps; each scenario's expectations are checked and plotted (walk-sim, headless).
+# Then the offline chain: both robot models, LQSI vs preview under COG-height change (Fig. 4-25),
+# and a 10-step walk planned to joint angles.
 run_demo() {
   local out="$BUILD_DIR/demo"
   mkdir -p "$out"
+  # The product: walk-server (lockstep, DDS on loopback) walks a route, a block appears on the
+  # path mid-walk, the server re-plans (docs/SERVER.md).
+  "$BUILD_DIR/clients/walk_demo/walk-demo" --out "$out/server"
   for robot in small adult; do
     "$BUILD_DIR/clients/walk_model/walk-model" "$ROOT/meshes/$robot/$robot.urdf"
     echo
   done
+  "$BUILD_DIR/clients/walk_sim/walk-sim" run --out "$out/sim" \
+    "$ROOT/scenarios/small_flat_10.yaml" "$ROOT/scenarios/small_turn_90.yaml" "$ROOT/scenarios/adult_flat_10.yaml"
   "$BUILD_DIR/clients/walk_plan/walk-plan" sweep --out "$out"
   "$BUILD_DIR/clients/walk_plan/walk-plan" steps --plan "$ROOT/scenarios/plans/small_flat_10.yaml" \
     --out "$out/small_flat_10.csv" --png "$out/small_flat_10.png" --limbs l_hand,r_hand
-  echo "demo: plots and CSV files are in $out"
+  echo "demo: the scenario report and plots are in $out/sim, the offline plots and CSV files in $out"
 }
 
 # All DDS traffic stays on loopback (see docs/ARCHITECTURE.md).
@@ -62,6 +69,10 @@ build
 case "${1:-}" in
   "") ;;
   demo) run_demo ;;
-  test) cd "$BUILD_DIR" && exec ctest --no-tests=error --output-on-failure -j "$JOBS" ;;
+  test)
+    (cd "$BUILD_DIR" && ctest --no-tests=error --output-on-failure -j "$JOBS")
+    # The scenario suite over DDS: a lockstep walk-server per robot, every scenarios/*.yaml, its
+    # expectations checked (scenarios/open/ holds the ones that do not pass yet, see its README).
+    "$BUILD_DIR/clients/walk_scenarios/walk-scenarios" --out "$BUILD_DIR/scenario-report" ;;
   *) echo "usage: bash setup.sh [demo|test]" >&2; exit 2 ;;
 esac

@@ -12,6 +12,17 @@
 #include "walk/scenario/foothold.hpp"
 #include "walk/scenario/route_planner.hpp"
 
+namespace {
+// The suite (scenarios/*.yaml, walked by walk-scenarios) and the open scenarios that do not pass
+// yet (scenarios/open/*.yaml, blocked by the stair / slope IK of issue 4): both must load and plan.
+std::vector<std::string> shippedAndOpenScenarioFiles() {
+  std::vector<std::string> files = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir());
+  const std::vector<std::string> open = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir() + "/open");
+  files.insert(files.end(), open.begin(), open.end());
+  return files;
+}
+}  // namespace
+
 namespace walk::scenario {
 namespace {
 
@@ -270,7 +281,7 @@ namespace {
 // COG height, reach); the first simulation's COG dips under the overhead block.
 TEST(RoutePlanner, ShippedRouteScenariosGenerateGaits) {
   int routes = 0;
-  for (const std::string& f : listScenarioFiles(scenarioDir())) {
+  for (const std::string& f : shippedAndOpenScenarioFiles()) {
     const Scenario s = loadScenario(f);
     if (!s.route) continue;
     SCOPED_TRACE(f);

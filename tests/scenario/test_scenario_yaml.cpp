@@ -7,6 +7,17 @@
 
 #include "walk/scenario/scenario.hpp"
 
+namespace {
+// The suite (scenarios/*.yaml, walked by walk-scenarios) and the open scenarios that do not pass
+// yet (scenarios/open/*.yaml, blocked by the stair / slope IK of issue 4): both must load and plan.
+std::vector<std::string> shippedAndOpenScenarioFiles() {
+  std::vector<std::string> files = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir());
+  const std::vector<std::string> open = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir() + "/open");
+  files.insert(files.end(), open.begin(), open.end());
+  return files;
+}
+}  // namespace
+
 namespace walk::scenario {
 namespace {
 
@@ -31,7 +42,7 @@ cog_height: {mode: constant, height_m: 0.19}
 )";
 
 TEST(ScenarioYaml, EveryShippedScenarioLoads) {
-  const auto files = listScenarioFiles(scenarioDir());
+  const auto files = shippedAndOpenScenarioFiles();
   ASSERT_GE(files.size(), 12u);
   int small = 0, adult = 0;
   for (const std::string& f : files) {

@@ -1,7 +1,7 @@
 # Adult robot: three 15 cm stairs up and three down (step-to gait, terrain-following COG).
 description: adult robot, 3 stairs of 15 cm up and down (footstep plan)
 robot: adult
-plan_file: plans/adult_stairs.yaml
+plan_file: ../plans/adult_stairs.yaml
 expect:
   goal_tolerance_m: 0.05
   no_fall: true

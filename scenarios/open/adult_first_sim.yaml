@@ -3,7 +3,7 @@
 # robot steps up onto a 10 cm block and walks on it.
 description: adult robot, section 4.5.2 first simulation (under an overhead block, onto a 10 cm block)
 robot: adult
-plan_file: plans/adult_overhead_block.yaml
+plan_file: ../plans/adult_overhead_block.yaml
 expect:
   goal_tolerance_m: 0.05
   no_fall: true
