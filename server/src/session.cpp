@@ -10,6 +10,7 @@
 #include "walk/gait/plan_validation.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
+#include "walk/scenario/scenario_run.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/server/session_scenario.hpp"
 #include "walk/sim/fall_detector.hpp"
@@ -29,23 +30,6 @@ control::ControllerOptions controllerOptions(const scenario::Scenario& s, double
   o.pattern = s.controller.pattern == scenario::Pattern::lqsi ? control::PatternGenerator::Lqsi
                                                                : control::PatternGenerator::Preview;
   return o;
-}
-
-// The feet beside each other at the zero-posture sole offsets around `start` (as ScenarioRun).
-std::array<gait::FootPlacement, 2> feetAtStart(const scenario::StartPose& start, const gait::GaitLimits& L,
-                                               const terrain::Terrain& terrain) {
-  const Eigen::Vector2d mid = 0.5 * (L.p_PelvisLeftSole_xy + L.p_PelvisRightSole_xy);
-  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
-  std::array<gait::FootPlacement, 2> feet;
-  for (Side side : {Side::Left, Side::Right}) {
-    const Eigen::Vector2d d = (side == Side::Left ? L.p_PelvisLeftSole_xy : L.p_PelvisRightSole_xy) - mid;
-    gait::FootPlacement& f = feet[static_cast<std::size_t>(index(side))];
-    f.x_m = start.x_m + c * d.x() - s * d.y();
-    f.y_m = start.y_m + s * d.x() + c * d.y();
-    f.z_m = terrain.groundHeight(f.x_m, f.y_m);
-    f.yaw_rad = start.yaw_rad;
-  }
-  return feet;
 }
 
 }  // namespace
@@ -176,7 +160,7 @@ void Session::build(const scenario::Scenario& s) {
   else if (s.plan && !s.start_given)
     start_feet_ = gait::initialFeet(*s.plan, limits_);
   else
-    start_feet_ = feetAtStart(s.start, limits_, s.terrain);
+    start_feet_ = scenario::feetAtStart(s.start, limits_, s.terrain);
   gait::FootstepPlan posture_plan;
   posture_plan.robot = planner_model_->name;
   posture_plan.terrain = s.terrain;

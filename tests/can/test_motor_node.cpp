@@ -190,8 +190,8 @@ TEST(MotorNode, FaultsSendEmcyAndFaultResetNeedsTheCauseGone) {
   NodeFixture fx;
   fx.enable();
   fx.out.clear();
-  std::vector<CanFrame> dummy;
-  fx.node->injectFault(NodeFault::OverCurrent, dummy);
+  std::vector<CanFrame> emcy_frames;  // the EMCY frames the node emits (not checked here)
+  fx.node->injectFault(NodeFault::OverCurrent, emcy_frames);
   for (int i = 0; i < 3; ++i) {
     fx.rpdo(kCwEnableOperation, 0);
     fx.sync();
@@ -206,7 +206,7 @@ TEST(MotorNode, FaultsSendEmcyAndFaultResetNeedsTheCauseGone) {
   EXPECT_EQ(fx.node->primary(), PrimaryState::Idle) << "motor off in fault";
   fx.rpdo(kCwFaultReset, 0);
   EXPECT_EQ(fx.node->driveState(), DriveState::Fault) << "the cause is still there";
-  fx.node->clearFault(dummy);
+  fx.node->clearFault(emcy_frames);
   fx.rpdo(0, 0);
   fx.out.clear();
   fx.rpdo(kCwFaultReset, 0);

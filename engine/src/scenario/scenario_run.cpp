@@ -24,6 +24,8 @@ control::PatternGenerator toPattern(Pattern p) {
 constexpr std::array<LegJoint, 6> kLegJoints = {LegJoint::HipYaw,     LegJoint::HipRoll,    LegJoint::HipPitch,
                                                LegJoint::KneePitch,  LegJoint::AnklePitch, LegJoint::AnkleRoll};
 
+}  // namespace
+
 // The feet beside each other at the zero-posture sole offsets around `start`, on the terrain.
 std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gait::GaitLimits& L,
                                                const terrain::Terrain& terrain) {
@@ -40,8 +42,6 @@ std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gai
   }
   return feet;
 }
-
-}  // namespace
 
 ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario), options_(options) {

@@ -27,6 +27,11 @@
 
 namespace walk::scenario {
 
+// The feet beside each other at the robot's zero-posture sole offsets around `start`, at the
+// terrain's ground height (the start placement of a scenario and of the server's session).
+std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gait::GaitLimits& L,
+                                               const terrain::Terrain& terrain);
+
 // One logged control cycle (plots, reports).
 struct CycleLog {
   double t_s = 0.0;
