@@ -12,8 +12,8 @@
 #   gait        lqsi, ik, dynamics, terrain  footstep plans, SSP/DSP schedule, references, walk planner
 #   sim         dynamics, terrain (+ Bullet f64)  Bullet world, multibody from a Model, simulated motors and sensors
 #   control     gait, sim                  closed-loop walking: ZMP feedback on the LQSI, stabiliser, per-cycle IK
-#   scenario    control, gait, terrain     scenario files (YAML), route -> footsteps, headless scenario runs
-#   can         -                          CAN transports (SocketCAN, user-space bus), CANopen master, motor backend
+#   scenario    control, gait, terrain, cog_opt  scenario files (YAML), route -> footsteps, headless scenario runs
+#   can         model, sim                 CAN transports (SocketCAN, user-space bus), CANopen master, motor backend, Bullet plant
 #   cog_opt     gait, dynamics             optimised COG height (chapter 5): cost, derivative, optimiser, database
 set(WALK_AREA_DEPS_model "")
 set(WALK_AREA_DEPS_kinematics walk_model)
@@ -24,8 +24,8 @@ set(WALK_AREA_DEPS_ik walk_kinematics)
 set(WALK_AREA_DEPS_gait walk_lqsi walk_ik walk_dynamics walk_terrain yaml-cpp)
 set(WALK_AREA_DEPS_sim walk_dynamics walk_terrain PkgConfig::BULLET)
 set(WALK_AREA_DEPS_control walk_gait walk_sim)
-set(WALK_AREA_DEPS_scenario walk_control walk_gait walk_terrain yaml-cpp nlohmann_json::nlohmann_json)
-set(WALK_AREA_DEPS_can walk_model yaml-cpp)
+set(WALK_AREA_DEPS_scenario walk_control walk_gait walk_terrain walk_cog_opt yaml-cpp nlohmann_json::nlohmann_json)
+set(WALK_AREA_DEPS_can walk_model walk_sim yaml-cpp)
 set(WALK_AREA_DEPS_cog_opt walk_gait walk_dynamics)
 
 add_library(walk_engine INTERFACE)

@@ -3,7 +3,9 @@
 # its robot). The small robot's whole-body IK holds its COG only down to about 0.175 m (the
 # ankle-pitch limit; at 0.16 m the standing posture misses the COG by 16 mm) and the legs reach
 # up to about 0.20 m while stepping, hence the small amplitude. `walk-sim height-sweep --robot
-# small` raises max_accel_mps2 = A w^2 in steps until the robot falls (Fig. 4-25).
+# small` raises max_accel_mps2 = A w^2 in steps until the robot falls (Fig. 4-25), with the LQSI
+# and the preview pattern, for ZMP feedback + stabiliser, ZMP feedback only, and the pattern
+# alone (docs/SCENARIOS.md, "The height sweep"). Here (suite run): 3 m/s^2, the full controller.
 description: small robot, flat walk with c_z = h0 + A sin(w t) (4-59), h0 0.188 m, A 0.01 m, A w^2 = 3 m/s^2
 robot: small
 plan_file: plans/small_flat_10.yaml

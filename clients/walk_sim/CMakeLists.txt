@@ -13,4 +13,13 @@ if(WALK_BUILD_TESTS)
       "-DREGEX=bad_field.yaml: expect: field 'goal_tolerance_m' = -1 must be > 0"
       -P ${CMAKE_SOURCE_DIR}/tests/scenario/expect_failure.cmake)
   set_tests_properties(walk_sim_rejects_bad_scenario PROPERTIES LABELS scenario)
+  # The height sweep names a bad feedback variant and a bad acceleration range (before any walk).
+  add_test(NAME walk_sim_height_sweep_rejects_bad_variant
+    COMMAND walk-sim height-sweep --robot small --feedback open,bogus --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+  set_tests_properties(walk_sim_height_sweep_rejects_bad_variant PROPERTIES LABELS scenario
+    PASS_REGULAR_EXPRESSION "feedback variant 'bogus' is not full, zmp or open")
+  add_test(NAME walk_sim_height_sweep_rejects_bad_range
+    COMMAND walk-sim height-sweep --robot small --from 5 --to 2 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad)
+  set_tests_properties(walk_sim_height_sweep_rejects_bad_range PROPERTIES LABELS scenario
+    PASS_REGULAR_EXPRESSION "need 0 < --from <= --to and --step > 0 \\(got from 5")
 endif()

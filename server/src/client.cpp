@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/dds_take.hpp"
 #include "walk/server/topics.hpp"
 
 namespace walk::server {
@@ -20,22 +21,6 @@ void check(dds_entity_t e, const std::string& what) {
 std::string str(const char* s) { return s ? std::string(s) : std::string(); }
 
 Eigen::Vector3d vec3(const double* v) { return {v[0], v[1], v[2]}; }
-
-template <typename T, typename F>
-void takeAll(dds_entity_t reader, F&& f) {
-  constexpr int kMax = 64;
-  void* samples[kMax];
-  dds_sample_info_t infos[kMax];
-  for (;;) {
-    samples[0] = nullptr;
-    const dds_return_t n = dds_take(reader, samples, infos, kMax, kMax);
-    if (n <= 0) return;
-    for (int i = 0; i < n; ++i)
-      if (infos[i].valid_data) f(*static_cast<const T*>(samples[i]));
-    dds_return_loan(reader, samples, n);
-    if (n < kMax) return;
-  }
-}
 
 double now_s() { return monotonicSeconds(); }
 

@@ -1,6 +1,10 @@
 // walk-server: holds one robot and its world in Bullet and serves it over DDS (docs/DDS.md).
 //   walk-server --robot walker --model small --scenario plans/small_flat_10 --clock realtime
 // All DDS traffic stays on loopback unless --dds-config names another configuration.
+//   walk-server --clock lockstep --motors can [--can-config clients/can_tools/config/small.yaml]
+//               [--can-fault l_knee_pitch=silence@2.0:2.5] [--can-log /tmp/bus.log] [--can-report /tmp/tracking.csv]
+// --motors can: the controller drives CanMotors over the user-space CAN bus to the in-process
+// motor-node emulator, whose nodes drive the Bullet robot (docs/CAN.md).
 #include <CLI/CLI.hpp>
 
 #include <atomic>
@@ -22,6 +26,8 @@ int main(int argc, char** argv) {
   walk::server::ServerOptions o;
   std::string clock = "realtime", dds_config_file;
   double duration_s = 0.0;
+  std::string motors = "sim";
+  std::vector<std::string> can_faults;
   CLI::App app{"walk-server: one simulated robot behind the DDS interface (rt/<robot>/...)"};
   app.add_option("--robot", o.robot, "robot namespace of the DDS topics")->capture_default_str();
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
@@ -36,19 +42,34 @@ int main(int argc, char** argv) {
   app.add_option("--period", o.session.control_period_s, "control period [s]")->capture_default_str();
   app.add_option("--physics-dt", o.session.physics_dt_s, "physics step [s]")->capture_default_str();
   app.add_option("--state-rate", o.state_rate_hz, "state publication rate [Hz]")->capture_default_str();
+  app.add_option("--motors", motors, "motor backend: sim (servo in Bullet) or can (CANopen over the user-space bus to the node emulator)")
+      ->check(CLI::IsMember({"sim", "can"}))
+      ->capture_default_str();
+  app.add_option("--can-config", o.session.motor_backend.can_config, "CAN configuration YAML (default clients/can_tools/config/<model>.yaml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--can-log", o.session.motor_backend.can_log, "candump -l log of the CAN traffic");
+  app.add_option("--can-report", o.session.motor_backend.can_report, "per-joint tracking error CSV written at exit (--motors can)");
+  app.add_option("--can-fault", can_faults, "JOINT=KIND@START[:END]: fault of the emulated node (over-current, following-error, lost, silence), seconds after the first walk began (simulated time)");
   app.add_option("--duration", duration_s, "stop after this many seconds of wall time (0: until SIGINT/SIGTERM)");
   CLI11_PARSE(app, argc, argv);
   o.clock = clock == "lockstep" ? walk::server::ClockMode::lockstep : walk::server::ClockMode::realtime;
   if (!dds_config_file.empty()) o.dds_config = "file://" + dds_config_file;
+  try {
+    o.session.motor_backend.kind = walk::server::parseMotorBackend(motors);
+    for (const std::string& f : can_faults) o.session.motor_backend.can_faults.push_back(walk::server::parseCanFault(f));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk-server: %s\n", e.what());
+    return 2;
+  }
 
   try {
     walk::server::Server server(o);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     server.start();
-    std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s\n", o.robot.c_str(),
+    std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s, motors %s\n", o.robot.c_str(),
                 o.session.model.c_str(), o.domain_id, o.dds_config.empty() ? "loopback" : o.dds_config.c_str(),
-                clock.c_str(), o.session.control_period_s);
+                clock.c_str(), o.session.control_period_s, motors.c_str());
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
     while (!g_stop) {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/support_schedule.hpp"
 #include "walk/server/gait_splice.hpp"
+#include "walk/server/loop_clock.hpp"
 #include "walk/server/requests.hpp"
 
 namespace walk::server {
@@ -74,6 +76,11 @@ PlanResult runPlanJob(const PlanJob& job) {
                                                        0.5 * (feet[0].z_m + feet[1].z_m));
       }
       try {
+        // COG-height mode 'optimised': a profile from the database (as ScenarioRun does).
+        if (plan.cog_height.mode == gait::CogHeightMode::optimised) {
+          if (plan.robot.empty()) plan.robot = job.generator->limits().robot;
+          plan = cog_opt::resolveOptimisedHeight(plan, job.generator->limits());
+        }
         tail = job.generator->generate(plan);
       } catch (const gait::PlanError& e) {
         throw std::invalid_argument(std::string("footsteps rejected by the planner: ") + e.what());
@@ -107,7 +114,8 @@ PlanResult runPlanJob(const PlanJob& job) {
   return r;
 }
 
-PlannerThread::PlannerThread() : thread_([this] { run(); }) {}
+PlannerThread::PlannerThread()
+    : fifo_priority_requested_(std::max(0, realtimeFifoPriority() - 1)), thread_([this] { run(); }) {}
 
 PlannerThread::~PlannerThread() {
   stop_ = true;
@@ -124,6 +132,7 @@ bool PlannerThread::submit(PlanJob&& job) {
 bool PlannerThread::poll(PlanResult& out) { return results_.pop(out); }
 
 void PlannerThread::run() {
+  fifo_priority_ = setThreadFifoPriority(fifo_priority_requested_);
   PlanJob job;
   while (!stop_.load()) {
     wake_.acquire();

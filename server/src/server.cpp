@@ -8,6 +8,7 @@
 #include "walk/server/control_authority.hpp"
 #include "walk/server/dds_convert.hpp"
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/dds_take.hpp"
 #include "walk/server/topics.hpp"
 
 namespace walk::server {
@@ -22,23 +23,6 @@ struct QosPtr {
   ~QosPtr() { dds_delete_qos(q); }
   dds_qos_t* q;
 };
-
-// Takes every sample of a reader (loaned), calling f(sample, info) for valid data.
-template <typename T, typename F>
-void takeAll(dds_entity_t reader, F&& f) {
-  constexpr int kMax = 64;
-  void* samples[kMax];
-  dds_sample_info_t infos[kMax];
-  for (;;) {
-    samples[0] = nullptr;
-    const dds_return_t n = dds_take(reader, samples, infos, kMax, kMax);
-    if (n <= 0) return;
-    for (int i = 0; i < n; ++i)
-      if (infos[i].valid_data) f(*static_cast<const T*>(samples[i]), infos[i]);
-    dds_return_loan(reader, samples, n);
-    if (n < kMax) return;
-  }
-}
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/gait/terrain_gait_options.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/scenario_run.hpp"
@@ -36,10 +37,11 @@ control::ControllerOptions controllerOptions(const scenario::Scenario& s, double
 
 // The simulated robot of one scenario.
 struct Session::Rig {
-  Rig(const Model& model, const scenario::Scenario& s, double physics_dt_s)
+  Rig(const Model& model, const scenario::Scenario& s, double physics_dt_s, int solver_iterations)
       : world(model, s.terrain, [&] {
           sim::WorldParams p;
           p.physics_dt_s = physics_dt_s;
+          p.solver_iterations = solver_iterations;
           return p;
         }()),
         motors(world),
@@ -65,6 +67,7 @@ struct Session::Rig {
   std::vector<std::uint32_t> prev_fault;
   std::vector<double> last_alarm_t;
   bool fall_reported = false;
+  std::unique_ptr<CanMotorBackend> can;  // motor backend `can`: the world is stepped by its emulator
 };
 
 // The walk the active controller executes.
@@ -121,7 +124,9 @@ void Session::build(const scenario::Scenario& s) {
 
   planner_model_ = std::make_unique<Model>(scenario::perturbMasses(model_, s.mass_error.fraction, s.mass_error.seed));
   limits_ = gait::gaitLimitsFromModel(*planner_model_);
-  gait::GaitOptions go;
+  // The terrain preset: it changes nothing on flat ground, and lets the robot step onto blocks and
+  // stairs (heel lift, COG over the higher foot at a step down).
+  gait::GaitOptions go = gait::stairsGaitOptions(options_.model);
   go.lqsi.dt_s = options_.control_period_s;
   generator_ = std::make_unique<gait::GaitGenerator>(limits_, go);
   route_planner_ = std::make_unique<scenario::RoutePlanner>(limits_);
@@ -184,7 +189,7 @@ void Session::build(const scenario::Scenario& s) {
   }
 
   rig_.reset();
-  rig_ = std::make_unique<Rig>(model_, s, s.sim.physics_dt_s);
+  rig_ = std::make_unique<Rig>(model_, s, s.sim.physics_dt_s, physicsSolverIterations(options_.motor_backend));
   {
     KinematicsData kin(model_);
     const gait::GaitSample& s0 = posture_gait.samples.front();
@@ -202,6 +207,12 @@ void Session::build(const scenario::Scenario& s) {
   rig_->command.kp = controllers_[0]->kp();
   rig_->command.kd = controllers_[0]->kd();
   rig_->motors.write(rig_->command);
+  if (options_.motor_backend.kind == MotorBackendKind::can) {
+    rig_->can = std::make_unique<CanMotorBackend>(model_, rig_->world, rig_->sensors, rig_->fall.get(), options_.control_period_s,
+                                                  options_.motor_backend, rig_->command.kp, rig_->command.kd);
+    rig_->can->start(rig_->command);
+    rig_->can->read(rig_->state);
+  }
 
   info_.name = s.name;
   info_.model = model_.name;
@@ -336,6 +347,7 @@ HandlerResult Session::loadScenario(const LoadScenarioRequest& r) {
 
 HandlerResult Session::submit(Intent intent) {
   if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: reset or load a scenario first");
+  if (rig_->can && rig_->can->safeStopped()) return HandlerResult::rejected("the motors are in a safe stop: " + rig_->can->alarmText());
   if (!planner_) {
     // Lockstep: plan now; the reply carries the verdict.
     in_flight_intent_ = std::move(intent);
@@ -366,8 +378,8 @@ bool Session::dispatch(Intent& it) {
     const control::WalkingController& c = *controllers_[active_];
     const int n = static_cast<int>(walk_->gait->samples.size());
     if (planner_) lead = static_cast<int>(std::ceil(options_.replan_lead_s * (1 << std::min(it.attempts, 4)) / T));
-    // The take-over is at a double support: the landing of the step in progress (the controller's
-    // start() plans the motion from a standing posture and cannot begin in a swing).
+    // The take-over is at a double support: the landing of the step in progress (the new gait's
+    // tail starts standing on the footholds after it, gait_splice.hpp).
     const auto& g = *walk_->gait;
     int k = std::min(c.cycle() + lead, n - 2);
     while (k < n - 2 && g.samples[static_cast<std::size_t>(k)].phase == gait::SupportPhase::ssp) ++k;
@@ -773,7 +785,8 @@ void Session::beginCycle() {
 
 void Session::step() {
   Rig& rig = *rig_;
-  rig.motors.read(rig.state);
+  if (rig.can) rig.can->read(rig.state);
+  else rig.motors.read(rig.state);
   const bool fallen = rig.fall->fallen();
   if (controller_started_ && !fallen) {
     control::WalkingController& c = *controllers_[active_];
@@ -821,14 +834,27 @@ void Session::step() {
         }
       } else if (c.finished() && w.kind != PlanKind::stop && !w.end_reported) {
         w.end_reported = true;
-        emitWalking(walking_status::kCompleted, w.id, 0.0, "plan completed");
+        if (c.ikFailures() > 0) {
+          // Cycles whose IK missed a task (the best posture was held), reported with the walk.
+          char msg[300];
+          std::snprintf(msg, sizeof msg, "plan completed; the IK missed a task by > 10 mm in %d cycles, first: %s",
+                        c.ikFailures(), c.ikFailureText());
+          emitWalking(walking_status::kCompleted, w.id, 0.0, msg);
+        } else {
+          emitWalking(walking_status::kCompleted, w.id, 0.0, "plan completed");
+        }
       }
     }
   } else if (fallen) {
     rig.command.q_dot_target.setZero();
   }
-  rig.motors.write(rig.command);
-  rig.runner->runCycle();
+  if (rig.can) {
+    const CanMotorBackend::Change change = rig.can->cycle(rig.command);  // the emulator steps the world
+    if (change != CanMotorBackend::Change::none) onMotorBackendChange(change, *rig.can, rig.command, walk_ ? walk_->id : 0);
+  } else {
+    rig.motors.write(rig.command);
+    rig.runner->runCycle();
+  }
   ++cycle_;
 
   // Alarms (section 6.3's highest class): a fall, a joint at its limit, a motor fault.

@@ -7,7 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/model/urdf_loader.hpp"
 
 namespace walk::server {
 namespace fs = std::filesystem;
@@ -37,6 +40,29 @@ scenario::Scenario parse(const std::string& name, const std::string& text, const
   if (s.name.empty()) s.name = name;
   if (s.robot != model_name)
     throw std::runtime_error(where + ": robot is '" + s.robot + "' but this server holds the '" + model_name + "' robot");
+  // A plan asking for optimised COG height gets its profile from the database now (as
+  // ScenarioRun does), so the session sees a profile plan; errors name the file.
+  if (s.plan && s.plan->cog_height.mode == gait::CogHeightMode::optimised) {
+    try {
+      if (s.plan->robot.empty()) s.plan->robot = s.robot;
+      s.plan = cog_opt::resolveOptimisedHeight(*s.plan, gait::gaitLimitsFromModel(loadUrdf(robotUrdfPath(s.robot))));
+    } catch (const gait::PlanError& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    }
+    // The session takes its start posture and its requests' nominal height from the scenario's
+    // cog_height when the plan's is a profile (session.cpp); give it the profile's first c_z
+    // (above the initial ground, as resolveOptimisedHeight measures it) so that the robot starts
+    // at the height the walk begins with.
+    const auto& p = *s.plan;
+    const double ground = 0.5 * ((p.initial_left ? p.initial_left->z_m : 0.0) + (p.initial_right ? p.initial_right->z_m : 0.0));
+    gait::CogHeightSpec nominal;
+    nominal.mode = gait::CogHeightMode::constant;
+    nominal.height_m = p.cog_height.profile.front().second - ground;
+    s.cog_height = nominal;
+  } else if (s.cog_height && s.cog_height->mode == gait::CogHeightMode::optimised) {
+    throw std::runtime_error(where + ": cog_height mode 'optimised' needs a footstep plan here (the session's requests "
+                                     "take a nominal height_m); give the route's steps as a plan");
+  }
   return s;
 }
 

@@ -1,7 +1,8 @@
 // The CAN master's per-cycle cost for the small robot's 24 joints on three buses, user-space
 // transport included: CanMotors::write (RPDOs + SYNC encoded, queued, sent to the hubs) and
 // CanMotors::read (TPDOs received and decoded, heartbeat supervision), against the in-process
-// hubs and emulator in lockstep.
+// hubs and emulator in lockstep. Per cycle and bus the RPDOs + SYNC go to the hub as one packet
+// and the TPDOs come back as one (user_space_bus.hpp: 1-64 frames per SEQPACKET packet).
 //   BM_CanMasterCycle24:           CPU time of the master's thread per cycle (its own cost: the
 //                                  encoding, the queue and the socket system calls; waiting for the
 //                                  emulator does not count);

@@ -2,7 +2,8 @@
 // the WalkingController (LQSI re-plan + stabiliser + whole-body IK + feed-forward per 5 ms cycle,
 // 5 physics steps of 1 ms per cycle). The world, the gait, the planned feed-forward and the
 // controller are built outside the timed part; the counter rt_factor = simulated seconds per
-// second of CPU time (the machine is shared: wall time is inflated by the load) (issue 5: >= 10 small, >= 3 adult). ControllerUpdate times update() alone.
+// second of CPU time (the machine is shared: wall time is inflated by the load) (issue 5: >= 10 small, >= 3 adult). ControllerUpdate times update() alone,
+// ControllerStart start() alone.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -64,5 +65,19 @@ void BM_ControllerUpdate(benchmark::State& state, const char* robot) {
 }
 BENCHMARK_CAPTURE(BM_ControllerUpdate, small, "small")->Unit(benchmark::kMicrosecond)->Iterations(1000);
 BENCHMARK_CAPTURE(BM_ControllerUpdate, adult, "adult")->Unit(benchmark::kMicrosecond)->Iterations(1000);
+
+// WalkingController::start() on the flat walk's gait from its first posture (what a re-plan pays
+// once the gait is ready: per-gait arrays, the first 3 samples of the planned motion).
+void BM_ControllerStart(benchmark::State& state, const char* robot) {
+  const WalkSetup setup = setupFor(robot);
+  WalkRig rig(setup);
+  for (auto _ : state) {
+    rig.controller.start(rig.gait, rig.q0);
+    benchmark::DoNotOptimize(rig.controller.running());
+  }
+  state.counters["samples"] = static_cast<double>(rig.gait.samples.size());
+}
+BENCHMARK_CAPTURE(BM_ControllerStart, small, "small")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerStart, adult, "adult")->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -7,6 +7,8 @@
 
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/gait/walk_planner.hpp"
+#include "walk/gait/zmp_dynamics_filter.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/terrain/terrain.hpp"
 
@@ -59,5 +61,42 @@ void BM_TerrainGroundHeight20Objects(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TerrainGroundHeight20Objects);
+
+// Gait + IK at every sample + the multibody ZMP filter (zmp_dynamics_filter.hpp), the settings
+// of tests/walk's EveryWalk: the small robot with its hand tasks. small_flat_10: the true ZMP is
+// inside at pass 0, so the filter costs one walkDynamics (Newton-Euler per sample) and stops;
+// small_slope_10deg (heel lift, slope-following swing as test::terrainGaitOptions): two
+// corrective passes (LQSI + IK + Newton-Euler each). Counters: passes, min_margin_mm and
+// real_time_ratio = walk duration / planning time.
+void BM_WalkPlanZmpFiltered(benchmark::State& state, const char* plan_file, bool terrain_gait) {
+  const walk::Model model = walk::loadUrdf(walk::robotUrdfPath("small"));
+  const walk::gait::FootstepPlan plan = walk::gait::loadFootstepPlan(planPath(plan_file));
+  const walk::gait::GaitLimits limits = walk::gait::gaitLimitsFromModel(model);
+  walk::gait::GaitOptions gait_options;
+  if (terrain_gait) {
+    gait_options.heel_lift.enabled = true;
+    gait_options.swing.follow_slope = true;
+  }
+  const walk::gait::GaitGenerator generator(limits, gait_options);
+  walk::gait::WalkPlannerOptions options;
+  options.limb_frames = {"l_hand", "r_hand"};
+  const walk::gait::WalkPlanner planner(model, options);
+  const walk::gait::ZmpDynamicsFilter filter(model, limits, generator, planner);
+  double duration_s = 0.0, margin_m = 0.0;
+  std::size_t passes = 0;
+  for (auto _ : state) {
+    const walk::gait::ZmpDynamicsFilterResult r = filter.run(generator.generate(plan));
+    if (!r.plan.success) state.SkipWithError(r.plan.message.c_str());
+    duration_s = r.gait.duration();
+    passes = r.passes.size();
+    margin_m = r.best().min_margin_m;
+    benchmark::DoNotOptimize(r.plan.q.back().data());
+  }
+  state.counters["passes"] = static_cast<double>(passes);
+  state.counters["min_margin_mm"] = margin_m * 1e3;
+  state.counters["real_time_ratio"] = benchmark::Counter(duration_s, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK_CAPTURE(BM_WalkPlanZmpFiltered, small_flat_10, "small_flat_10.yaml", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WalkPlanZmpFiltered, small_slope_10deg, "small_slope_10deg.yaml", true)->Unit(benchmark::kMillisecond);
 
 }  // namespace

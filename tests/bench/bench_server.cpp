@@ -9,19 +9,39 @@
 //                            job runs in the handler). Counters: plan_p50_us / plan_p99_us from the
 //                            request's arrival to the plan ready (gait generated + spliced + the
 //                            spare WalkingController started on it), gait_p50_us / gait_p99_us to
-//                            the gait ready (GaitGenerator + splice + LQSI re-plan) only.
+//                            the gait ready (GaitGenerator + splice + LQSI re-plan) only;
+//                            cpu_p50_us / cpu_p99_us: the handler's thread CPU time (what is left
+//                            of the latency when preemption by other processes is taken out).
+//   RealtimeWalk             the real-time loop over a long walk: a Server on the wall clock (planner
+//                            thread) in this process, a client walking the small robot back and
+//                            forth (routes to x = 0.5 m and back) for WALK_REALTIME_WALK_S seconds
+//                            of wall time (default 5; docs/SERVER.md uses 60). Counters: cycles and
+//                            overruns during the walk (overrun_pct), the wake-up jitter p50 / p99 /
+//                            max and the cycle work p99 over the whole run (loop_clock.hpp), routes,
+//                            falls, load_avg_1min at the end.
 // p50 / p99 come from --benchmark_repetitions with the aggregates, or from the counters
 // p50_us / p99_us reported per run (percentiles of the iterations' latencies).
 #include <benchmark/benchmark.h>
 
+#include <pthread.h>
+#include <sched.h>
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <memory>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "walk/server/client.hpp"
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/loop_clock.hpp"
 #include "walk/server/server.hpp"
 #include "walk/server/session.hpp"
 
@@ -51,6 +71,13 @@ struct Rig {
   std::unique_ptr<Server> server;
   std::unique_ptr<Client> client;
 };
+
+double loadAverage1min() {
+  std::ifstream f("/proc/loadavg");
+  double l = -1.0;
+  f >> l;
+  return l;
+}
 
 void report(benchmark::State& state, std::vector<double>& us) {
   if (us.empty()) return;
@@ -122,11 +149,18 @@ void BM_ServerFootstepPlanReply(benchmark::State& state) {
 }
 BENCHMARK(BM_ServerFootstepPlanReply)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
+// Arg 1: the benchmark thread (which runs the job, as the planner thread does in real time) at
+// SCHED_FIFO LoopClock::kDefaultFifoPriority - 1, the planner thread's priority; 0: normal.
 void BM_SessionReplanWhileWalking(benchmark::State& state) {
+  const int fifo = state.range(0) ? setThreadFifoPriority(LoopClock::kDefaultFifoPriority - 1) : 0;
+  if (state.range(0) && fifo == 0) {
+    state.SkipWithError("SCHED_FIFO refused on this system");
+    return;
+  }
   EventQueue events(1 << 16);
   SessionOptions so;
   Session session(so, events);
-  std::vector<double> plan_us, gait_us;
+  std::vector<double> plan_us, gait_us, cpu_us;
   ReplyTo none;
   auto startRoute = [&] {
     RouteRequest r;
@@ -171,7 +205,10 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
       r.steps.push_back(f);
     }
     state.ResumeTiming();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     const auto h = session.footsteps(r, monotonicSeconds(), none);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     state.PauseTiming();
     if (h.reason) {
       state.SkipWithError(("re-plan rejected: " + *h.reason).c_str());
@@ -179,6 +216,7 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
     }
     plan_us.push_back(1e6 * session.lastPlanLatency_s());
     gait_us.push_back(1e6 * session.lastGaitLatency_s());
+    cpu_us.push_back(1e6 * (double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec)));
     state.ResumeTiming();
   }
   auto pct = [](std::vector<double> v, double q) {
@@ -189,8 +227,91 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
   state.counters["plan_p99_us"] = pct(plan_us, 0.99);
   state.counters["gait_p50_us"] = pct(gait_us, 0.5);
   state.counters["gait_p99_us"] = pct(gait_us, 0.99);
+  state.counters["cpu_p50_us"] = pct(cpu_us, 0.5);
+  state.counters["cpu_p99_us"] = pct(cpu_us, 0.99);
+  state.counters["plan_max_us"] = pct(plan_us, 1.0);
   state.counters["replans"] = static_cast<double>(plan_us.size());
+  state.counters["fifo_priority"] = fifo;
+  state.counters["load_avg_1min"] = loadAverage1min();
+  if (fifo > 0) {
+    sched_param sp{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
+  }
 }
-BENCHMARK(BM_SessionReplanWhileWalking)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
+BENCHMARK(BM_SessionReplanWhileWalking)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
+
+void BM_RealtimeWalk(benchmark::State& state) {
+  const char* env = std::getenv("WALK_REALTIME_WALK_S");
+  const double walk_s = env ? std::atof(env) : 5.0;
+  if (!(walk_s > 0.0)) {
+    state.SkipWithError("WALK_REALTIME_WALK_S must be a positive number of seconds");
+    return;
+  }
+  for (auto _ : state) {
+    ServerOptions o;
+    o.robot = uniqueRobotName("rt");
+    o.domain_id = testDomainId();
+    o.clock = ClockMode::realtime;
+    Server server(o);
+    server.start();
+    ClientOptions c;
+    c.robot = o.robot;
+    c.domain_id = o.domain_id;
+    c.client_id = "rt-bench";
+    Client client(c);
+    if (!client.waitForServer(10.0)) {
+      state.SkipWithError("no server");
+      break;
+    }
+    // Routes back and forth until walk_s of wall time; each leg waits for its end.
+    const LoopStats s0 = server.loopStats();
+    const auto t0 = std::chrono::steady_clock::now();
+    int routes = 0, falls = 0, failed = 0;
+    std::string error;
+    while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < walk_s && error.empty()) {
+      RouteRequest r;
+      r.waypoints = {routes % 2 == 0 ? Waypoint{0.5, 0.0, 0.0} : Waypoint{0.0, 0.0, M_PI}};
+      auto reply = client.request(r, 10.0);
+      if (!reply || !reply->accepted) {
+        error = reply ? "route rejected: " + reply->reason : "no reply to the route";
+        break;
+      }
+      ++routes;
+      bool ended = false;
+      while (!ended && std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < walk_s) {
+        for (const WalkingStatusMsg& m : client.takeWalkingStatus()) {
+          if (m.status == walking_status::kCompleted) ended = true;
+          if (m.status == walking_status::kFell) {
+            ++falls;
+            error = "fell: " + m.detail;
+          }
+          if (m.status == walking_status::kFailed) ++failed;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    const LoopStats s1 = server.loopStats();
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    server.stop();
+    const LoopStats all = server.loopStats();
+    if (!error.empty()) std::fprintf(stderr, "RealtimeWalk: %s\n", error.c_str());
+    const double cycles = double(s1.cycles - s0.cycles), overruns = double(s1.overruns - s0.overruns);
+    state.counters["walk_s"] = wall_s;
+    state.counters["cycles"] = cycles;
+    state.counters["overruns"] = overruns;
+    state.counters["overrun_pct"] = cycles > 0 ? 100.0 * overruns / cycles : 0.0;
+    state.counters["jitter_p50_us"] = 1e6 * all.jitter_p50_s;
+    state.counters["jitter_p99_us"] = 1e6 * all.jitter_p99_s;
+    state.counters["jitter_max_us"] = 1e6 * all.jitter_max_s;
+    state.counters["work_p50_us"] = 1e6 * all.work_p50_s;
+    state.counters["work_p99_us"] = 1e6 * all.work_p99_s;
+    state.counters["routes"] = routes;
+    state.counters["falls"] = falls;
+    state.counters["replan_failures"] = failed;
+    state.counters["load_avg_1min"] = loadAverage1min();
+    std::fprintf(stderr, "RealtimeWalk: %.1f s, %s\n", wall_s, all.summary().c_str());
+  }
+}
+BENCHMARK(BM_RealtimeWalk)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -30,7 +30,7 @@ inline CanConfig smallConfig() {
 
 class Rig {
  public:
-  // With `plant`, the nodes drive it (hardware in the loop, bullet_joint_plant.hpp).
+  // With `plant`, the nodes drive it (hardware in the loop, walk/can/bullet_joint_plant.hpp).
   explicit Rig(const CanConfig& config, EmulatorOptions options = {}, ExternalPlant* plant = nullptr) : config_(config), emulator_(config, options) {
     if (plant) emulator_.attachPlant(*plant);
     for (const BusConfig& b : config.buses) {

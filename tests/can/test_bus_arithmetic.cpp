@@ -84,6 +84,39 @@ TEST(BusLoad, TheSmallRobotConfigurationFits) {
   }
 }
 
+// The adult robot (50 joints): six buses at 200 Hz, every one under 80 %; its whole model is
+// covered (resolveJoints with require_all). Waist + both arms (14 joints) on one bus is refused.
+TEST(BusLoad, TheAdultRobotConfigurationOnSixBusesFits) {
+  static const Model adult = loadUrdf(robotUrdfPath("adult"));
+  CanConfig c = loadCanConfig(test::configPath("adult"));
+  resolveJoints(c, adult, true);
+  EXPECT_EQ(c.numJoints(), adult.nq());
+  EXPECT_EQ(c.buses.size(), 6u);
+  for (const BusLoad& l : checkBusLoads(c)) {
+    std::printf("%s\n", l.describe().c_str());
+    EXPECT_LT(l.load, c.max_bus_load) << l.bus;
+  }
+  // The legs' motors: stall torque at the joint above the URDF's effort limit.
+  for (const JointCanConfig& j : c.buses[0].joints) {
+    const double effort = adult.bodies[static_cast<std::size_t>(Model::bodyOfQ(j.q_index))].limits.effort_max_Nm;
+    EXPECT_GT(j.motor.ratedTorqueNm(), effort) << j.joint;
+  }
+  CanConfig merged = c;
+  BusConfig& upper = merged.buses[2];
+  for (const JointCanConfig& j : merged.buses[3].joints) {
+    upper.joints.push_back(j);
+    upper.joints.back().node = static_cast<int>(upper.joints.size());
+  }
+  merged.buses.erase(merged.buses.begin() + 3);
+  try {
+    checkBusLoads(merged);
+    FAIL() << "14 joints at 200 Hz on one bus were accepted";
+  } catch (const std::invalid_argument& e) {
+    std::printf("%s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("torso_left_arm: 14 joints at 200 Hz"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CanConfigFile, ErrorsNameTheField) {
   auto msg = [](const std::string& yaml) {
     try {

@@ -1,6 +1,6 @@
 // Hardware in the loop: the small robot walks small_flat_10 in Bullet with the `can` backend.
 // WalkingController -> CanMotors (RPDOs + SYNC over the user-space bus, 3 buses) -> motor-node
-// emulator (Fig. 7-4 nodes, PID at 5 kHz) -> BulletJointPlant (DC motor torque on the Bullet
+// emulator (Fig. 7-4 nodes, PID at 5 kHz) -> BulletJointPlant (walk/can/bullet_joint_plant.hpp: DC motor torque on the Bullet
 // joints, 1 kHz physics, 5 PID ticks per step) -> TPDOs -> CanMotors::read() -> controller, in
 // lockstep: one SYNC = 5 ms of physics. The controller's COG estimate (Fig. 7-13) comes from these
 // encoders and the simulated IMU.
@@ -11,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bullet_joint_plant.hpp"
 #include "can_rig.hpp"
+#include "walk/can/bullet_joint_plant.hpp"
 #include "walk/control/walking_controller.hpp"
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_generator.hpp"
@@ -52,7 +52,7 @@ HilResult walkSmallFlatOnCan(double ki_Nm_per_rad_s) {
   const Eigen::VectorXd q0 = control::WalkingController::initialPosture(model, gait, options);
 
   // Every joint carries its gearbox's reflected rotor inertia (0.02 kg m^2) as a stiff row
-  // (bullet_joint_plant.hpp); with the default 10 solver iterations these coupled rows do not
+  // (walk/can/bullet_joint_plant.hpp); with the default 10 solver iterations these coupled rows do not
   // converge (the stance ankle got 0.1 N m of the 5 N m its motor gave, the robot sank and the
   // l_ankle_pitch node tripped on following error after 0.4 s); 100 iterations converge.
   sim::WorldParams world_params;
@@ -65,7 +65,7 @@ HilResult walkSmallFlatOnCan(double ki_Nm_per_rad_s) {
   world.setRobotState(q0, Eigen::VectorXd::Zero(nq), X_WP);
   sim::Sensors sensors(world, sim::SensorParams{0.5, 0.02, 20.0});
   sim::FallDetector fall(world, X_WP.p.z() - s0.sole(s0.stance).p.z());
-  test::BulletJointPlant plant(world, config, &sensors, &fall);
+  BulletJointPlant plant(world, config, &sensors, &fall);
 
   test::Rig rig(config, EmulatorOptions{}, &plant);
   auto motors = rig.motors(nq);

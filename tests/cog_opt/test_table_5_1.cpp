@@ -10,7 +10,10 @@
 #include <numeric>
 
 #include "cog_opt_test_helpers.hpp"
+#include "walk/cog_opt/cz_database_build.hpp"
 #include "walk/cog_opt/cz_optimizer.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/gait/leg_reach.hpp"
 
 namespace walk::cog_opt {
 namespace {
@@ -41,9 +44,12 @@ double minKnee(const Model& model, const CzPipeline& pipe) {
   return m;
 }
 
+// Without the gait's leg-reach bound (CzPipelineOptions::reach_margin_m < 0): the shape of Fig. 5-4.
 TEST(Table51, OptimisedHeightIsHigherAndCheaperThanTheBestConstant) {
   const Model& model = test::adultRobot();
-  CzPipeline pipe(model, test::table51Plan());
+  CzPipelineOptions po;
+  po.reach_margin_m = -1.0;
+  CzPipeline pipe(model, test::table51Plan(), po);
   const auto n = static_cast<std::size_t>(pipe.samples());
   // Fig. 5-4: coarse scan, then 1 mm steps around the best.
   ConstantScan coarse;
@@ -98,6 +104,38 @@ TEST(Table51, OptimisedHeightIsHigherAndCheaperThanTheBestConstant) {
       EXPECT_TRUE(q(i) > lim.q_min_rad && q(i) < lim.q_max_rad) << model.bodies[Model::bodyOfQ(i)].joint_name;
     }
   std::printf("optimised min knee %.3f rad\n", minKnee(model, pipe));
+}
+
+// With the gait's leg-reach bound (the default): the best constant and the optimum are plans the
+// gait generator accepts, every supporting leg within its reach check, and the optimum is not
+// dearer than the best constant. The bound is active (the unbounded best constant, 0.748 m, is
+// beyond it), so both sit at it and the gain is small (docs/COG_HEIGHT_OPT.md, "Table 7-3").
+TEST(Table51, OptimisedHeightRespectsTheGaitsLegReach) {
+  const Model& model = test::adultRobot();
+  const gait::GaitLimits limits = gait::gaitLimitsFromModel(model);
+  CzPipeline pipe(model, test::table51Plan());
+  const CzConstantScan scan = bestConstantCz(pipe, limits.zero_posture_cog_height_m);
+  std::vector<double> cz(static_cast<std::size_t>(pipe.samples()), scan.best_cz_m + 0.003);
+  EXPECT_FALSE(pipe.evaluate(cz).ok) << "3 mm above the bounded best constant should be beyond the reach";
+  EXPECT_NE(pipe.evaluate(cz).message.find("beyond the gait's reach"), std::string::npos) << pipe.evaluate(cz).message;
+  const CzOptimizationResult r = optimizeCz(pipe, scan.best_cz_m);
+  EXPECT_LE(r.cost_per_iteration.back(), scan.best_cost);
+  const CzEvaluation& e = pipe.evaluate(r.cz_m);
+  ASSERT_TRUE(e.ok) << e.message;
+  double worst = 0.0;
+  for (int k = 0; k < pipe.samples(); ++k) {
+    const gait::GaitSample& s = pipe.gait().samples[static_cast<std::size_t>(k)];
+    for (Side leg : {Side::Left, Side::Right}) {
+      if (s.phase == gait::SupportPhase::ssp && leg != s.stance) continue;
+      const Eigen::Vector3d p(pipe.cogX()[static_cast<std::size_t>(k)], pipe.cogY()[static_cast<std::size_t>(k)],
+                              r.cz_m[static_cast<std::size_t>(k)]);
+      worst = std::max(worst, gait::hipToSoleDistance(limits, leg, s.sole(leg).p, p, s.yaw_WPelvis_rad));
+    }
+  }
+  std::printf("bounded best constant %.4f m cost %.6g; optimum cost %.6g; largest hip-to-sole %.4f m (reach check %.4f m)\n",
+              scan.best_cz_m, scan.best_cost, r.cost_per_iteration.back(), worst, limits.reject_hip_to_sole_m);
+  EXPECT_LE(worst, limits.reject_hip_to_sole_m);
+  EXPECT_NO_THROW(gait::GaitGenerator(limits).generate(toProfilePlan(test::table51Plan(), r.knot_t_s, r.knot_cz_m)));
 }
 
 }  // namespace

@@ -11,17 +11,9 @@
 #include "walk/gait/plan_validation.hpp"
 #include "walk/scenario/foothold.hpp"
 #include "walk/scenario/route_planner.hpp"
+#include "scenario_test_files.hpp"
 
-namespace {
-// The suite (scenarios/*.yaml, walked by walk-scenarios) and the open scenarios that do not pass
-// yet (scenarios/open/*.yaml, blocked by the stair / slope IK of issue 4): both must load and plan.
-std::vector<std::string> shippedAndOpenScenarioFiles() {
-  std::vector<std::string> files = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir());
-  const std::vector<std::string> open = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir() + "/open");
-  files.insert(files.end(), open.begin(), open.end());
-  return files;
-}
-}  // namespace
+using walk::test::shippedAndOpenScenarioFiles;
 
 namespace walk::scenario {
 namespace {

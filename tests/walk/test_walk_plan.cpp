@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
@@ -69,9 +70,38 @@ void expectTasksMet(const Model& model, const GaitTrajectory& gait, const WalkPl
   EXPECT_LE(worst, tol_m);
 }
 
+// Where the true ZMP is worst (a diagnostic when it is outside): the three largest joint
+// accelerations of the plan (central differences, as walkDynamics) and the swing sole target's
+// linear and angular accelerations (second differences of the gait's targets).
+std::string accelerationsAt(const Model& model, const WalkPlan& plan, const GaitTrajectory& gait, std::size_t k) {
+  if (plan.size() < 3) return {};
+  const std::size_t c = std::clamp<std::size_t>(k, 1, plan.size() - 2);
+  const double dt = plan.dt_s;
+  const Eigen::VectorXd q_ddot = (plan.q[c + 1] - 2.0 * plan.q[c] + plan.q[c - 1]) / (dt * dt);
+  std::vector<int> order(static_cast<std::size_t>(model.nq()));
+  for (int i = 0; i < model.nq(); ++i) order[static_cast<std::size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::abs(q_ddot(a)) > std::abs(q_ddot(b)); });
+  std::string out = " joint accelerations:";
+  char buf[160];
+  for (std::size_t j = 0; j < 3 && j < order.size(); ++j) {
+    const int i = order[j];
+    std::snprintf(buf, sizeof buf, " %s %.0f rad/s^2 (q %.3f rad);", model.bodies[Model::bodyOfQ(i)].joint_name.c_str(),
+                  q_ddot(i), plan.q[c](i));
+    out += buf;
+  }
+  const Side sw = otherSide(gait.samples[c].stance);
+  const Pose &a = gait.samples[c - 1].sole(sw), &b = gait.samples[c].sole(sw), &d = gait.samples[c + 1].sole(sw);
+  const Eigen::Vector3d acc = (d.p - 2.0 * b.p + a.p) / (dt * dt);
+  const Eigen::Vector3d alpha = (rotationError(d.R, b.R) - rotationError(b.R, a.R)) / (dt * dt);
+  std::snprintf(buf, sizeof buf, " %s swing-sole target: %.1f m/s^2, %.1f rad/s^2", sideName(sw), acc.norm(), alpha.norm());
+  return out + buf;
+}
+
 struct WalkCase {
   std::string name, robot, plan_file;
-  bool terrain_gait = false;  // test::terrainGaitOptions (heel lift, slope-following swing)
+  // flat: the defaults; terrain: test::terrainGaitOptions (heel lift, slope-following swing);
+  // stairs: test::stairs{Gait,Planner}Options (COG over the higher foot at a step down, no L_z row).
+  enum class Setup { flat, terrain, stairs } setup = Setup::flat;
   friend void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.name << " (" << c.plan_file << ")"; }
 };
 
@@ -81,8 +111,15 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
   const WalkCase& c = GetParam();
   const Model& model = robot(c.robot);
   const FootstepPlan fp = loadFootstepPlan(test::planPath(c.plan_file));
-  const test::Walk w = test::runWalk(model, fp, test::walkOptionsFor(c.robot),
-                                     c.terrain_gait ? test::terrainGaitOptions(c.robot) : GaitOptions{});
+  // The multibody ZMP filter (zmp_dynamics_filter.hpp) on every walk; it stops at pass 0 when
+  // the true ZMP is already inside with its margin (the flat walks).
+  const bool stairs = c.setup == WalkCase::Setup::stairs;
+  const GaitOptions gait_options = stairs                                   ? test::stairsGaitOptions(c.robot)
+                                   : c.setup == WalkCase::Setup::terrain ? test::terrainGaitOptions(c.robot)
+                                                                          : GaitOptions{};
+  const test::Walk w = test::runFilteredWalk(
+      model, fp, stairs ? test::stairsPlannerOptions(c.robot) : test::walkOptionsFor(c.robot), gait_options);
+  test::printFilterPasses(c.name, w);
   ASSERT_TRUE(w.plan.success) << w.plan.message << legReach(model, w.plan, w.gait, w.plan.size() - 1);
   ASSERT_EQ(w.plan.size(), w.gait.samples.size());
   const ik::IkOptions tol;
@@ -100,7 +137,7 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
   expectTasksMet(model, w.gait, w.plan, tol.position_tolerance_m);
   const double limit_margin = expectInsideLimits(model, w.plan);
   // True ZMP (Newton-Euler of the whole-body motion) inside the support polygon.
-  const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);
+  const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);  // recomputed, not the filter's
   double min_margin = 1e9;
   std::size_t worst = 0;
   for (std::size_t k = 0; k < d.p_WZmp.size(); ++k)
@@ -110,25 +147,29 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
               c.name.c_str(), w.plan.size(), max_p * 1e3, max_o * 1e3, max_m, max_it, min_margin * 1e3, worst,
               w.gait.samples[worst].t_s, limit_margin);
   EXPECT_GT(min_margin, 0.0) << "true ZMP leaves the support polygon at sample " << worst << " (t = "
-                             << w.gait.samples[worst].t_s << " s)";
+                             << w.gait.samples[worst].t_s << " s, " << supportPhaseName(w.gait.samples[worst].phase)
+                             << ");" << accelerationsAt(model, w.plan, w.gait, worst);
 }
 
-// Both robots on flat ground.
+// Both robots on flat ground (the filter stops at pass 0); across the 10-degree slope with the
+// heel lift and the slope-following swing (test::terrainGaitOptions), where the multibody ZMP
+// filter brings the true ZMP inside (docs/IK.md, "Multibody ZMP filter"); the small robot up and
+// down 3 stairs of 3 cm with the COG over the higher foot at a step down (test::stairsGaitOptions,
+// docs/FOOTSTEP_PLAN.md, "Small stairs: geometry").
 INSTANTIATE_TEST_SUITE_P(Walks, EveryWalk,
                          ::testing::Values(WalkCase{"small_flat", "small", "small_flat_10.yaml"},
-                                           WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"}),
+                                           WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"},
+                                           WalkCase{"small_slope", "small", "small_slope_10deg.yaml", WalkCase::Setup::terrain},
+                                           WalkCase{"adult_slope", "adult", "adult_slope_10deg.yaml", WalkCase::Setup::terrain},
+                                           WalkCase{"small_stairs", "small", "small_stairs.yaml", WalkCase::Setup::stairs}),
                          [](const auto& info) { return info.param.name; });
 
-// Not yet passing (docs/IK.md, "Per walk"), run with the heel lift and the slope-following swing
-// (test::terrainGaitOptions): the small stairs stop at the trailing ankle / waist pitch limits
-// (the trailing foot a foot length behind); the adult stairs and both slopes are solved at every
-// sample but their true ZMP leaves the support polygon (the heel lift in short DSPs, joint
-// accelerations where the swing ankle reaches its limit).
+// Not yet passing (docs/IK.md, "Multibody ZMP filter"): the adult's 3 stairs of 15 cm. With the
+// stairs options every sample is solved at pass 0, but the trailing ankle pitch reaches -1.0 rad
+// and the waist pitch +1.0 rad, and the joints near those limits (waist, shoulders) jump by
+// thousands of rad/s^2, which throws the true ZMP metres out; no COG correction cancels that.
 INSTANTIATE_TEST_SUITE_P(DISABLED_OpenWalks, EveryWalk,
-                         ::testing::Values(WalkCase{"small_stairs", "small", "small_stairs.yaml", true},
-                                           WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", true},
-                                           WalkCase{"small_slope", "small", "small_slope_10deg.yaml", true},
-                                           WalkCase{"adult_slope", "adult", "adult_slope_10deg.yaml", true}),
+                         ::testing::Values(WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", WalkCase::Setup::stairs}),
                          [](const auto& info) { return info.param.name; });
 
 // Fig. 3-19: the z angular-momentum task, using the waist and the arms, reduces the yaw moment

@@ -158,14 +158,15 @@ void CanMotors::read(hw::JointState& s) {
   updateSafeStop();
 }
 
-bool CanMotors::start(int max_cycles) {
+bool CanMotors::start(int max_cycles, double min_wall_s) {
   hw::JointState s(n_);
   hw::JointCommand hold(n_);
   for (int q = 0; q < n_; ++q) {
     hold.kp[q] = kp_sent_[q];
     hold.kd[q] = kd_sent_[q];
   }
-  for (int i = 0; i < max_cycles; ++i) {
+  const double t0 = steadyNow_s();
+  for (int i = 0; i < max_cycles || steadyNow_s() - t0 < min_wall_s; ++i) {
     hold.q_target = q_last_;
     write(hold);
     read(s);

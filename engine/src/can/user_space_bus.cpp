@@ -18,6 +18,11 @@
 namespace walk::can {
 namespace {
 
+// Packets read per recvmmsg / written per sendmmsg.
+constexpr int kRxPackets = 16;
+constexpr int kTxPackets = 16;
+constexpr std::size_t kFrameBytes = sizeof(CanFrame);
+
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -38,7 +43,8 @@ std::string BusHub::uniqueAddress(const std::string& tag) {
   return "@walk-can-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tag;
 }
 
-BusHub::BusHub(const std::string& address, double bitrate_bps) : address_(address), arbiter_(bitrate_bps, 0) {
+BusHub::BusHub(const std::string& address, double bitrate_bps)
+    : address_(address), arbiter_(bitrate_bps, 0), rx_scratch_(static_cast<std::size_t>(kRxPackets * kFramesPerPacket)) {
   listen_fd_ = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (listen_fd_ < 0) throw std::system_error(errno, std::generic_category(), "user-space CAN hub socket");
   sockaddr_un sa;
@@ -80,20 +86,25 @@ void BusHub::removeClient(std::size_t k) {
 }
 
 void BusHub::drainBacklog(Client& c) {
-  constexpr std::size_t kMax = 64;
+  // The frames in order, kFramesPerPacket to a packet, up to kTxPackets packets per sendmmsg.
   while (c.out_head < c.out.size()) {
-    mmsghdr msgs[kMax];
-    iovec iov[kMax];
-    const std::size_t m = std::min(kMax, c.out.size() - c.out_head);
-    for (std::size_t i = 0; i < m; ++i) {
-      iov[i] = {&c.out[c.out_head + i], sizeof(CanFrame)};
-      msgs[i] = {};
-      msgs[i].msg_hdr.msg_iov = &iov[i];
-      msgs[i].msg_hdr.msg_iovlen = 1;
+    mmsghdr msgs[kTxPackets];
+    iovec iov[kTxPackets];
+    std::size_t frames[kTxPackets];
+    std::size_t at = c.out_head;
+    int m = 0;
+    for (; m < kTxPackets && at < c.out.size(); ++m) {
+      frames[m] = std::min<std::size_t>(kFramesPerPacket, c.out.size() - at);
+      iov[m] = {&c.out[at], frames[m] * kFrameBytes};
+      msgs[m] = {};
+      msgs[m].msg_hdr.msg_iov = &iov[m];
+      msgs[m].msg_hdr.msg_iovlen = 1;
+      at += frames[m];
     }
     const int r = sendmmsg(c.fd, msgs, static_cast<unsigned>(m), MSG_DONTWAIT | MSG_NOSIGNAL);
     if (r <= 0) break;
-    c.out_head += static_cast<std::size_t>(r);
+    for (int i = 0; i < r; ++i) c.out_head += frames[i];
+    if (r < m) break;
   }
   if (c.out_head == c.out.size()) {
     c.out.clear();
@@ -113,50 +124,56 @@ void BusHub::deliver(Client& c, const CanFrame& f) {
   c.out.push_back(f);
 }
 
+void BusHub::readClient(std::size_t k, short revents, double now_s) {
+  Client& c = clients_[k];
+  for (;;) {
+    mmsghdr msgs[kRxPackets];
+    iovec iov[kRxPackets];
+    for (int i = 0; i < kRxPackets; ++i) {
+      iov[i] = {&rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket)], kFramesPerPacket * kFrameBytes};
+      msgs[i] = {};
+      msgs[i].msg_hdr.msg_iov = &iov[i];
+      msgs[i].msg_hdr.msg_iovlen = 1;
+    }
+    const int r = recvmmsg(c.fd, msgs, kRxPackets, MSG_DONTWAIT, nullptr);
+    if (r > 0) {
+      bool closed = false;
+      for (int i = 0; i < r; ++i) {
+        if (msgs[i].msg_len == 0) {
+          closed = true;
+          continue;
+        }
+        const std::size_t n = msgs[i].msg_len / kFrameBytes;  // a packet of n frames
+        for (std::size_t j = 0; j < n; ++j) arbiter_.enqueue(c.port, rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket) + j], now_s);
+      }
+      if (closed) {
+        c.fd = -c.fd - 1;
+        return;
+      }
+      if (r == kRxPackets) continue;
+      return;
+    }
+    const bool failed = r < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR;
+    if (r == 0 || (failed && (revents & (POLLHUP | POLLERR)))) c.fd = -c.fd - 1;  // closed: removed by pollOnce
+    return;
+  }
+}
+
 int BusHub::pollOnce(double timeout_s) {
-  std::vector<pollfd> fds;
-  fds.reserve(clients_.size() + 1);
-  fds.push_back({listen_fd_, POLLIN, 0});
-  for (const Client& c : clients_) fds.push_back({c.fd, static_cast<short>(POLLIN | (c.out_head < c.out.size() ? POLLOUT : 0)), 0});
+  fds_.clear();
+  fds_.push_back({listen_fd_, POLLIN, 0});
+  for (const Client& c : clients_) fds_.push_back({c.fd, static_cast<short>(POLLIN | (c.out_head < c.out.size() ? POLLOUT : 0)), 0});
   const int ms = timeout_s <= 0 ? 0 : static_cast<int>(timeout_s * 1e3 + 0.999);
-  if (poll(fds.data(), fds.size(), ms) <= 0) return 0;
-  for (std::size_t k = 1; k < fds.size(); ++k)
-    if (fds[k].revents & POLLOUT) drainBacklog(clients_[k - 1]);
-  if (fds[0].revents & POLLIN) acceptClients();
+  if (poll(fds_.data(), fds_.size(), ms) <= 0) return 0;
+  const std::size_t n_fds = fds_.size();
+  for (std::size_t k = 1; k < n_fds; ++k)
+    if (fds_[k].revents & POLLOUT) drainBacklog(clients_[k - 1]);
+  const short listen_revents = fds_[0].revents;
   const double now = monotonic_s() - t0_s_;
   // Read everything each client has sent: its controller FIFO.
-  for (std::size_t k = 1; k < fds.size(); ++k) {
-    if (!(fds[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-    for (;;) {
-      constexpr int kMax = 64;
-      CanFrame f[kMax];
-      mmsghdr msgs[kMax];
-      iovec iov[kMax];
-      for (int i = 0; i < kMax; ++i) {
-        iov[i] = {&f[i], sizeof(CanFrame)};
-        msgs[i] = {};
-        msgs[i].msg_hdr.msg_iov = &iov[i];
-        msgs[i].msg_hdr.msg_iovlen = 1;
-      }
-      const int r = recvmmsg(clients_[k - 1].fd, msgs, kMax, MSG_DONTWAIT, nullptr);
-      if (r > 0) {
-        bool closed = false;
-        for (int i = 0; i < r; ++i) {
-          if (msgs[i].msg_len == sizeof(CanFrame)) arbiter_.enqueue(clients_[k - 1].port, f[i], now);
-          else if (msgs[i].msg_len == 0) closed = true;
-        }
-        if (closed) {
-          clients_[k - 1].fd = -clients_[k - 1].fd - 1;
-          break;
-        }
-        if (r == kMax) continue;
-        break;
-      }
-      const bool failed = r < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR;
-      if (r == 0 || (failed && (fds[k].revents & (POLLHUP | POLLERR)))) clients_[k - 1].fd = -clients_[k - 1].fd - 1;  // closed: removed below
-      break;
-    }
-  }
+  for (std::size_t k = 1; k < n_fds; ++k)
+    if (fds_[k].revents & (POLLIN | POLLHUP | POLLERR)) readClient(k - 1, fds_[k].revents, now);
+  if (listen_revents & POLLIN) acceptClients();
   // The wire: identifier order among the FIFO heads, bus time per frame.
   int delivered = 0;
   Transmission tx;
@@ -197,7 +214,10 @@ HubStats BusHub::stats() const {
   return s;
 }
 
-UserSpaceTransport::UserSpaceTransport(const std::string& address, const std::string& name) : name_(name.empty() ? address : name) {
+UserSpaceTransport::UserSpaceTransport(const std::string& address, const std::string& name)
+    : name_(name.empty() ? address : name), rx_scratch_(static_cast<std::size_t>(kRxPackets * kFramesPerPacket)) {
+  pending_.reserve(rx_scratch_.size());
+  pending_t_.reserve(rx_scratch_.size());
   fd_ = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "user-space CAN client socket");
   sockaddr_un sa;
@@ -236,83 +256,111 @@ SendResult UserSpaceTransport::send(const CanFrame& f) {
   return SendResult::Error;
 }
 
-bool UserSpaceTransport::receive(CanFrame& f, double& t_s) {
-  for (;;) {
-    if (detail::recvFrame(fd_, f, t_s) != detail::RecvStatus::Frame) return false;
-    if (!detail::passesFilters(filters_, f.can_id)) {
-      ++stats_.filtered_out;
-      continue;
-    }
-    ++stats_.received;
-    return true;
-  }
-}
+bool UserSpaceTransport::receive(CanFrame& f, double& t_s) { return receiveBatch(&f, &t_s, 1) == 1; }
 
 int UserSpaceTransport::sendBatch(const CanFrame* frames, int n) {
-  constexpr int kMax = 64;
+  // Packets of up to kFramesPerPacket frames, up to kTxPackets packets per sendmmsg: a cycle's
+  // RPDOs + SYNC of one bus are one packet.
   int done = 0;
   for (int attempt = 0; done < n && attempt < 64; ++attempt) {
-    mmsghdr msgs[kMax];
-    iovec iov[kMax];
-    const int m = std::min(kMax, n - done);
-    for (int i = 0; i < m; ++i) {
-      iov[i] = {const_cast<CanFrame*>(&frames[done + i]), sizeof(CanFrame)};
-      msgs[i] = {};
-      msgs[i].msg_hdr.msg_iov = &iov[i];
-      msgs[i].msg_hdr.msg_iovlen = 1;
+    mmsghdr msgs[kTxPackets];
+    iovec iov[kTxPackets];
+    int count[kTxPackets];
+    int at = done, m = 0;
+    for (; m < kTxPackets && at < n; ++m) {
+      count[m] = std::min(kFramesPerPacket, n - at);
+      iov[m] = {const_cast<CanFrame*>(frames + at), static_cast<std::size_t>(count[m]) * kFrameBytes};
+      msgs[m] = {};
+      msgs[m].msg_hdr.msg_iov = &iov[m];
+      msgs[m].msg_hdr.msg_iovlen = 1;
+      at += count[m];
     }
     const int r = sendmmsg(fd_, msgs, static_cast<unsigned>(m), MSG_DONTWAIT | MSG_NOSIGNAL);
     if (r > 0) {
-      done += r;
-      stats_.sent += static_cast<std::uint64_t>(r);
+      for (int i = 0; i < r; ++i) done += count[i];
       continue;
     }
     if (r < 0 && errno != EAGAIN && errno != EWOULDBLOCK) break;
-    // The hub's queue for us is full (max_dgram_qlen): wait for it to read.
+    // The hub's queue for us is full (max_dgram_qlen packets): wait for it to read.
     pollfd p{fd_, POLLOUT, 0};
     if (poll(&p, 1, 20) <= 0) break;
   }
+  stats_.sent += static_cast<std::uint64_t>(done);
   if (done < n) ++stats_.queue_full;
   return done;
 }
 
-int UserSpaceTransport::receiveBatch(CanFrame* frames, double* t_s, int max) {
-  constexpr int kMax = 64;
-  mmsghdr msgs[kMax];
-  iovec iov[kMax];
-  alignas(cmsghdr) char control[kMax][CMSG_SPACE(sizeof(timeval))];
-  const int m = std::min(kMax, max);
-  for (int i = 0; i < m; ++i) {
-    iov[i] = {&frames[i], sizeof(CanFrame)};
-    msgs[i] = {};
-    msgs[i].msg_hdr.msg_iov = &iov[i];
-    msgs[i].msg_hdr.msg_iovlen = 1;
-    msgs[i].msg_hdr.msg_control = control[i];
-    msgs[i].msg_hdr.msg_controllen = sizeof control[i];
+void UserSpaceTransport::keep(const CanFrame& f, double t_s) {
+  if (pending_head_ > 0 && pending_head_ == pending_.size()) {
+    pending_.clear();
+    pending_t_.clear();
+    pending_head_ = 0;
   }
-  const int r = recvmmsg(fd_, msgs, static_cast<unsigned>(m), MSG_DONTWAIT, nullptr);
-  if (r <= 0) return 0;
-  int kept = 0;
-  for (int i = 0; i < r; ++i) {
-    if (msgs[i].msg_len < sizeof(CanFrame)) continue;
-    double t = -1.0;
-    for (cmsghdr* c = CMSG_FIRSTHDR(&msgs[i].msg_hdr); c; c = CMSG_NXTHDR(&msgs[i].msg_hdr, c)) {
-      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
-        timeval tv{};
-        std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-        t = static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec);
+  pending_.push_back(f);  // within the capacity reserved at construction
+  pending_t_.push_back(t_s);
+}
+
+int UserSpaceTransport::receiveBatch(CanFrame* frames, double* t_s, int max) {
+  int k = 0;
+  while (k < max && pending_head_ < pending_.size()) {
+    frames[k] = pending_[pending_head_];
+    t_s[k] = pending_t_[pending_head_];
+    ++pending_head_;
+    ++k;
+  }
+  if (pending_head_ == pending_.size()) {
+    pending_.clear();
+    pending_t_.clear();
+    pending_head_ = 0;
+  }
+  if (k == max) return k;
+  // recvmmsg until the socket is empty (fewer packets than asked for) or the caller's buffer is
+  // full; the rest of the last packets waits in pending_. A result below `max` means empty.
+  for (;;) {
+    mmsghdr msgs[kRxPackets];
+    iovec iov[kRxPackets];
+    alignas(cmsghdr) char control[kRxPackets][CMSG_SPACE(sizeof(timeval))];
+    for (int i = 0; i < kRxPackets; ++i) {
+      iov[i] = {&rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket)], kFramesPerPacket * kFrameBytes};
+      msgs[i] = {};
+      msgs[i].msg_hdr.msg_iov = &iov[i];
+      msgs[i].msg_hdr.msg_iovlen = 1;
+      msgs[i].msg_hdr.msg_control = control[i];
+      msgs[i].msg_hdr.msg_controllen = sizeof control[i];
+    }
+    const int r = recvmmsg(fd_, msgs, kRxPackets, MSG_DONTWAIT, nullptr);
+    if (r <= 0) break;
+    for (int i = 0; i < r; ++i) {
+      const std::size_t n = msgs[i].msg_len / kFrameBytes;
+      if (n == 0) continue;
+      double t = -1.0;
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msgs[i].msg_hdr); c; c = CMSG_NXTHDR(&msgs[i].msg_hdr, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+          timeval tv{};
+          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+          t = static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec);
+        }
+      }
+      if (t < 0) t = detail::realtimeNow_s();
+      for (std::size_t j = 0; j < n; ++j) {
+        const CanFrame& f = rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket) + j];
+        if (!detail::passesFilters(filters_, f.can_id)) {
+          ++stats_.filtered_out;
+          continue;
+        }
+        ++stats_.received;
+        if (k < max) {
+          frames[k] = f;
+          t_s[k] = t;
+          ++k;
+        } else {
+          keep(f, t);
+        }
       }
     }
-    if (!detail::passesFilters(filters_, frames[i].can_id)) {
-      ++stats_.filtered_out;
-      continue;
-    }
-    if (kept != i) frames[kept] = frames[i];
-    t_s[kept] = t >= 0 ? t : detail::realtimeNow_s();
-    ++kept;
+    if (r < kRxPackets || k == max) break;
   }
-  stats_.received += static_cast<std::uint64_t>(kept);
-  return kept;
+  return k;
 }
 
 bool UserSpaceTransport::waitReadable(double timeout_s) { return detail::waitFd(fd_, timeout_s); }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "walk/gait/gait_limits.hpp"
+#include "walk/gait/leg_reach.hpp"
 #include "walk/ik/initial_posture.hpp"
 
 namespace walk::cog_opt {
@@ -34,14 +35,24 @@ void stencilTranspose(const std::vector<LegVector>& out_bar, std::vector<LegVect
   }
 }
 
-gait::FootstepPlan withoutOptimisedHeight(gait::FootstepPlan plan) { return plan; }
+// The gait of the pipeline needs a resolvable COG-height mode; its c_z only seeds the starting
+// posture. A plan asking for `optimised` height gets a constant 0.9 x the straight-leg height.
+gait::FootstepPlan withoutOptimisedHeight(gait::FootstepPlan plan, const gait::GaitLimits& limits) {
+  if (plan.cog_height.mode == gait::CogHeightMode::optimised) {
+    plan.cog_height = gait::CogHeightSpec{};
+    plan.cog_height.mode = gait::CogHeightMode::constant;
+    plan.cog_height.height_m = 0.9 * limits.zero_posture_cog_height_m;
+  }
+  return plan;
+}
 
 }  // namespace
 
 CzPipeline::CzPipeline(const Model& model, const gait::FootstepPlan& plan, CzPipelineOptions options)
     : model_(&model),
       options_(std::move(options)),
-      gait_(gait::GaitGenerator(gait::gaitLimitsFromModel(model), options_.gait).generate(withoutOptimisedHeight(plan))),
+      limits_(gait::gaitLimitsFromModel(model)),
+      gait_(gait::GaitGenerator(limits_, options_.gait).generate(withoutOptimisedHeight(plan, limits_))),
       lqsi_(options_.gait.lqsi,
             static_cast<int>(gait_.samples.size()) - 1 + static_cast<int>(std::lround(options_.gait.end_padding_s / gait_.dt_s))),
       ik_(model),
@@ -148,6 +159,20 @@ const CzEvaluation& CzPipeline::evaluate(std::span<const double> cz) {
     LegIkTargets t = targets_[k];
     t.p_WCog = Eigen::Vector3d(cx_[k], cy_[k], cz[k]);
     const gait::GaitSample& s = gait_.samples[k];
+    // The gait's reach check at this COG target (the same hip model and supporting legs).
+    if (options_.reach_margin_m >= 0.0 && limits_.reject_hip_to_sole_m > 0.0) {
+      const double reach = limits_.reject_hip_to_sole_m - options_.reach_margin_m;
+      for (Side leg : {Side::Left, Side::Right}) {
+        if (s.phase == gait::SupportPhase::ssp && leg != s.stance) continue;
+        const double d = gait::hipToSoleDistance(limits_, leg, s.sole(leg).p, t.p_WCog, s.yaw_WPelvis_rad);
+        if (d > reach) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "the %s leg's hip would be %.4f m from its sole, beyond the gait's reach of %.4f m",
+                        sideName(leg), d, reach);
+          return fail(k, buf);
+        }
+      }
+    }
     Eigen::VectorXd& q = q_[k];
     if (k == 0) q = q_start_;
     else if (k == 1) q = q_[0];

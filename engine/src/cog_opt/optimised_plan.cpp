@@ -2,6 +2,8 @@
 #include "walk/cog_opt/optimised_plan.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "walk/cog_opt/cz_optimizer.hpp"
@@ -76,6 +78,42 @@ gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gai
   for (std::size_t k = 0; k < nk; ++k)
     if (db.knots[k].interval >= 5) add(iv.size() - 1, db.knots[k], per_step[m - 1][k]);
   return toProfilePlan(plan, kt, kc);
+}
+
+std::string defaultCzDatabasePath() { return std::string(WALK_DATA_DIR) + "/scenarios/cz_database/cz_database.json"; }
+
+gait::FootstepPlan resolveOptimisedHeight(const gait::FootstepPlan& plan, const gait::GaitLimits& limits) {
+  if (plan.cog_height.mode != gait::CogHeightMode::optimised) return plan;
+  const std::string prefix = "cog_height mode 'optimised': ";
+  const std::string path = plan.cog_height.database.empty() ? defaultCzDatabasePath() : plan.cog_height.database;
+  if (!std::filesystem::exists(path)) {
+    throw gait::PlanError(-1, prefix + "the COG-height database '" + path +
+                                  "' does not exist (build it with: walk-plan cz-database --out <folder>)");
+  }
+  CzDatabase db;
+  try {
+    db = loadCzDatabase(path);
+  } catch (const std::exception& e) {
+    throw gait::PlanError(-1, prefix + e.what());
+  }
+  const CzDatabase::Robot* robot = nullptr;
+  try {
+    robot = &db.robot(plan.robot);
+  } catch (const std::exception& e) {
+    throw gait::PlanError(-1, prefix + "database '" + path + "': " + e.what());
+  }
+  const CzLookup lookup(*robot);
+  try {
+    return optimisedHeightPlan(plan, limits, lookup);
+  } catch (const std::out_of_range& e) {
+    // "step i: cz database 'adult': step_time_s = 3 is outside the grid [1.5, 2.5]"
+    const std::string what = e.what();
+    int step = -1;
+    if (what.rfind("step ", 0) == 0) step = std::atoi(what.c_str() + 5);
+    throw gait::PlanError(step, prefix + what + " (database '" + path + "')");
+  } catch (const std::invalid_argument& e) {
+    throw gait::PlanError(-1, prefix + e.what());
+  }
 }
 
 }  // namespace walk::cog_opt

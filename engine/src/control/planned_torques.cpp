@@ -4,8 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "walk/dynamics/newton_euler.hpp"
-#include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/kinematics/frame_jacobian.hpp"
 
 namespace walk::control {
@@ -21,6 +19,38 @@ double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& 
   return std::clamp((s.p_WZmpRef - p_R).head<2>().dot(d) / len2, 0.0, 1.0);
 }
 
+PlannedTorqueWorkspace::PlannedTorqueWorkspace(const Model& model) : kin(model), ne(model), Jc(3, model.nq()) {}
+
+void plannedTorqueAt(const Model& model, const gait::GaitLimits& limits, const gait::GaitSample& s,
+                     const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& q_dot,
+                     const Eigen::Ref<const Eigen::VectorXd>& q_ddot, PlannedTorqueWorkspace& ws,
+                     Eigen::Ref<Eigen::VectorXd> tau, Eigen::Vector3d* p_WZmpMultibody) {
+  const Side base = s.stance, other = otherSide(base);
+  forwardKinematicsFixedFoot(model, q, base, s.sole(base), ws.kin);
+  newtonEulerFixedFoot(model, ws.kin, q_dot, q_ddot, base, ws.ne);
+  tau = ws.ne.tau;
+  if (p_WZmpMultibody != nullptr) {
+    // Ground wrench in the stance sole's axes, moment about the sole origin.
+    const Pose& X_WS = s.sole(base);
+    const Eigen::Vector3d f_S = X_WS.R.transpose() * ws.ne.ground.f_W;
+    const Eigen::Vector3d n_S =
+        X_WS.R.transpose() * (ws.ne.ground.n_W + (ws.ne.ground.p_W - X_WS.p).cross(ws.ne.ground.f_W));
+    *p_WZmpMultibody =
+        f_S.z() > 1e-9 ? X_WS * Eigen::Vector3d(-n_S.y() / f_S.z(), n_S.x() / f_S.z(), 0.0) : Eigen::Vector3d(s.p_WZmpRef);
+  }
+  if (s.phase == gait::SupportPhase::dsp) {
+    // The other foot carries its share of the vertical load at its centre (no moment there):
+    // tau = tau_NE - J_c^T f_other, J_c the F-Jacobian (base foot held) of that point.
+    const double alpha = leftLoadFraction(limits, s);
+    const double share = other == Side::Left ? alpha : 1.0 - alpha;
+    const Eigen::Vector2d c = limits.footCenter(other);
+    const Eigen::Vector3d p_c = s.sole(other) * Eigen::Vector3d(c.x(), c.y(), 0.0);
+    pointJacobian(model, ws.kin, model.legs[index(other)].foot_body, p_c, JacobianRoot::fixedFoot(base),
+                  JacobianRows::Position, ws.Jc);
+    tau.noalias() -= ws.Jc.transpose() * (share * ws.ne.ground.f_W);
+  }
+}
+
 std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::GaitLimits& limits,
                                             const gait::GaitTrajectory& gait, const std::vector<Eigen::VectorXd>& q,
                                             std::vector<Eigen::Vector3d>* p_WZmpMultibody) {
@@ -29,40 +59,16 @@ std::vector<Eigen::VectorXd> plannedTorques(const Model& model, const gait::Gait
     throw std::invalid_argument("plannedTorques: " + std::to_string(q.size()) + " postures for " + std::to_string(n) +
                                 " gait samples (need equal counts, at least 3)");
   const double dt = gait.dt_s;
-  KinematicsData kin(model);
-  NewtonEulerData ne(model);
+  PlannedTorqueWorkspace ws(model);
   std::vector<Eigen::VectorXd> tau(n, Eigen::VectorXd::Zero(model.nq()));
   Eigen::VectorXd qd(model.nq()), qdd(model.nq());
-  Eigen::MatrixXd Jc(3, model.nq());
   if (p_WZmpMultibody != nullptr) p_WZmpMultibody->assign(n, Eigen::Vector3d::Zero());
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t a = std::clamp<std::size_t>(k, 1, n - 2);  // end samples copy their neighbours
     qd = (q[a + 1] - q[a - 1]) / (2.0 * dt);
     qdd = (q[a + 1] - 2.0 * q[a] + q[a - 1]) / (dt * dt);
-    const gait::GaitSample& s = gait.samples[k];
-    const Side base = s.stance, other = otherSide(base);
-    forwardKinematicsFixedFoot(model, q[k], base, s.sole(base), kin);
-    newtonEulerFixedFoot(model, kin, qd, qdd, base, ne);
-    tau[k] = ne.tau;
-    if (p_WZmpMultibody != nullptr) {
-      // Ground wrench in the stance sole's axes, moment about the sole origin.
-      const Pose& X_WS = s.sole(base);
-      const Eigen::Vector3d f_S = X_WS.R.transpose() * ne.ground.f_W;
-      const Eigen::Vector3d n_S = X_WS.R.transpose() * (ne.ground.n_W + (ne.ground.p_W - X_WS.p).cross(ne.ground.f_W));
-      (*p_WZmpMultibody)[k] =
-          f_S.z() > 1e-9 ? X_WS * Eigen::Vector3d(-n_S.y() / f_S.z(), n_S.x() / f_S.z(), 0.0) : Eigen::Vector3d(s.p_WZmpRef);
-    }
-    if (s.phase == gait::SupportPhase::dsp) {
-      // The other foot carries its share of the vertical load at its centre (no moment there):
-      // tau = tau_NE - J_c^T f_other, J_c the F-Jacobian (base foot held) of that point.
-      const double alpha = leftLoadFraction(limits, s);
-      const double share = other == Side::Left ? alpha : 1.0 - alpha;
-      const Eigen::Vector2d c = limits.footCenter(other);
-      const Eigen::Vector3d p_c = s.sole(other) * Eigen::Vector3d(c.x(), c.y(), 0.0);
-      pointJacobian(model, kin, model.legs[index(other)].foot_body, p_c, JacobianRoot::fixedFoot(base),
-                    JacobianRows::Position, Jc);
-      tau[k] -= Jc.transpose() * (share * ne.ground.f_W);
-    }
+    plannedTorqueAt(model, limits, gait.samples[k], q[k], qd, qdd, ws, tau[k],
+                    p_WZmpMultibody != nullptr ? &(*p_WZmpMultibody)[k] : nullptr);
   }
   return tau;
 }

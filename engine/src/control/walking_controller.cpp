@@ -9,7 +9,7 @@
 
 #include "walk/control/cog_estimator.hpp"
 #include "walk/control/leg_stiffness.hpp"
-#include "walk/control/planned_torques.hpp"
+#include "walk/control/planned_motion.hpp"
 #include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/walk_planner.hpp"
@@ -40,7 +40,7 @@ gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerO
   if (model.name != "small") p.ik.wln_direction_rule = false;
   // The plan is only the feed-forward torques: a sample whose momentum row stays off its target
   // by a little (small_turn_90 at 1.765 s: 0.005 kg m^2/s) is good enough.
-  p.ik.momentum_tolerance = 2e-2;
+  p.ik.momentum_tolerance = 2e-2;  // the L_z row's tolerance in the planned motion
   p.ik.posture_gain = o.posture_gain;
   p.angular_momentum_task = o.angular_momentum_task;
   return p;
@@ -56,26 +56,6 @@ TaskSet taskSetFor(const Model& model, const gait::WalkPlannerOptions& p) {
 
 Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
 
-// Whole-body (locked) rotational inertia about the vertical axis through the COG [kg m^2]:
-// sum over the bodies of (R I_Com R^T)_zz + m (r_x^2 + r_y^2), r = body COM - COG. No allocation.
-double verticalInertiaAboutCog(const Model& model, const KinematicsData& kin) {
-  double I = 0.0;
-  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    const Body& body = model.bodies[b];
-    const Eigen::Vector3d r_z = kin.X_WB[b].R.row(2).transpose();  // world z in body axes
-    const Eigen::Vector3d r = kin.p_WBcom[b] - kin.p_WCog;
-    I += r_z.dot(body.I_Com_B * r_z) + body.mass_kg * r.head<2>().squaredNorm();
-  }
-  return I;
-}
-
-// True when the gait's pelvis heading changes (a turn).
-bool gaitTurns(const gait::GaitTrajectory& gait) {
-  for (const gait::GaitSample& s : gait.samples)
-    if (std::abs(std::remainder(s.yaw_WPelvis_rad - gait.samples.front().yaw_WPelvis_rad, 2.0 * M_PI)) > 1e-6) return true;
-  return false;
-}
-
 }  // namespace
 
 struct WalkingController::Impl {
@@ -83,7 +63,8 @@ struct WalkingController::Impl {
       : limits(gait::gaitLimitsFromModel(model)),
         planner_options(plannerOptionsFor(model, o)),
         tasks(taskSetFor(model, planner_options)),
-        estimator(model, o.control_period_s, o.dcm_filter_cutoff_hz) {
+        estimator(model, o.control_period_s, o.dcm_filter_cutoff_hz),
+        kin_scratch(model) {
     ik::IkOptions io = planner_options.ik;
     io.min_iterations = o.ik_iterations;
     io.max_iterations = o.ik_iterations + 4;
@@ -96,6 +77,16 @@ struct WalkingController::Impl {
     cog_task = 2 + n_limbs;
     lz_task = planner_options.angular_momentum_task ? cog_task + 1 : -1;
     limb_offset_P.assign(n_limbs, Eigen::Vector3d::Zero());
+    // The planned motion: the planner's IK options on the same task set (L_z with the heading's spin).
+    window = std::max(2, static_cast<int>(std::lround(o.planned_motion_window_s / o.control_period_s)));
+    PlannedMotionOptions pm;
+    pm.window_samples = window + 2;
+    planned = std::make_unique<PlannedMotion>(model, limits, tasks, planner_options.ik, n_limbs, lz_task, pm);
+    horizon = std::max(2, static_cast<int>(std::lround(o.horizon_s / o.control_period_s)));
+    lqsi::LqsiParams lp;
+    lp.dt_s = o.control_period_s;
+    lqsi = std::make_unique<lqsi::LqsiController>(lp, horizon);
+    tau_hold = Eigen::VectorXd::Zero(model.nq());
   }
 
   gait::GaitLimits limits;
@@ -109,7 +100,24 @@ struct WalkingController::Impl {
   std::unique_ptr<Stabiliser> stabiliser;
 
   gait::GaitTrajectory gait;
-  std::vector<Eigen::VectorXd> tau_plan;
+  std::unique_ptr<PlannedMotion> planned;
+  int window = 0;           // planned motion solved this many samples beyond k + 1
+  int corrected = -1;       // last sample whose reference carries the multibody correction
+  double correction_gain = 0.0;
+  Eigen::VectorXd tau_hold;  // feed-forward of the last command (held after the end)
+  // Solves the planned motion through `through` (at most max_new samples) and moves the new
+  // samples' ZMP reference by the multibody correction. No allocation.
+  void advancePlan(int through, int max_new) {
+    planned->advance(through, max_new);
+    for (int j = corrected + 1; j <= planned->readyThrough(); ++j) {
+      // Second stage: p_ref - gain (p_multibody - p_ref).
+      const gait::GaitSample& s = gait.samples[static_cast<std::size_t>(j)];
+      const Eigen::Vector3d d = correction_gain * (planned->multibodyZmp(j) - s.p_WZmpRef);
+      rx[static_cast<std::size_t>(j)] = s.p_WZmpRef.x() - d.x();
+      ry[static_cast<std::size_t>(j)] = s.p_WZmpRef.y() - d.y();
+    }
+    corrected = std::max(corrected, planned->readyThrough());
+  }
   // Reference arrays padded with their last value beyond the walk (the horizon reads past the end).
   std::vector<double> rx, ry, cz, pz;
   int horizon = 0;
@@ -122,6 +130,7 @@ struct WalkingController::Impl {
   Eigen::Vector3d p_model_k = Eigen::Vector3d::Zero();   // the pattern's ZMP at the current sample
   double max_zmp_offset_m = 0.0;                     // cap of the ZMP error fed back
   std::array<int, 2> ankle_pitch_q{}, ankle_roll_q{};
+  KinematicsData kin_scratch;
 };
 
 WalkingController::WalkingController(const Model& model, ControllerOptions options)
@@ -187,24 +196,20 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
     throw std::invalid_argument("WalkingController::start: q_now has " + std::to_string(q_now.size()) +
                                 " entries, robot '" + model_.name + "' has " + std::to_string(model_.nq()) + " joints");
   m.gait = gait;
-  // The planned motion (offline, for the feed-forward torques and the limb offsets).
-  // The feed-forward plan: WalkPlanner's L_z target is zero spin, which winds the waist yaw onto
-  // its limit on a turn (small_turn_90 stops at 3.24 s), so a turning gait is planned without
-  // the L_z row; the controller's own IK keeps it with the heading's spin (update()).
-  gait::WalkPlannerOptions po = m.planner_options;
-  if (gaitTurns(gait)) po.angular_momentum_task = false;
-  const gait::WalkPlan plan = gait::WalkPlanner(model_, po).plan(gait);
-  if (!plan.success) throw std::invalid_argument("WalkingController::start: the planned walk fails: " + plan.message);
-  std::vector<Eigen::Vector3d> p_mb;
-  m.tau_plan = plannedTorques(model_, m.limits, gait, plan.q, &p_mb);
+  // The robot's posture, inside the joint limits (a command with ankle corrections may sit on one).
+  Eigen::VectorXd q0 = q_now;
+  for (int i = 0; i < model_.nq(); ++i) {
+    const JointLimits& lim = model_.bodies[Model::bodyOfQ(i)].limits;
+    q0(i) = std::clamp(q0(i), lim.q_min_rad, lim.q_max_rad);
+  }
   if (options_.force_difference_stiffness_N_m > 0.0) m.stabiliser->setForceStiffness(options_.force_difference_stiffness_N_m);
   else if (options_.force_difference_stiffness_N_m < 0.0)
-    m.stabiliser->setForceStiffness(0.5 * (legVerticalStiffness(model_, plan.q.front(), kp_, Side::Left) +
-                                           legVerticalStiffness(model_, plan.q.front(), kp_, Side::Right)));
+    m.stabiliser->setForceStiffness(0.5 * (legVerticalStiffness(model_, q0, kp_, Side::Left) +
+                                           legVerticalStiffness(model_, q0, kp_, Side::Right)));
   {
-    KinematicsData kin(model_);
-    forwardKinematicsFixedFoot(model_, plan.q.front(), gait.samples[0].stance, gait.samples[0].sole(gait.samples[0].stance),
-                               kin);
+    // The limbs' offsets from the COG (pelvis-heading frame) at the start posture.
+    KinematicsData& kin = m.kin_scratch;
+    forwardKinematicsFixedFoot(model_, q0, gait.samples[0].stance, gait.samples[0].sole(gait.samples[0].stance), kin);
     const Eigen::Matrix3d R_WP = yawRotation(gait.samples[0].yaw_WPelvis_rad);
     for (int l = 0; l < m.n_limbs; ++l) {
       const Task& t = m.tasks.tasks[2 + l];
@@ -212,35 +217,34 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
       m.limb_offset_P[l] = R_WP.transpose() * (p - kin.p_WCog);
     }
   }
-  // Reference arrays, padded by the horizon.
+  // Reference arrays, padded by the horizon (the multibody correction is added as the planned
+  // motion is solved, advancePlan()).
   const int n = static_cast<int>(gait.samples.size());
-  m.horizon = std::max(2, static_cast<int>(std::lround(options_.horizon_s / gait.dt_s)));
-  lqsi::PreviewParams pp;
-  pp.dt_s = gait.dt_s;
-  double mean_h = 0.0;
-  for (const gait::GaitSample& s : gait.samples) mean_h += s.p_WCog.z() - s.p_WZmpRef.z();
-  pp.cog_height_m = mean_h / n;
-  m.preview = std::make_unique<lqsi::PreviewController>(pp);
-  const int pad = std::max(m.horizon, m.preview->previewSamples()) + 2;
+  if (options_.pattern == PatternGenerator::Preview) {
+    lqsi::PreviewParams pp;
+    pp.dt_s = gait.dt_s;
+    double mean_h = 0.0;
+    for (const gait::GaitSample& s : gait.samples) mean_h += s.p_WCog.z() - s.p_WZmpRef.z();
+    pp.cog_height_m = mean_h / n;
+    m.preview = std::make_unique<lqsi::PreviewController>(pp);
+  }
+  const int pad = std::max(m.horizon, m.preview ? m.preview->previewSamples() : 0) + 2;
   m.rx.resize(n + pad);
   m.ry.resize(n + pad);
   m.cz.resize(n + pad);
   m.pz.resize(n + pad);
-  const double cg = options_.multibody_zmp_correction_gain;
   for (int k = 0; k < n + pad; ++k) {
-    const int j = std::min(k, n - 1);
-    const gait::GaitSample& s = gait.samples[j];
-    // Second stage: p_ref - gain (p_multibody - p_ref) (none on the padding beyond the walk).
-    const Eigen::Vector3d d = k < n ? Eigen::Vector3d(cg * (p_mb[j] - s.p_WZmpRef)) : Eigen::Vector3d::Zero();
-    m.rx[k] = s.p_WZmpRef.x() - d.x();
-    m.ry[k] = s.p_WZmpRef.y() - d.y();
+    const gait::GaitSample& s = m.gait.samples[std::min(k, n - 1)];
+    m.rx[k] = s.p_WZmpRef.x();
+    m.ry[k] = s.p_WZmpRef.y();
     m.cz[k] = s.p_WCog.z();
     m.pz[k] = s.p_WZmpRef.z();
   }
+  m.correction_gain = options_.multibody_zmp_correction_gain;
+  m.corrected = -1;
+  m.planned->begin(m.gait, q0, m.limb_offset_P);
+  m.advancePlan(1, 3);  // samples 0 and 1 (their differences need sample 2)
   m.max_zmp_offset_m = 0.25 * m.limits.footLength();
-  lqsi::LqsiParams lp;
-  lp.dt_s = gait.dt_s;
-  m.lqsi = std::make_unique<lqsi::LqsiController>(lp, m.horizon);
   const gait::GaitSample& s0 = gait.samples[0];
   m.sx = Eigen::Vector3d(s0.p_WCog.x(), s0.v_WCog.x(), s0.p_WZmpModel.x());
   m.sy = Eigen::Vector3d(s0.p_WCog.y(), s0.v_WCog.y(), s0.p_WZmpModel.y());
@@ -249,9 +253,10 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.pv_y = {};
   m.pv_x.x = Eigen::Vector3d(s0.p_WCog.x(), s0.v_WCog.x(), s0.a_WCog.x());
   m.pv_y.x = Eigen::Vector3d(s0.p_WCog.y(), s0.v_WCog.y(), s0.a_WCog.y());
-  m.q_posture = plan.q.front();
-  m.q_ik = q_now;
-  m.q_ik_prev = q_now;
+  m.q_posture = m.planned->firstPosture();
+  m.q_ik = q0;
+  m.q_ik_prev = q0;
+  m.tau_hold = m.planned->torque(0);
   m.ik->resetJointWeightHistory();
   m.estimator.reset(s0.p_WCog, s0.v_WCog);
   m.stabiliser->reset();
@@ -259,6 +264,9 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   started_ = true;
   finished_ = false;
   failed_ = false;
+  ik_failures_ = 0;
+  ik_failures_in_a_row_ = 0;
+  ik_failure_text_[0] = '\0';
   error_.clear();
   error_.reserve(512);
   record_ = CycleRecord{};
@@ -282,13 +290,18 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
     // Hold the last command (the final posture).
     command.q_target = m.q_ik;
     command.q_dot_target.setZero();
-    command.tau_ff = options_.feedforward_torque ? m.tau_plan.back() : Eigen::VectorXd::Zero(nq);
+    if (options_.feedforward_torque) command.tau_ff = m.tau_hold;
+    else command.tau_ff.setZero();
     command.kp = kp_;
     command.kd = kd_;
     return;
   }
   const gait::GaitSample& s = m.gait.samples[k_];
   const gait::GaitSample& s1 = m.gait.samples[k_ + 1];
+
+  // 0. Planned motion: sample k + 1 must be ready (its torques), then up to the window ahead.
+  m.advancePlan(k_ + 1, n);
+  m.advancePlan(std::min(n - 1, k_ + 1 + m.window), options_.planned_motion_samples_per_cycle);
 
   // 1. State estimate (encoders + IMU, anchored at the planned stance sole).
   m.estimator.update(joints.q, sensors.R_WImu, s.stance, s.sole(s.stance));
@@ -403,17 +416,33 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   req.dt_s = T;
   m.q_ik_prev = m.q_ik;
   const ik::IkResult& r = m.ik->solve(req, m.q_ik);
-  if (r.status == ik::IkStatus::JointLimitViolation) {
-    fail("whole-body IK: a joint left its limits");
-    return;
-  }
   double worst_m = 0.0;
   for (const ik::IkTaskResidual& res : r.residuals) worst_m = std::max(worst_m, res.position_m);
-  if (worst_m > 0.01) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "whole-body IK at t = %.3f s: a task is %.1f mm from its target", s1.t_s, worst_m * 1e3);
-    fail(buf);
-    return;
+  // A miss keeps the IK's best posture (its iterates stay inside the joint limits; a start
+  // posture outside them leaves q unchanged, the previous command); it is counted and reported,
+  // and only a run of them stops the walk.
+  const bool ik_failed = r.status == ik::IkStatus::JointLimitViolation || worst_m > 0.01;
+  if (ik_failed) {
+    if (ik_failures_++ == 0) {
+      int task = 0;
+      for (std::size_t t = 0; t < r.residuals.size(); ++t)
+        if (r.residuals[t].position_m > r.residuals[static_cast<std::size_t>(task)].position_m) task = static_cast<int>(t);
+      if (r.status == ik::IkStatus::JointLimitViolation)
+        std::snprintf(ik_failure_text_, sizeof ik_failure_text_, "whole-body IK at t = %.3f s: %s", s1.t_s, r.message.c_str());
+      else
+        std::snprintf(ik_failure_text_, sizeof ik_failure_text_, "whole-body IK at t = %.3f s: task '%s' %.1f mm from its target",
+                      s1.t_s, m.tasks.tasks[static_cast<std::size_t>(task)].label.c_str(), worst_m * 1e3);
+    }
+    if (++ik_failures_in_a_row_ > options_.max_ik_failure_cycles) {
+      char buf[480];
+      std::snprintf(buf, sizeof buf, "whole-body IK missed a task by more than 10 mm in %d cycles in a row (t = %.3f s, %.1f mm; first: %s)",
+                    ik_failures_in_a_row_, s1.t_s, worst_m * 1e3, ik_failure_text_);
+      m.q_ik = m.q_ik_prev;  // hold the last commanded posture
+      fail(buf);
+      return;
+    }
+  } else {
+    ik_failures_in_a_row_ = 0;
   }
 
   // 5. Command.
@@ -431,8 +460,12 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
       command.q_target(qr) += sr * phi.x();
     }
   }
-  if (options_.feedforward_torque) command.tau_ff = m.tau_plan[k_ + 1];
-  else command.tau_ff.setZero();
+  if (options_.feedforward_torque) {
+    command.tau_ff = m.planned->torque(k_ + 1);
+    m.tau_hold = command.tau_ff;
+  } else {
+    command.tau_ff.setZero();
+  }
   command.kp = kp_;
   command.kd = kd_;
 
@@ -449,6 +482,9 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   record_.p_WZmpMeasured = p_meas;
   record_.zmp_measured_valid = zmp_valid;
   record_.ik_iterations = r.iterations;
+  record_.ik_failed = ik_failed;
+  record_.ik_worst_error_m = worst_m;
+  record_.planned_motion_ahead = m.planned->readyThrough() - (k_ + 1);
   record_.p_WZmpDesired = p_des;
   for (int side = 0; side < 2; ++side) {
     record_.ankle_correction_rad[side] = m.stabiliser->ankleCorrection(static_cast<Side>(side));
@@ -459,6 +495,8 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
 }
 
 double WalkingController::forceDifferenceStiffness() const { return impl_->stabiliser->forceStiffness(); }
+int WalkingController::plannedMotionFailures() const { return impl_->planned->failures(); }
+const char* WalkingController::plannedMotionFailureText() const { return impl_->planned->failureText(); }
 
 bool WalkingController::running() const { return started_ && !finished_ && !failed_; }
 bool WalkingController::finished() const { return finished_; }

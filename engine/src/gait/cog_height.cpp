@@ -14,6 +14,8 @@ namespace walk::gait {
 
 namespace {
 
+constexpr double kStraightLegMargin_m = 0.005;
+
 std::string fmt(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.3f", v);
@@ -46,23 +48,39 @@ double overheadNear(const terrain::Terrain& T, const lqsi::ZmpReference& zmp, do
 
 }  // namespace
 
-std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
-                                      const Footholds& footholds, const lqsi::ZmpReference& zmp,
-                                      const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy, const HeelLiftOptions* heel_lift) {
+namespace {
+
+// terrainCogTargets, and in *lift_off the targets capped by the lift-off legs only (stance and
+// trailing at the start of each SSP; the landing leg's cap left out).
+std::vector<double> terrainCogTargetsImpl(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                          const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                          const GaitLimits& L_model, const CogHeightOptions& o,
+                                          const CogXyPath& cog_xy, const HeelLiftOptions* heel_lift,
+                                          std::vector<double>* lift_off) {
+  GaitLimits L = L_model;
+  if (o.reach_cap_fraction > 0.0) L.max_hip_to_sole_m = o.reach_cap_fraction * L.leg_length_m;
   const auto& iv = schedule.intervals();
   const double radius = o.body_radius_m >= 0.0 ? o.body_radius_m : L.hip_width_m;
   const int n_steps = static_cast<int>(plan.steps.size());
   std::vector<double> targets(iv.size(), std::numeric_limits<double>::quiet_NaN());
+  if (lift_off) lift_off->assign(iv.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < iv.size(); ++j) {
     const SupportInterval& s = iv[j];
     const bool standing = s.step < 0 || s.step >= n_steps;
     if (!standing && s.phase != SupportPhase::ssp) continue;
     const auto& feet = footholds[static_cast<std::size_t>(s.step < 0 ? 0 : std::min(s.step, n_steps))];
     double ground = 0.0, nominal = plan.cog_height.height_m;
+    double stance_ground = 0.0;  // the minimum COG height is checked above the stance sole
     if (standing) {
       ground = 0.5 * (soleCenter(L, Side::Left, feet[0]).z() + soleCenter(L, Side::Right, feet[1]).z());
+      stance_ground = ground;
     } else {
       ground = soleCenter(L, s.stance, feet[static_cast<std::size_t>(index(s.stance))]).z();
+      stance_ground = ground;
+      if (o.step_down_over_higher_foot) {
+        const Side sw = otherSide(s.stance);
+        ground = std::max(ground, soleCenter(L, sw, feet[static_cast<std::size_t>(index(sw))]).z());
+      }
       if (plan.steps[static_cast<std::size_t>(s.step)].cog_height_m) {
         nominal = *plan.steps[static_cast<std::size_t>(s.step)].cog_height_m;
       }
@@ -72,14 +90,17 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
     const double overhead = overheadNear(plan.terrain, zmp, t0, t1, radius, o.sample_period_s,
                                          L.min_cog_height_m);
     double target = ground + nominal;
+    // Over the higher foot (step_down_over_higher_foot): still kStraightLegMargin_m under the
+    // straight-leg COG height above the stance sole (the range every sample is checked against).
+    if (ground > stance_ground) target = std::min(target, stance_ground + L.max_cog_height_m - kStraightLegMargin_m);
     const double roof = overhead - L.top_above_cog_m - o.head_margin_m;
     if (roof < target) {
       target = roof;
-      if (target - ground < L.min_cog_height_m) {
+      if (target - stance_ground < L.min_cog_height_m) {
         throw PlanError(s.step < n_steps ? s.step : -1,
                         (s.step < 0 ? std::string("initial stance") : s.step >= n_steps ? std::string("final stance")
                                                                                      : "step " + std::to_string(s.step)) +
-                            ": an overhead obstacle at " + fmt(overhead) + " m leaves the COG " + fmt(target - ground) +
+                            ": an overhead obstacle at " + fmt(overhead) + " m leaves the COG " + fmt(target - stance_ground) +
                             " m above the ground, below the robot's minimum of " + fmt(L.min_cog_height_m) + " m");
       }
     }
@@ -108,22 +129,33 @@ std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSch
       } legs[4] = {{&S, st, s.t0_s, yaw0, "stance"}, {&A, sw, s.t0_s, yaw0, "trailing"},
                    {&S, st, s.t1_s, yaw1, "stance"}, {&B, sw, s.t1_s, yaw1, "landing"}};
       for (const auto& g : legs) {
+        if (lift_off && &g == &legs[2]) (*lift_off)[j] = target;
         const double cap = maxCogHeightForReach(L, g.leg, g.X->p, cog_xy(g.t), g.yaw);
         if (cap >= target) continue;
         target = cap;
-        if (target - ground < L.min_cog_height_m) {
+        if (target - stance_ground < L.min_cog_height_m) {
           throw PlanError(s.step, "step " + std::to_string(s.step) + ": the " + g.role + " " + sideName(g.leg) +
                                       " foot is within the leg's reach (hip-to-sole <= " + fmt(L.max_hip_to_sole_m) +
                                       " m) only with the COG at most " +
-                                      (std::isfinite(cap) ? fmt(target - ground) + " m" : std::string("-inf")) +
+                                      (std::isfinite(cap) ? fmt(target - stance_ground) + " m" : std::string("-inf")) +
                                       " above the ground, below the robot's minimum of " + fmt(L.min_cog_height_m) +
                                       " m (shorter or lower steps)");
         }
       }
     }
     targets[j] = target;
+    if (lift_off && std::isnan((*lift_off)[j])) (*lift_off)[j] = target;
   }
   return targets;
+}
+
+}  // namespace
+
+std::vector<double> terrainCogTargets(const FootstepPlan& plan, const SupportSchedule& schedule,
+                                      const Footholds& footholds, const lqsi::ZmpReference& zmp,
+                                      const GaitLimits& L, const CogHeightOptions& o, const CogXyPath& cog_xy,
+                                      const HeelLiftOptions* heel_lift) {
+  return terrainCogTargetsImpl(plan, schedule, footholds, zmp, L, o, cog_xy, heel_lift, nullptr);
 }
 
 CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedule& schedule,
@@ -146,7 +178,12 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
     for (std::size_t k = 1; k < pts.size(); ++k) cz.moveTo(pts[k].second, pts[k].first - std::max(0.0, pts[k - 1].first));
     if (cz.duration() < duration) cz.hold(duration - cz.duration());
   } else {
-    const std::vector<double> targets = terrainCogTargets(plan, schedule, footholds, zmp, L, o, cog_xy, heel_lift);
+    std::vector<double> lift_off;
+    const std::vector<double> targets =
+        terrainCogTargetsImpl(plan, schedule, footholds, zmp, L, o, cog_xy, heel_lift, &lift_off);
+    // With landing_descent_in_ssp an SSP starts at its lift-off target and descends to its
+    // (landing-capped) target within the SSP; otherwise both are the target.
+    const std::vector<double>& start_targets = o.landing_descent_in_ssp ? lift_off : targets;
     // Transitions between consecutive targets, each at the DSP between them.
     cz = CogHeightTrajectory(targets.front());
     double t = 0.0;  // end of the curve built so far
@@ -155,7 +192,7 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
       if (std::isnan(targets[j])) continue;
       // DSP between interval prev and j: the interval before j (or prev itself for the initial DSP).
       const SupportInterval& dsp = (j - 1 > prev || iv[prev].phase == SupportPhase::ssp) ? iv[j - 1] : iv[prev];
-      const double from = targets[prev], to = targets[j];
+      const double from = cz.endValue(), to = start_targets[j];  // targets[prev] unless its SSP descent was skipped
       if (to != from) {
         const double d_prev = iv[prev].phase == SupportPhase::ssp ? 0.5 * iv[prev].duration() : 0.0;
         const double d_next = iv[j].phase == SupportPhase::ssp ? 0.5 * iv[j].duration() : iv[j].duration();
@@ -172,6 +209,17 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
         if (start > t) cz.hold(start - t);
         cz.moveTo(to, D);
         t = start + D;
+      }
+      if (targets[j] < to && iv[j].phase == SupportPhase::ssp) {
+        // Descent within the SSP, ending at touch-down: over max(smoothing_s, half the SSP),
+        // at most the SSP.
+        const double D = std::min(iv[j].duration(), std::max(spec.smoothing_s, 0.5 * iv[j].duration()));
+        const double start = std::max(iv[j].t1_s - D, t);
+        if (iv[j].t1_s - start > 1e-9) {  // else the move into the SSP took all of it: held there
+          if (start > t) cz.hold(start - t);
+          cz.moveTo(targets[j], iv[j].t1_s - start);
+          t = iv[j].t1_s;
+        }
       }
       prev = j;
     }

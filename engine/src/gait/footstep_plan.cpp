@@ -22,6 +22,7 @@ const char* cogHeightModeName(CogHeightMode mode) {
     case CogHeightMode::constant: return "constant";
     case CogHeightMode::terrain: return "terrain";
     case CogHeightMode::profile: return "profile";
+    case CogHeightMode::optimised: return "optimised";
   }
   return "?";
 }
@@ -131,8 +132,12 @@ CogHeightSpec parseCogHeight(const YAML::Node& n) {
       }
       c.profile.emplace_back(t, z);
     }
+  } else if (mode == "optimised") {
+    yf::rejectUnknownKeys<PlanFieldError>(n, {"mode", "database"}, where);
+    c.mode = CogHeightMode::optimised;
+    if (n["database"].IsDefined()) c.database = yf::requireString<PlanFieldError>(n, "database", where);
   } else {
-    throw PlanFieldError(where + ": unknown mode '" + mode + "' (expected constant, terrain or profile)");
+    throw PlanFieldError(where + ": unknown mode '" + mode + "' (expected constant, terrain, profile or optimised)");
   }
   return c;
 }
@@ -163,6 +168,9 @@ FootstepPlan parseDocument(const YAML::Node& doc, const std::string& base_dir) {
   }
 
   plan.cog_height = parseCogHeight(yf::requireField<PlanFieldError>(doc, "cog_height", "plan"));
+  if (!plan.cog_height.database.empty() && std::filesystem::path(plan.cog_height.database).is_relative()) {
+    plan.cog_height.database = (std::filesystem::path(base_dir) / plan.cog_height.database).lexically_normal().string();
+  }
 
   if (doc["initial"].IsDefined()) {
     const YAML::Node ini = doc["initial"];

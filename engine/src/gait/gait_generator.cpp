@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 #include <numbers>
+#include <stdexcept>
 
 #include "walk/gait/heel_lift.hpp"
 #include "walk/gait/leg_reach.hpp"
@@ -19,6 +20,10 @@ GaitGenerator::GaitGenerator(GaitLimits limits, GaitOptions options)
     : limits_(std::move(limits)), options_(std::move(options)) {}
 
 GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
+  if (plan.cog_height.mode == CogHeightMode::optimised) {
+    throw PlanError(-1, "cog_height: mode 'optimised' is a request the gait cannot resolve: turn it into a profile with "
+                        "walk::cog_opt::resolveOptimisedHeight (cz database) before generating the gait");
+  }
   validatePlan(plan, limits_);
   const double dt = options_.lqsi.dt_s;
   GaitTrajectory out;
@@ -76,10 +81,11 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
   }
   lqsi::LqsiParams params = options_.lqsi;
   lqsi::LqsiController lq(params, total);
+  const Eigen::Vector3d x0(rx[0], 0.0, rx[0]), y0(ry[0], 0.0, ry[0]);
   auto runLqsi = [&](const CogHeightTrajectory& c) {
     for (int k = 0; k <= total; ++k) czs[static_cast<std::size_t>(k)] = c.position(std::min(k * dt, duration));
     const lqsi::ReferenceWindow window{rx, ry, czs, rz};
-    lq.plan(Eigen::Vector3d(rx[0], 0.0, rx[0]), Eigen::Vector3d(ry[0], 0.0, ry[0]), window);
+    lq.plan(x0, y0, window);
   };
   CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, {}, &hl);
   runLqsi(cz);
@@ -94,6 +100,8 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, path, &hl);
     runLqsi(cz);
   }
+
+  out.lqsi_reference = LqsiReferenceSamples{rx, ry, czs, rz, x0, y0};
 
   out.samples.resize(static_cast<std::size_t>(n + 1));
   const int n_steps = static_cast<int>(plan.steps.size());
@@ -183,6 +191,43 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     }
   }
   return out;
+}
+
+void GaitGenerator::replanHorizontalCog(GaitTrajectory& gait, std::span<const Eigen::Vector2d> zmp_shift_m) const {
+  const LqsiReferenceSamples& ref = gait.lqsi_reference;
+  const std::size_t n = gait.samples.size();
+  if (ref.size() < n || n < 2 || ref.cog_z_m.size() != ref.size() || ref.ground_z_m.size() != ref.size() ||
+      ref.zmp_y_m.size() != ref.size())
+    throw std::invalid_argument("replanHorizontalCog: the gait has " + std::to_string(n) + " samples but an LQSI reference of " +
+                                std::to_string(ref.size()) + " (generate it with GaitGenerator::generate)");
+  if (zmp_shift_m.size() != n)
+    throw std::invalid_argument("replanHorizontalCog: " + std::to_string(zmp_shift_m.size()) +
+                                " ZMP shifts for a gait of " + std::to_string(n) + " samples");
+  const std::size_t total = ref.size();
+  std::vector<double> rx(total), ry(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    const Eigen::Vector2d& d = zmp_shift_m[std::min(k, n - 1)];
+    if (!std::isfinite(d.x()) || !std::isfinite(d.y()))
+      throw std::invalid_argument("replanHorizontalCog: ZMP shift of sample " + std::to_string(k) + " is not finite");
+    rx[k] = ref.zmp_x_m[k] + d.x();
+    ry[k] = ref.zmp_y_m[k] + d.y();
+  }
+  lqsi::LqsiController lq(options_.lqsi, static_cast<int>(total) - 1);
+  lq.plan(ref.x0, ref.y0, lqsi::ReferenceWindow{rx, ry, ref.cog_z_m, ref.ground_z_m});
+  for (std::size_t k = 0; k < n; ++k) {
+    GaitSample& g = gait.samples[k];
+    const Eigen::Vector3d& x = lq.stateX(static_cast<int>(k));
+    const Eigen::Vector3d& y = lq.stateY(static_cast<int>(k));
+    const double w2 = lq.omegaSquared(static_cast<int>(k));
+    g.p_WZmpModel.x() = x(2);
+    g.p_WZmpModel.y() = y(2);
+    g.p_WCog.x() = x(0);
+    g.p_WCog.y() = y(0);
+    g.v_WCog.x() = x(1);
+    g.v_WCog.y() = y(1);
+    g.a_WCog.x() = w2 * (x(0) - x(2));  // (4-5)
+    g.a_WCog.y() = w2 * (y(0) - y(2));
+  }
 }
 
 }  // namespace walk::gait

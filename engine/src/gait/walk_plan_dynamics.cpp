@@ -5,13 +5,14 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "walk/dynamics/newton_euler.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 
 namespace walk::gait {
 
-double signedDistanceToHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
   // Andrew's monotone chain, counter-clockwise.
   std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
@@ -19,6 +20,7 @@ double signedDistanceToHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vecto
   auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
   };
+  if (pts.size() < 3) return pts;
   std::vector<Eigen::Vector2d> hull(2 * pts.size());
   size_t k = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
@@ -30,6 +32,14 @@ double signedDistanceToHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vecto
     hull[k++] = pts[i];
   }
   hull.resize(k - 1);
+  return hull;
+}
+
+double signedDistanceToHull(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  const std::vector<Eigen::Vector2d> hull = convexHull(std::move(pts));
   double inside = std::numeric_limits<double>::infinity();
   double outside = 0.0;
   bool is_inside = true;
@@ -62,7 +72,33 @@ void addFoot(const GaitLimits& limits, Side side, const Pose& X_WS, std::vector<
   }
 }
 
+void supportCorners(const GaitLimits& limits, const GaitSample& s, std::vector<Eigen::Vector2d>& pts) {
+  pts.clear();
+  addFoot(limits, s.stance, s.sole(s.stance), pts);
+  if (s.phase == SupportPhase::dsp) {
+    const Side o = otherSide(s.stance);
+    addFoot(limits, o, s.sole(o), pts, s.heel_lift_rad[static_cast<std::size_t>(index(o))] > 0.0);
+  }
+}
+
+double supportPolygonMargin(const GaitLimits& limits, const GaitSample& s, const Eigen::Vector2d& p_W,
+                            std::vector<Eigen::Vector2d>& pts) {
+  supportCorners(limits, s, pts);
+  return signedDistanceToHull(pts, p_W);
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector2d> supportPolygon(const GaitLimits& limits, const GaitSample& s) {
+  std::vector<Eigen::Vector2d> pts;
+  supportCorners(limits, s, pts);
+  return convexHull(std::move(pts));
+}
+
+double supportPolygonMargin(const GaitLimits& limits, const GaitSample& s, const Eigen::Vector2d& p_W) {
+  std::vector<Eigen::Vector2d> pts;
+  return supportPolygonMargin(limits, s, p_W, pts);
+}
 
 WalkDynamics walkDynamics(const Model& model, const GaitLimits& limits, const GaitTrajectory& gait, const WalkPlan& plan) {
   const std::size_t n = plan.size();
@@ -93,13 +129,7 @@ WalkDynamics walkDynamics(const Model& model, const GaitLimits& limits, const Ga
     out.yaw_moment_Nm.push_back(m.z());
     out.free_yaw_moment_Nm.push_back(m.z() + d.cross(f).z());
     out.tau.push_back(ne.tau);
-    pts.clear();
-    addFoot(limits, s.stance, s.sole(s.stance), pts);
-    if (s.phase == SupportPhase::dsp) {
-      const Side o = otherSide(s.stance);
-      addFoot(limits, o, s.sole(o), pts, s.heel_lift_rad[static_cast<std::size_t>(index(o))] > 0.0);
-    }
-    out.support_margin_m.push_back(signedDistanceToHull(pts, p_zmp.head<2>()));
+    out.support_margin_m.push_back(supportPolygonMargin(limits, s, p_zmp.head<2>(), pts));
   }
   return out;
 }

@@ -101,6 +101,10 @@ void WholeBodyIk::setOptions(const IkOptions& options) {
     if (!(options.posture_weights(i) >= 0.0))
       throw std::invalid_argument("IkOptions::posture_weights(" + std::to_string(i) + ") = " +
                                   std::to_string(options.posture_weights(i)) + " (must be >= 0)");
+  for (const int i : options.locked_joints)
+    if (i < 0 || i >= nq_)
+      throw std::invalid_argument("IkOptions::locked_joints: joint index " + std::to_string(i) + " is outside [0, " +
+                                  std::to_string(nq_) + ")");
   if (options.form == JacobianForm::Conventional)
     for (size_t t = 0; t < tasks_.tasks.size(); ++t)
       if (isMomentumTask(tasks_.tasks[t].kind))
@@ -296,6 +300,7 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
     } else {
       sqrt_winv_.setOnes();
     }
+    for (const int i : options_.locked_joints) sqrt_winv_(i) = 0.0;
     // Step with the interior guard: freeze any joint whose step would leave the interior.
     double alpha = 1.0;
     for (int pass = 0;; ++pass) {

@@ -48,6 +48,12 @@ nlohmann::json runReport(const ScenarioRun& run, double wall_time_s, double setu
                  {"real_time_factor", wall_time_s > 0 ? o.sim_time_s / wall_time_s : 0.0}};
   j["max_cog_z_accel_mps2"] = run.maxCogZAccel_mps2();
   j["joint_tracking_mean_abs_error_rad"] = tracking;
+  const KneeTorque kt = run.kneeTorque();
+  j["knee_torque_mean_abs_Nm"] = {{"whole_gait", kt.mean_abs_Nm},
+                                  {"steps", kt.mean_abs_steps_Nm},
+                                  {"support", kt.mean_abs_support_Nm},
+                                  {"swing", kt.mean_abs_swing_Nm},
+                                  {"cycles", kt.samples}};
   return j;
 }
 

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/gait/terrain_gait_options.hpp"
 #include "walk/gait/support_schedule.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
@@ -53,7 +55,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
   planner_model_ = std::make_unique<Model>(
       perturbMasses(*true_model_, scenario_.mass_error.fraction, scenario_.mass_error.seed));
-  const gait::GaitLimits limits = gait::gaitLimitsFromModel(*planner_model_);
+  const gait::GaitLimits limits = gait::gaitLimitsFromModel(*planner_model_, scenario_.limit_factors);
 
   // Footsteps.
   try {
@@ -82,8 +84,16 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
                                           schedule.intervals().back().t0_s, ground);
   }
 
+  // COG-height mode 'optimised': a profile from the database (cog_opt::resolveOptimisedHeight).
+  try {
+    plan_ = cog_opt::resolveOptimisedHeight(plan_, limits);
+  } catch (const gait::PlanError& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+
   // Gait.
-  gait::GaitOptions gait_options;
+  // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
+  gait::GaitOptions gait_options = gait::stairsGaitOptions(scenario_.robot);
   gait_options.lqsi.dt_s = scenario_.sim.control_period_s;
   try {
     gait_ = gait::GaitGenerator(limits, gait_options).generate(plan_);
@@ -148,6 +158,11 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
     }
   }
   t_end_s_ = gait_.duration();
+  {
+    const auto& iv = gait_.schedule.intervals();
+    t_steps_begin_s_ = iv.front().t1_s;
+    t_steps_end_s_ = iv.size() > 1 ? iv.back().t0_s : iv.back().t1_s;
+  }
   t_timeout_s_ = t_end_s_ + scenario_.sim.settle_s + options_.timeout_margin_s;
   if (options_.log) {
     log_.reserve(static_cast<std::size_t>(std::ceil(t_timeout_s_ / scenario_.sim.control_period_s)) + 16);
@@ -173,6 +188,28 @@ bool ScenarioRun::step() {
       tracking_sum_[i] += std::abs(command_.q_target[leg_q_[i]] - state_.q[leg_q_[i]]);
     }
     ++tracking_.samples;
+    // Knee torque (Table 7-5) of the cycle whose command was applied, by its gait sample.
+    const double t = world_->time();
+    if (t <= t_end_s_ + 1e-9 && !gait_.samples.empty()) {
+      const auto k = std::min(gait_.samples.size() - 1, static_cast<std::size_t>(std::lround(std::max(0.0, t) / gait_.dt_s)));
+      const gait::GaitSample& g = gait_.samples[k];
+      for (Side leg : {Side::Left, Side::Right}) {
+        const double tau = std::abs(state_.tau[leg_q_[static_cast<std::size_t>(index(leg)) * 6 + 3]]);
+        knee_sum_ += tau;
+        ++knee_n_;
+        if (t >= t_steps_begin_s_ - 1e-9 && t <= t_steps_end_s_ + 1e-9) {
+          knee_steps_sum_ += tau;
+          ++knee_steps_n_;
+        }
+        if (g.phase == gait::SupportPhase::ssp && leg != g.stance) {
+          knee_swing_sum_ += tau;
+          ++knee_swing_n_;
+        } else {
+          knee_support_sum_ += tau;
+          ++knee_support_n_;
+        }
+      }
+    }
   }
   if (!completed_) {
     controller_->update(state_, sensors_->readings(), command_);
@@ -261,6 +298,17 @@ JointTracking ScenarioRun::jointTracking() const {
     t.mean_abs_error_rad[i] = t.samples > 0 ? tracking_sum_[i] / t.samples : 0.0;
   }
   return t;
+}
+
+KneeTorque ScenarioRun::kneeTorque() const {
+  auto mean = [](double sum, int n) { return n > 0 ? sum / n : 0.0; };
+  KneeTorque k;
+  k.mean_abs_Nm = mean(knee_sum_, knee_n_);
+  k.mean_abs_steps_Nm = mean(knee_steps_sum_, knee_steps_n_);
+  k.mean_abs_support_Nm = mean(knee_support_sum_, knee_support_n_);
+  k.mean_abs_swing_Nm = mean(knee_swing_sum_, knee_swing_n_);
+  k.samples = knee_n_ / 2;
+  return k;
 }
 
 double ScenarioRun::maxCogZAccel_mps2() const {

@@ -128,9 +128,16 @@ gait::CogHeightSpec parseCogHeight(const YAML::Node& n, const std::string& where
     c.mode = gait::CogHeightMode::terrain;
     c.smoothing_s = yf::optionalNumber<ScenarioError>(n, "smoothing_s", c.smoothing_s, where);
     requirePositive(c.smoothing_s, "smoothing_s", where);
+  } else if (mode == "optimised") {
+    // A request resolved from the COG-height database when the run builds the gait
+    // (cog_opt::resolveOptimisedHeight); no height_m.
+    yf::rejectUnknownKeys<ScenarioError>(n, {"mode", "database"}, where);
+    c.mode = gait::CogHeightMode::optimised;
+    if (n["database"].IsDefined()) c.database = yf::requireString<ScenarioError>(n, "database", where);
+    return c;
   } else {
     throw ScenarioError(where + ": field 'mode' = '" + mode +
-                        "' is not a scenario COG-height mode (expected constant or terrain; a profile "
+                        "' is not a scenario COG-height mode (expected constant, terrain or optimised; a profile "
                         "belongs in a footstep plan, the sine of (4-59) in height_sweep)");
   }
   c.height_m = yf::requireNumber<ScenarioError>(n, "height_m", where);
@@ -209,6 +216,20 @@ SimSettings parseSim(const YAML::Node& n, const std::string& where) {
                         " s is not a whole number of physics_dt_s " + num(s.physics_dt_s) + " s");
   }
   return s;
+}
+
+gait::GaitLimitFactors parseGaitLimits(const YAML::Node& n, const std::string& where) {
+  yf::rejectUnknownKeys<ScenarioError>(n, {"reject_leg_extension_fraction", "max_leg_extension_fraction"}, where);
+  gait::GaitLimitFactors f;
+  f.reject_leg_extension_fraction =
+      yf::optionalNumber<ScenarioError>(n, "reject_leg_extension_fraction", f.reject_leg_extension_fraction, where);
+  f.max_leg_extension_fraction =
+      yf::optionalNumber<ScenarioError>(n, "max_leg_extension_fraction", f.max_leg_extension_fraction, where);
+  for (auto [v, name] : {std::pair{f.reject_leg_extension_fraction, "reject_leg_extension_fraction"},
+                         {f.max_leg_extension_fraction, "max_leg_extension_fraction"}}) {
+    if (!(v > 0.5 && v <= 1.0)) throw ScenarioError(where + ": field '" + name + "' = " + num(v) + " must be in (0.5, 1]");
+  }
+  return f;
 }
 
 MassError parseMassError(const YAML::Node& n, const std::string& where) {
@@ -290,7 +311,7 @@ gait::FootstepPlan parsePlan(const YAML::Node& doc, const std::string& robot, co
 Scenario parseDocument(const YAML::Node& doc, const std::string& where, const std::string& base_dir) {
   if (!doc.IsMap()) throw ScenarioError(where + ": expected a scenario (a map of fields)");
   yf::rejectUnknownKeys<ScenarioError>(doc, {"name", "description", "robot", "terrain", "terrain_file", "start",
-                                             "plan", "plan_file", "route", "timing", "cog_height", "height_sweep",
+                                             "plan", "plan_file", "route", "timing", "cog_height", "height_sweep", "gait_limits",
                                              "controller", "sim", "mass_error", "expect"},
                                        where);
   Scenario s;
@@ -344,10 +365,17 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
     s.timing = parseTiming(t, where + ": timing", s.plan ? s.plan->defaults : gait::PlanDefaults{});
   }
   if (has(doc, "cog_height")) s.cog_height = parseCogHeight(doc["cog_height"], where + ": cog_height");
+  if (s.cog_height && !s.cog_height->database.empty() && std::filesystem::path(s.cog_height->database).is_relative()) {
+    s.cog_height->database = (std::filesystem::path(base_dir) / s.cog_height->database).lexically_normal().string();
+  }
   if (has(doc, "height_sweep")) s.height_sweep = parseHeightSweep(doc["height_sweep"], where + ": height_sweep");
   if (has(doc, "controller")) s.controller = parseController(doc["controller"], where + ": controller");
   if (has(doc, "sim")) s.sim = parseSim(doc["sim"], where + ": sim");
   if (has(doc, "mass_error")) s.mass_error = parseMassError(doc["mass_error"], where + ": mass_error");
+  if (has(doc, "gait_limits")) {
+    s.limit_factors = parseGaitLimits(doc["gait_limits"], where + ": gait_limits");
+    s.limit_factors_given = true;
+  }
   if (has(doc, "expect")) s.expect = parseExpect(doc["expect"], where + ": expect");
 
   // Apply the overrides to the plan so that the plan is what will be walked.

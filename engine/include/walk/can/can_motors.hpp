@@ -47,8 +47,10 @@ class CanMotors final : public hw::MotorInterface {
   void read(hw::JointState& state) override;
   void write(const hw::JointCommand& command) override;
 
-  // Runs hold cycles (write + read) until every node is ready; false after max_cycles.
-  bool start(int max_cycles = 1000);
+  // Runs hold cycles (write + read) until every node is ready; false after max_cycles cycles
+  // once at least min_wall_s of wall time has passed (the master does not wait for boot-up
+  // messages, so on a loaded machine a descheduled emulator could otherwise miss the cycle budget).
+  bool start(int max_cycles = 1000, double min_wall_s = 2.0);
   // IP mode: one more set-point into every node's FIFO, without a SYNC.
   void pushSetpoint(const hw::JointCommand& command);
 

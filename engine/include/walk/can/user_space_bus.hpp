@@ -1,7 +1,10 @@
 #pragma once
 // A CAN bus in user space, for machines without kernel CAN: a hub process (or thread) listens on
 // a UNIX SOCK_SEQPACKET socket; every client (the master, the emulator, a logger) sends and
-// receives raw 16-byte `struct can_frame`s, one per packet, exactly as on a SocketCAN raw socket.
+// receives raw 16-byte `struct can_frame`s as on a SocketCAN raw socket. A packet carries 1 to
+// kFramesPerPacket frames back to back (k x 16 bytes, in order): a batch (one cycle's RPDOs + SYNC,
+// a bus's TPDOs) costs one packet instead of one per frame, on the way in and out of the hub. A
+// client that sends one frame per packet is still understood.
 // The hub is the wire: frames waiting from several clients are arbitrated by identifier
 // (BusArbiter: each client is one controller with a FIFO), every frame is delivered to all other
 // clients, and the bus time of each frame (its exact bit count at the bit rate) is accounted.
@@ -17,6 +20,7 @@
 #include <deque>
 #include <cstdint>
 #include <mutex>
+#include <poll.h>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -26,6 +30,9 @@
 #include "walk/can/transport.hpp"
 
 namespace walk::can {
+
+// Frames per packet of the user-space bus at most (1 KiB).
+inline constexpr int kFramesPerPacket = 64;
 
 struct HubStats {
   std::uint64_t frames = 0;
@@ -67,6 +74,7 @@ class BusHub {
   void drainBacklog(Client& c);
   void acceptClients();
   void removeClient(std::size_t k);
+  void readClient(std::size_t k, short revents, double now_s);
 
   std::string address_;
   int listen_fd_ = -1;
@@ -75,6 +83,8 @@ class BusHub {
   double t0_s_ = 0.0;
   CandumpWriter* log_ = nullptr;
   std::string log_iface_;
+  std::vector<CanFrame> rx_scratch_;  // kRxPackets x kFramesPerPacket, sized once
+  std::vector<pollfd> fds_;
   mutable std::mutex stats_mutex_;
   HubStats stats_;
 };
@@ -101,9 +111,16 @@ class UserSpaceTransport final : public CanTransport {
   bool connected() const { return fd_ >= 0; }
 
  private:
+  // Keeps frames of a packet that did not fit the caller's buffer (returned first next time).
+  void keep(const CanFrame& f, double t_s);
+
   std::string name_;
   int fd_ = -1;
   std::vector<CanFilter> filters_;
+  std::vector<CanFrame> rx_scratch_;          // kRxPackets x kFramesPerPacket, sized once
+  std::vector<CanFrame> pending_;             // capacity kRxPackets x kFramesPerPacket
+  std::vector<double> pending_t_;
+  std::size_t pending_head_ = 0;
 };
 
 }  // namespace walk::can

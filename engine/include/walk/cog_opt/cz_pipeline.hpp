@@ -24,6 +24,7 @@
 #include "walk/cog_opt/newton_euler_adjoint.hpp"
 #include "walk/dynamics/newton_euler.hpp"
 #include "walk/gait/gait_generator.hpp"
+#include "walk/gait/gait_limits.hpp"
 
 namespace walk::cog_opt {
 
@@ -32,6 +33,12 @@ struct CzPipelineOptions {
   CostWeights weights;
   int max_newton_steps = 12;       // per sample (the first sample: 10x)
   double newton_tolerance = 1e-11;  // task error [m, rad] at which a sample's IK stops
+  // The gait generator's leg-reach check (gait_generator.cpp with leg_reach.hpp's hip model):
+  // a c_z at which a supporting leg's hip would be farther than GaitLimits::reject_hip_to_sole_m
+  // minus this margin from its sole is infeasible (cost +inf, like a joint limit), so every
+  // optimised profile is one the gait accepts. The margin covers the database's interpolation.
+  // Negative: no reach constraint (only the square leg IK's own limits).
+  double reach_margin_m = 0.001;
 };
 
 struct CzEvaluation {
@@ -75,6 +82,7 @@ class CzPipeline {
 
   const Model* model_;
   CzPipelineOptions options_;
+  gait::GaitLimits limits_;
   gait::GaitTrajectory gait_;
   std::vector<double> nominal_cz_;
   std::vector<double> rx_, ry_, rz_, czp_;   // padded LQSI references

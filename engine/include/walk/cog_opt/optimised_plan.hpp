@@ -10,6 +10,8 @@
 // times are the canonical fractions of the plan's own SSP/DSP intervals; c_z is above the mean
 // initial sole height. Throws std::invalid_argument (no steps) or std::out_of_range from the
 // lookup naming the step, the parameter and the grid's range.
+#include <string>
+
 #include "walk/cog_opt/cz_database.hpp"
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -20,5 +22,17 @@ namespace walk::cog_opt {
 std::vector<CzQuery> stepQueries(const gait::FootstepPlan& plan, const gait::GaitLimits& limits);
 
 gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gait::GaitLimits& limits, const CzLookup& lookup);
+
+// The shipped database: WALK_DATA_DIR "/scenarios/cz_database/cz_database.json".
+std::string defaultCzDatabasePath();
+
+// Resolves the request of cog_height mode `optimised` (footstep_plan.hpp): loads the database
+// (plan.cog_height.database, or defaultCzDatabasePath() when empty), takes plan.robot's table
+// and returns optimisedHeightPlan() - the plan in mode `profile`. A plan in any other mode is
+// returned unchanged. Throws gait::PlanError "cog_height mode 'optimised': ..." naming the
+// database path when it is missing or unreadable, the robot when the database has no table for
+// it, and the step, parameter, value and grid range when a step is outside the grid (the
+// PlanError's step is that step).
+gait::FootstepPlan resolveOptimisedHeight(const gait::FootstepPlan& plan, const gait::GaitLimits& limits);
 
 }  // namespace walk::cog_opt

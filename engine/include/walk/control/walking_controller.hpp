@@ -29,8 +29,13 @@
 //     ik_iterations Newton steps per cycle) for the COG target, the planned (corrected) feet and
 //     the hands;
 //  5. command: q_target = IK posture + ankle corrections, q_dot_target = its difference over T,
-//     tau_ff = Newton-Euler of the planned motion (planned_torques.hpp, precomputed in start()),
+//     tau_ff = Newton-Euler of the planned motion at k + 1 (planned_motion.hpp: the walk
+//     planner's IK of the gait's samples, solved a window ahead inside update(), a bounded
+//     number of samples per cycle; its multibody ZMP moves the reference of step 2),
 //     gains kp = effort_max / saturation_error_rad, kd = kp damping_time_s (sim::servoGains).
+// A cycle whose IK misses a task by more than 10 mm keeps the IK's best posture (inside the
+// joint limits), is counted (ikFailures(), CycleRecord::ik_failed) and described
+// (ikFailureText()); only max_ik_failure_cycles such cycles in a row stop the walk (failed()).
 #include <string>
 #include <vector>
 
@@ -95,6 +100,12 @@ struct ControllerOptions {
   bool angular_momentum_task = true;  // the L_z row of (3-39) in the IK (and the feed-forward plan)
   double posture_gain = 0.0;         // IK null-space pull towards the first posture (IkOptions::posture_gain)
   bool feedforward_torque = true;    // Newton-Euler of the planned motion
+  // Planned motion (planned_motion.hpp): how far ahead of the cycle it is solved (the multibody
+  // ZMP correction covers this much of the LQSI horizon) and how many of its samples update()
+  // solves at most per cycle (start() solves the first 3).
+  double planned_motion_window_s = 1.0;
+  int planned_motion_samples_per_cycle = 8;
+  int max_ik_failure_cycles = 40;    // consecutive cycles with a task > 10 mm off that stop the walk
   double saturation_error_rad = 0.1; // kp = effort_max / this (sim::servoGains)
   double damping_time_s = 0.05;      // kd = kp * this
 };
@@ -117,6 +128,9 @@ struct CycleRecord {
   Eigen::Vector3d p_WZmpDesired = Eigen::Vector3d::Zero();     // the stabiliser's ZMP target
   Eigen::Vector2d ankle_correction_rad[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // (roll, pitch) per foot
   double foot_height_correction_m[2] = {0.0, 0.0};
+  bool ik_failed = false;            // the IK missed a task by > 10 mm (the best posture was held)
+  double ik_worst_error_m = 0.0;     // largest task position residual of this cycle's IK
+  int planned_motion_ahead = 0;      // samples of the planned motion ready beyond k + 1
 };
 
 class WalkingController {
@@ -129,8 +143,10 @@ class WalkingController {
   WalkingController& operator=(const WalkingController&) = delete;
 
   // Starts a gait from the robot's current joint positions (the gait begins where the robot
-  // stands). Allocates what update() needs. Throws std::invalid_argument when the gait's dt is not
-  // the control period, q_now has the wrong size, or the planned motion fails in the IK.
+  // stands, or continues a running walk at a re-plan). Sizes the per-gait arrays and solves the
+  // planned motion's first 3 samples from q_now (clamped into the joint limits); no whole-walk IK.
+  // Throws std::invalid_argument when the gait's dt is not the control period, it has fewer than
+  // 3 samples or q_now has the wrong size.
   void start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now);
   // One control cycle.
   void update(const hw::JointState& joints, const sim::SensorReadings& sensors, hw::JointCommand& command);
@@ -154,6 +170,12 @@ class WalkingController {
   const Eigen::VectorXd& kd() const { return kd_; }
   // Plant gain of the foot force difference control in use [N/m] (set in start()).
   double forceDifferenceStiffness() const;
+  // Cycles of this gait whose IK missed a task by > 10 mm, and the first of them ("" if none).
+  int ikFailures() const { return ik_failures_; }
+  const char* ikFailureText() const { return ik_failure_text_; }
+  // Samples of the planned motion whose IK missed a tolerance (feed-forward only), the first.
+  int plannedMotionFailures() const;
+  const char* plannedMotionFailureText() const;
 
  private:
   struct Impl;
@@ -165,6 +187,8 @@ class WalkingController {
   Impl* impl_ = nullptr;
   int k_ = 0;
   bool started_ = false, finished_ = false, failed_ = false;
+  int ik_failures_ = 0, ik_failures_in_a_row_ = 0;
+  char ik_failure_text_[200] = {};
   std::string error_;
   CycleRecord record_;
 };

@@ -36,6 +36,22 @@ struct CogHeightOptions {
   // for a support phase (the upper body's extent); <0: the hip width.
   double body_radius_m = -1.0;
   double sample_period_s = 0.05;  // how densely the ZMP path is sampled for overhead objects
+  // Terrain mode, stairs down: the SSP of a step whose swing foot lifts off from a higher sole
+  // than the stance sole (the trailing foot leaving the upper tread) takes its target over the
+  // ground under that higher foot (+ the nominal), not over the stance sole; the reach cap then
+  // usually decides it. The trailing leg keeps its flat-ground hip height above its sole (the
+  // lower, stance leg stretches) and the descent to the lower tread comes after the lift-off.
+  // Off by default (docs/FOOTSTEP_PLAN.md, "Small stairs: geometry").
+  bool step_down_over_higher_foot = false;
+  // Terrain mode: the reach cap's hip-to-sole bound as a fraction of the leg length (> 0);
+  // <= 0: GaitLimits::max_hip_to_sole_m (GaitLimitFactors::max_leg_extension_fraction, 0.93).
+  // Must stay below GaitLimitFactors::reject_leg_extension_fraction (0.97) to pass the check.
+  double reach_cap_fraction = -1.0;
+  // Terrain mode: an SSP whose target the landing leg's reach lowers (a step down) starts at the
+  // target of its lift-off legs (stance and trailing) and descends to the landing-capped target
+  // within the SSP, ending at touch-down (over max(smoothing_s, half the SSP)); off: the whole
+  // SSP at the lower target, the descent in the DSP before it (both feet still on the upper tread).
+  bool landing_descent_in_ssp = false;
 };
 
 // c_z(t) as a piecewise 9th-degree curve: value, first and second derivative.

@@ -36,7 +36,11 @@ struct PlanDefaults : StepTiming {
   double final_dsp_s = 1.0;    // settling between the feet after the last step
 };
 
-enum class CogHeightMode { constant, terrain, profile };
+// optimised: a request for the optimised COG height of chapter 5 from a database of optimised
+// profiles (docs/COG_HEIGHT_OPT.md). The gait cannot resolve it (it does not depend on cog_opt):
+// whoever builds the gait turns it into a `profile` with walk::cog_opt::resolveOptimisedHeight
+// first; the GaitGenerator rejects a plan that still asks for it.
+enum class CogHeightMode { constant, terrain, profile, optimised };
 const char* cogHeightModeName(CogHeightMode mode);
 
 struct CogHeightSpec {
@@ -48,6 +52,9 @@ struct CogHeightSpec {
   double smoothing_s = 0.4;
   // profile: (t_s, c_z_m) knots, t strictly increasing, joined by 9th-degree blends.
   std::vector<std::pair<double, double>> profile;
+  // optimised: path of the COG-height database (cz_database.json); "" = the shipped
+  // scenarios/cz_database/cz_database.json. A relative path in a file is made relative to it.
+  std::string database;
 };
 
 struct FootPlacement {

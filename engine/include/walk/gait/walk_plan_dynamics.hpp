@@ -35,6 +35,18 @@ struct WalkDynamics {
 // neighbours' derivatives). Throws std::invalid_argument otherwise.
 WalkDynamics walkDynamics(const Model& model, const GaitLimits& limits, const GaitTrajectory& gait, const WalkPlan& plan);
 
+// Signed distance of p_W (x, y) inside the support polygon of gait sample s (< 0: outside): the
+// stance foot's rectangle in SSP, the hull of both feet in DSP (a heel-lifted foot by its toe
+// line only) - the polygon walkDynamics measures the true ZMP's margin in.
+double supportPolygonMargin(const GaitLimits& limits, const GaitSample& s, const Eigen::Vector2d& p_W);
+
+// The support polygon of gait sample s itself (x, y): the convex hull, counter-clockwise, of the
+// same corners supportPolygonMargin measures in.
+std::vector<Eigen::Vector2d> supportPolygon(const GaitLimits& limits, const GaitSample& s);
+
+// Convex hull of points (x, y), counter-clockwise, collinear points dropped (Andrew's monotone chain).
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+
 // Signed distance from p to the convex hull of `points` (x, y): > 0 inside.
 double signedDistanceToHull(std::vector<Eigen::Vector2d> points, const Eigen::Vector2d& p);
 

@@ -67,6 +67,10 @@ struct IkOptions {
   // Per-joint weight of that objective (size nq, each >= 0; empty: every joint 1): e.g. only the
   // waist pulled back towards q_ref, the other joints left free.
   Eigen::VectorXd posture_weights;
+  // Joints (q indices) the IK never moves: their columns are left out of every step, e.g. the
+  // adult's fingers, which no walking task needs and which the COG and L_z rows would otherwise
+  // swing about at their tiny masses.
+  std::vector<int> locked_joints;
 };
 
 // Target of one task, the field used depends on the task kind (walk::TaskKind):

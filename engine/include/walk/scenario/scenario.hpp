@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_limits.hpp"
 #include "walk/terrain/terrain.hpp"
 
 namespace walk::scenario {
@@ -110,6 +111,12 @@ struct Scenario {
   ControllerSettings controller;
   SimSettings sim;
   MassError mass_error;
+  // `gait_limits:` overrides of the factors the gait's limits are derived with (gait_limits.hpp;
+  // reject_leg_extension_fraction, max_leg_extension_fraction), for studies of the limits
+  // themselves (the leg-reach check, docs/COG_HEIGHT_OPT.md). ScenarioRun applies them; the
+  // server's session uses the defaults.
+  gait::GaitLimitFactors limit_factors;
+  bool limit_factors_given = false;
   Expectations expect;
 };
 

@@ -48,6 +48,16 @@ struct JointTracking {
   int samples = 0;
 };
 
+// Mean absolute knee torque of both knees (Table 7-5), as the simulated motors measure it
+// (hw::JointState::tau of motors.read), over the cycles of the gait (settling excluded).
+struct KneeTorque {
+  double mean_abs_Nm = 0.0;          // both knees, every cycle of the gait ("whole period")
+  double mean_abs_steps_Nm = 0.0;    // both knees, from the first lift-off to the last touch-down's DSP end
+  double mean_abs_support_Nm = 0.0;  // a knee while its leg supports (SSP stance leg, both in DSP)
+  double mean_abs_swing_Nm = 0.0;    // the swing leg's knee in SSP
+  int samples = 0;                   // cycles (each counts both knees)
+};
+
 struct RunOptions {
   // Extra simulated time beyond the gait and settle_s before the run is stopped as timed out.
   double timeout_margin_s = 5.0;
@@ -80,6 +90,7 @@ class ScenarioRun {
   const gait::GaitTrajectory& gait() const { return gait_; }
   const std::vector<CycleLog>& log() const { return log_; }
   JointTracking jointTracking() const;
+  KneeTorque kneeTorque() const;
   const control::WalkingController& controller() const { return *controller_; }
   sim::World& world() { return *world_; }
   const Model& trueModel() const { return *true_model_; }
@@ -113,6 +124,10 @@ class ScenarioRun {
   JointTracking tracking_;  // names and sample count; the sums are in tracking_sum_
   std::array<double, 12> tracking_sum_{};
   std::array<int, 12> leg_q_{};
+  // Knee torque sums (KneeTorque): |tau| of both knees over all, steps, support, swing cycles.
+  double knee_sum_ = 0.0, knee_steps_sum_ = 0.0, knee_support_sum_ = 0.0, knee_swing_sum_ = 0.0;
+  int knee_n_ = 0, knee_steps_n_ = 0, knee_support_n_ = 0, knee_swing_n_ = 0;
+  double t_steps_begin_s_ = 0.0, t_steps_end_s_ = 0.0;
   ZmpErrorStats zmp_error_;
   bool done_ = false, completed_ = false, have_command_ = false;
   double t_end_s_ = 0.0, t_timeout_s_ = 0.0, t_finished_s_ = -1.0;

@@ -7,8 +7,9 @@
 // the timing and COG height; the posture expected at the take-over. runPlanJob() plans the
 // footsteps (route), generates the gait (GaitGenerator: SSP/DSP schedule, ZMP reference, COG
 // height, LQSI), splices it onto the running gait (gait_splice.hpp) and starts the spare
-// WalkingController on it (start() allocates and runs the planned motion for the feed-forward
-// torques). In real-time mode PlannerThread runs jobs off the control thread: jobs in and results
+// WalkingController on it (start() sizes the per-gait arrays and solves the first samples of the
+// planned motion from the posture expected at the take-over; the rest is solved a window ahead in
+// the controller's update()). In real-time mode PlannerThread runs jobs off the control thread: jobs in and results
 // out through SPSC queues, a semaphore wakes the worker; the control loop never waits for it.
 #include <array>
 #include <atomic>
@@ -62,9 +63,13 @@ struct PlanResult {
 
 PlanResult runPlanJob(const PlanJob& job);
 
+// The worker runs at SCHED_FIFO one below the real-time loop (realtimeFifoPriority() - 1,
+// loop_clock.hpp) when the system allows it, so a re-plan is not delayed by other processes on a
+// loaded machine while the control loop still preempts it; else at normal priority.
 class PlannerThread {
  public:
-  PlannerThread();
+  PlannerThread();  // throws std::invalid_argument for a bad WALK_RT_PRIORITY
+  int fifoPriority() const { return fifo_priority_.load(); }  // obtained (0: normal scheduler)
   ~PlannerThread();
   PlannerThread(const PlannerThread&) = delete;
   PlannerThread& operator=(const PlannerThread&) = delete;
@@ -76,6 +81,8 @@ class PlannerThread {
   SpscQueue<PlanResult> results_{4};
   std::counting_semaphore<64> wake_{0};
   std::atomic<bool> stop_{false};
+  int fifo_priority_requested_ = 0;
+  std::atomic<int> fifo_priority_{0};
   std::thread thread_;
 };
 

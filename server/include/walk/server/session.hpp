@@ -38,6 +38,7 @@
 #include "walk/scenario/route_planner.hpp"
 #include "walk/scenario/scenario.hpp"
 #include "walk/server/events.hpp"
+#include "walk/server/motor_backend.hpp"
 #include "walk/server/plan_job.hpp"
 #include "walk/server/requests.hpp"
 #include "walk/server/spsc_queue.hpp"
@@ -54,6 +55,7 @@ struct SessionOptions {
   double physics_dt_s = 0.001;
   bool async_planning = false;   // plan on the planner thread (real-time clock)
   double replan_lead_s = 0.05;   // async: take-over this long after the request is dispatched
+  MotorBackendOptions motor_backend;  // sim | can (motor_backend.hpp)
 };
 
 // Where a deferred reply goes.
@@ -146,6 +148,8 @@ class Session {
   void emit(const Event& event);
   void emitWalking(std::uint8_t status, std::uint64_t plan_id, double latency_s, std::string_view detail);
   Intent walkIntent() const;  // the loaded scenario's walk
+  // The `can` backend's safe stop raised / released (session_motor_backend.cpp).
+  void onMotorBackendChange(CanMotorBackend::Change change, const CanMotorBackend& can, hw::JointCommand& command, std::uint64_t plan_id);
 
   SessionOptions options_;
   EventQueue& events_;

@@ -1,0 +1,167 @@
+#include "walk/control/planned_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "walk/ik/whole_body_ik.hpp"
+
+namespace walk::control {
+namespace {
+
+Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
+
+}  // namespace
+
+double verticalInertiaAboutCog(const Model& model, const KinematicsData& kin) {
+  double I = 0.0;
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+    const Body& body = model.bodies[b];
+    const Eigen::Vector3d r_z = kin.X_WB[b].R.row(2).transpose();  // world z in body axes
+    const Eigen::Vector3d r = kin.p_WBcom[b] - kin.p_WCog;
+    I += r_z.dot(body.I_Com_B * r_z) + body.mass_kg * r.head<2>().squaredNorm();
+  }
+  return I;
+}
+
+PlannedMotion::PlannedMotion(const Model& model, const gait::GaitLimits& limits, const TaskSet& tasks,
+                             const ik::IkOptions& ik, int n_limbs, int lz_task, PlannedMotionOptions options)
+    : model_(model),
+      limits_(limits),
+      options_(options),
+      n_limbs_(n_limbs),
+      cog_task_(2 + n_limbs),
+      lz_task_(lz_task),
+      ik_options_(ik),
+      first_options_(ik),
+      targets_(tasks.tasks.size()),
+      limb_offset_P_(static_cast<std::size_t>(n_limbs), Eigen::Vector3d::Zero()),
+      ws_(model) {
+  if (options_.window_samples < 4)
+    throw std::invalid_argument("PlannedMotion: window_samples must be at least 4, got " +
+                                std::to_string(options_.window_samples));
+  if (options_.max_iterations < 1 || options_.first_max_iterations < 1)
+    throw std::invalid_argument("PlannedMotion: the iteration limits must be at least 1");
+  ik_options_.min_iterations = std::min(std::max(1, ik_options_.min_iterations), options_.max_iterations);
+  ik_options_.max_iterations = options_.max_iterations;
+  first_options_.min_iterations = 0;  // a start posture already on its targets is kept
+  first_options_.max_iterations = options_.first_max_iterations;
+  ik_ = std::make_unique<ik::WholeBodyIk>(model, tasks, ik_options_);
+  ring_ = options_.window_samples;
+  const int nq = model.nq();
+  q_ring_.resize(nq, ring_);
+  tau_ring_.resize(nq, ring_);
+  q_.resize(nq);
+  q_prev_.resize(nq);
+  q_first_.resize(nq);
+  qd_.resize(nq);
+  qdd_.resize(nq);
+}
+
+PlannedMotion::~PlannedMotion() = default;
+
+void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_start,
+                          const std::vector<Eigen::Vector3d>& limb_offset_P) {
+  if (gait.samples.size() < 3)
+    throw std::invalid_argument("PlannedMotion::begin: the gait has " + std::to_string(gait.samples.size()) +
+                                " samples, need at least 3");
+  if (q_start.size() != model_.nq())
+    throw std::invalid_argument("PlannedMotion::begin: q_start has " + std::to_string(q_start.size()) +
+                                " entries, robot '" + model_.name + "' has " + std::to_string(model_.nq()));
+  if (static_cast<int>(limb_offset_P.size()) != n_limbs_)
+    throw std::invalid_argument("PlannedMotion::begin: " + std::to_string(limb_offset_P.size()) + " limb offsets for " +
+                                std::to_string(n_limbs_) + " limb tasks");
+  gait_ = &gait;
+  n_ = static_cast<int>(gait.samples.size());
+  solved_ = -1;
+  ready_ = -1;
+  failures_ = 0;
+  worst_m_ = 0.0;
+  failure_text_[0] = '\0';
+  limb_offset_P_ = limb_offset_P;
+  p_mb_.resize(static_cast<std::size_t>(n_));
+  for (int i = 0; i < model_.nq(); ++i) {
+    const JointLimits& lim = model_.bodies[Model::bodyOfQ(i)].limits;
+    q_(i) = std::clamp(q_start(i), lim.q_min_rad, lim.q_max_rad);
+  }
+  ik_->resetJointWeightHistory();
+  solveSample(0);
+  q_first_ = q_;
+}
+
+void PlannedMotion::solveSample(int j) {
+  const gait::GaitSample& s = gait_->samples[static_cast<std::size_t>(j)];
+  const Eigen::Matrix3d R_WP = yawRotation(s.yaw_WPelvis_rad);
+  targets_[0].R_RF = R_WP.transpose() * s.sole(s.stance).R;
+  const Pose& swing = s.sole(otherSide(s.stance));
+  targets_[1].p_W = swing.p;
+  targets_[1].R_W = swing.R;
+  for (int l = 0; l < n_limbs_; ++l) targets_[2 + l].p_W = s.p_WCog + R_WP * limb_offset_P_[static_cast<std::size_t>(l)];
+  targets_[cog_task_].p_W = s.p_WCog;
+  if (lz_task_ >= 0) {
+    // (3-34) about the stance sole: the COG's orbital part plus the heading's spin I_zz psi_dot.
+    const Eigen::Vector3d d = s.p_WCog - s.sole(s.stance).p;
+    double spin = 0.0;
+    if (j > 0) {
+      const double yaw_rate =
+          std::remainder(s.yaw_WPelvis_rad - gait_->samples[static_cast<std::size_t>(j - 1)].yaw_WPelvis_rad, 2.0 * M_PI) /
+          gait_->dt_s;
+      if (yaw_rate != 0.0) spin = verticalInertiaAboutCog(model_, ik_->kinematics()) * yaw_rate;
+    }
+    targets_[lz_task_].momentum_W = Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s.v_WCog).z() + spin);
+  }
+  ik::IkRequest req;
+  req.stance = s.stance;
+  req.X_WS = s.sole(s.stance);
+  req.targets = targets_;
+  req.dt_s = gait_->dt_s;
+  if (j > 0) {
+    q_prev_ = q_;
+    req.q_prev = &q_prev_;
+    req.q_posture = &q_first_;
+  } else {
+    ik_->setOptions(first_options_);
+  }
+  const ik::IkResult& r = ik_->solve(req, q_);
+  if (j == 0) ik_->setOptions(ik_options_);
+  if (!r.success()) {
+    double worst = 0.0;
+    for (const ik::IkTaskResidual& res : r.residuals) worst = std::max(worst, res.position_m);
+    worst_m_ = std::max(worst_m_, worst);
+    if (failures_++ == 0)
+      std::snprintf(failure_text_, sizeof failure_text_, "planned motion, sample %d (t = %.3f s, %s): %s", j, s.t_s,
+                    gait::supportPhaseName(s.phase), r.message.c_str());
+  }
+  q_ring_.col(column(j)) = q_;
+  solved_ = j;
+}
+
+void PlannedMotion::computeTorque(int j) {
+  const int a = std::clamp(j, 1, n_ - 2);  // end samples use their neighbours' differences
+  const double dt = gait_->dt_s;
+  const auto qm = q_ring_.col(column(a - 1)), q0 = q_ring_.col(column(a)), qp = q_ring_.col(column(a + 1));
+  qd_ = (qp - qm) / (2.0 * dt);
+  qdd_ = (qp - 2.0 * q0 + qm) / (dt * dt);
+  plannedTorqueAt(model_, limits_, gait_->samples[static_cast<std::size_t>(j)], q_ring_.col(column(j)), qd_, qdd_, ws_,
+                  tau_ring_.col(column(j)), &p_mb_[static_cast<std::size_t>(j)]);
+}
+
+int PlannedMotion::advance(int through, int max_new) {
+  if (gait_ == nullptr) return 0;
+  through = std::min(through, n_ - 1);
+  int solves = 0;
+  while (ready_ < through && solves < max_new && solved_ < n_ - 1) {
+    solveSample(solved_ + 1);
+    ++solves;
+    // Sample j is ready once the postures of its differences are solved.
+    const int ready = solved_ >= n_ - 1 ? n_ - 1 : (solved_ >= 2 ? solved_ - 1 : -1);
+    while (ready_ < ready) computeTorque(++ready_);
+  }
+  return solves;
+}
+
+Eigen::Ref<const Eigen::VectorXd> PlannedMotion::torque(int k) const { return tau_ring_.col(column(k)); }
+
+}  // namespace walk::control

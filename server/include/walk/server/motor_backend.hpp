@@ -1,0 +1,153 @@
+#pragma once
+// The server's motor backends (SessionOptions::motor_backend, walk-server --motors sim|can):
+//   sim  walk::sim::SimulatedMotors + SimRunner (session.cpp): the joint servo inside Bullet.
+//   can  CanMotorBackend: the controller's hw::MotorInterface is walk::can::CanMotors, i.e. RPDO1 +
+//        SYNC per control period over the user-space CAN bus (one BusHub per bus of the robot's CAN
+//        configuration) to the motor-node emulator (Fig. 7-4 nodes, PID at 5 kHz), whose nodes
+//        drive the Bullet robot (walk::can::BulletJointPlant); the encoders come back in TPDO1 and
+//        the controller estimates the COG from them (Fig. 7-13, CogEstimator).
+//
+// Lockstep: the hubs and the emulator run in threads of the server process; the emulator advances
+// the world by one control period (5 physics steps of 1 ms, each after 5 PID ticks of every node)
+// only when every bus has had its SYNC, so a walk gives the same numbers on every run. The control
+// thread touches the world only between the TPDO1s of one SYNC and the next SYNC.
+//
+// Faults (docs/CAN.md): any alarm of CanMotors (heartbeat lost, EMCY, drive fault) latches its safe
+// stop - every joint held at the position read when the alarm came. cycle() reports the change
+// (Change::safe_stop with the alarm text naming bus, node, joint and cause); the session raises an
+// alarm and stops the walk. When nothing is left to report (a lost node has booted and is enabled
+// again, a silent one speaks again, an EMCY cause has gone and the fault reset was accepted) the
+// backend releases the safe stop by itself (Change::recovered).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "walk/can/can_config.hpp"
+#include "walk/can/motor_node.hpp"
+#include "walk/hw/motor_interface.hpp"
+#include "walk/model/model.hpp"
+
+namespace walk::sim {
+class World;
+class Sensors;
+class FallDetector;
+}  // namespace walk::sim
+
+namespace walk::can {
+class BusHub;
+class NodeEmulator;
+class CanMotors;
+class BulletJointPlant;
+}  // namespace walk::can
+
+namespace walk::server {
+
+enum class MotorBackendKind { sim, can };
+// "sim" | "can"; throws std::invalid_argument naming the value.
+MotorBackendKind parseMotorBackend(const std::string& name);
+const char* motorBackendName(MotorBackendKind kind);
+
+// A fault the `can` backend injects into the emulated node of `joint` start_s after the first walk
+// began (the first cycle whose set-points move; simulated time, so a lockstep run repeats it) and
+// clears end_s after it (< 0: never): "JOINT=KIND@START[:END]", KIND over-current |
+// following-error | lost | silence (as walk-can-emulator --fault).
+struct CanFaultSpec {
+  std::string joint;
+  can::NodeFault fault = can::NodeFault::None;
+  double start_s = 0.0;
+  double end_s = -1.0;
+};
+// Throws std::invalid_argument naming the spec and what is wrong in it.
+CanFaultSpec parseCanFault(const std::string& spec);
+
+struct MotorBackendOptions {
+  MotorBackendKind kind = MotorBackendKind::sim;
+  std::string can_config;                // CAN configuration YAML; empty: clients/can_tools/config/<model>.yaml
+  std::string can_log;                   // candump -l log of all buses ("" = none)
+  std::string can_report;                // per-joint tracking error CSV, written when the backend closes ("" = none)
+  std::vector<CanFaultSpec> can_faults;  // injected in lockstep at simulated times
+};
+
+// Bullet solver iterations the backend needs: the `can` plant adds a stiff reflected-rotor-inertia
+// row on every joint, which 10 iterations do not converge (docs/CAN.md); 100 do.
+int physicsSolverIterations(const MotorBackendOptions& options);
+
+// Per joint: mean and max |encoder after a SYNC - set-point sent with it| over the cycles in which
+// the set-points moved (a walk), in the model's configuration order (Table 7-4).
+struct TrackingStats {
+  std::vector<std::string> joints;
+  Eigen::VectorXd sum_rad, max_rad;
+  long long samples = 0;
+  Eigen::VectorXd mean_rad() const { return samples > 0 ? Eigen::VectorXd(sum_rad / static_cast<double>(samples)) : sum_rad; }
+};
+// Writes "joint,mean_abs_error_deg,max_abs_error_deg,samples" lines; throws std::runtime_error naming the path.
+void writeTrackingCsv(const std::string& path, const TrackingStats& stats);
+
+class CanMotorBackend {
+ public:
+  enum class Change { none, safe_stop, recovered };
+
+  // Loads and resolves the CAN configuration against `model` (its control period must equal
+  // control_period_s and the physics step must divide it), checks the bus loads (refused above
+  // the limit with the numbers), starts one hub per bus and the emulator with the Bullet plant.
+  // kp / kd: the controller's servo gains, which replace the configuration's at start().
+  // Throws std::runtime_error naming the file, field or joint.
+  CanMotorBackend(const Model& model, sim::World& world, sim::Sensors& sensors, sim::FallDetector* fall, double control_period_s,
+                  const MotorBackendOptions& options, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd);
+  ~CanMotorBackend();
+  CanMotorBackend(const CanMotorBackend&) = delete;
+  CanMotorBackend& operator=(const CanMotorBackend&) = delete;
+
+  // Bring-up with the robot held (physics not stepped): NMT, SDO configuration, CiA 402 enabling,
+  // then hold cycles until the controller's gains have reached every node by SDO; then the physics
+  // runs. Throws std::runtime_error naming the nodes that did not come up.
+  void start(const hw::JointCommand& hold);
+  // The encoder state of the last cycle (does not wait).
+  void read(hw::JointState& state) const;
+  // One control period: the command out (RPDO1s + SYNC), the emulator's period of physics, the
+  // TPDO1s in; faults of the schedule injected / cleared; the safe stop supervised. Returns the
+  // change of the safe stop in this cycle.
+  Change cycle(const hw::JointCommand& command);
+
+  bool safeStopped() const;
+  const std::string& alarmText() const;
+  // The joint named first in the alarm text ("" when none).
+  std::string alarmJoint() const;
+  const TrackingStats& tracking() const { return tracking_; }
+  const can::CanConfig& config() const { return config_; }
+  can::CanMotors& motors() { return *motors_; }
+  can::NodeEmulator& emulator() { return *emulator_; }
+  // Control periods in which the emulator's physics did not complete within 2 s (a stuck thread).
+  long long plantTimeouts() const { return plant_timeouts_; }
+
+ private:
+  void applyFaultSchedule(double t_s);
+  void waitForPlant(std::uint64_t cycles_before);
+
+  const Model& model_;
+  sim::World& world_;
+  MotorBackendOptions options_;
+  can::CanConfig config_;
+  std::vector<std::string> addresses_;
+  std::vector<std::unique_ptr<can::BusHub>> hubs_;
+  std::unique_ptr<can::BulletJointPlant> plant_;
+  std::unique_ptr<can::NodeEmulator> emulator_;
+  std::unique_ptr<can::CanMotors> motors_;
+  std::vector<std::jthread> threads_;
+  hw::JointState state_;
+  Eigen::VectorXd q_target_prev_, err_rad_;  // sized once: cycle() does not allocate
+  bool have_prev_ = false;
+  TrackingStats tracking_;
+  std::vector<int> fault_q_;
+  std::vector<std::uint8_t> fault_state_;  // 0 pending, 1 injected, 2 cleared
+  double last_ack_s_ = -1e9;
+  double walk_t0_s_ = -1.0;  // simulated time of the first cycle whose set-points moved
+  long long plant_timeouts_ = 0;
+};
+
+}  // namespace walk::server

@@ -1,0 +1,253 @@
+// The server's motor backends (motor_backend.hpp): selection, fault specs and the `can` backend.
+#include "walk/server/motor_backend.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "walk/can/bullet_joint_plant.hpp"
+#include "walk/can/can_motors.hpp"
+#include "walk/can/node_emulator.hpp"
+#include "walk/can/user_space_bus.hpp"
+#include "walk/sim/world.hpp"
+
+namespace walk::server {
+
+MotorBackendKind parseMotorBackend(const std::string& name) {
+  if (name == "sim") return MotorBackendKind::sim;
+  if (name == "can") return MotorBackendKind::can;
+  throw std::invalid_argument("motor backend '" + name + "' is not sim or can");
+}
+
+const char* motorBackendName(MotorBackendKind kind) { return kind == MotorBackendKind::can ? "can" : "sim"; }
+
+CanFaultSpec parseCanFault(const std::string& spec) {
+  const auto eq = spec.find('='), at = spec.find('@');
+  if (eq == std::string::npos || at == std::string::npos || at < eq || eq == 0)
+    throw std::invalid_argument("CAN fault '" + spec + "': expected JOINT=KIND@START[:END] (seconds of simulated time)");
+  CanFaultSpec f;
+  f.joint = spec.substr(0, eq);
+  const std::string kind = spec.substr(eq + 1, at - eq - 1);
+  if (kind == "over-current") f.fault = can::NodeFault::OverCurrent;
+  else if (kind == "following-error") f.fault = can::NodeFault::FollowingError;
+  else if (kind == "lost") f.fault = can::NodeFault::LostNode;
+  else if (kind == "silence") f.fault = can::NodeFault::Silence;
+  else throw std::invalid_argument("CAN fault '" + spec + "': kind '" + kind + "' is not over-current, following-error, lost or silence");
+  const std::string times = spec.substr(at + 1);
+  const auto colon = times.find(':');
+  try {
+    std::size_t used = 0;
+    const std::string start = times.substr(0, colon);
+    f.start_s = std::stod(start, &used);
+    if (used != start.size()) throw std::invalid_argument(start);
+    if (colon != std::string::npos) {
+      const std::string end = times.substr(colon + 1);
+      f.end_s = std::stod(end, &used);
+      if (used != end.size()) throw std::invalid_argument(end);
+    }
+  } catch (const std::exception&) {
+    throw std::invalid_argument("CAN fault '" + spec + "': times '" + times + "' are not START or START:END in seconds");
+  }
+  if (!(f.start_s >= 0.0) || (colon != std::string::npos && !(f.end_s > f.start_s)))
+    throw std::invalid_argument("CAN fault '" + spec + "': needs 0 <= START < END");
+  return f;
+}
+
+int physicsSolverIterations(const MotorBackendOptions& options) { return options.kind == MotorBackendKind::can ? 100 : 10; }
+
+void writeTrackingCsv(const std::string& path, const TrackingStats& s) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write the tracking report '" + path + "'");
+  out << "joint,mean_abs_error_deg,max_abs_error_deg,samples\n";
+  const Eigen::VectorXd mean = s.mean_rad();
+  char line[160];
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    std::snprintf(line, sizeof line, "%s,%.4f,%.4f,%lld\n", s.joints[j].c_str(), mean[static_cast<Eigen::Index>(j)] * 180.0 / M_PI,
+                  s.max_rad[static_cast<Eigen::Index>(j)] * 180.0 / M_PI, s.samples);
+    out << line;
+  }
+}
+
+// ---- the `can` backend ------------------------------------------------------------------------
+
+namespace {
+
+std::string defaultCanConfig(const std::string& model_name) { return std::string(WALK_DATA_DIR) + "/clients/can_tools/config/" + model_name + ".yaml"; }
+
+}  // namespace
+
+CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sensors& sensors, sim::FallDetector* fall, double control_period_s,
+                                 const MotorBackendOptions& options, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd)
+    : model_(model), world_(world), options_(options), state_(model.nq()) {
+  const std::string path = options_.can_config.empty() ? defaultCanConfig(model.name) : options_.can_config;
+  try {
+    config_ = can::loadCanConfig(path);
+    can::resolveJoints(config_, model);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("CAN configuration '" + path + "': " + e.what());
+  }
+  if (std::abs(config_.control_period_s - control_period_s) > 1e-12)
+    throw std::runtime_error("CAN configuration '" + path + "': control_period_s " + std::to_string(config_.control_period_s) +
+                             " s differs from the server's control period " + std::to_string(control_period_s) + " s");
+  const int nq = model.nq();
+  if (kp.size() != nq || kd.size() != nq) throw std::runtime_error("CanMotorBackend: servo gains for " + std::to_string(kp.size()) + " joints, model has " + std::to_string(nq));
+  // The controller's kp / kd replace the configuration's gains (SDO 0x2100 at start). An integral
+  // gain tuned for the configuration's stiffer kp can make the node's loop with the reflected rotor
+  // inertia J_a unstable: J_a s^3 + kd s^2 + kp s + ki is stable only if kd kp > J_a ki (Routh);
+  // such a ki is set to 0 (PD + the controller's feed-forward torque, as the simulated backend).
+  for (can::BusConfig& b : config_.buses)
+    for (can::JointCanConfig& j : b.joints) {
+      const double Ja = j.motor.gear_ratio * j.motor.gear_ratio * j.motor.rotor_inertia_kgm2 + j.motor.load_inertia_kgm2;
+      const double kpj = kp[j.q_index], kdj = kd[j.q_index];
+      if (!(kdj * kpj > 2.0 * Ja * j.gains.ki)) j.gains.ki = 0.0;  // factor 2: margin
+      j.gains.kp = kpj;
+      j.gains.kd = kdj;
+    }
+
+  tracking_.joints.resize(static_cast<std::size_t>(nq));
+  for (int q = 0; q < nq; ++q) tracking_.joints[static_cast<std::size_t>(q)] = model.bodies[Model::bodyOfQ(q)].joint_name;
+  tracking_.sum_rad = tracking_.max_rad = Eigen::VectorXd::Zero(nq);
+  q_target_prev_ = err_rad_ = Eigen::VectorXd::Zero(nq);
+  for (const CanFaultSpec& f : options_.can_faults) {
+    const int body = model.jointIndex(f.joint);
+    if (body < 1) throw std::runtime_error("CAN fault: no joint '" + f.joint + "' in robot " + model.name);
+    fault_q_.push_back(Model::qIndex(body));
+  }
+  fault_state_.assign(options_.can_faults.size(), 0);
+
+  plant_ = std::make_unique<can::BulletJointPlant>(world, config_, &sensors, fall);
+  emulator_ = std::make_unique<can::NodeEmulator>(config_, can::EmulatorOptions{});
+  emulator_->attachPlant(*plant_);
+  for (const can::BusConfig& b : config_.buses) {
+    addresses_.push_back(can::BusHub::uniqueAddress(b.name));
+    hubs_.push_back(std::make_unique<can::BusHub>(addresses_.back(), b.bitrate_bps));
+  }
+  std::vector<std::unique_ptr<can::CanTransport>> transports;
+  for (std::size_t b = 0; b < hubs_.size(); ++b) {
+    emulator_->attach(static_cast<int>(b), std::make_unique<can::UserSpaceTransport>(addresses_[b], config_.buses[b].name));
+    transports.push_back(std::make_unique<can::UserSpaceTransport>(addresses_[b], config_.buses[b].name));
+  }
+  can::CanMotorsOptions mo;
+  mo.log_path = options_.can_log;
+  motors_ = std::make_unique<can::CanMotors>(config_, nq, std::move(transports), mo);  // throws above the bus-load limit
+  for (auto& h : hubs_) threads_.emplace_back([hub = h.get()](std::stop_token st) { hub->run(st); });
+  threads_.emplace_back([em = emulator_.get()](std::stop_token st) { em->run(st); });
+  emulator_->powerOn();
+}
+
+CanMotorBackend::~CanMotorBackend() {
+  for (auto& t : threads_) t.request_stop();
+  threads_.clear();  // joins: the emulator stops touching the world before it goes
+  if (!options_.can_report.empty()) {
+    try {
+      writeTrackingCsv(options_.can_report, tracking_);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "walk-server: %s\n", e.what());
+    }
+  }
+}
+
+void CanMotorBackend::start(const hw::JointCommand& hold) {
+  if (!motors_->start(2000)) {
+    std::string missing;
+    for (int b = 0; b < motors_->numBuses(); ++b)
+      for (int k = 0; k < motors_->master(b).numNodes(); ++k)
+        if (motors_->master(b).node(k).phase != can::NodePhase::Ready) missing += (missing.empty() ? "" : ", ") + motors_->master(b).node(k).cfg.joint;
+    throw std::runtime_error("CAN backend: drives not ready after 2000 cycles: " + missing);
+  }
+  // Robot held: 60 cycles (0.3 s) so that the gains reach every node (SDO, one request in flight per bus).
+  for (int i = 0; i < 60; ++i) {
+    motors_->write(hold);
+    motors_->read(state_);
+  }
+  (void)emulator_->plantCycles();  // under the emulator's lock: the world as the emulator left it
+  plant_->setRunning(true);
+  have_prev_ = false;
+}
+
+void CanMotorBackend::read(hw::JointState& state) const {
+  state.t_s = state_.t_s;
+  state.q = state_.q;
+  state.q_dot = state_.q_dot;
+  state.tau = state_.tau;
+  state.fault = state_.fault;
+}
+
+void CanMotorBackend::waitForPlant(std::uint64_t cycles_before) {
+  // plantCycles() takes the emulator's lock, which the physics period ran under: after this the
+  // control thread sees the world as the emulator left it.
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  while (emulator_->plantCycles() <= cycles_before) {
+    if (std::chrono::steady_clock::now() > end) {
+      ++plant_timeouts_;
+      return;
+    }
+    std::this_thread::yield();
+  }
+}
+
+void CanMotorBackend::applyFaultSchedule(double t_now_s) {
+  if (walk_t0_s_ < 0.0) return;
+  const double t_s = t_now_s - walk_t0_s_;
+  for (std::size_t i = 0; i < fault_state_.size(); ++i) {
+    const CanFaultSpec& f = options_.can_faults[i];
+    if (fault_state_[i] == 0 && t_s >= f.start_s) {
+      emulator_->injectFault(fault_q_[i], f.fault);
+      fault_state_[i] = 1;
+    } else if (fault_state_[i] == 1 && f.end_s >= 0.0 && t_s >= f.end_s) {
+      emulator_->clearFault(fault_q_[i]);
+      fault_state_[i] = 2;
+    }
+  }
+}
+
+CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) {
+  applyFaultSchedule(world_.time());
+  const bool was_stopped = motors_->safeStopped();
+  const std::uint64_t c0 = emulator_->plantCycles();
+  motors_->write(command);  // RPDO1s + SYNC on every bus
+  motors_->read(state_);    // waits for the TPDO1s after the period's physics
+  waitForPlant(c0);
+  // Table 7-4: the encoder after the SYNC against the set-point sent with it, while the set-points move.
+  const bool moving = have_prev_ && (command.q_target - q_target_prev_).cwiseAbs().maxCoeff() > 1e-9;
+  if (moving && walk_t0_s_ < 0.0) walk_t0_s_ = world_.time();
+  if (!motors_->safeStopped() && moving) {
+    err_rad_ = (state_.q - command.q_target).cwiseAbs();
+    tracking_.sum_rad += err_rad_;
+    tracking_.max_rad = tracking_.max_rad.cwiseMax(err_rad_);
+    ++tracking_.samples;
+  }
+  q_target_prev_ = command.q_target;
+  have_prev_ = true;
+  if (!was_stopped && motors_->safeStopped()) return Change::safe_stop;
+  if (motors_->safeStopped() && !motors_->anyAlarm()) {
+    // A faulted drive needs a fault reset (refused while its cause is present): one try per 0.1 s.
+    const double t = world_.time();
+    if (t - last_ack_s_ >= 0.1 || motors_->allReady()) {
+      last_ack_s_ = t;
+      if (motors_->acknowledgeFaults()) return Change::recovered;
+    }
+  } else if (motors_->safeStopped()) {
+    const double t = world_.time();
+    if (t - last_ack_s_ >= 0.1) {
+      last_ack_s_ = t;
+      motors_->acknowledgeFaults();  // sends the fault reset to a drive whose EMCY has gone
+    }
+  }
+  return Change::none;
+}
+
+bool CanMotorBackend::safeStopped() const { return motors_->safeStopped(); }
+const std::string& CanMotorBackend::alarmText() const { return motors_->alarmText(); }
+
+std::string CanMotorBackend::alarmJoint() const {
+  const std::string& t = motors_->alarmText();
+  const auto a = t.find("(joint ");
+  if (a == std::string::npos) return "";
+  const auto b = t.find(')', a);
+  return t.substr(a + 7, b == std::string::npos ? std::string::npos : b - a - 7);
+}
+
+}  // namespace walk::server

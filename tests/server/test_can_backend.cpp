@@ -1,0 +1,243 @@
+// End to end over DDS on loopback, lockstep server with the `can` motor backend (docs/CAN.md,
+// motor_backend.hpp): WalkingController -> CanMotors (RPDO1 + SYNC every 5 ms on 3 user-space
+// buses) -> motor-node emulator (Fig. 7-4 nodes, PID at 5 kHz) -> Bullet robot -> TPDO1 encoders ->
+// controller (COG estimated from them, Fig. 7-13).
+//   1. small_flat_10 is walked to its goal; the mean |encoder - set-point| per joint (Table 7-4).
+//   2. a node silenced mid-walk: alarm within 3 heartbeat periods, safe stop (the walk stops, the
+//      drives hold), no crash, no fall; the node returns: recovered, and the robot walks again.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include "server_test_helpers.hpp"
+#include "walk/server/motor_backend.hpp"
+
+namespace walk::server::test {
+namespace {
+
+struct Seen {
+  std::vector<WalkingStatusMsg> walking;
+  std::vector<FootstepStatusMsg> footsteps;
+  std::vector<AlarmMsg> alarms;
+  bool saw(std::uint8_t status) const {
+    for (const auto& w : walking)
+      if (w.status == status) return true;
+    return false;
+  }
+  const AlarmMsg* alarm(const std::string& prefix) const {
+    for (const auto& a : alarms)
+      if (a.message.rfind(prefix, 0) == 0) return &a;
+    return nullptr;
+  }
+  void poll(Client& c) {
+    for (auto& w : c.takeWalkingStatus()) walking.push_back(std::move(w));
+    for (auto& f : c.takeFootstepStatus()) footsteps.push_back(std::move(f));
+    for (auto& a : c.takeAlarms()) alarms.push_back(std::move(a));
+  }
+  template <typename P>
+  bool until(Client& c, P pred, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+      poll(c);
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    poll(c);
+    return pred();
+  }
+  bool ended() const { return saw(walking_status::kCompleted) || saw(walking_status::kFell) || saw(walking_status::kFailed); }
+  std::string describe() const {
+    std::string s;
+    for (const auto& w : walking) s += std::string(walking_status::name(w.status)) + " (" + w.detail + "); ";
+    for (const auto& a : alarms) s += "alarm [" + a.source + "]: " + a.message + "; ";
+    return s;
+  }
+};
+
+ServerOptions canServerOptions(const std::string& prefix, const std::vector<std::string>& faults, const std::string& report) {
+  ServerOptions o = testServerOptions(prefix);
+  o.session.scenario = "small_flat_10";
+  o.session.motor_backend.kind = MotorBackendKind::can;
+  o.session.motor_backend.can_report = report;
+  for (const std::string& f : faults) o.session.motor_backend.can_faults.push_back(parseCanFault(f));
+  return o;
+}
+
+Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
+
+struct TrackingRow {
+  std::string joint;
+  double mean_deg = 0, max_deg = 0;
+  long long samples = 0;
+};
+
+std::vector<TrackingRow> readTracking(const std::string& path) {
+  std::vector<TrackingRow> rows;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    TrackingRow r;
+    std::string f;
+    std::getline(ss, r.joint, ',');
+    std::getline(ss, f, ',');
+    r.mean_deg = std::stod(f);
+    std::getline(ss, f, ',');
+    r.max_deg = std::stod(f);
+    std::getline(ss, f, ',');
+    r.samples = std::stoll(f);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::string tempPath(const std::string& name) { return ::testing::TempDir() + name + "_" + std::to_string(getpid()) + ".csv"; }
+
+TEST(CanBackend, SmallRobotWalksFlatToTheGoalOverDdsWithCanMotors) {
+  const std::string report = tempPath("can_tracking");
+  std::remove(report.c_str());
+  const ServerOptions o = canServerOptions("canwalk", {}, report);
+  auto server = std::make_unique<Server>(o);
+  server->start();
+  auto client = connect(o, "can_walker");
+  Seen seen;
+  const auto reply = client->request(commandRequest(command::kRun), 30.0);
+  ASSERT_TRUE(reply) << "no reply to run";
+  ASSERT_TRUE(reply->accepted) << reply->reason;
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.ended(); }, 300.0)) << seen.describe();
+  EXPECT_TRUE(seen.saw(walking_status::kCompleted)) << seen.describe();
+  EXPECT_FALSE(seen.saw(walking_status::kFell)) << seen.describe();
+  EXPECT_TRUE(seen.alarms.empty()) << seen.describe();
+  int completed = 0;
+  for (const auto& f : seen.footsteps) completed += f.status == footstep_status::kCompleted;
+  EXPECT_EQ(completed, 10);
+  const auto s = client->latestState(5.0);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->mode, robot_mode::kFallen);
+  const Eigen::Vector2d goal(0.45, 0.0);  // the middle of the plan's last footholds
+  std::printf("can backend over DDS: feet middle (%.4f, %.4f) m, %.1f mm from the goal; t = %.3f s\n", feetMiddle(*s).x(), feetMiddle(*s).y(),
+              1e3 * (feetMiddle(*s) - goal).norm(), s->t_s);
+  EXPECT_LT((feetMiddle(*s) - goal).norm(), 0.05) << feetMiddle(*s).transpose();
+  client.reset();
+  server.reset();  // closes the backend: the tracking report is written
+
+  const std::vector<TrackingRow> rows = readTracking(report);
+  ASSERT_EQ(rows.size(), 24u) << "tracking report " << report;
+  std::printf("Table 7-4 form, mean |encoder after SYNC - set-point| over %lld walking cycles [deg]:\n", rows[0].samples);
+  for (const TrackingRow& r : rows) std::printf("  %-18s mean %.3f  max %.3f\n", r.joint.c_str(), r.mean_deg, r.max_deg);
+  EXPECT_GT(rows[0].samples, 1000);
+  for (const TrackingRow& r : rows) {
+    EXPECT_TRUE(std::isfinite(r.mean_deg)) << r.joint;
+    EXPECT_LT(r.mean_deg, 2.0) << r.joint;  // 10x Table 7-4's worst would be a broken loop
+  }
+  std::remove(report.c_str());
+}
+
+// The left knee's node goes silent 2.35 s into the walk (its alarm comes in the double support
+// after the third step: 2.40-2.46 s) and speaks again 0.5 s later.
+TEST(CanBackend, SilencedNodeMidWalkRaisesAlarmSafeStopsAndRecoversWhenItReturns) {
+  const double t_silence = 2.35, t_back = 2.85, hb = 0.05;
+  char fault[96];
+  std::snprintf(fault, sizeof fault, "l_knee_pitch=silence@%.3f:%.3f", t_silence, t_back);
+  const ServerOptions o = canServerOptions("canfault", {fault}, "");
+  auto server = std::make_unique<Server>(o);
+  server->start();
+  auto client = connect(o, "can_fault_test");
+  Seen seen;
+  const auto reply = client->request(commandRequest(command::kRun), 30.0);
+  ASSERT_TRUE(reply && reply->accepted) << (reply ? reply->reason : "no reply");
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("safe stop") != nullptr; }, 300.0)) << seen.describe();
+  const AlarmMsg stop = *seen.alarm("safe stop");
+  std::printf("alarm [%s] at t = %.3f s: %s\n", stop.source.c_str(), stop.t_s, stop.message.c_str());
+  EXPECT_EQ(stop.source, "l_knee_pitch");
+  EXPECT_NE(stop.message.find("no heartbeat"), std::string::npos) << stop.message;
+  // "no heartbeat since t = A s (consumer time C s), alarm at t = B s" (the master's clock).
+  const auto since = stop.message.find("since t = "), at = stop.message.find("alarm at t = ");
+  ASSERT_NE(since, std::string::npos);
+  ASSERT_NE(at, std::string::npos);
+  const double t_last_hb = std::stod(stop.message.substr(since + 10)), t_alarm = std::stod(stop.message.substr(at + 13));
+  std::printf("alarm %.3f s after the last heartbeat (limit 3 periods = %.3f s)\n", t_alarm - t_last_hb, 3 * hb);
+  EXPECT_LE(t_alarm - t_last_hb, 3 * hb + 1e-9);
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.saw(walking_status::kFailed); }, 30.0)) << seen.describe();
+  EXPECT_FALSE(seen.saw(walking_status::kCompleted)) << "the walk was not stopped: " << seen.describe();
+  // Held: while stopped, new plans are refused.
+  const auto refused = client->request(commandRequest(command::kRun), 30.0);
+  ASSERT_TRUE(refused);
+  seen.poll(*client);
+  if (!seen.alarm("recovered")) {
+    EXPECT_FALSE(refused->accepted) << "a plan was accepted during the safe stop";
+    EXPECT_NE(refused->reason.find("safe stop"), std::string::npos) << refused->reason;
+  }
+
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("recovered") != nullptr; }, 300.0)) << seen.describe();
+  const AlarmMsg back = *seen.alarm("recovered");
+  std::printf("%s (alarm at t = %.3f s)\n", back.message.c_str(), back.t_s);
+  EXPECT_GT(back.t_s, stop.t_s);
+  auto s = client->latestState(5.0);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->mode, robot_mode::kFallen) << seen.describe();
+  EXPECT_FALSE(seen.saw(walking_status::kFell)) << seen.describe();
+
+  // Recovered: commands pass again - two steps in place from where the robot stands.
+  seen.walking.clear();
+  FootstepRequest steps = straightSteps(s->X_WSole[0].p.head<2>(), s->X_WSole[1].p.head<2>(), 2, 0.0);
+  const auto again = client->request(steps, 30.0);
+  ASSERT_TRUE(again);
+  ASSERT_TRUE(again->accepted) << again->reason;
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.ended(); }, 300.0)) << seen.describe();
+  EXPECT_TRUE(seen.saw(walking_status::kCompleted)) << seen.describe();
+  s = client->latestState(5.0);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->mode, robot_mode::kFallen);
+  client.reset();
+  server->stop();
+}
+
+// The same in single support (the third step's swing, 2.0-2.4 s): the drives hold the robot on one
+// foot. Whether it stays up is reported, not required (a rigid hold mid-swing is not a balance
+// controller); the alarm, the safe stop, the release and a server that keeps answering are.
+TEST(CanBackend, SilencedNodeInSingleSupportSafeStopsAndTheServerKeepsRunning) {
+  const ServerOptions o = canServerOptions("canfault_ssp", {"r_ankle_roll=silence@2.10:2.60"}, "");
+  auto server = std::make_unique<Server>(o);
+  server->start();
+  auto client = connect(o, "can_fault_ssp");
+  Seen seen;
+  const auto reply = client->request(commandRequest(command::kRun), 30.0);
+  ASSERT_TRUE(reply && reply->accepted) << (reply ? reply->reason : "no reply");
+  ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("recovered") != nullptr; }, 300.0)) << seen.describe();
+  const AlarmMsg* stop = seen.alarm("safe stop");
+  ASSERT_NE(stop, nullptr) << seen.describe();
+  EXPECT_EQ(stop->source, "r_ankle_roll");
+  const auto s = client->latestState(5.0);
+  ASSERT_TRUE(s);
+  std::printf("safe stop in single support at t = %.3f s: robot %s after the hold (%s)\n", stop->t_s, robot_mode::name(s->mode),
+              seen.saw(walking_status::kFell) ? "fell" : "did not fall");
+  const auto ping = client->request(commandRequest(command::kPing), 30.0);
+  EXPECT_TRUE(ping) << "the server stopped answering";
+  client.reset();
+  server->stop();
+}
+
+TEST(CanBackend, FaultSpecsAreParsedAndBadOnesNamed) {
+  const CanFaultSpec f = parseCanFault("l_knee_pitch=lost@1.5:2.0");
+  EXPECT_EQ(f.joint, "l_knee_pitch");
+  EXPECT_EQ(f.fault, can::NodeFault::LostNode);
+  EXPECT_DOUBLE_EQ(f.start_s, 1.5);
+  EXPECT_DOUBLE_EQ(f.end_s, 2.0);
+  EXPECT_LT(parseCanFault("r_hip_yaw=over-current@0.2").end_s, 0.0);
+  EXPECT_THROW(parseCanFault("r_hip_yaw=melted@1"), std::invalid_argument);
+  EXPECT_THROW(parseCanFault("r_hip_yaw=lost@x"), std::invalid_argument);
+  EXPECT_THROW(parseCanFault("r_hip_yaw=lost@2:1"), std::invalid_argument);
+  EXPECT_EQ(parseMotorBackend("can"), MotorBackendKind::can);
+  EXPECT_THROW(parseMotorBackend("ethercat"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace walk::server::test
