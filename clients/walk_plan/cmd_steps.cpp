@@ -2,7 +2,13 @@
 // at every sample (WalkPlanner, F-Jacobian (3-39)) -> the joint trajectory as CSV.
 //
 //   walk-plan steps --plan PLAN.yaml --out TRAJ.csv [--png PLOT.png] [--limbs l_hand,r_hand]
-//                   [--no-momentum] [--continuous-wln]
+//                   [--no-momentum] [--continuous-wln] [--gait flat|terrain|stairs]
+//                   [--zmp-filter] [--lock-fingers]
+//
+// --gait picks the gait preset (terrain_gait_options.hpp: heel lift and slope swing; stairs adds
+// the COG over the higher foot at a step down). --zmp-filter runs the multibody ZMP filter
+// (zmp_dynamics_filter.hpp) and prints each pass's true-ZMP margin; the CSV is its best pass.
+// --lock-fingers keeps the hands' finger joints out of the IK (IkOptions::locked_joints).
 //
 // The plan (docs/FOOTSTEP_PLAN.md) names its robot (meshes/<robot>/<robot>.urdf). It is checked
 // against the robot and its terrain before anything is solved; a bad plan exits non-zero with
@@ -30,6 +36,9 @@
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/gait/terrain_gait_options.hpp"
+#include "walk/gait/walk_plan_dynamics.hpp"
+#include "walk/gait/zmp_dynamics_filter.hpp"
 #include "walk/gait/walk_planner.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
@@ -45,7 +54,31 @@ struct StepsOptions {
   std::vector<std::string> limbs;
   bool no_momentum = false;
   bool continuous_wln = false;
+  std::string gait = "flat";
+  bool zmp_filter = false;
+  bool lock_fingers = false;
 };
+
+GaitOptions gaitPreset(const std::string& name, const std::string& robot) {
+  if (name == "flat") return GaitOptions{};
+  if (name == "terrain") return terrainGaitOptions(robot);
+  if (name == "stairs") return stairsGaitOptions(robot);
+  throw std::runtime_error("--gait " + name + ": expected flat, terrain or stairs");
+}
+
+// The q indices of the finger joints (thumb, index, middle, ring, little).
+std::vector<int> fingerJoints(const Model& model) {
+  std::vector<int> out;
+  for (int i = 0; i < model.nq(); ++i) {
+    const std::string& n = model.bodies[Model::bodyOfQ(i)].joint_name;
+    for (const char* f : {"_thumb_", "_index_", "_middle_", "_ring_", "_little_"})
+      if (n.find(f) != std::string::npos) {
+        out.push_back(i);
+        break;
+      }
+  }
+  return out;
+}
 
 // Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
@@ -120,17 +153,38 @@ void run(const StepsOptions& o) {
   options.limb_frames = o.limbs;
   options.angular_momentum_task = !o.no_momentum;
   options.ik.wln_direction_rule = !o.continuous_wln;
+  if (o.lock_fingers) options.ik.locked_joints = fingerJoints(model);
+  const GaitOptions gait_options = gaitPreset(o.gait, plan.robot);
   const WalkPlanner planner(model, options);  // checks the limb names before the gait is built
 
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpuSeconds();
+  const GaitGenerator generator(limits, gait_options);
   GaitTrajectory gait;
   try {
-    gait = GaitGenerator(limits).generate(plan);
+    gait = generator.generate(plan);
   } catch (const PlanError& e) {
     throw std::runtime_error(o.plan + ": rejected: " + e.what());
   }
-  const WalkPlan walk = planner.plan(gait);
+  WalkPlan walk;
+  std::vector<ZmpFilterPass> passes;
+  if (o.zmp_filter) {
+    ZmpDynamicsFilterResult r = ZmpDynamicsFilter(model, limits, generator, planner).run(std::move(gait));
+    gait = std::move(r.gait);
+    walk = std::move(r.plan);
+    passes = std::move(r.passes);
+    for (const ZmpFilterPass& p : passes) {
+      if (!p.ik_success) {
+        std::printf("ZMP filter pass %d: IK failed: %s\n", p.pass, p.ik_message.c_str());
+        continue;
+      }
+      std::printf("ZMP filter pass %d: true ZMP min margin %.2f mm (t = %.3f s), %d samples outside, max |e| %.2f mm%s\n",
+                  p.pass, p.min_margin_m * 1e3, p.worst_t_s, p.samples_outside, p.max_error_m * 1e3,
+                  p.pass == r.best_pass ? "  <- written" : "");
+    }
+  } else {
+    walk = planner.plan(gait);
+  }
   const double cpu_s = cpuSeconds() - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!walk.success) throw std::runtime_error(o.plan + ": IK failed at " + walk.message);
@@ -165,6 +219,9 @@ void setup(CLI::App& app) {
   sub->add_flag("--no-momentum", opts->no_momentum, "leave out the angular-momentum (z) task");
   sub->add_flag("--continuous-wln", opts->continuous_wln,
                 "WLN weights 1 + |dH/dq| without Chan & Dubey's direction switch (the adult robot needs it)");
+  sub->add_option("--gait", opts->gait, "gait preset: flat (default), terrain (heel lift, slope swing), stairs");
+  sub->add_flag("--zmp-filter", opts->zmp_filter, "multibody ZMP filter: LQSI again on the true-ZMP error (docs/IK.md)");
+  sub->add_flag("--lock-fingers", opts->lock_fingers, "keep the finger joints out of the IK");
   sub->callback([opts] { run(*opts); });
 }
 

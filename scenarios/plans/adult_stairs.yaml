@@ -1,7 +1,12 @@
 # Adult robot: three 15 cm stairs up (the third a 0.30 m landing), three down to the ground.
-# Step-to gait as small_stairs.yaml: the leading foot onto the next tread (heel 1 cm from its
-# edge), the trailing foot joins it at the tread's front (toe 1 cm from the next riser): 0.26 m
-# between the soles at each riser (the 0.24 m foot plus the margins).
+# Step-to gait as small_stairs.yaml: the leading foot onto the next tread, the trailing foot joins
+# it at the tread's front. Going up: leading heel 5 mm after the edge, trailing toe 3 cm before
+# the next riser (the swing toe clears that riser's edge: AdultStairs.GaitClearsTheStairEdges),
+# 0.275 m between the soles. Going down: trailing toe 5 mm before the edge, leading heel 3 cm
+# after it (the descending heel clears the edge), 0.27 m between the soles.
+# Each leading step down takes 1.7 s (DSP 0.7 s after it), each trailing step down 1.3 s (DSP
+# 0.5 s): room for the trailing heel lift and the COG's rise over the DSP (docs/FOOTSTEP_PLAN.md,
+# "Adult stairs: geometry"). COG 0.72 m nominal; the reach cap lowers it where a leg needs it.
 robot: adult
 defaults:
   step_time_s: 1.1
@@ -11,24 +16,24 @@ defaults:
   final_dsp_s: 1.2
 cog_height:
   mode: terrain
-  height_m: 0.70         # above the ground under the stance sole (straight legs: 0.765 m)
+  height_m: 0.72         # above the ground under the stance sole (straight legs: 0.765 m)
   smoothing_s: 0.6
 initial:
-  left:  {x: 0.24, y: 0.09, z: 0.0, yaw: 0.0}
-  right: {x: 0.24, y: -0.09, z: 0.0, yaw: 0.0}
+  left:  {x: 0.22, y: 0.09, z: 0.0, yaw: 0.0}
+  right: {x: 0.22, y: -0.09, z: 0.0, yaw: 0.0}
 steps:
-  - {side: right, x: 0.5000, y: -0.0900, z: 0.1500, yaw: 0.0000}
-  - {side: left,  x: 0.5400, y: 0.0900,  z: 0.1500, yaw: 0.0000}
-  - {side: right, x: 0.8000, y: -0.0900, z: 0.3000, yaw: 0.0000}
-  - {side: left,  x: 0.8400, y: 0.0900,  z: 0.3000, yaw: 0.0000}
-  - {side: right, x: 1.1000, y: -0.0900, z: 0.4500, yaw: 0.0000}
-  - {side: left,  x: 1.1400, y: 0.0900,  z: 0.4500, yaw: 0.0000}
-  - {side: right, x: 1.4000, y: -0.0900, z: 0.3000, yaw: 0.0000}
-  - {side: left,  x: 1.4400, y: 0.0900,  z: 0.3000, yaw: 0.0000}
-  - {side: right, x: 1.7000, y: -0.0900, z: 0.1500, yaw: 0.0000}
-  - {side: left,  x: 1.7400, y: 0.0900,  z: 0.1500, yaw: 0.0000}
-  - {side: right, x: 2.0000, y: -0.0900, z: 0.0000, yaw: 0.0000}
-  - {side: left,  x: 2.0000, y: 0.0900,  z: 0.0000, yaw: 0.0000}
+  - {side: right, x: 0.4950, y: -0.0900, z: 0.1500, yaw: 0.0000}
+  - {side: left,  x: 0.5200, y: 0.0900, z: 0.1500, yaw: 0.0000}
+  - {side: right, x: 0.7950, y: -0.0900, z: 0.3000, yaw: 0.0000}
+  - {side: left,  x: 0.8200, y: 0.0900, z: 0.3000, yaw: 0.0000}
+  - {side: right, x: 1.0950, y: -0.0900, z: 0.4500, yaw: 0.0000}
+  - {side: left,  x: 1.1450, y: 0.0900, z: 0.4500, yaw: 0.0000}
+  - {side: right, x: 1.4200, y: -0.0900, z: 0.3000, yaw: 0.0000, step_time_s: 1.7, dsp_time_s: 0.7}
+  - {side: left,  x: 1.4450, y: 0.0900, z: 0.3000, yaw: 0.0000, step_time_s: 1.3, dsp_time_s: 0.5}
+  - {side: right, x: 1.7200, y: -0.0900, z: 0.1500, yaw: 0.0000, step_time_s: 1.7, dsp_time_s: 0.7}
+  - {side: left,  x: 1.7450, y: 0.0900, z: 0.1500, yaw: 0.0000, step_time_s: 1.3, dsp_time_s: 0.5}
+  - {side: right, x: 2.0200, y: -0.0900, z: 0.0000, yaw: 0.0000, step_time_s: 1.7, dsp_time_s: 0.7}
+  - {side: left,  x: 2.0200, y: 0.0900, z: 0.0000, yaw: 0.0000, step_time_s: 1.3, dsp_time_s: 0.5}
 terrain:   # treads 0.30 m: up1 [0.4, 0.7], up2 [0.7, 1.0], top [1.0, 1.3], down2, down1
   - {id: up1, type: box, center: [0.5500, 0.0, 0.0750], size: [0.3000, 0.7200, 0.1500]}
   - {id: up2, type: box, center: [0.8500, 0.0, 0.1500], size: [0.3000, 0.7200, 0.3000]}

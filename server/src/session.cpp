@@ -28,6 +28,7 @@ control::ControllerOptions controllerOptions(const scenario::Scenario& s, double
   o.control_period_s = period;
   o.zmp_feedback = s.controller.zmp_feedback;
   o.stabiliser = s.controller.stabiliser;
+  o.angular_momentum_task = s.controller.angular_momentum_task;
   o.pattern = s.controller.pattern == scenario::Pattern::lqsi ? control::PatternGenerator::Lqsi
                                                                : control::PatternGenerator::Preview;
   return o;
@@ -126,7 +127,7 @@ void Session::build(const scenario::Scenario& s) {
   limits_ = gait::gaitLimitsFromModel(*planner_model_);
   // The terrain preset: it changes nothing on flat ground, and lets the robot step onto blocks and
   // stairs (heel lift, COG over the higher foot at a step down).
-  gait::GaitOptions go = gait::stairsGaitOptions(options_.model);
+  gait::GaitOptions go = gait::closedLoopGaitOptions(options_.model);
   go.lqsi.dt_s = options_.control_period_s;
   generator_ = std::make_unique<gait::GaitGenerator>(limits_, go);
   route_planner_ = std::make_unique<scenario::RoutePlanner>(limits_);

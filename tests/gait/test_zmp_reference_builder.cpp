@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gait_test_helpers.hpp"
+#include "walk/gait/heel_lift.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/gait/zmp_reference_builder.hpp"
 
@@ -110,4 +111,49 @@ TEST(ZmpReferenceBuilder, KeepsTheZmpBackBeforeAFarTrailingLiftOff) {
     }
   }
   EXPECT_GE(rear, 4);
+}
+
+// ZmpShiftOptions' toe-line crossing: in the DSP before a far-trailing swing the reference is
+// toe_cross_margin_m ahead of the trailing toe line (at the trailing sole's height) at
+// toe_cross_fraction of the DSP and stays ahead after it, so HeelLiftOptions::after_zmp_passes_toe
+// starts the lift there; the SSPs and the other DSPs are unchanged, and the end of every DSP too.
+TEST(ZmpReferenceBuilder, CrossesTheTrailingToeLineEarlyBeforeAHeelLift) {
+  const GaitLimits& L = smallLimits();
+  const FootstepPlan plan = loadFootstepPlan(scenarioPath("small_stairs.yaml"));
+  const SupportSchedule schedule(plan);
+  const Footholds f = resolveFootholds(plan, initialFeet(plan, L));
+  ZmpShiftOptions shift;
+  shift.toe_cross_fraction = 0.3;
+  shift.toe_cross_margin_m = 0.005;
+  const lqsi::ZmpReference plain = buildZmpReference(schedule, f, L);
+  const lqsi::ZmpReference crossing = buildZmpReference(schedule, f, L, shift);
+  const int last_step = static_cast<int>(f.size()) - 2;
+  const double toe_x = L.foot_max_S.x() + shift.toe_cross_margin_m;
+  int crossed = 0;
+  for (const SupportInterval& iv : schedule.intervals()) {
+    EXPECT_LT((crossing.position(iv.t1_s) - plain.position(iv.t1_s)).norm(), 1e-9);
+    if (iv.phase == SupportPhase::ssp || iv.step < 0 || iv.step >= last_step) {
+      for (double u = 0.0; u <= 1.0; u += 0.25) {
+        const double t = iv.t0_s + u * iv.duration();
+        EXPECT_LT((crossing.position(t) - plain.position(t)).norm(), 1e-9) << t;
+      }
+      continue;
+    }
+    const auto& feet = f[static_cast<std::size_t>(iv.step + 1)];
+    const Pose& S = feet[static_cast<std::size_t>(index(iv.stance))];
+    const Pose& A = feet[static_cast<std::size_t>(index(otherSide(iv.stance)))];
+    if (-(S.inverse() * A.p).x() <= shift.toe_cross_min_behind_fraction * L.footLength()) continue;
+    ++crossed;
+    const Eigen::Vector3d p_A = A.inverse() * crossing.position(iv.t0_s + shift.toe_cross_fraction * iv.duration());
+    EXPECT_NEAR(p_A.x(), toe_x, 1e-9);
+    EXPECT_NEAR(p_A.z(), 0.0, 1e-9);  // on the trailing sole's plane
+    for (double u = 0.0; u <= 1.0; u += 0.02) {  // behind the line before the crossing, ahead after it
+      const double x = (A.inverse() * crossing.position(iv.t0_s + u * iv.duration())).x();
+      if (u < shift.toe_cross_fraction) EXPECT_LE(x, toe_x + 1e-9) << u;
+      if (u > shift.toe_cross_fraction) EXPECT_GT(x, toe_x) << u;
+    }
+    EXPECT_LE(zmpPassesToeLine(crossing, iv, A, toe_x - 1e-9), shift.toe_cross_fraction + 0.01);  // its 1 ms grid
+    EXPECT_GT(zmpPassesToeLine(plain, iv, A, toe_x - 1e-6), shift.toe_cross_fraction + 0.1);
+  }
+  EXPECT_GE(crossed, 4);
 }

@@ -164,10 +164,10 @@ INSTANTIATE_TEST_SUITE_P(Walks, EveryWalk,
                                            WalkCase{"small_stairs", "small", "small_stairs.yaml", WalkCase::Setup::stairs}),
                          [](const auto& info) { return info.param.name; });
 
-// Not yet passing (docs/IK.md, "Multibody ZMP filter"): the adult's 3 stairs of 15 cm. With the
-// stairs options every sample is solved at pass 0, but the trailing ankle pitch reaches -1.0 rad
-// and the waist pitch +1.0 rad, and the joints near those limits (waist, shoulders) jump by
-// thousands of rad/s^2, which throws the true ZMP metres out; no COG correction cancels that.
+// Not yet passing (docs/IK.md, "Multibody ZMP filter"): the adult's 3 stairs of 15 cm. Its plan
+// is solved off every joint limit with the options of tests/walk/test_adult_stairs.cpp
+// (AdultStairs.EverySampleSolvedOffTheLimits), but the true ZMP stays 0.12-0.15 m outside where the
+// trailing heel lifts in the step-down DSPs while the reference ZMP is still on that foot.
 INSTANTIATE_TEST_SUITE_P(DISABLED_OpenWalks, EveryWalk,
                          ::testing::Values(WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", WalkCase::Setup::stairs}),
                          [](const auto& info) { return info.param.name; });

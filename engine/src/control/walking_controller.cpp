@@ -131,6 +131,28 @@ struct WalkingController::Impl {
   double max_zmp_offset_m = 0.0;                     // cap of the ZMP error fed back
   std::array<int, 2> ankle_pitch_q{}, ankle_roll_q{};
   KinematicsData kin_scratch;
+  // Landing drift correction (ControllerOptions::landing_drift_correction): leg odometry of each
+  // sole's horizontal offset from its planned foothold.
+  bool drift_correction = false;
+  std::array<Eigen::Vector2d, 2> drift_xy{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  std::vector<double> swing_progress;  // 0 at lift-off .. 1 at touch-down (SSP samples), 1 else
+  std::vector<char> odometry_sample;   // 1: the DSP sample where the odometry reads the feet
+  // Leg odometry in a DSP: the sole `moved` (the one that landed) relative to the toe of the sole
+  // `fixed` (the point it rolls about when its heel lifts), measured (encoders + IMU, estimator
+  // kinematics of this cycle) against the plan's; fixed's offset plus that error is moved's.
+  void updateDrift(const Model& model, Side fixed, Side moved, const gait::GaitSample& s) {
+    const KinematicsData& k = estimator.kinematics();
+    const Eigen::Vector3d toe_F(limits.foot_max_S.x(), 0.0, 0.0);
+    const Pose& X_WFixed = k.X_WF[model.legs[index(fixed)].sole_frame];
+    const Eigen::Vector2d rel_measured =
+        (k.X_WF[model.legs[index(moved)].sole_frame].p - (X_WFixed.p + X_WFixed.R * toe_F)).head<2>();
+    const Pose& X_WFixedPlanned = s.sole(fixed);
+    const Eigen::Vector2d rel_planned = (s.sole(moved).p - (X_WFixedPlanned.p + X_WFixedPlanned.R * toe_F)).head<2>();
+    drift_xy[index(moved)] = drift_xy[index(fixed)] + (rel_measured - rel_planned);
+    // Millimetres of slip, not a missed step: capped at 10 % of the foot length.
+    const double cap = 0.1 * limits.footLength(), norm = drift_xy[index(moved)].norm();
+    if (norm > cap) drift_xy[index(moved)] *= cap / norm;
+  }
 };
 
 WalkingController::WalkingController(const Model& model, ControllerOptions options)
@@ -240,6 +262,27 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
     m.cz[k] = s.p_WCog.z();
     m.pz[k] = s.p_WZmpRef.z();
   }
+  // Swing progress of every SSP sample, and the odometry sample of every DSP between two steps.
+  m.drift_correction = options_.landing_drift_correction < 0 ? model_.name == "small" && options_.stabiliser
+                                                           : options_.landing_drift_correction > 0;
+  m.swing_progress.assign(static_cast<std::size_t>(n), 1.0);
+  m.odometry_sample.assign(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n;) {
+    const gait::GaitSample& sk = m.gait.samples[static_cast<std::size_t>(k)];
+    int last = k;
+    while (last + 1 < n && m.gait.samples[static_cast<std::size_t>(last + 1)].phase == sk.phase &&
+           m.gait.samples[static_cast<std::size_t>(last + 1)].step == sk.step)
+      ++last;
+    if (sk.phase == gait::SupportPhase::dsp && k > 0 && last + 1 < n) {
+      const int j = k + static_cast<int>(std::lround(std::clamp(options_.odometry_dsp_fraction, 0.0, 1.0) * (last - k)));
+      m.odometry_sample[static_cast<std::size_t>(j)] = 1;
+    }
+    if (sk.phase == gait::SupportPhase::ssp)
+      for (int j = k; j <= last; ++j)
+        m.swing_progress[static_cast<std::size_t>(j)] = last > k ? static_cast<double>(j - k) / (last - k) : 1.0;
+    k = last + 1;
+  }
+  m.drift_xy = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   m.correction_gain = options_.multibody_zmp_correction_gain;
   m.corrected = -1;
   m.planned->begin(m.gait, q0, m.limb_offset_P);
@@ -309,6 +352,14 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   const Eigen::Vector3d& v_est = m.estimator.v_WCog();
   const bool zmp_valid = sensors.zmp.valid;
   const Eigen::Vector3d p_meas = sensors.zmp.p_W;
+  if (m.drift_correction) {
+    // A swing sole aimed at its foothold lands on it (offset 0); in the DSP after it the odometry
+    // reads how far it really is from it, relative to the standing foot.
+    if (s.phase == gait::SupportPhase::ssp && s1.phase == gait::SupportPhase::dsp)
+      m.drift_xy[index(otherSide(s.stance))].setZero();
+    else if (m.odometry_sample[static_cast<std::size_t>(k_)])
+      m.updateDrift(model_, otherSide(s.stance), s.stance, s);
+  }
 
   // 2. Pattern: correct the state at k, re-plan, take the state at k + 1.
   Eigen::Vector2d c_model_k, v_model_k;
@@ -386,6 +437,13 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   const Eigen::Matrix3d R_WP = yawRotation(s1.yaw_WPelvis_rad);
   const Side stance = s1.stance, swing = otherSide(stance);
   Pose X_WS = s1.sole(stance), X_WSw = s1.sole(swing);
+  if (m.drift_correction) {
+    // The IK's frame puts the stance sole on its foothold; the robot's is off by drift(stance).
+    // The swing sole starts where it stands (drift(swing) - drift(stance) in that frame) and is
+    // aimed at its foothold in the world (- drift(stance)), blended over the swing.
+    const double r = s1.phase == gait::SupportPhase::ssp ? m.swing_progress[static_cast<std::size_t>(k_ + 1)] : 0.0;
+    X_WSw.p.head<2>() += (1.0 - r) * m.drift_xy[index(swing)] - m.drift_xy[index(stance)];
+  }
   if (options_.stabiliser) {
     X_WS.p.z() += m.stabiliser->footHeightCorrection(stance);
     X_WSw.p.z() += m.stabiliser->footHeightCorrection(swing);

@@ -20,4 +20,9 @@ GaitOptions stairsGaitOptions(const std::string& robot_name) {
   return o;
 }
 
+GaitOptions closedLoopGaitOptions(const std::string& robot_name) {
+  if (robot_name == "adult") return GaitOptions{};
+  return stairsGaitOptions(robot_name);
+}
+
 }  // namespace walk::gait

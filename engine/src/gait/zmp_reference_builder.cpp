@@ -8,6 +8,30 @@ Eigen::Vector3d soleCenter(const GaitLimits& limits, Side side, const Pose& X_WS
   return X_WSole * Eigen::Vector3d(c.x(), c.y(), 0.0);
 }
 
+namespace {
+
+// ZmpShiftOptions' toe-line crossing: whether the DSP moving the reference from p_from to p_to
+// (the trailing foot X_trail lifting next, X_stance the next stance foot) gets one, and where on
+// the straight path p_from -> p_to the point toe_cross_margin_m ahead of X_trail's toe line is.
+bool toeCrossPoint(const ZmpShiftOptions& o, const GaitLimits& limits, const Pose& X_trail, const Pose& X_stance,
+                   const Eigen::Vector3d& p_from, const Eigen::Vector3d& p_to, Eigen::Vector3d* p_cross) {
+  if (!(o.toe_cross_fraction > 0.0 && o.toe_cross_fraction < 1.0)) return false;
+  const Eigen::Vector3d p_SA = X_stance.inverse() * X_trail.p;
+  if (-p_SA.x() <= o.toe_cross_min_behind_fraction * limits.footLength()) return false;
+  if (o.toe_cross_min_drop_m > 0.0 && p_SA.z() < o.toe_cross_min_drop_m) return false;
+  const Pose X_inv = X_trail.inverse();
+  const double x0 = (X_inv * p_from).x(), x1 = (X_inv * p_to).x();
+  const double x_cross = limits.foot_max_S.x() + o.toe_cross_margin_m;
+  if (!(x0 < x_cross && x1 > x_cross)) return false;  // the path does not cross the line forward
+  *p_cross = p_from + (x_cross - x0) / (x1 - x0) * (p_to - p_from);
+  // Its height: the trailing sole's plane there (the toe line that then supports), not the
+  // straight path's, which drops p_z early on a step down while c_z is still high.
+  p_cross->z() = (X_trail * Eigen::Vector3d(x_cross, (X_inv * *p_cross).y(), 0.0)).z();
+  return true;
+}
+
+}  // namespace
+
 lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Footholds& footholds,
                                      const GaitLimits& limits) {
   return buildZmpReference(schedule, footholds, limits, ZmpShiftOptions{});
@@ -54,7 +78,16 @@ lqsi::ZmpReference buildZmpReference(const SupportSchedule& schedule, const Foot
       if (s.step == last_step) {
         ref.moveTo(middle(feet), s.duration());
       } else {
-        ref.moveTo(target(feet, s.stance, &sweep), s.duration());
+        const Eigen::Vector3d p_to = target(feet, s.stance, &sweep);
+        const Pose& X_trail = feet[static_cast<std::size_t>(index(otherSide(s.stance)))];
+        const Pose& X_stance = feet[static_cast<std::size_t>(index(s.stance))];
+        Eigen::Vector3d p_cross;
+        if (toeCrossPoint(shift, limits, X_trail, X_stance, ref.endPoint(), p_to, &p_cross)) {
+          const double d = shift.toe_cross_fraction * s.duration();
+          ref.moveTo(p_cross, d).moveTo(p_to, s.duration() - d);
+        } else {
+          ref.moveTo(p_to, s.duration());
+        }
       }
     }
   }

@@ -93,7 +93,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
 
   // Gait.
   // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
-  gait::GaitOptions gait_options = gait::stairsGaitOptions(scenario_.robot);
+  gait::GaitOptions gait_options = gait::closedLoopGaitOptions(scenario_.robot);
   gait_options.lqsi.dt_s = scenario_.sim.control_period_s;
   try {
     gait_ = gait::GaitGenerator(limits, gait_options).generate(plan_);
@@ -112,6 +112,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   copts.control_period_s = scenario_.sim.control_period_s;
   copts.zmp_feedback = scenario_.controller.zmp_feedback;
   copts.stabiliser = scenario_.controller.stabiliser;
+  copts.angular_momentum_task = scenario_.controller.angular_momentum_task;
   copts.pattern = toPattern(options_.pattern.value_or(scenario_.controller.pattern));
   Eigen::VectorXd q0;
   try {

@@ -173,10 +173,11 @@ HeightSweep parseHeightSweep(const YAML::Node& n, const std::string& where) {
 }
 
 ControllerSettings parseController(const YAML::Node& n, const std::string& where) {
-  yf::rejectUnknownKeys<ScenarioError>(n, {"zmp_feedback", "stabiliser", "pattern"}, where);
+  yf::rejectUnknownKeys<ScenarioError>(n, {"zmp_feedback", "stabiliser", "pattern", "angular_momentum_task"}, where);
   ControllerSettings c;
   c.zmp_feedback = optionalBool(n, "zmp_feedback", c.zmp_feedback, where);
   c.stabiliser = optionalBool(n, "stabiliser", c.stabiliser, where);
+  c.angular_momentum_task = optionalBool(n, "angular_momentum_task", c.angular_momentum_task, where);
   if (has(n, "pattern")) {
     const std::string p = yf::requireString<ScenarioError>(n, "pattern", where);
     if (p == "lqsi") {

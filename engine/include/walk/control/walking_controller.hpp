@@ -105,6 +105,16 @@ struct ControllerOptions {
   // solves at most per cycle (start() solves the first 3).
   double planned_motion_window_s = 1.0;
   int planned_motion_samples_per_cycle = 8;
+  // Landing drift correction: leg odometry (encoders + IMU) of each sole's horizontal offset from
+  // its planned foothold, read in every DSP (at odometry_dsp_fraction of it, when the landed foot
+  // has settled; the standing foot measured at its toe); the next swing is aimed at its foothold
+  // in the world rather than relative to the stance sole, so the millimetres a landed foot ends
+  // off its foothold do not add up over the steps (small_stairs: 6.5 mm after six steps up, then
+  // the heel caught the top tread's edge at the first step down); capped at 10 % of the foot length.
+  // -1: by robot (small: on, with the stabiliser; the open-loop pattern comparisons of the height
+  // sweep run without any feedback), 0: off, 1: on.
+  int landing_drift_correction = -1;
+  double odometry_dsp_fraction = 0.6;
   int max_ik_failure_cycles = 40;    // consecutive cycles with a task > 10 mm off that stop the walk
   double saturation_error_rad = 0.1; // kp = effort_max / this (sim::servoGains)
   double damping_time_s = 0.05;      // kd = kp * this

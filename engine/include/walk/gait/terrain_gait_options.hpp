@@ -18,4 +18,9 @@ GaitOptions terrainGaitOptions(const std::string& robot_name);
 // HIGHER foot at a step down, descending within the leading step's SSP, capped at 0.96 x leg length.
 GaitOptions stairsGaitOptions(const std::string& robot_name);
 
+// What the closed loop (ScenarioRun, the server's session) walks with: stairsGaitOptions for the
+// small robot; the defaults for the adult, whose heel lift (from half a foot length behind)
+// triggers on its flat 0.2 m steps and raises the measured-ZMP error of adult_flat_10 in Bullet.
+GaitOptions closedLoopGaitOptions(const std::string& robot_name);
+
 }  // namespace walk::gait

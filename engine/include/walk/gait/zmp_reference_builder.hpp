@@ -25,6 +25,19 @@ struct ZmpShiftOptions {
   double rear_fraction = 0.0;
   double min_behind_fraction = 0.9;
   double sweep_fraction = 0.6;
+  // Toe-line crossing before a trailing heel lift (off while toe_cross_fraction = 0): in the DSP
+  // before a swing whose foot lifts off more than toe_cross_min_behind_fraction x foot length
+  // behind the stance foot (the heel-lift rule, HeelLiftOptions::min_behind_fraction) and, with
+  // toe_cross_min_drop_m > 0, at least that much above it (steps down only), the reference first
+  // moves along its path to the point toe_cross_margin_m ahead of the trailing foot's toe line
+  // (at the height of the trailing sole's plane)
+  // (a heel-lifted foot supports on that line only) over the first toe_cross_fraction of the DSP,
+  // then on to its target over the rest. With HeelLiftOptions::after_zmp_passes_toe the heel lift
+  // then starts there (heel_lift.hpp) and takes the rest of the DSP.
+  double toe_cross_fraction = 0.0;
+  double toe_cross_margin_m = 0.02;
+  double toe_cross_min_behind_fraction = 0.9;
+  double toe_cross_min_drop_m = 0.0;
 };
 
 // Centre of the foot rectangle of a sole pose, in world (on the sole plane).

@@ -65,6 +65,9 @@ struct ControllerSettings {
   bool zmp_feedback = true;
   bool stabiliser = true;
   Pattern pattern = Pattern::lqsi;  // preview: the constant-height cart-table servo (section 4.3)
+  // The L_z row of (3-39) in the controller's IK; off for the stairs, where it lets the swing heel
+  // lag its target by about 1.3 cm at the tread edge (docs/CONTROL.md, "Landing drift correction").
+  bool angular_momentum_task = true;
 };
 
 struct SimSettings {

@@ -1,0 +1,387 @@
+// Adult robot, 3 stairs of 15 cm up and down (scenarios/plans/adult_stairs.yaml): the planar leg
+// geometry that chooses the gait (docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry") and a scratch
+// driver for plan / option variants (gait -> IK -> multibody ZMP filter).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "walk/gait/heel_lift.hpp"
+#include "walk/gait/leg_reach.hpp"
+#include "walk/ik/whole_body_ik.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk_test_helpers.hpp"
+
+namespace walk::gait {
+namespace {
+
+using test::robot;
+
+int qIndex(const Model& m, const std::string& joint) {
+  for (int i = 0; i < m.nq(); ++i)
+    if (m.bodies[Model::bodyOfQ(i)].joint_name == joint) return i;
+  return -1;
+}
+
+// The adult's leg (meshes/adult/adult.urdf): thigh = shank = 0.32 m, ankle pitch axis 0.08 m
+// above the sole, foot x -0.09..+0.15 m about the sole frame, knee [0, 2.3], ankle pitch [-1, 1],
+// hip pitch [-1.6, 0.6] rad.
+constexpr double kSegment = 0.32, kAnkleHeight = 0.08;
+
+// Planar leg posture (sagittal plane of the leg, pelvis upright) that puts the hip-pitch axis at
+// p_WHip with the sole at X_WSole.
+struct PlanarLeg {
+  double knee_rad, ankle_pitch_rad, hip_pitch_rad, hip_to_sole_m;
+  bool reachable;
+};
+PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) {
+  const Eigen::Vector3d p_WAnkle = X_WSole.p + X_WSole.R.col(2) * kAnkleHeight;
+  const Eigen::Vector3d d_W = p_WHip - p_WAnkle;
+  const Eigen::Vector3d d_S = X_WSole.R.transpose() * d_W;
+  const double r = d_W.norm();
+  PlanarLeg out{};
+  out.hip_to_sole_m = (p_WHip - X_WSole.p).norm();
+  out.reachable = r < 2 * kSegment;
+  const double b = std::acos(std::min(1.0, r / (2 * kSegment)));
+  const double yaw = std::atan2(X_WSole.R(1, 0), X_WSole.R(0, 0));
+  const double fwd_W = std::cos(yaw) * d_W.x() + std::sin(yaw) * d_W.y();
+  out.knee_rad = 2 * b;
+  out.ankle_pitch_rad = -(std::atan2(d_S.x(), d_S.z()) + b);
+  out.hip_pitch_rad = std::atan2(fwd_W, d_W.z()) - b;
+  return out;
+}
+
+// Smallest distance to a limit of a planar leg (rad), or -1 when out of reach / beyond reach_m
+// hip-to-sole.
+double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
+  const PlanarLeg p = planarLeg(p_WHip, X_WSole);
+  if (!p.reachable || p.hip_to_sole_m > reach_m) return -1.0;
+  return std::min({p.knee_rad, 2.3 - p.knee_rad, p.ankle_pitch_rad + 1.0, 1.0 - p.ankle_pitch_rad,
+                   p.hip_pitch_rad + 1.6, 0.6 - p.hip_pitch_rad});
+}
+
+Pose flatSole(double x, double z) { return Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(x, 0.0, z)}; }
+
+// The options this walk is solved with (docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry"):
+// test::stairsGaitOptions with the trailing heel lifted over the whole DSP (dsp_fraction 1.0:
+// a step-down DSP with both feet flat leaves the upper ankle ~0.03 rad from its limit) and the
+// swing rising over 45% of the SSP instead of 35% (a foot raised 0.19 m flat under the hip needs
+// ~-1.0 rad of ankle; rising slower, it is further forward when high).
+GaitOptions adultStairsGaitOptions() {
+  GaitOptions o = test::stairsGaitOptions("adult");
+  o.heel_lift.dsp_fraction = 1.0;
+  o.swing.rise_fraction = 0.45;
+  return o;
+}
+
+// test::stairsPlannerOptions with a posture objective on the waist pitch only (gain 0.1, weight
+// 1 on waist_pitch, 0 elsewhere; reference: the middle of its range): without it the waist
+// drifts to -0.29 rad (0.01 from its limit) on the way down and stays there.
+WalkPlannerOptions adultStairsPlannerOptions(const Model& model) {
+  WalkPlannerOptions o = test::stairsPlannerOptions("adult");
+  o.ik.posture_gain = 0.1;
+  o.ik.posture_weights = Eigen::VectorXd::Zero(model.nq());
+  o.ik.posture_weights(qIndex(model, "waist_pitch")) = 1.0;
+  return o;
+}
+
+// Smallest joint-limit margin of the plan over every joint and sample, the joint and sample, and
+// how many samples have some joint within near_rad of a limit.
+struct LimitStats {
+  double margin_rad = 1e9;
+  int joint = -1;
+  std::size_t sample = 0;
+  int samples_near = 0;
+};
+LimitStats limitStats(const Model& model, const WalkPlan& plan, double near_rad) {
+  LimitStats s;
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    double mk = 1e9;
+    for (int i = 0; i < model.nq(); ++i) {
+      const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
+      const double m = std::min(plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - plan.q[k](i));
+      mk = std::min(mk, m);
+      if (m < s.margin_rad) s.margin_rad = m, s.joint = i, s.sample = k;
+    }
+    if (mk < near_rad) ++s.samples_near;
+  }
+  return s;
+}
+
+// Per-sample dump: hip relative to each sole (world x, z), leg pitch joints, waist pitch, heel
+// lifts, the nearest joint to a limit and its margin.
+void dump(const Model& model, const test::Walk& w, const char* path) {
+  FILE* f = std::fopen(path, "w");
+  if (!f) return;
+  KinematicsData kin(model);
+  std::fprintf(f, "t,phase,stance,step,cz,lhx,lhz,rhx,rhz,lhp,lkn,lap,rhp,rkn,rap,waist,lheel,rheel,margin,joint\n");
+  const int wp = qIndex(model, "waist_pitch");
+  for (std::size_t k = 0; k < w.plan.size(); ++k) {
+    const GaitSample& s = w.gait.samples[k];
+    forwardKinematicsFixedFoot(model, w.plan.q[k], s.stance, s.sole(s.stance), kin);
+    std::fprintf(f, "%.3f,%d,%d,%d,%.4f", s.t_s, s.phase == SupportPhase::ssp ? 1 : 0, s.stance == Side::Left ? 0 : 1,
+                 s.step, s.p_WCog.z());
+    for (Side side : {Side::Left, Side::Right}) {
+      const Leg& leg = model.legs[index(side)];
+      const Eigen::Vector3d d = kin.X_WB[leg.body[static_cast<int>(LegJoint::HipPitch)]].p - s.sole(side).p;
+      std::fprintf(f, ",%.4f,%.4f", d.x(), d.z());
+    }
+    for (Side side : {Side::Left, Side::Right}) {
+      const Leg& leg = model.legs[index(side)];
+      for (LegJoint j : {LegJoint::HipPitch, LegJoint::KneePitch, LegJoint::AnklePitch})
+        std::fprintf(f, ",%.3f", w.plan.q[k](leg.body[static_cast<int>(j)] - 1));
+    }
+    double mk = 1e9;
+    int jk = 0;
+    for (int i = 0; i < model.nq(); ++i) {
+      const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
+      const double m = std::min(w.plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - w.plan.q[k](i));
+      if (m < mk) mk = m, jk = i;
+    }
+    std::fprintf(f, ",%.3f,%.3f,%.3f,%.4f,%s\n", w.plan.q[k](wp), s.heel_lift_rad[0], s.heel_lift_rad[1], mk,
+                 model.bodies[Model::bodyOfQ(jk)].joint_name.c_str());
+  }
+  std::fclose(f);
+}
+
+// Scratch driver (prints, asserts nothing): the gait -> IK -> multibody ZMP filter pipeline on a
+// plan copy with options from the environment; `--gtest_also_run_disabled_tests
+// --gtest_filter='AdultStairs.DISABLED_ScratchDriver'`.
+//   AS_STAIRS_ONLY=1 (start from test::stairs{Gait,Planner}Options instead of adultStairs*)
+//   ADULT_STAIRS_PLAN=path  ADULT_STAIRS_CSV=ik.csv  AS_NOFILTER=1 (pass 0 only)
+//   AS_HL=min_behind,lift_off,peak,dsp_fraction,peak_fraction,end_fraction
+//   AS_HLZ=min_dsp_lift_s (HeelLiftOptions::after_zmp_passes_toe on)
+//   AS_ACCEL=1 (joint accelerations at the worst true-ZMP samples)
+//   AS_POSTURE=gain,waist_pitch_weight,other_weight (IkOptions::posture_gain / posture_weights)
+//   AS_ZL=toe_cross_fraction,margin_m,min_behind_fraction,min_drop_m (ZmpShiftOptions toe-line crossing)
+//   AS_HLM=toe_line_margin_m (HeelLiftOptions, with AS_HLZ)
+//   AS_COG=step_down_over_higher_foot,reach_cap_fraction,landing_descent_in_ssp  AS_RISE=rise_fraction
+TEST(AdultStairs, DISABLED_ScratchDriver) {
+  const Model& model = robot("adult");
+  const char* plan_env = std::getenv("ADULT_STAIRS_PLAN");
+  const FootstepPlan fp = loadFootstepPlan(plan_env ? plan_env : test::planPath("adult_stairs.yaml"));
+  GaitOptions go = std::getenv("AS_STAIRS_ONLY") ? test::stairsGaitOptions("adult") : adultStairsGaitOptions();
+  if (const char* hl = std::getenv("AS_HL")) {
+    std::sscanf(hl, "%lf,%lf,%lf,%lf,%lf,%lf", &go.heel_lift.min_behind_fraction, &go.heel_lift.lift_off_pitch_rad,
+                &go.heel_lift.peak_pitch_rad, &go.heel_lift.dsp_fraction, &go.heel_lift.peak_fraction,
+                &go.heel_lift.end_fraction);
+  }
+  if (const char* c = std::getenv("AS_COG")) {
+    int hi = 0, ld = 0;
+    std::sscanf(c, "%d,%lf,%d", &hi, &go.cog_height.reach_cap_fraction, &ld);
+    go.cog_height.landing_descent_in_ssp = ld != 0;
+    go.cog_height.step_down_over_higher_foot = hi != 0;
+  }
+  if (const char* z = std::getenv("AS_HLZ")) {  // after_zmp_passes_toe,min_dsp_lift_s
+    go.heel_lift.after_zmp_passes_toe = true;
+    std::sscanf(z, "%lf", &go.heel_lift.min_dsp_lift_s);
+  }
+  if (const char* rf = std::getenv("AS_RISE")) go.swing.rise_fraction = std::atof(rf);
+  if (const char* zl = std::getenv("AS_ZL")) {  // toe_cross_fraction,margin,min_behind,min_drop
+    std::sscanf(zl, "%lf,%lf,%lf,%lf", &go.zmp_shift.toe_cross_fraction, &go.zmp_shift.toe_cross_margin_m,
+                &go.zmp_shift.toe_cross_min_behind_fraction, &go.zmp_shift.toe_cross_min_drop_m);
+  }
+  if (const char* tm = std::getenv("AS_HLM")) go.heel_lift.toe_line_margin_m = std::atof(tm);
+  WalkPlannerOptions po =
+      std::getenv("AS_STAIRS_ONLY") ? test::stairsPlannerOptions("adult") : adultStairsPlannerOptions(model);
+  if (const char* pg = std::getenv("AS_POSTURE")) {  // gain,waist_pitch_weight,other_weight
+    double gain = 0, ww = 1, other = 0;
+    std::sscanf(pg, "%lf,%lf,%lf", &gain, &ww, &other);
+    po.ik.posture_gain = gain;
+    po.ik.posture_weights = Eigen::VectorXd::Constant(model.nq(), other);
+    po.ik.posture_weights(qIndex(model, "waist_pitch")) = ww;
+  }
+  ZmpDynamicsFilterOptions fo;
+  if (std::getenv("AS_NOFILTER")) fo.max_passes = 0;
+  const test::Walk w = test::runFilteredWalk(model, fp, po, go, fo);
+  test::printFilterPasses("adult_stairs", w);
+  std::printf("samples %zu of %zu: %s\n", w.plan.size(), w.gait.samples.size(), w.plan.message.c_str());
+  if (w.plan.success) {
+    double max_p = 0, max_o = 0;
+    for (std::size_t k = 0; k < w.plan.size(); ++k) {
+      max_p = std::max(max_p, w.plan.max_position_error_m[k]);
+      max_o = std::max(max_o, w.plan.max_orientation_error_rad[k]);
+    }
+    const LimitStats ls = limitStats(model, w.plan, 0.02);
+    std::printf("max residual %.3f mm / %.3f mrad, min joint-limit margin %.4f rad (%s, t = %.3f s), %d samples "
+                "within 0.02 rad of a limit\n",
+                max_p * 1e3, max_o * 1e3, ls.margin_rad, model.bodies[Model::bodyOfQ(ls.joint)].joint_name.c_str(),
+                w.gait.samples[ls.sample].t_s, ls.samples_near);
+  }
+  if (w.plan.success && std::getenv("AS_ACCEL")) {  // the largest joint accelerations at the worst true-ZMP samples
+    const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);
+    std::vector<std::size_t> order(d.support_margin_m.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.support_margin_m[a] < d.support_margin_m[b]; });
+    std::vector<std::size_t> shown;
+    for (std::size_t k : order) {
+      if (shown.size() >= 6 || d.support_margin_m[k] >= 0) break;
+      bool near = false;
+      for (std::size_t s : shown) near = near || (k > s ? k - s : s - k) < 40;
+      if (near || k < 1 || k + 1 >= w.plan.size()) continue;
+      shown.push_back(k);
+      const Eigen::VectorXd a = (w.plan.q[k + 1] - 2.0 * w.plan.q[k] + w.plan.q[k - 1]) / (w.plan.dt_s * w.plan.dt_s);
+      std::printf("t = %.3f s margin %.1f mm:", w.gait.samples[k].t_s, d.support_margin_m[k] * 1e3);
+      std::vector<int> idx(static_cast<std::size_t>(model.nq()));
+      for (int i = 0; i < model.nq(); ++i) idx[static_cast<std::size_t>(i)] = i;
+      std::sort(idx.begin(), idx.end(), [&](int x, int y) { return std::abs(a(x)) > std::abs(a(y)); });
+      for (int j = 0; j < 4; ++j)
+        std::printf(" %s %.0f (q %.3f)", model.bodies[Model::bodyOfQ(idx[static_cast<std::size_t>(j)])].joint_name.c_str(),
+                    a(idx[static_cast<std::size_t>(j)]), w.plan.q[k](idx[static_cast<std::size_t>(j)]));
+      std::printf("\n");
+    }
+  }
+  if (const char* csv = std::getenv("ADULT_STAIRS_CSV")) dump(model, w, csv);
+}
+
+
+// --- Feasibility of the stairs from the planar leg (meshes/adult/adult.urdf).
+
+TEST(AdultStairsGeometry, PlanarLegMatchesTheUrdf) {
+  const GaitLimits L = gaitLimitsFromModel(robot("adult"));
+  EXPECT_NEAR(L.leg_length_m, 0.72, 1e-9);  // 0.32 + 0.32 + 0.08 (hip-pitch axis to sole)
+  EXPECT_NEAR(L.foot_min_S.x(), -0.09, 1e-3);
+  EXPECT_NEAR(L.foot_max_S.x(), 0.15, 1e-3);
+  const PlanarLeg crouch = planarLeg(Eigen::Vector3d(0, 0, 0.655), flatSole(0, 0));
+  EXPECT_NEAR(crouch.knee_rad, 2 * std::acos(0.575 / 0.64), 1e-9);
+  EXPECT_NEAR(crouch.ankle_pitch_rad, -std::acos(0.575 / 0.64), 1e-9);
+}
+
+// Both feet in a DSP across a riser (trailing sole at 0, the other `spacing` ahead and `rise`
+// higher (up) or lower (down)): over the hip positions x 0..0.30 m ahead of the trailing sole,
+// z 0.40..0.70 m above the higher sole (10 mm x 5 mm grid), the largest limit margin of the worse
+// leg (hip-to-sole <= 0.97 x leg length) and how many x columns have a feasible cell.
+struct DspRoom {
+  double best_margin_rad = -1.0;
+  int columns = 0;
+};
+DspRoom dspRoom(double spacing, double rise_m, double heel_pitch_rad) {
+  const GaitLimits L = gaitLimitsFromModel(robot("adult"));
+  const double reach = 0.97 * L.leg_length_m;
+  const Pose trailing = heelLiftPose(flatSole(0, 0), heel_pitch_rad, L.foot_max_S.x());
+  DspRoom room;
+  for (int ix = 0; ix <= 30; ++ix) {
+    bool any = false;
+    for (int iz = 0; iz <= 60; ++iz) {
+      const Eigen::Vector3d hip(0.01 * ix, 0, 0.40 + 0.005 * iz + std::max(0.0, rise_m));
+      const double m = std::min(legMargin(hip, trailing, reach), legMargin(hip, flatSole(spacing, rise_m), reach));
+      room.best_margin_rad = std::max(room.best_margin_rad, m);
+      any = any || m >= 0.0;
+    }
+    room.columns += any ? 1 : 0;
+  }
+  return room;
+}
+
+// Going up, flat feet leave room everywhere (0.55 rad); going down, flat feet leave room at only
+// 11-12 of 31 hip columns, at most 0.145 rad from a limit, the hip ~0.50 m over the upper sole;
+// the upper heel lifted 0.3 rad opens every column with three times the margin.
+TEST(AdultStairsGeometry, AStepDownDspNeedsTheTrailingHeelLifted) {
+  for (double spacing : {0.245, 0.27}) {
+    const DspRoom up = dspRoom(spacing, 0.15, 0.0), flat = dspRoom(spacing, -0.15, 0.0), lifted = dspRoom(spacing, -0.15, 0.3);
+    std::printf("DSP across a 15 cm riser, soles %.3f m apart: up, flat feet %d of 31 hip columns, best margin %.3f rad; "
+                "down, flat %d columns, best %.3f rad; down, upper heel lifted 0.3 rad: %d columns, best %.3f rad\n",
+                spacing, up.columns, up.best_margin_rad, flat.columns, flat.best_margin_rad, lifted.columns,
+                lifted.best_margin_rad);
+    EXPECT_GE(up.columns, 30);
+    EXPECT_GT(up.best_margin_rad, 0.5);
+    EXPECT_LT(flat.columns, 16);
+    EXPECT_LT(flat.best_margin_rad, 0.16);
+    EXPECT_EQ(lifted.columns, 31);
+    EXPECT_GT(lifted.best_margin_rad, 2.5 * flat.best_margin_rad);
+  }
+}
+
+// The leading step down: the stance (upper) leg lowers the hip so that the landing leg reaches
+// the lower tread 0.27 m ahead and 0.15 m down. With the landing leg at 0.96 x leg length, the
+// hip at x e ahead of the upper sole is sqrt(0.691^2 - (0.27 - e)^2) above the lower sole; the
+// upper ankle is then within ~0.15 rad of -1 for every e from -0.03 to +0.06 m (and worse the
+// further forward), which is why that SSP and the DSP after it take longer (more heel-lift time).
+TEST(AdultStairsGeometry, TheLeadingStepDownBendsTheUpperAnkleNearItsLimit) {
+  const double reach = 0.96 * 0.72;
+  double prev = 1.0;
+  for (double e = -0.03; e <= 0.0601; e += 0.01) {
+    const double d = 0.27 - e;
+    const double h = std::sqrt(reach * reach - d * d) - 0.15;  // above the upper sole
+    const PlanarLeg up = planarLeg(Eigen::Vector3d(e, 0, h), flatSole(0, 0));
+    EXPECT_LT(up.ankle_pitch_rad, -0.8) << e;
+    EXPECT_LT(up.ankle_pitch_rad, prev) << e;  // further forward, closer to the limit
+    prev = up.ankle_pitch_rad;
+  }
+}
+
+// A swing foot raised flat 0.19 m (riser + swing height) while the hip is 0.61 m above the
+// stance sole: straight under the hip the ankle needs ~-0.98 rad (the knee half-bend); 0.1 m
+// ahead of the hip, 0.29 rad less.
+TEST(AdultStairsGeometry, ASwingFootRaisedUnderTheHipNeedsTheWholeAnkleRange) {
+  const PlanarLeg under = planarLeg(Eigen::Vector3d(0, 0, 0.61), flatSole(0, 0.19));
+  const PlanarLeg ahead = planarLeg(Eigen::Vector3d(0, 0, 0.61), flatSole(0.10, 0.19));
+  EXPECT_LT(under.ankle_pitch_rad, -0.95);
+  EXPECT_GT(ahead.ankle_pitch_rad, under.ankle_pitch_rad + 0.25);
+}
+
+// The swing foot's rectangle (corners, edge midpoints) above the stairs at every SSP sample.
+TEST(AdultStairs, GaitClearsTheStairEdges) {
+  const Model& model = robot("adult");
+  const FootstepPlan fp = loadFootstepPlan(test::planPath("adult_stairs.yaml"));
+  const GaitLimits L = gaitLimitsFromModel(model);
+  const GaitTrajectory g = GaitGenerator(L, adultStairsGaitOptions()).generate(fp);
+  double min_clearance = 1e9, t_min = 0, x_min = 0, fx_min = 0;
+  for (const GaitSample& s : g.samples) {
+    if (s.phase != SupportPhase::ssp) continue;
+    const Side sw = otherSide(s.stance);
+    const Eigen::Vector2d lo = L.footMin(sw), hi = L.footMax(sw);
+    for (double fx : {0.0, 0.5, 1.0})
+      for (double fy : {0.0, 0.5, 1.0}) {
+        const Eigen::Vector3d c = s.sole(sw) * Eigen::Vector3d(lo.x() + fx * (hi.x() - lo.x()), lo.y() + fy * (hi.y() - lo.y()), 0.0);
+        const double cl = c.z() - fp.terrain.groundHeight(c.x(), c.y());
+        if (cl < min_clearance) min_clearance = cl, t_min = s.t_s, x_min = c.x(), fx_min = fx;
+      }
+  }
+  std::printf("min swing clearance %.4f m at t = %.3f s, x = %.4f m (foot fraction %.1f)\n", min_clearance, t_min, x_min, fx_min);
+  EXPECT_GE(min_clearance, -1e-6);
+}
+
+// Issue 4 on the adult stairs: every sample solved within the IK tolerances, no joint within
+// 0.02 rad of a limit, and no joint-acceleration spike (central differences, as walkDynamics).
+// The true ZMP after the multibody ZMP filter is printed, not asserted (it is still outside:
+// docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry").
+TEST(AdultStairs, EverySampleSolvedOffTheLimits) {
+  const Model& model = robot("adult");
+  const FootstepPlan fp = loadFootstepPlan(test::planPath("adult_stairs.yaml"));
+  const test::Walk w = test::runFilteredWalk(model, fp, adultStairsPlannerOptions(model), adultStairsGaitOptions());
+  test::printFilterPasses("adult_stairs", w);
+  ASSERT_TRUE(w.plan.success) << w.plan.message;
+  ASSERT_EQ(w.plan.size(), w.gait.samples.size());
+  const ik::IkOptions tol;
+  double max_p = 0, max_o = 0, max_acc = 0;
+  int acc_joint = 0;
+  std::size_t acc_k = 0;
+  for (std::size_t k = 0; k < w.plan.size(); ++k) {
+    max_p = std::max(max_p, w.plan.max_position_error_m[k]);
+    max_o = std::max(max_o, w.plan.max_orientation_error_rad[k]);
+    if (k == 0 || k + 1 == w.plan.size()) continue;
+    const Eigen::VectorXd a = (w.plan.q[k + 1] - 2.0 * w.plan.q[k] + w.plan.q[k - 1]) / (w.plan.dt_s * w.plan.dt_s);
+    int i = 0;
+    const double m = a.cwiseAbs().maxCoeff(&i);
+    if (m > max_acc) max_acc = m, acc_joint = i, acc_k = k;
+  }
+  const LimitStats ls = limitStats(model, w.plan, 0.02);
+  EXPECT_LE(max_p, tol.position_tolerance_m);
+  EXPECT_LE(max_o, tol.orientation_tolerance_rad);
+  EXPECT_EQ(ls.samples_near, 0);
+  EXPECT_GT(ls.margin_rad, 0.02);
+  EXPECT_LT(max_acc, 150.0);  // 103.7 rad/s^2 (knee); thousands with test::stairs*Options
+  std::printf("adult_stairs: %zu samples, max residual %.3f mm / %.3f mrad, min joint-limit margin %.4f rad (%s, "
+              "t = %.3f s), max |q_ddot| %.1f rad/s^2 (%s, t = %.3f s), true ZMP min margin %.2f mm (best pass %d)\n",
+              w.plan.size(), max_p * 1e3, max_o * 1e3, ls.margin_rad,
+              model.bodies[Model::bodyOfQ(ls.joint)].joint_name.c_str(), w.gait.samples[ls.sample].t_s, max_acc,
+              model.bodies[Model::bodyOfQ(acc_joint)].joint_name.c_str(), w.gait.samples[acc_k].t_s,
+              w.filter_passes[static_cast<std::size_t>(w.best_pass)].min_margin_m * 1e3, w.best_pass);
+}
+
+}  // namespace
+}  // namespace walk::gait
