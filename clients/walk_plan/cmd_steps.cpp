@@ -66,20 +66,6 @@ GaitOptions gaitPreset(const std::string& name, const std::string& robot) {
   throw std::runtime_error("--gait " + name + ": expected flat, terrain or stairs");
 }
 
-// The q indices of the finger joints (thumb, index, middle, ring, little).
-std::vector<int> fingerJoints(const Model& model) {
-  std::vector<int> out;
-  for (int i = 0; i < model.nq(); ++i) {
-    const std::string& n = model.bodies[Model::bodyOfQ(i)].joint_name;
-    for (const char* f : {"_thumb_", "_index_", "_middle_", "_ring_", "_little_"})
-      if (n.find(f) != std::string::npos) {
-        out.push_back(i);
-        break;
-      }
-  }
-  return out;
-}
-
 // Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
   const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));

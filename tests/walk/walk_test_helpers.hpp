@@ -29,19 +29,7 @@ inline const Model& robot(const std::string& name) {
 
 inline std::string planPath(const std::string& file) { return std::string(WALK_SOURCE_DIR) + "/scenarios/plans/" + file; }
 
-// The q indices of the hands' finger joints (thumb, index, middle, ring, little).
-inline std::vector<int> fingerJoints(const Model& model) {
-  std::vector<int> out;
-  for (int i = 0; i < model.nq(); ++i) {
-    const std::string& n = model.bodies[Model::bodyOfQ(i)].joint_name;
-    for (const char* f : {"_thumb_", "_index_", "_middle_", "_ring_", "_little_"})
-      if (n.find(f) != std::string::npos) {
-        out.push_back(i);
-        break;
-      }
-  }
-  return out;
-}
+using gait::fingerJoints;  // walk_planner.hpp
 
 // The planner settings of each robot's walks, in one place (docs/IK.md, "Open"):
 //  - small: the hand tasks on (its true ZMP leaves the support by 1.45 mm on the flat walk

@@ -24,6 +24,19 @@ WalkPlanner::WalkPlanner(const Model& model, WalkPlannerOptions options) : model
       throw std::invalid_argument("WalkPlanner: robot '" + model.name + "' has no frame or body '" + f + "'");
 }
 
+std::vector<int> fingerJoints(const Model& model) {
+  std::vector<int> out;
+  for (int i = 0; i < model.nq(); ++i) {
+    const std::string& n = model.bodies[Model::bodyOfQ(i)].joint_name;
+    for (const char* f : {"_thumb_", "_index_", "_middle_", "_ring_", "_little_"})
+      if (n.find(f) != std::string::npos) {
+        out.push_back(i);
+        break;
+      }
+  }
+  return out;
+}
+
 WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
   const Model& model = *model_;
   WalkPlan out;

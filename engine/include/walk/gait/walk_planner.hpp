@@ -50,6 +50,10 @@ struct WalkPlan {
   std::size_t size() const { return t_s.size(); }
 };
 
+// The q indices of the hands' finger joints (names with _thumb_, _index_, _middle_, _ring_,
+// _little_), for IkOptions::locked_joints: no walking task needs them.
+std::vector<int> fingerJoints(const Model& model);
+
 class WalkPlanner {
  public:
   // Keeps a reference to the model. Throws std::invalid_argument for a model without legs or an
