@@ -659,19 +659,25 @@ HandlerResult Session::terrainEdit(const TerrainEditRequest& r, double arrival_s
   return HandlerResult::ok();
 }
 
-HandlerResult Session::pause(double arrival_s) {
-  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: nothing to pause");
-  if (paused_) return HandlerResult::rejected("pause: already paused");
-  if (!walking()) return HandlerResult::rejected("pause: the robot is not walking");
-  if (walk_->kind == PlanKind::stop) return HandlerResult::rejected("pause: the robot is already stopping");
+// A stop plan from the current walk (its timing and COG height): pause (back to double support,
+// resumable) or abort (the queue cleared).
+HandlerResult Session::submitStop(bool abort, double arrival_s) {
   Intent it;
   it.kind = PlanKind::stop;
-  it.abort = false;
+  it.abort = abort;
   it.arrival_s = arrival_s;
   it.defaults = walk_->defaults;
   it.cog_height = walk_->cog_height;
   const HandlerResult h = submit(std::move(it));
   return h.deferred ? HandlerResult::ok() : h;
+}
+
+HandlerResult Session::pause(double arrival_s) {
+  if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: nothing to pause");
+  if (paused_) return HandlerResult::rejected("pause: already paused");
+  if (!walking()) return HandlerResult::rejected("pause: the robot is not walking");
+  if (walk_->kind == PlanKind::stop) return HandlerResult::rejected("pause: the robot is already stopping");
+  return submitStop(false, arrival_s);
 }
 
 HandlerResult Session::resume(double arrival_s, const ReplyTo& reply) {
@@ -719,14 +725,7 @@ HandlerResult Session::abort(double arrival_s) {
     walk_->abort = true;
     return HandlerResult::ok();
   }
-  Intent it;
-  it.kind = PlanKind::stop;
-  it.abort = true;
-  it.arrival_s = arrival_s;
-  it.defaults = walk_->defaults;
-  it.cog_height = walk_->cog_height;
-  const HandlerResult h = submit(std::move(it));
-  return h.deferred ? HandlerResult::ok() : h;
+  return submitStop(true, arrival_s);
 }
 
 Session::Intent Session::walkIntent() const {

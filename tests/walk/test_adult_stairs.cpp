@@ -13,57 +13,22 @@
 #include "walk/gait/leg_reach.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "planar_leg.hpp"
 #include "walk_test_helpers.hpp"
 
 namespace walk::gait {
 namespace {
 
 using test::robot;
+using test::flatSole;
+using test::PlanarLeg;
+using test::qIndex;
 
-int qIndex(const Model& m, const std::string& joint) {
-  for (int i = 0; i < m.nq(); ++i)
-    if (m.bodies[Model::bodyOfQ(i)].joint_name == joint) return i;
-  return -1;
-}
-
-// The adult's leg (meshes/adult/adult.urdf): thigh = shank = 0.32 m, ankle pitch axis 0.08 m
-// above the sole, foot x -0.09..+0.15 m about the sole frame, knee [0, 2.3], ankle pitch [-1, 1],
-// hip pitch [-1.6, 0.6] rad.
-constexpr double kSegment = 0.32, kAnkleHeight = 0.08;
-
-// Planar leg posture (sagittal plane of the leg, pelvis upright) that puts the hip-pitch axis at
-// p_WHip with the sole at X_WSole.
-struct PlanarLeg {
-  double knee_rad, ankle_pitch_rad, hip_pitch_rad, hip_to_sole_m;
-  bool reachable;
-};
-PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) {
-  const Eigen::Vector3d p_WAnkle = X_WSole.p + X_WSole.R.col(2) * kAnkleHeight;
-  const Eigen::Vector3d d_W = p_WHip - p_WAnkle;
-  const Eigen::Vector3d d_S = X_WSole.R.transpose() * d_W;
-  const double r = d_W.norm();
-  PlanarLeg out{};
-  out.hip_to_sole_m = (p_WHip - X_WSole.p).norm();
-  out.reachable = r < 2 * kSegment;
-  const double b = std::acos(std::min(1.0, r / (2 * kSegment)));
-  const double yaw = std::atan2(X_WSole.R(1, 0), X_WSole.R(0, 0));
-  const double fwd_W = std::cos(yaw) * d_W.x() + std::sin(yaw) * d_W.y();
-  out.knee_rad = 2 * b;
-  out.ankle_pitch_rad = -(std::atan2(d_S.x(), d_S.z()) + b);
-  out.hip_pitch_rad = std::atan2(fwd_W, d_W.z()) - b;
-  return out;
-}
-
-// Smallest distance to a limit of a planar leg (rad), or -1 when out of reach / beyond reach_m
-// hip-to-sole.
+// The planar leg of this robot (planar_leg.hpp).
+PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) { return test::planarLeg(test::kAdultLeg, p_WHip, X_WSole); }
 double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
-  const PlanarLeg p = planarLeg(p_WHip, X_WSole);
-  if (!p.reachable || p.hip_to_sole_m > reach_m) return -1.0;
-  return std::min({p.knee_rad, 2.3 - p.knee_rad, p.ankle_pitch_rad + 1.0, 1.0 - p.ankle_pitch_rad,
-                   p.hip_pitch_rad + 1.6, 0.6 - p.hip_pitch_rad});
+  return test::legMargin(test::kAdultLeg, p_WHip, X_WSole, reach_m);
 }
-
-Pose flatSole(double x, double z) { return Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(x, 0.0, z)}; }
 
 // The options this walk is solved with (docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry"):
 // test::stairsGaitOptions with the trailing heel lifted over the whole DSP (dsp_fraction 1.0:

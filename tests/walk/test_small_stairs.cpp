@@ -13,41 +13,21 @@
 #include "walk/gait/leg_reach.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "planar_leg.hpp"
 #include "walk_test_helpers.hpp"
 
 namespace walk::gait {
 namespace {
 
 using test::robot;
+using test::flatSole;
+using test::PlanarLeg;
+using test::qIndex;
 
-int qIndex(const Model& m, const std::string& joint) {
-  for (int i = 0; i < m.nq(); ++i)
-    if (m.bodies[Model::bodyOfQ(i)].joint_name == joint) return i;
-  return -1;
-}
-
-// Planar leg posture (sagittal plane of the leg, pelvis upright) that puts the hip-pitch axis at
-// p_WHip with the sole at X_WSole: thigh = shank = 0.09 m, ankle 0.025 m above the sole.
-struct PlanarLeg {
-  double knee_rad, ankle_pitch_rad, hip_pitch_rad, hip_to_sole_m;
-  bool reachable;
-};
-PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) {
-  const double L = 0.09, ankle_h = 0.025;
-  const Eigen::Vector3d p_WAnkle = X_WSole.p + X_WSole.R.col(2) * ankle_h;
-  const Eigen::Vector3d d_W = p_WHip - p_WAnkle;
-  const Eigen::Vector3d d_S = X_WSole.R.transpose() * d_W;
-  const double r = d_W.norm();
-  PlanarLeg out{};
-  out.hip_to_sole_m = (p_WHip - X_WSole.p).norm();
-  out.reachable = r < 2 * L;
-  const double b = std::acos(std::min(1.0, r / (2 * L)));
-  const double yaw = std::atan2(X_WSole.R(1, 0), X_WSole.R(0, 0));
-  const double fwd_W = std::cos(yaw) * d_W.x() + std::sin(yaw) * d_W.y();
-  out.knee_rad = 2 * b;
-  out.ankle_pitch_rad = -(std::atan2(d_S.x(), d_S.z()) + b);
-  out.hip_pitch_rad = std::atan2(fwd_W, d_W.z()) - b;
-  return out;
+// The planar leg of this robot (planar_leg.hpp).
+PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) { return test::planarLeg(test::kSmallLeg, p_WHip, X_WSole); }
+double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
+  return test::legMargin(test::kSmallLeg, p_WHip, X_WSole, reach_m);
 }
 
 // Per-sample dump: hip relative to each sole (world x, z), leg pitch joints, waist pitch.
@@ -169,20 +149,8 @@ TEST(SmallStairs, DISABLED_ScratchDriver) {
   if (const char* csv = std::getenv("SMALL_STAIRS_CSV")) dump(model, w, csv);
 }
 
-
 // --- Feasibility of the stairs from the planar leg (URDF: thigh = shank = 0.09 m, ankle 0.025 m
 // above the sole, foot x -0.04..+0.06 m, knee [0, 2.3], ankle pitch [-1, 1], hip pitch [-1.6, 0.6]).
-
-// Smallest distance to a limit of a planar leg (rad), or -1 when out of reach / beyond
-// reach_m hip-to-sole.
-double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
-  const PlanarLeg p = planarLeg(p_WHip, X_WSole);
-  if (!p.reachable || p.hip_to_sole_m > reach_m) return -1.0;
-  return std::min({p.knee_rad, 2.3 - p.knee_rad, p.ankle_pitch_rad + 1.0, 1.0 - p.ankle_pitch_rad,
-                   p.hip_pitch_rad + 1.6, 0.6 - p.hip_pitch_rad});
-}
-
-Pose flatSole(double x, double z) { return Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(x, 0.0, z)}; }
 
 TEST(SmallStairsGeometry, PlanarLegMatchesTheUrdf) {
   const GaitLimits L = gaitLimitsFromModel(robot("small"));

@@ -134,6 +134,7 @@ class Session {
 
   void build(const scenario::Scenario& s);
   HandlerResult submit(Intent intent);
+  HandlerResult submitStop(bool abort, double arrival_s);  // pause (false) or abort (true) of the current walk
   bool dispatch(Intent& intent);          // builds the job and runs / queues it
   std::optional<std::string> take(PlanResult&& result);  // a finished job; the reason of a rejection
   void handOver();                        // swaps in the ready plan at its take-over sample
