@@ -1,15 +1,16 @@
 // walk-can-emulator: the motor nodes of a robot on its CAN buses (docs/CAN.md).
 //
 //   walk-can-emulator --config clients/can_tools/config/small.yaml --host-hubs
-//       hosts one user-space bus hub per bus (@walk-can-<bus> unless --hub-prefix) and acts as
-//       every node of the configuration on it, in lockstep (time advances on each SYNC);
+//       hosts the user-space buses in one hub (per-bus addresses @walk-can-<bus> unless --hub-prefix,
+//       and the link address <prefix>link for a client of all buses over one connection) and acts
+//       as every node of the configuration on them, in lockstep (time advances on each SYNC);
 //   --free-run       nodes follow the wall clock instead;
 //   --bus-load       prints the load of every bus for the configuration and exits (non-zero when a
 //                    bus is above the limit);
 //   --log FILE       candump log of every bus (hosted hubs only);
 //   --fault JOINT=KIND@T  inject over-current | following-error | lost | silence into JOINT's node
 //                    after T seconds of wall time (repeatable); --duration-s stops after a time.
-// Prints "ready <bus>=<address> ..." once listening. Stops on SIGINT / SIGTERM.
+// Prints "ready <bus>=<address> ... [link=<address>]" once listening. Stops on SIGINT / SIGTERM.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -24,6 +25,7 @@
 #include "walk/can/bus_load.hpp"
 #include "walk/can/can_config.hpp"
 #include "walk/can/candump_log.hpp"
+#include "walk/can/hub_link.hpp"
 #include "walk/can/node_emulator.hpp"
 #include "walk/can/user_space_bus.hpp"
 #include "walk/model/urdf_loader.hpp"
@@ -97,23 +99,34 @@ int main(int argc, char** argv) {
 
     std::unique_ptr<walk::can::CandumpWriter> log;
     if (!log_path.empty()) log = std::make_unique<walk::can::CandumpWriter>(log_path);
-    std::vector<std::unique_ptr<walk::can::BusHub>> hubs;
+    std::unique_ptr<walk::can::BusHub> hub;
     std::vector<std::jthread> threads;
     std::string ready = "ready";
+    std::vector<walk::can::HubBusSpec> specs;
+    std::vector<std::string> names;
     for (const walk::can::BusConfig& b : config.buses) {
-      const std::string address = prefix + b.name;
-      if (host_hubs) {
-        hubs.push_back(std::make_unique<walk::can::BusHub>(address, b.bitrate_bps));
-        if (log) hubs.back()->setLog(log.get(), b.name);
-      }
-      ready += " " + b.name + "=" + address;
+      specs.push_back({prefix + b.name, b.bitrate_bps, b.name});
+      names.push_back(b.name);
+      ready += " " + b.name + "=" + prefix + b.name;
+    }
+    const std::string link_address = prefix + "link";
+    if (host_hubs) {  // one hub (one thread) for all buses, per-bus addresses and one link address
+      hub = std::make_unique<walk::can::BusHub>(specs, link_address);
+      if (log)
+        for (std::size_t b = 0; b < config.buses.size(); ++b) hub->setLog(static_cast<int>(b), log.get(), config.buses[b].name);
+      ready += " link=" + link_address;
     }
     walk::can::EmulatorOptions options;
     options.lockstep = !free_run;
     walk::can::NodeEmulator emulator(config, options);
-    for (std::size_t b = 0; b < config.buses.size(); ++b)
-      emulator.attach(static_cast<int>(b), std::make_unique<walk::can::UserSpaceTransport>(prefix + config.buses[b].name, config.buses[b].name));
-    for (auto& h : hubs) threads.emplace_back([hub = h.get()](std::stop_token st) { hub->run(st); });
+    if (host_hubs) {  // the nodes of every bus over one connection
+      std::vector<std::unique_ptr<walk::can::CanTransport>> t = walk::can::openHubLink(link_address, names);
+      for (std::size_t b = 0; b < t.size(); ++b) emulator.attach(static_cast<int>(b), std::move(t[b]));
+      threads.emplace_back([h = hub.get()](std::stop_token st) { h->run(st); });
+    } else {
+      for (std::size_t b = 0; b < config.buses.size(); ++b)
+        emulator.attach(static_cast<int>(b), std::make_unique<walk::can::UserSpaceTransport>(prefix + config.buses[b].name, config.buses[b].name));
+    }
     emulator.powerOn();
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

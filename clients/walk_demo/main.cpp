@@ -1,10 +1,11 @@
 // walk-demo [--out DIR] [--realtime]: the server demo. Starts its own walk-server (child process,
-// loopback, unique robot name and domain), then over DDS: walks the small robot along a flat
-// route (the stair routes do not plan yet: the whole-body IK of the planned motion fails on the
-// step-up, see the report in docs/SERVER.md), puts a 1.5 cm block on its path mid-walk (the server
-// re-plans over the new terrain; the step onto the block does not plan either, so it stops the
-// robot in double support and says why), sends a route around the block while the robot is still
-// stopping (a live re-plan from the current state), and prints a summary and where the plot is.
+// loopback, unique robot name and domain), then over DDS: loads the small robot's stairs (scenario
+// small_stairs: 3 treads of 3 cm up and 3 down), sends a route across them (the server plans the
+// footsteps over the terrain with the RoutePlanner), and once it is down the stairs puts a 1.5 cm
+// block where the route ends (a terrain edit that touches the remaining path: the server re-plans
+// the rest of the route from the current state and the robot steps down onto the block). Prints a
+// summary and where the plot is; exits 1 when the robot falls, a plan fails or the feet end more
+// than 5 cm from the goal.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -32,15 +33,17 @@ struct Log {
   std::vector<double> latencies_ms;
   bool fell = false;
   std::vector<WalkingStatusMsg> seen;
+  std::optional<StateMsg> last;
   void poll(Client& c) {
     for (auto& w : c.takeWalkingStatus()) {
       std::printf("  [t = %6.2f s] walking status: %-9s %s\n", w.t_s, walking_status::name(w.status), w.detail.c_str());
-      if (w.status == walking_status::kReplanned || w.status == walking_status::kStarted) latencies_ms.push_back(1e3 * w.replan_latency_s);
+      if (w.status == walking_status::kStarted) latencies_ms.push_back(1e3 * w.replan_latency_s);
       if (w.status == walking_status::kFell) fell = true;
       seen.push_back(std::move(w));
     }
     for (const auto& f : c.takeFootstepStatus()) steps += f.status == footstep_status::kCompleted;
     if (auto s = c.latestState(0.02)) {
+      last = *s;
       rec.t_s.push_back(s->t_s);
       rec.cog_planned.push_back(s->p_WCogPlanned);
       rec.cog_actual.push_back(s->p_WCogActual);
@@ -102,29 +105,41 @@ int main(int argc, char** argv) {
     return pred();
   };
 
-  std::printf("1. route to (0.50, 0.00): the server plans the footsteps over the terrain\n");
+  std::printf("1. load the stairs (scenario small_stairs: 3 treads of 3 cm up, 3 down)\n");
+  LoadScenarioRequest load;
+  load.name = "small_stairs";
+  if (!accepted(client.request(load, 30.0), "load")) return 2;
+  const Eigen::Vector2d goal(1.05, 0.0);
+  std::printf("2. route over the stairs to (%.2f, %.2f): the server plans the footsteps over the terrain\n", goal.x(), goal.y());
   RouteRequest route;
-  route.waypoints = {{0.50, 0.0, 0.0}};
+  route.waypoints = {{goal.x(), goal.y(), 0.0}};
   if (!accepted(client.request(route, 30.0), "route")) return 2;
-  waitFor([&] { return log.steps >= 3; }, 60.0);
+  // Down the stairs: both soles on the ground beyond the last tread (x > 0.765).
+  waitFor([&] {
+    return log.last && log.last->X_WSole[0].p.x() > 0.77 && log.last->X_WSole[1].p.x() > 0.77 &&
+           log.last->X_WSole[0].p.z() < 0.005 && log.last->X_WSole[1].p.z() < 0.005;
+  }, 60.0);
 
-  std::printf("2. a 1.5 cm block appears on the path at x = 0.30 .. 0.40 (terrain edit while walking)\n");
+  std::printf("3. a 1.5 cm block appears where the route ends, x = 0.97 .. 1.13 (terrain edit while walking)\n");
   TerrainEditRequest add;
   add.object_id = "block";
-  add.center_m = {0.35, 0.0, 0.0075};
-  add.size_m = {0.10, 0.10, 0.015};
+  add.center_m = {1.05, 0.0, 0.0075};
+  add.size_m = {0.16, 0.30, 0.015};
   if (!accepted(client.request(add, 30.0), "terrain edit")) return 2;
   const std::size_t mark = log.seen.size();
-  waitFor([&] { return log.saw(walking_status::kReplanned, mark) || log.saw(walking_status::kFailed, mark); }, 60.0);
-
-  if (log.saw(walking_status::kFailed, mark)) {
-    std::printf("3. the step onto the block does not plan: route around it, sent while the robot is stopping\n");
-    route.waypoints = {{0.20, 0.15, 0.0}, {0.55, 0.15, 0.0}};
-    if (!accepted(client.request(route, 30.0), "route around the block")) return 2;
-  }
-  const std::size_t mark2 = log.seen.size();
-  waitFor([&] { return log.saw(walking_status::kCompleted, mark2); }, 120.0);
-  auto s = client.latestState(5.0);
+  auto ended = [&] {
+    return log.saw(walking_status::kCompleted, mark) || log.saw(walking_status::kFailed, mark) ||
+           log.saw(walking_status::kAborted, mark);
+  };
+  waitFor(ended, 120.0);
+  const bool replanned = log.saw(walking_status::kReplanned, mark);
+  // Settle, then measure the feet.
+  std::optional<StateMsg> s;
+  const double t_end = log.seen.empty() ? 0.0 : log.seen.back().t_s;
+  do {
+    s = client.latestState(5.0);
+    if (s && s->mode == robot_mode::kFallen) log.fell = true;
+  } while (s && s->t_s < t_end + 1.0);
   const double wall = now_s() - t0;
   proc.stop();
 
@@ -138,15 +153,19 @@ int main(int argc, char** argv) {
   }
   std::printf("\nsummary\n");
   std::printf("  steps completed        %d\n", log.steps);
+  std::printf("  re-planned on the edit %s\n", replanned ? "yes" : "NO");
   std::printf("  fell                   %s\n", log.fell ? "YES" : "no");
+  double goal_error = 1e9;
   if (s) {
     const Eigen::Vector3d mid = 0.5 * (s->X_WSole[0].p + s->X_WSole[1].p);
-    std::printf("  final feet middle      (%.3f, %.3f) m, sim time %.2f s\n", mid.x(), mid.y(), s->t_s);
+    goal_error = (mid.head<2>() - goal).norm();
+    std::printf("  final feet middle      (%.3f, %.3f, %.3f) m, %.3f m from the goal, sim time %.2f s\n", mid.x(), mid.y(),
+                mid.z(), goal_error, s->t_s);
   }
   for (double l : log.latencies_ms) std::printf("  plan latency           %.2f ms (request arrival -> plan ready)\n", l);
   std::printf("  wall time              %.1f s\n", wall);
   std::printf("  plot                   %s\n", fs::absolute(plot).c_str());
-  const bool ok = !log.fell && log.saw(walking_status::kCompleted, mark2);
+  const bool ok = !log.fell && replanned && log.saw(walking_status::kCompleted, mark) && goal_error < 0.05;
   std::printf("walk-demo: %s\n", ok ? "done" : "FAILED");
   return ok ? 0 : 1;
 }

@@ -1,7 +1,7 @@
 // walk-plan optimize-cz: the COG-height optimisation of chapter 5 for a footstep plan.
 //
 //   walk-plan optimize-cz --plan PLAN.yaml --out CZ.csv [--start-cz 0.75 | --best-constant]
-//                         [--no-reach] [--plan-out OPT.yaml]
+//                         [--no-reach | --knee-margin RAD] [--plan-out OPT.yaml]
 //
 // CZ.csv: "t_s,cz_m" per sample of the optimised c_z(t), then a blank line and
 // "iteration,cost,torque_cost,limit_cost" per optimiser iteration. The knots of the optimised
@@ -9,11 +9,14 @@
 // over the steps (first lift-off to the final DSP), and the leg reach at the optimum: the largest
 // hip-to-sole distance of a supporting leg by the gait's hip model (leg_reach.hpp, what the gait
 // generator checks) and by forward kinematics of the optimiser's leg-IK posture, against the
-// gait's reject limit, and the smallest knee angle.
+// gait's reject limit, and the smallest knee angle; the cost split per leg joint (torque and
+// joint-limit part, both legs) and how each part changes with a uniform 1 mm rise of c_z.
 // --best-constant: scan for the best constant c_z first (Fig. 5-4) and start there.
-// --no-reach: without the gait's reach constraint (CzPipelineOptions::reach_margin_m < 0).
+// --no-reach: without the leg-reach constraint (CzPipelineOptions::reach_margin_m < 0).
+// --knee-margin: the reach bound's knee margin (CzPipelineOptions::knee_margin_rad, knee_reach.hpp).
 // --plan-out: the plan with the optimised profile (cog_height mode `profile`), as YAML.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,21 +66,27 @@ void writePlanYaml(const walk::gait::FootstepPlan& p, const std::string& path) {
 void setup(CLI::App& app) {
   auto* sub = app.add_subcommand("optimize-cz", "optimise the COG height c_z(t) of a footstep plan (chapter 5)");
   static std::string plan_path, out_path, plan_out;
-  static double start_cz = 0.0;
+  static double start_cz = 0.0, knee_margin = walk::cog_opt::CzPipelineOptions{}.knee_margin_rad;
   static bool no_reach = false, best_constant = false;
   sub->add_option("--plan", plan_path, "footstep plan (YAML)")->required();
   sub->add_option("--out", out_path, "output CSV: c_z(t) and cost per iteration")->required();
   sub->add_option("--start-cz", start_cz, "starting constant c_z [m] (default: the plan's first sample)");
   sub->add_flag("--best-constant", best_constant, "scan for the best constant c_z (Fig. 5-4) and start there");
-  sub->add_flag("--no-reach", no_reach, "without the gait generator's leg-reach constraint");
+  sub->add_flag("--no-reach", no_reach, "without the leg-reach constraint");
+  sub->add_option("--knee-margin", knee_margin, "knee margin of the leg-reach bound [rad]")->capture_default_str();
   sub->add_option("--plan-out", plan_out, "write the plan with the optimised profile (YAML)");
   sub->callback([] {
     const walk::gait::FootstepPlan plan = walk::gait::loadFootstepPlan(plan_path);
     const walk::Model model = walk::loadUrdf(walk::robotUrdfPath(plan.robot));
-    const walk::gait::GaitLimits limits = walk::gait::gaitLimitsFromModel(model);
     walk::cog_opt::CzPipelineOptions po;
+    po.knee_margin_rad = knee_margin;
     if (no_reach) po.reach_margin_m = -1.0;
     walk::cog_opt::CzPipeline pipe(model, plan, po);
+    const walk::gait::GaitLimits& limits = pipe.limits();
+    if (!no_reach)
+      std::printf("leg-reach bound: supporting knees >= %.3f rad above their limit; the gait's reach check at %.4f m "
+                  "(reject_leg_extension_fraction %.6f)\n",
+                  po.knee_margin_rad, limits.reject_hip_to_sole_m, limits.reject_hip_to_sole_m / limits.leg_length_m);
     double c0 = start_cz > 0.0 ? start_cz : pipe.nominalCz().front();
     if (best_constant) {
       const walk::cog_opt::CzConstantScan scan = walk::cog_opt::bestConstantCz(pipe, limits.zero_posture_cog_height_m);
@@ -145,6 +154,38 @@ void setup(CLI::App& app) {
                 "leg IK; the gait rejects above %.4f m (%.2f x leg length %.4f m); smallest knee angle %.3f rad\n",
                 gait_model_max, fk_max, limits.reject_hip_to_sole_m, limits.reject_hip_to_sole_m / limits.leg_length_m,
                 limits.leg_length_m, min_knee);
+    // Cost split per leg joint at the optimum (both legs), and each part's change for c_z + 1 mm.
+    auto split = [&](std::array<double, 6>& tq, std::array<double, 6>& lm) {
+      tq.fill(0.0);
+      lm.fill(0.0);
+      const walk::cog_opt::CostWeights& W = po.weights;
+      for (std::size_t k = 0; k < pipe.q().size(); ++k) {
+        const walk::gait::GaitSample& s = pipe.gait().samples[k];
+        const bool ssp = s.phase == walk::gait::SupportPhase::ssp;
+        for (int side = 0; side < 2; ++side)
+          for (int j = 0; j < 6; ++j) {
+            const int i = walk::Model::qIndex(model.legs[static_cast<std::size_t>(side)].body[j]);
+            const walk::JointLimits& lim = model.bodies[static_cast<std::size_t>(walk::Model::bodyOfQ(i))].limits;
+            const auto J = static_cast<walk::LegJoint>(j);
+            const double tau = pipe.tau()[k](i);
+            tq[static_cast<std::size_t>(j)] += 0.5 * W.torque(J, ssp, side == walk::index(s.stance)) * tau * tau;
+            lm[static_cast<std::size_t>(j)] +=
+                0.5 * W.jointLimit(J) * walk::cog_opt::jointLimitCost(pipe.q()[k](i), lim.q_min_rad, lim.q_max_rad);
+          }
+      }
+    };
+    std::array<double, 6> tq0{}, lm0{}, tq1{}, lm1{};
+    split(tq0, lm0);
+    std::vector<double> up(r.cz_m);
+    for (double& z : up) z += 0.001;
+    const bool up_ok = pipe.evaluate(up).ok;
+    if (up_ok) split(tq1, lm1);
+    static const char* names[6] = {"hip_yaw", "hip_roll", "hip_pitch", "knee_pitch", "ankle_pitch", "ankle_roll"};
+    std::printf("cost split at the optimum (both legs; change for c_z + 1 mm%s):\n", up_ok ? "" : ": infeasible");
+    for (std::size_t j = 0; j < 6; ++j)
+      std::printf("  %-11s torque %10.1f (%+8.1f)  joint limit %10.1f (%+8.1f)\n", names[j], tq0[j], up_ok ? tq1[j] - tq0[j] : 0.0,
+                  lm0[j], up_ok ? lm1[j] - lm0[j] : 0.0);
+    pipe.evaluate(r.cz_m);
     if (!plan_out.empty()) {
       writePlanYaml(walk::cog_opt::toProfilePlan(plan, r.knot_t_s, r.knot_cz_m), plan_out);
       std::printf("wrote %s\n", plan_out.c_str());

@@ -2,13 +2,20 @@
 // at every sample (WalkPlanner, F-Jacobian (3-39)) -> the joint trajectory as CSV.
 //
 //   walk-plan steps --plan PLAN.yaml --out TRAJ.csv [--png PLOT.png] [--limbs l_hand,r_hand]
-//                   [--no-momentum] [--continuous-wln] [--gait flat|terrain|stairs]
-//                   [--zmp-filter] [--lock-fingers]
+//                   [--no-momentum] [--continuous-wln] [--gait flat|terrain|stairs|toe-roll-stairs]
+//                   [--zmp-filter] [--damped-filter] [--lock-fingers] [--hold-posture]
 //
 // --gait picks the gait preset (terrain_gait_options.hpp: heel lift and slope swing; stairs adds
-// the COG over the higher foot at a step down). --zmp-filter runs the multibody ZMP filter
-// (zmp_dynamics_filter.hpp) and prints each pass's true-ZMP margin; the CSV is its best pass.
-// --lock-fingers keeps the hands' finger joints out of the IK (IkOptions::locked_joints).
+// the COG over the higher foot at a step down; toe-roll-stairs adds the toe-line crossing of the
+// ZMP reference before the trailing heel lifts, gait::toeRollStairsGaitOptions). --zmp-filter runs
+// the multibody ZMP filter (zmp_dynamics_filter.hpp) and prints each pass's true-ZMP margin; the
+// CSV is its best pass; --damped-filter runs it with gait::dampedZmpFilterOptions (gain 0.6, up to
+// 8 passes, 10 mm inset; implies --zmp-filter). --lock-fingers keeps the hands' finger joints out
+// of the IK (IkOptions::locked_joints). --hold-posture: the planner without the L_z row, fingers
+// locked, with the null-space posture objective (gait::noMomentumRowPlannerOptions; implies
+// --no-momentum and --lock-fingers). The adult's stairs, as planned by EveryWalk:
+//   walk-plan steps --plan scenarios/plans/adult_stairs.yaml --out as.csv --continuous-wln
+//       --gait toe-roll-stairs --hold-posture --damped-filter     (pass 5: true ZMP 9.64 mm inside)
 //
 // The plan (docs/FOOTSTEP_PLAN.md) names its robot (meshes/<robot>/<robot>.urdf). It is checked
 // against the robot and its terrain before anything is solved; a bad plan exits non-zero with
@@ -57,13 +64,16 @@ struct StepsOptions {
   std::string gait = "flat";
   bool zmp_filter = false;
   bool lock_fingers = false;
+  bool hold_posture = false;
+  bool damped_filter = false;
 };
 
 GaitOptions gaitPreset(const std::string& name, const std::string& robot) {
   if (name == "flat") return GaitOptions{};
   if (name == "terrain") return terrainGaitOptions(robot);
   if (name == "stairs") return stairsGaitOptions(robot);
-  throw std::runtime_error("--gait " + name + ": expected flat, terrain or stairs");
+  if (name == "toe-roll-stairs") return toeRollStairsGaitOptions(robot);
+  throw std::runtime_error("--gait " + name + ": expected flat, terrain, stairs or toe-roll-stairs");
 }
 
 // Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -140,6 +150,7 @@ void run(const StepsOptions& o) {
   options.angular_momentum_task = !o.no_momentum;
   options.ik.wln_direction_rule = !o.continuous_wln;
   if (o.lock_fingers) options.ik.locked_joints = fingerJoints(model);
+  if (o.hold_posture) options = noMomentumRowPlannerOptions(model, options);
   const GaitOptions gait_options = gaitPreset(o.gait, plan.robot);
   const WalkPlanner planner(model, options);  // checks the limb names before the gait is built
 
@@ -154,8 +165,10 @@ void run(const StepsOptions& o) {
   }
   WalkPlan walk;
   std::vector<ZmpFilterPass> passes;
-  if (o.zmp_filter) {
-    ZmpDynamicsFilterResult r = ZmpDynamicsFilter(model, limits, generator, planner).run(std::move(gait));
+  if (o.zmp_filter || o.damped_filter) {
+    const ZmpDynamicsFilterOptions filter_options = o.damped_filter ? dampedZmpFilterOptions() : ZmpDynamicsFilterOptions{};
+    ZmpDynamicsFilterResult r =
+        ZmpDynamicsFilter(model, limits, generator, planner, filter_options).run(std::move(gait));
     gait = std::move(r.gait);
     walk = std::move(r.plan);
     passes = std::move(r.passes);
@@ -205,9 +218,15 @@ void setup(CLI::App& app) {
   sub->add_flag("--no-momentum", opts->no_momentum, "leave out the angular-momentum (z) task");
   sub->add_flag("--continuous-wln", opts->continuous_wln,
                 "WLN weights 1 + |dH/dq| without Chan & Dubey's direction switch (the adult robot needs it)");
-  sub->add_option("--gait", opts->gait, "gait preset: flat (default), terrain (heel lift, slope swing), stairs");
+  sub->add_option("--gait", opts->gait,
+                  "gait preset: flat (default), terrain (heel lift, slope swing), stairs, toe-roll-stairs (ZMP over the "
+                  "trailing toe before its heel lifts)");
   sub->add_flag("--zmp-filter", opts->zmp_filter, "multibody ZMP filter: LQSI again on the true-ZMP error (docs/IK.md)");
   sub->add_flag("--lock-fingers", opts->lock_fingers, "keep the finger joints out of the IK");
+  sub->add_flag("--hold-posture", opts->hold_posture,
+                "no L_z row, fingers locked, IK null-space posture objective (the stairs' planner settings)");
+  sub->add_flag("--damped-filter", opts->damped_filter,
+                "multibody ZMP filter with the damped update (gain 0.6, 8 passes, 10 mm inset; implies --zmp-filter)");
   sub->callback([opts] { run(*opts); });
 }
 

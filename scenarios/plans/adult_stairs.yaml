@@ -7,6 +7,9 @@
 # Each leading step down takes 1.7 s (DSP 0.7 s after it), each trailing step down 1.3 s (DSP
 # 0.5 s): room for the trailing heel lift and the COG's rise over the DSP (docs/FOOTSTEP_PLAN.md,
 # "Adult stairs: geometry"). COG 0.72 m nominal; the reach cap lowers it where a leg needs it.
+# Planned with tests/walk/adult_stairs_options.hpp (toe-line crossing before the heel lift, posture
+# objective, damped multibody ZMP filter): every check of EveryWalk passes (docs/IK.md, "Adult stairs:
+# where the true ZMP left").
 robot: adult
 defaults:
   step_time_s: 1.1

@@ -9,6 +9,7 @@
 
 #include "walk/can/bullet_joint_plant.hpp"
 #include "walk/can/can_motors.hpp"
+#include "walk/can/hub_link.hpp"
 #include "walk/can/node_emulator.hpp"
 #include "walk/can/user_space_bus.hpp"
 #include "walk/sim/world.hpp"
@@ -120,17 +121,24 @@ CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sen
   plant_ = std::make_unique<can::BulletJointPlant>(world, config_, &sensors, fall);
   emulator_ = std::make_unique<can::NodeEmulator>(config_, can::EmulatorOptions{});
   emulator_->attachPlant(*plant_);
+  // One hub (one thread) for every bus; the master and the emulator each reach all buses over one
+  // link connection (hub_link.hpp: one packet per direction and cycle). Per-bus addresses stay open
+  // for other clients.
+  std::vector<can::HubBusSpec> specs;
+  std::vector<std::string> names;
   for (const can::BusConfig& b : config_.buses) {
     addresses_.push_back(can::BusHub::uniqueAddress(b.name));
-    hubs_.push_back(std::make_unique<can::BusHub>(addresses_.back(), b.bitrate_bps));
+    specs.push_back({addresses_.back(), b.bitrate_bps, b.name});
+    names.push_back(b.name);
   }
-  std::vector<std::unique_ptr<can::CanTransport>> transports;
-  for (std::size_t b = 0; b < hubs_.size(); ++b) {
-    emulator_->attach(static_cast<int>(b), std::make_unique<can::UserSpaceTransport>(addresses_[b], config_.buses[b].name));
-    transports.push_back(std::make_unique<can::UserSpaceTransport>(addresses_[b], config_.buses[b].name));
-  }
+  const std::string link_address = can::BusHub::uniqueAddress("link");
+  hubs_.push_back(std::make_unique<can::BusHub>(specs, link_address));
+  std::vector<std::unique_ptr<can::CanTransport>> emulator_side = can::openHubLink(link_address, names);
+  for (std::size_t b = 0; b < emulator_side.size(); ++b) emulator_->attach(static_cast<int>(b), std::move(emulator_side[b]));
+  std::vector<std::unique_ptr<can::CanTransport>> transports = can::openHubLink(link_address, names);
   can::CanMotorsOptions mo;
   mo.log_path = options_.can_log;
+  mo.safe_stop_follows_commands = true;  // the session stops the walk, then holds (holdSafeStop)
   motors_ = std::make_unique<can::CanMotors>(config_, nq, std::move(transports), mo);  // throws above the bus-load limit
   for (auto& h : hubs_) threads_.emplace_back([hub = h.get()](std::stop_token st) { hub->run(st); });
   threads_.emplace_back([em = emulator_.get()](std::stop_token st) { em->run(st); });
@@ -222,7 +230,15 @@ CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) 
   q_target_prev_ = command.q_target;
   have_prev_ = true;
   if (!was_stopped && motors_->safeStopped()) return Change::safe_stop;
-  if (motors_->safeStopped() && !motors_->anyAlarm()) {
+  if (motors_->safeStopFollowing()) {
+    // Released only once held: the stop under way finishes first. A faulted drive is sent the
+    // fault reset meanwhile (refused while its cause is present).
+    const double t = world_.time();
+    if (t - last_ack_s_ >= 0.1) {
+      last_ack_s_ = t;
+      motors_->acknowledgeFaults();
+    }
+  } else if (motors_->safeStopped() && !motors_->anyAlarm()) {
     // A faulted drive needs a fault reset (refused while its cause is present): one try per 0.1 s.
     const double t = world_.time();
     if (t - last_ack_s_ >= 0.1 || motors_->allReady()) {
@@ -240,6 +256,8 @@ CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) 
 }
 
 bool CanMotorBackend::safeStopped() const { return motors_->safeStopped(); }
+bool CanMotorBackend::safeStopFollowing() const { return motors_->safeStopFollowing(); }
+void CanMotorBackend::holdSafeStop(can::SafeStopHold at) { motors_->holdSafeStop(at); }
 const std::string& CanMotorBackend::alarmText() const { return motors_->alarmText(); }
 
 std::string CanMotorBackend::alarmJoint() const {

@@ -40,7 +40,9 @@ PlanResult runPlanJob(const PlanJob& job) {
     }
     gait::GaitTrajectory tail;
     gait::FootstepPlan plan = job.plan;
-    if (job.kind == PlanKind::stop) {
+    if (job.prepared && !job.running) {
+      // The scenario's own walk, generated at the load.
+    } else if (job.kind == PlanKind::stop) {
       if (!job.running) throw std::invalid_argument("stop: the robot is not walking");
       const gait::GaitTrajectory& g = *job.running;
       const gait::GaitSample& land = g.samples[static_cast<std::size_t>(landingSample(g, job.k_splice))];
@@ -55,6 +57,7 @@ PlanResult runPlanJob(const PlanJob& job) {
         rr.waypoints = job.route->waypoints;
         rr.limits = job.route->limits;
         rr.face_travel_min_m = job.route->face_travel_min_m;
+        rr.timing = &plan.defaults;
         try {
           job.route_planner->plan(rr, plan.terrain, plan.steps);
         } catch (const scenario::RouteError& e) {
@@ -86,8 +89,10 @@ PlanResult runPlanJob(const PlanJob& job) {
         throw std::invalid_argument(std::string("footsteps rejected by the planner: ") + e.what());
       }
     }
-    std::shared_ptr<gait::GaitTrajectory> g;
-    if (job.running) {
+    std::shared_ptr<const gait::GaitTrajectory> g;
+    if (job.prepared && !job.running) {
+      g = job.prepared;
+    } else if (job.running) {
       SpliceResult s = spliceGait(*job.running, job.k_splice, tail, job.generator->options().lqsi);
       r.carried_step = s.carried_step;
       r.spliced = true;
@@ -138,7 +143,7 @@ void PlannerThread::run() {
     wake_.acquire();
     while (jobs_.pop(job)) {
       PlanResult r = runPlanJob(job);
-      job = PlanJob{};
+      job = PlanJob();  // drop the copies it holds (the terrain, the shared gaits)
       while (!results_.push(std::move(r)) && !stop_.load()) std::this_thread::yield();
     }
   }

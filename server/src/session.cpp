@@ -8,6 +8,7 @@
 
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/plan_validation.hpp"
+#include "walk/control/planned_torques.hpp"
 #include "walk/gait/terrain_gait_options.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
@@ -21,20 +22,6 @@
 #include "walk/sim/world.hpp"
 
 namespace walk::server {
-namespace {
-
-control::ControllerOptions controllerOptions(const scenario::Scenario& s, double period) {
-  control::ControllerOptions o;
-  o.control_period_s = period;
-  o.zmp_feedback = s.controller.zmp_feedback;
-  o.stabiliser = s.controller.stabiliser;
-  o.angular_momentum_task = s.controller.angular_momentum_task;
-  o.pattern = s.controller.pattern == scenario::Pattern::lqsi ? control::PatternGenerator::Lqsi
-                                                               : control::PatternGenerator::Preview;
-  return o;
-}
-
-}  // namespace
 
 // The simulated robot of one scenario.
 struct Session::Rig {
@@ -124,14 +111,12 @@ void Session::build(const scenario::Scenario& s) {
   zmp_error_ = {};
 
   planner_model_ = std::make_unique<Model>(scenario::perturbMasses(model_, s.mass_error.fraction, s.mass_error.seed));
-  limits_ = gait::gaitLimitsFromModel(*planner_model_);
-  // The terrain preset: it changes nothing on flat ground, and lets the robot step onto blocks and
-  // stairs (heel lift, COG over the higher foot at a step down).
-  gait::GaitOptions go = gait::closedLoopGaitOptions(options_.model);
-  go.lqsi.dt_s = options_.control_period_s;
-  generator_ = std::make_unique<gait::GaitGenerator>(limits_, go);
+  // Limits, gait options (the terrain preset: it changes nothing on flat ground, and lets the robot
+  // step onto blocks and stairs) and controller options as ScenarioRun takes them (scenario_run.hpp).
+  limits_ = scenario::scenarioGaitLimits(s, *planner_model_);
+  generator_ = std::make_unique<gait::GaitGenerator>(limits_, scenario::scenarioGaitOptions(s));
   route_planner_ = std::make_unique<scenario::RoutePlanner>(limits_);
-  const control::ControllerOptions copts = controllerOptions(s, options_.control_period_s);
+  const control::ControllerOptions copts = scenario::scenarioControllerOptions(s);
   for (auto& c : controllers_) c = std::make_unique<control::WalkingController>(*planner_model_, copts);
   active_ = 0;
   controller_started_ = false;
@@ -159,44 +144,57 @@ void Session::build(const scenario::Scenario& s) {
   if (s.plan && s.plan->cog_height.mode != gait::CogHeightMode::profile) request_cog_height_.height_m = s.plan->cog_height.height_m;
   request_cog_height_.mode = gait::CogHeightMode::terrain;  // requests walk over any terrain
 
-  // Where the robot starts and in which posture: the first sample of the scenario's own gait
-  // (as ScenarioRun), or of a step in place for a scenario without a walk.
-  if (s.plan && s.plan->initial_left && s.plan->initial_right && !s.start_given)
-    start_feet_ = {*s.plan->initial_left, *s.plan->initial_right};
-  else if (s.plan && !s.start_given)
-    start_feet_ = gait::initialFeet(*s.plan, limits_);
-  else
-    start_feet_ = scenario::feetAtStart(s.start, limits_, s.terrain);
-  gait::FootstepPlan posture_plan;
-  posture_plan.robot = planner_model_->name;
-  posture_plan.terrain = s.terrain;
-  posture_plan.defaults = s.plan ? s.plan->defaults : (s.timing ? *s.timing : request_defaults_);
-  posture_plan.cog_height = s.plan ? s.plan->cog_height : (s.cog_height ? *s.cog_height : request_cog_height_);
-  if (posture_plan.cog_height.mode == gait::CogHeightMode::profile) posture_plan.cog_height = request_cog_height_;
-  posture_plan.initial_left = start_feet_[0];
-  posture_plan.initial_right = start_feet_[1];
-  posture_plan.steps = {gait::FootstepPlanStep{Side::Right, start_feet_[1], {}, {}, {}, {}}};
-  gait::GaitTrajectory posture_gait;
-  try {
-    posture_gait = generator_->generate(posture_plan);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("scenario '" + s.name + "': the start pose is rejected: " + e.what());
+  // Where the robot starts and in which posture: the first sample of the scenario's own walk
+  // (scenario::scenarioWalk, as ScenarioRun), or of a step in place for a scenario without a walk.
+  scenario_gait_.reset();
+  scenario_steps_.clear();
+  scenario_walk_error_.clear();
+  if (s.plan || s.route) {
+    try {
+      scenario::ScenarioWalk w = scenario::scenarioWalk(s, limits_);
+      start_feet_ = {*w.plan.initial_left, *w.plan.initial_right};
+      scenario_steps_ = std::move(w.plan.steps);
+      scenario_gait_ = std::make_shared<const gait::GaitTrajectory>(std::move(w.gait));
+    } catch (const std::exception& e) {
+      scenario_walk_error_ = e.what();  // "run" reports it; the robot stands at the start pose
+    }
   }
+  gait::GaitTrajectory posture_gait;
+  if (!scenario_gait_) {
+    if (s.plan && s.plan->initial_left && s.plan->initial_right && !s.start_given)
+      start_feet_ = {*s.plan->initial_left, *s.plan->initial_right};
+    else if (s.plan && !s.start_given)
+      start_feet_ = gait::initialFeet(*s.plan, limits_);
+    else
+      start_feet_ = scenario::feetAtStart(s.start, limits_, s.terrain);
+    gait::FootstepPlan posture_plan;
+    posture_plan.robot = planner_model_->name;
+    posture_plan.terrain = s.terrain;
+    posture_plan.defaults = s.plan ? s.plan->defaults : (s.timing ? *s.timing : request_defaults_);
+    posture_plan.cog_height = s.plan ? s.plan->cog_height : (s.cog_height ? *s.cog_height : request_cog_height_);
+    if (posture_plan.cog_height.mode != gait::CogHeightMode::constant &&
+        posture_plan.cog_height.mode != gait::CogHeightMode::terrain)
+      posture_plan.cog_height = request_cog_height_;
+    posture_plan.initial_left = start_feet_[0];
+    posture_plan.initial_right = start_feet_[1];
+    posture_plan.steps = {gait::FootstepPlanStep{Side::Right, start_feet_[1], {}, {}, {}, {}}};
+    try {
+      posture_gait = generator_->generate(posture_plan);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("scenario '" + s.name + "': the start pose is rejected: " + e.what());
+    }
+  }
+  const gait::GaitTrajectory& start_gait = scenario_gait_ ? *scenario_gait_ : posture_gait;
   Eigen::VectorXd q0;
   try {
-    q0 = control::WalkingController::initialPosture(*planner_model_, posture_gait, copts);
+    q0 = control::WalkingController::initialPosture(*planner_model_, start_gait, copts);
   } catch (const std::exception& e) {
     throw std::runtime_error("scenario '" + s.name + "': no standing posture: " + e.what());
   }
 
   rig_.reset();
   rig_ = std::make_unique<Rig>(model_, s, s.sim.physics_dt_s, physicsSolverIterations(options_.motor_backend));
-  {
-    KinematicsData kin(model_);
-    const gait::GaitSample& s0 = posture_gait.samples.front();
-    forwardKinematicsFixedFoot(model_, q0, s0.stance, s0.sole(s0.stance), kin);
-    rig_->world.setRobotState(q0, Eigen::VectorXd::Zero(model_.nq()), kin.X_WB[0]);
-  }
+  rig_->world.setRobotState(q0, Eigen::VectorXd::Zero(model_.nq()), scenario::startPelvisPose(model_, q0, start_gait));
   const Pose X_WP = rig_->world.pelvisPose();
   rig_->fall = std::make_unique<sim::FallDetector>(
       rig_->world, X_WP.p.z() - rig_->world.terrain().groundHeight(X_WP.p.x(), X_WP.p.y(), X_WP.p.z()));
@@ -205,6 +203,14 @@ void Session::build(const scenario::Scenario& s) {
   rig_->command.q_target = q0;
   rig_->command.q_dot_target.setZero();
   rig_->command.tau_ff.setZero();
+  if (copts.feedforward_torque) {
+    // Standing until the first walk: the feed-forward torques of the start sample (the
+    // controller's first command), so that the servos hold the start posture instead of sagging
+    // under gravity by tau / kp.
+    control::PlannedTorqueWorkspace ws(*planner_model_);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model_.nq());
+    control::plannedTorqueAt(*planner_model_, limits_, start_gait.samples.front(), q0, zero, zero, ws, rig_->command.tau_ff);
+  }
   rig_->command.kp = controllers_[0]->kp();
   rig_->command.kd = controllers_[0]->kd();
   rig_->motors.write(rig_->command);
@@ -215,6 +221,7 @@ void Session::build(const scenario::Scenario& s) {
     rig_->can->read(rig_->state);
   }
 
+  load_cycle_ = cycle_;
   info_.name = s.name;
   info_.model = model_.name;
   info_.yaml = s.source;
@@ -224,6 +231,7 @@ void Session::build(const scenario::Scenario& s) {
 
 double Session::time() const { return rig_->world.time(); }
 const terrain::Terrain& Session::terrain() const { return rig_->world.terrain(); }
+const hw::JointCommand& Session::lastCommand() const { return rig_->command; }
 
 bool Session::walking() const { return walk_ && controller_started_ && controllers_[active_]->running(); }
 
@@ -348,7 +356,9 @@ HandlerResult Session::loadScenario(const LoadScenarioRequest& r) {
 
 HandlerResult Session::submit(Intent intent) {
   if (rig_->fall->fallen()) return HandlerResult::rejected("the robot has fallen: reset or load a scenario first");
-  if (rig_->can && rig_->can->safeStopped()) return HandlerResult::rejected("the motors are in a safe stop: " + rig_->can->alarmText());
+  // A stop is let through a following safe stop: it is how the walk ends (session_motor_backend.cpp).
+  if (rig_->can && rig_->can->safeStopped() && !(intent.kind == PlanKind::stop && rig_->can->safeStopFollowing()))
+    return HandlerResult::rejected("the motors are in a safe stop: " + rig_->can->alarmText());
   if (!planner_) {
     // Lockstep: plan now; the reply carries the verdict.
     in_flight_intent_ = std::move(intent);
@@ -403,6 +413,7 @@ bool Session::dispatch(Intent& it) {
     if (it.kind == PlanKind::stop) it.steps = remainingSteps(job.k_splice);  // kept by a pause
   } else {
     job.standing_feet = it.from_scenario_start && !walked_since_load_ ? start_feet_ : standingFeet();
+    if (it.from_scenario_start && !walked_since_load_) job.prepared = scenario_gait_;
   }
   it.base = job.running;
   job.plan.robot = planner_model_->name;
@@ -410,6 +421,7 @@ bool Session::dispatch(Intent& it) {
   job.plan.cog_height = it.cog_height;
   job.plan.terrain = rig.world.terrain();
   if (it.kind == PlanKind::steps) job.plan.steps = it.steps;
+  if (job.prepared) job.plan.steps = scenario_steps_;
   job.route = it.route;
   job.height_sweep = it.height_sweep;
   job.stop_ramp_s = std::max(0.3, it.defaults.dsp_time_s);
@@ -752,6 +764,18 @@ HandlerResult Session::run(double arrival_s, const ReplyTo& reply) {
   if (!scenario_.plan && !scenario_.route)
     return HandlerResult::rejected("run: scenario '" + scenario_.name + "' has no plan or route");
   if (walking()) return HandlerResult::rejected("run: the robot is walking; abort first");
+  if (!scenario_walk_error_.empty() && !walked_since_load_) return HandlerResult::rejected("run: " + scenario_walk_error_);
+  if (!walked_since_load_ && cycle_ != load_cycle_ && options_.motor_backend.kind == MotorBackendKind::sim) {
+    // The scenario's walk starts from the scenario's start state, as ScenarioRun starts it: the
+    // robot stood (servos only) since the load for as many cycles as the request took to come,
+    // and the closed-loop walk depends on that state (small_stairs: it fell after 1..400 cycles of
+    // standing in 8 of 10 trials), so the scenario is set up again (a reset) and walked from there.
+    try {
+      build(scenario_);
+    } catch (const std::exception& e) {
+      return HandlerResult::rejected(std::string("run: the scenario does not set up again: ") + e.what());
+    }
+  }
   Intent it = walkIntent();
   it.arrival_s = arrival_s;
   it.reply = reply;
@@ -851,6 +875,12 @@ void Session::step() {
   if (rig.can) {
     const CanMotorBackend::Change change = rig.can->cycle(rig.command);  // the emulator steps the world
     if (change != CanMotorBackend::Change::none) onMotorBackendChange(change, *rig.can, rig.command, walk_ ? walk_->id : 0);
+    // A following safe stop (session_motor_backend.cpp) holds once the stop into double support
+    // has finished, at once when there is no stop under way.
+    if (rig.can->safeStopFollowing() && !(walking() && !rig.fall->fallen() && (walk_->kind == PlanKind::stop || planning()))) {
+      rig.can->holdSafeStop(rig.fall->fallen() ? can::SafeStopHold::measured : can::SafeStopHold::last_command);
+      onMotorBackendChange(CanMotorBackend::Change::held, *rig.can, rig.command, walk_ ? walk_->id : 0);
+    }
   } else {
     rig.motors.write(rig.command);
     rig.runner->runCycle();

@@ -17,12 +17,12 @@ const walk::gait::FootstepPlan& plan51() {
   return p;
 }
 
-// From the best constant within the gait's leg reach (0.7328 m, docs/COG_HEIGHT_OPT.md; the
-// unbounded 0.75 m of before is beyond the reach bound that the pipeline now enforces).
+// From the best constant c_z (0.7481 m, walk-plan optimize-cz --best-constant; the knee-margin
+// reach bound is not active there, docs/COG_HEIGHT_OPT.md).
 void BM_CzOptimizeTable51(benchmark::State& state) {
   walk::cog_opt::CzPipeline pipe(walk::test::adultRobot(), plan51());
   for (auto _ : state) {
-    auto r = walk::cog_opt::optimizeCz(pipe, 0.7328);
+    auto r = walk::cog_opt::optimizeCz(pipe, 0.7481);
     benchmark::DoNotOptimize(r.cost_per_iteration.back());
   }
 }

@@ -56,7 +56,7 @@ class CanMotorsTest : public ::testing::Test {
         }
     if (!ready)
       for (int b = 0; b < 3; ++b) {
-        const HubStats h = rig->hub(b).stats();
+        const HubStats h = rig->hubStats(b);
         const NodeSnapshot s = rig->emulator().snapshot(config.buses[static_cast<std::size_t>(b)].joints[0].q_index);
         std::printf("hub %d: %llu frames, %llu dropped, %d clients; node 1: t %.3f s, nmt %d, syncs %llu, sdo %llu; master tx %llu rx %llu timeouts %llu\n", b,
                     static_cast<unsigned long long>(h.frames), static_cast<unsigned long long>(h.dropped), h.clients, s.t_s, static_cast<int>(s.nmt),
@@ -224,6 +224,31 @@ TEST_F(CanMotorsTest, GainsGoToTheNodeBySdo) {
   EXPECT_GT(s.counters.secondary_runs[static_cast<std::size_t>(SecondaryState::ReadSensors)], 0u);
   cmd.kp[q] = -1.0;
   EXPECT_THROW(motors->write(cmd), std::invalid_argument);
+}
+
+TEST(CanMotorsWiring, OneLinkOrOneConnectionPerBusToTheSameHub) {
+  // The master and the emulator each over one link (all buses in one packet) by default; per-bus
+  // connections to the same hub (other tools, SocketCAN-like clients) give the same behaviour.
+  const CanConfig config = test::smallConfig();
+  for (const test::Wiring w : {test::Wiring::Link, test::Wiring::PerBus}) {
+    Rig rig(config, EmulatorOptions{}, nullptr, w);
+    auto motors = rig.motors(24, {}, w);
+    ASSERT_TRUE(motors->start(400)) << (w == test::Wiring::Link ? "link" : "per bus");
+    EXPECT_STREQ(motors->master(0).transport().kind(), w == test::Wiring::Link ? "userspace-link" : "userspace");
+    hw::JointState s(24);
+    motors->read(s);
+    const hw::JointCommand hold = holdCommand(config, s);
+    for (int i = 0; i < 20; ++i) {
+      motors->write(hold);
+      motors->read(s);
+    }
+    EXPECT_FALSE(motors->safeStopped()) << motors->alarmText();
+    for (int b = 0; b < motors->numBuses(); ++b) {
+      EXPECT_EQ(motors->master(b).stats().lockstep_timeouts, 0u);
+      EXPECT_GT(rig.hubStats(b).frames, 20u * (1u + 2u * static_cast<unsigned>(config.buses[static_cast<std::size_t>(b)].joints.size())));
+    }
+    for (int q = 0; q < 24; ++q) EXPECT_EQ(s.fault[static_cast<std::size_t>(q)], hw::kFaultNone) << q;
+  }
 }
 
 TEST(CanMotorsLog, WritesACandumpLogOfTheTraffic) {

@@ -40,12 +40,36 @@ TEST(EmulatorTool, ServesTheRobotFromAnotherProcess) {
   FILE* from_child = fdopen(out[0], "r");
   ASSERT_NE(std::fgets(line, sizeof line, from_child), nullptr) << "the emulator printed nothing";
   EXPECT_EQ(std::string(line).rfind("ready", 0), 0u) << line;
+  EXPECT_NE(std::string(line).find("link=" + prefix + "link"), std::string::npos) << line;
   {
     CanMotorsOptions o;
     for (const BusConfig& b : config.buses) o.hub_addresses.push_back(prefix + b.name);
     CanMotors motors(config, 24, o);
     for (const std::string& r : motors.transportReasons()) std::printf("%s\n", r.c_str());
     ASSERT_TRUE(motors.start(400));
+    hw::JointState s(24);
+    motors.read(s);
+    hw::JointCommand hold(24);
+    hold.q_target = s.q;
+    hold.kp.setConstant(300.0);
+    hold.kd.setConstant(3.0);
+    for (int i = 0; i < 40; ++i) {
+      motors.write(hold);
+      motors.read(s);
+    }
+    for (std::uint32_t f : s.fault) EXPECT_EQ(f, hw::kFaultNone);
+    EXPECT_FALSE(motors.safeStopped());
+  }
+  {  // the same robot over the tool's link address: every bus on one connection
+    CanMotorsOptions o;
+    o.hub_link_address = prefix + "link";
+    CanMotors motors(config, 24, o);
+    for (const std::string& r : motors.transportReasons()) {
+      std::printf("%s\n", r.c_str());
+      EXPECT_NE(r.find("user-space link at " + o.hub_link_address), std::string::npos) << r;
+    }
+    ASSERT_TRUE(motors.start(400));
+    EXPECT_STREQ(motors.master(2).transport().kind(), "userspace-link");
     hw::JointState s(24);
     motors.read(s);
     hw::JointCommand hold(24);

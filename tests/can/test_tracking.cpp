@@ -104,7 +104,7 @@ Tracking replay(CanConfig config, bool feed_forward, int lead) {
   EXPECT_FALSE(motors->safeStopped()) << motors->alarmText();
   if (motors->safeStopped())
     for (int b = 0; b < motors->numBuses(); ++b) {
-      const HubStats h = rig.hub(b).stats();
+      const HubStats h = rig.hubStats(b);
       const MasterStats& ms = motors->master(b).stats();
       const NodeSnapshot ns = rig.emulator().snapshot(config.buses[static_cast<std::size_t>(b)].joints[0].q_index);
       std::printf("bus %d: hub %llu frames, %llu deferred, %llu dropped; master cycles %llu, heartbeats %llu, lockstep timeouts %llu, queue full %llu, tx %llu; node 1 t %.3f s, syncs %llu, hb %llu, fault %d\n",

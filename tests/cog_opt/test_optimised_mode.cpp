@@ -8,6 +8,8 @@
 
 #include "cog_opt_test_helpers.hpp"
 #include "walk/cog_opt/cz_database.hpp"
+#include "walk/cog_opt/cz_pipeline.hpp"
+#include "walk/cog_opt/knee_reach.hpp"
 #include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -65,8 +67,8 @@ TEST(OptimisedMode, TheGaitRefusesAnUnresolvedRequest) {
 }
 
 // Table 5-1's walk in mode optimised: a profile plan from the shipped database, the same as
-// optimisedHeightPlan with that database, and one the gait generator accepts (its reach check
-// included: the database respects the gait's leg reach, docs/COG_HEIGHT_OPT.md).
+// optimisedHeightPlan with that database, and one the gait generator accepts with the reach
+// check of the optimiser's knee margin (kneeMarginLimitFactors, docs/COG_HEIGHT_OPT.md).
 TEST(OptimisedMode, ResolvesFromTheShippedDatabaseToAWalkableProfile) {
   const gait::FootstepPlan request = gait::parseFootstepPlan(kTable51Optimised);
   const gait::GaitLimits limits = gait::gaitLimitsFromModel(test::adultRobot());
@@ -80,7 +82,9 @@ TEST(OptimisedMode, ResolvesFromTheShippedDatabaseToAWalkableProfile) {
     EXPECT_DOUBLE_EQ(out.cog_height.profile[k].second, direct.cog_height.profile[k].second);
   }
   EXPECT_DOUBLE_EQ(out.cog_height.profile.back().first, gait::SupportSchedule(request).duration());
-  EXPECT_NO_THROW(gait::GaitGenerator(limits).generate(out));
+  const gait::GaitLimits reach =
+      gait::gaitLimitsFromModel(test::adultRobot(), kneeMarginLimitFactors(test::adultRobot(), CzPipelineOptions{}.knee_margin_rad));
+  EXPECT_NO_THROW(gait::GaitGenerator(reach).generate(out));
   // Other modes pass through unchanged.
   const gait::FootstepPlan constant = resolveOptimisedHeight(test::table51Plan(), limits);
   EXPECT_EQ(constant.cog_height.mode, gait::CogHeightMode::constant);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include "cog_opt_test_helpers.hpp"
 #include "walk/cog_opt/cz_database_build.hpp"
 #include "walk/cog_opt/cz_optimizer.hpp"
+#include "walk/cog_opt/knee_reach.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/gait/leg_reach.hpp"
 
@@ -106,35 +108,56 @@ TEST(Table51, OptimisedHeightIsHigherAndCheaperThanTheBestConstant) {
   std::printf("optimised min knee %.3f rad\n", minKnee(model, pipe));
 }
 
-// With the gait's leg-reach bound (the default): the best constant and the optimum are plans the
-// gait generator accepts, every supporting leg within its reach check, and the optimum is not
-// dearer than the best constant. The bound is active (the unbounded best constant, 0.748 m, is
-// beyond it), so both sit at it and the gain is small (docs/COG_HEIGHT_OPT.md, "Table 7-3").
-TEST(Table51, OptimisedHeightRespectsTheGaitsLegReach) {
+// With the leg-reach bound from the leg geometry (the default, knee_reach.hpp): the supporting
+// knees keep CzPipelineOptions::knee_margin_rad and the gait's reach check with that margin's
+// factor holds, so the optimum is a plan a GaitGenerator with kneeMarginLimitFactors accepts. At
+// 0.25 rad the bound is not what decides the optimum: the best constant and the optimum are those
+// of the cost (5-1) (the unbounded test above), cheaper and higher over the strides. The old
+// check (0.97 x leg length, the GaitLimitFactors default) would reject that optimum.
+TEST(Table51, OptimisedHeightRespectsTheKneeMarginReachBound) {
   const Model& model = test::adultRobot();
-  const gait::GaitLimits limits = gait::gaitLimitsFromModel(model);
   CzPipeline pipe(model, test::table51Plan());
+  const double margin = pipe.options().knee_margin_rad;
+  const gait::GaitLimits& limits = pipe.limits();
+  EXPECT_NEAR(limits.reject_hip_to_sole_m, gait::gaitLimitsFromModel(model, kneeMarginLimitFactors(model, margin)).reject_hip_to_sole_m,
+              1e-12);
   const CzConstantScan scan = bestConstantCz(pipe, limits.zero_posture_cog_height_m);
-  std::vector<double> cz(static_cast<std::size_t>(pipe.samples()), scan.best_cz_m + 0.003);
-  EXPECT_FALSE(pipe.evaluate(cz).ok) << "3 mm above the bounded best constant should be beyond the reach";
-  EXPECT_NE(pipe.evaluate(cz).message.find("beyond the gait's reach"), std::string::npos) << pipe.evaluate(cz).message;
+  // The straight-leg height is beyond the bound, with the reason named.
+  std::vector<double> cz(static_cast<std::size_t>(pipe.samples()), limits.zero_posture_cog_height_m - 0.002);
+  const CzEvaluation& beyond = pipe.evaluate(cz);
+  EXPECT_FALSE(beyond.ok);
+  EXPECT_TRUE(beyond.message.find("beyond the gait's reach") != std::string::npos ||
+              beyond.message.find("knee margin") != std::string::npos)
+      << beyond.message;
   const CzOptimizationResult r = optimizeCz(pipe, scan.best_cz_m);
-  EXPECT_LE(r.cost_per_iteration.back(), scan.best_cost);
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_LT(r.cost_per_iteration.back(), scan.best_cost);
   const CzEvaluation& e = pipe.evaluate(r.cz_m);
   ASSERT_TRUE(e.ok) << e.message;
-  double worst = 0.0;
+  const auto& iv = pipe.gait().schedule.intervals();
+  double sum = 0.0, worst = 0.0, min_knee = INFINITY;
+  int count = 0;
   for (int k = 0; k < pipe.samples(); ++k) {
-    const gait::GaitSample& s = pipe.gait().samples[static_cast<std::size_t>(k)];
+    const auto ku = static_cast<std::size_t>(k);
+    const gait::GaitSample& s = pipe.gait().samples[ku];
+    if (s.t_s >= iv[1].t0_s - 1e-9 && s.t_s <= iv.back().t0_s + 1e-9) sum += r.cz_m[ku], ++count;
     for (Side leg : {Side::Left, Side::Right}) {
       if (s.phase == gait::SupportPhase::ssp && leg != s.stance) continue;
-      const Eigen::Vector3d p(pipe.cogX()[static_cast<std::size_t>(k)], pipe.cogY()[static_cast<std::size_t>(k)],
-                              r.cz_m[static_cast<std::size_t>(k)]);
+      const Eigen::Vector3d p(pipe.cogX()[ku], pipe.cogY()[ku], r.cz_m[ku]);
       worst = std::max(worst, gait::hipToSoleDistance(limits, leg, s.sole(leg).p, p, s.yaw_WPelvis_rad));
+      const int b = model.legs[static_cast<std::size_t>(index(leg))].body[static_cast<int>(LegJoint::KneePitch)];
+      min_knee = std::min(min_knee, pipe.q()[ku](Model::qIndex(b)) - model.bodies[static_cast<std::size_t>(b)].limits.q_min_rad);
     }
   }
-  std::printf("bounded best constant %.4f m cost %.6g; optimum cost %.6g; largest hip-to-sole %.4f m (reach check %.4f m)\n",
-              scan.best_cz_m, scan.best_cost, r.cost_per_iteration.back(), worst, limits.reject_hip_to_sole_m);
-  EXPECT_LE(worst, limits.reject_hip_to_sole_m);
+  const double mean_strides = sum / count;
+  std::printf("knee-margin bound (%.3f rad, reach check %.4f m = %.4f x leg length): best constant %.4f m cost %.6g; optimum cost "
+              "%.6g, mean c_z %.4f m over the strides; largest hip-to-sole %.4f m (old check %.4f m), supporting knees >= %.3f rad\n",
+              margin, limits.reject_hip_to_sole_m, limits.reject_hip_to_sole_m / limits.leg_length_m, scan.best_cz_m, scan.best_cost,
+              r.cost_per_iteration.back(), mean_strides, worst, gait::gaitLimitsFromModel(model).reject_hip_to_sole_m, min_knee);
+  EXPECT_GT(mean_strides, scan.best_cz_m);
+  EXPECT_LE(worst, limits.reject_hip_to_sole_m - pipe.options().reach_margin_m);
+  EXPECT_GE(min_knee, margin);
+  EXPECT_GT(worst, gait::gaitLimitsFromModel(model).reject_hip_to_sole_m);
   EXPECT_NO_THROW(gait::GaitGenerator(limits).generate(toProfilePlan(test::table51Plan(), r.knot_t_s, r.knot_cz_m)));
 }
 

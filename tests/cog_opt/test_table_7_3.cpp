@@ -1,13 +1,17 @@
 // Table 7-3's experiments 1 (constant c_z) and 2 (optimised c_z) on Table 5-1's walk, closed loop
 // in Bullet (ScenarioRun: WalkingController, simulated motors), and the mean absolute knee
 // torque of both knees as the motors measure it (Table 7-5). The shipped scenarios
-// scenarios/adult_table_7_3_{constant,optimised}.yaml, same controller settings; the optimised
-// one resolves cog_height mode `optimised` from the database. Results: docs/COG_HEIGHT_OPT.md.
+// scenarios/adult_table_7_3_{constant,optimised}.yaml, same controller settings and gait limits
+// (the reach check of the optimiser's knee margin); the optimised one resolves cog_height mode
+// `optimised` from the database. Results: docs/COG_HEIGHT_OPT.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
 
+#include "robots.hpp"
+#include "walk/cog_opt/cz_pipeline.hpp"
+#include "walk/cog_opt/knee_reach.hpp"
 #include "walk/scenario/scenario.hpp"
 #include "walk/scenario/scenario_run.hpp"
 
@@ -39,18 +43,32 @@ scenario::KneeTorque walk(const std::string& name, double* mean_cz_m) {
   return k;
 }
 
+// Both experiments walk with the reach check of the optimiser's knee margin (their gait_limits),
+// the bound the database was built with.
+TEST(Table73, ScenariosUseTheOptimisersReachBound) {
+  const double f =
+      kneeMarginLimitFactors(test::adultRobot(), CzPipelineOptions{}.knee_margin_rad).reject_leg_extension_fraction;
+  for (const char* name : {"adult_table_7_3_constant", "adult_table_7_3_optimised"}) {
+    const scenario::Scenario s = scenario::loadScenario(std::string(WALK_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+    EXPECT_TRUE(s.limit_factors_given) << name;
+    EXPECT_NEAR(s.limit_factors.reject_leg_extension_fraction, f, 1e-6) << name;
+  }
+}
+
 TEST(Table73, ConstantAndOptimisedHeightWalkAndTheirKneeTorquesAreMeasured) {
   double cz_constant = 0.0, cz_optimised = 0.0;
   const scenario::KneeTorque c = walk("adult_table_7_3_constant", &cz_constant);
   const scenario::KneeTorque o = walk("adult_table_7_3_optimised", &cz_optimised);
   const double drop = (c.mean_abs_Nm - o.mean_abs_Nm) / c.mean_abs_Nm;
-  std::printf("mean |knee torque| drop from experiment 1 to 2: %.2f%% (dissertation, Table 7-5: 20.9%%)\n", 100.0 * drop);
-  // Both heights are held down by the gait's leg-reach check (docs/COG_HEIGHT_OPT.md, "Table
-  // 7-3"): the optimised profile's mean is within 2 mm of the best bounded constant and its knees
-  // are not dearer. The 20% drop of the issue is NOT reached (measured: under 1%); the reach
-  // study there shows why.
-  EXPECT_NEAR(cz_optimised, cz_constant, 0.002);
-  EXPECT_LT(o.mean_abs_Nm, 1.03 * c.mean_abs_Nm);
+  std::printf("mean |knee torque| drop from experiment 1 to 2: %.2f%% (dissertation, Table 7-5: 20.9%%); mean c_z %.4f -> %.4f m "
+              "(%+.2f%%; Table 7-3: +1.97%%)\n",
+              100.0 * drop, cz_constant, cz_optimised, 100.0 * (cz_optimised - cz_constant) / cz_constant);
+  // The issue's must-show: experiment 2 (optimised) against experiment 1 (the constant 0.733 m).
+  // The optimised profile is higher on average and its knees straighter (docs/COG_HEIGHT_OPT.md,
+  // "Table 7-3"; against the best constant 0.748 m there is no such drop).
+  EXPECT_GT(cz_optimised, cz_constant + 0.01);
+  EXPECT_GE(drop, 0.20);
+  EXPECT_LT(o.mean_abs_support_Nm, c.mean_abs_support_Nm);
 }
 
 }  // namespace

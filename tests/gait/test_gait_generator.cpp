@@ -163,7 +163,9 @@ TEST(GaitGenerator, HeelLiftRaisesOnlyTheFarTrailingFootAboutItsToeLine) {
   for (std::size_t k = 0; k < g.samples.size(); ++k) {
     const GaitSample& s = g.samples[k];
     for (Side side : {Side::Left, Side::Right}) {
-      if (k > 0) EXPECT_LT((s.sole(side).p - g.samples[k - 1].sole(side).p).norm(), 0.01) << k;
+      if (k > 0) {
+        EXPECT_LT((s.sole(side).p - g.samples[k - 1].sole(side).p).norm(), 0.01) << k;
+      }
       if (s.phase != SupportPhase::dsp || s.heel_lift_rad[static_cast<std::size_t>(index(side))] == 0.0) continue;
       ++dsp_lifted;
       EXPECT_NE(side, s.stance) << k;

@@ -147,7 +147,9 @@ TEST(SwingTrajectory, ToeOffPivotsAboutTheToeLine) {
     EXPECT_LT((a.X_WSole * toe_S - b.X_WSole * toe_S).norm(), 1e-12) << u;
     for (const double x : {L.foot_min_S.x(), 0.0, 0.5 * toe.toe_x_m})
       EXPECT_GE((b.X_WSole * Eigen::Vector3d(x, 0, 0)).z(), (a.X_WSole * Eigen::Vector3d(x, 0, 0)).z() - 1e-12) << u;
-    if (u >= 0.6) EXPECT_LT((a.X_WSole.R - b.X_WSole.R).norm() + (a.X_WSole.p - b.X_WSole.p).norm(), 1e-12) << u;
+    if (u >= 0.6) {
+      EXPECT_LT((a.X_WSole.R - b.X_WSole.R).norm() + (a.X_WSole.p - b.X_WSole.p).norm(), 1e-12) << u;
+    }
     if (u > 0.01 && u < 0.99) {
       const double t = u * T;
       const auto m = pitched.at(t - h), p = pitched.at(t + h);
@@ -204,8 +206,9 @@ TEST(SwingTrajectory, FollowsTheSlopeLineOnARampAndClearsIt) {
       EXPECT_GT(c, -5e-5) << "step " << i << " t " << tk;
       // At the top: the swing height, to 0.1 mm (the lift is taken on samples of the path; at the
       // ramp's top edge the measured shortfall is 0.04 mm).
-      if (tau >= follow.rise_fraction && tau <= 1.0 - follow.rise_fraction)
+      if (tau >= follow.rise_fraction && tau <= 1.0 - follow.rise_fraction) {
         EXPECT_GE(c, t.swing_height_m - 1e-4) << "step " << i << " t " << tk;
+      }
       // Velocity consistent with the position (central difference).
       if (k > 0 && k < 200) {
         const double h = 1e-6;

@@ -149,8 +149,12 @@ TEST(ZmpReferenceBuilder, CrossesTheTrailingToeLineEarlyBeforeAHeelLift) {
     EXPECT_NEAR(p_A.z(), 0.0, 1e-9);  // on the trailing sole's plane
     for (double u = 0.0; u <= 1.0; u += 0.02) {  // behind the line before the crossing, ahead after it
       const double x = (A.inverse() * crossing.position(iv.t0_s + u * iv.duration())).x();
-      if (u < shift.toe_cross_fraction) EXPECT_LE(x, toe_x + 1e-9) << u;
-      if (u > shift.toe_cross_fraction) EXPECT_GT(x, toe_x) << u;
+      if (u < shift.toe_cross_fraction) {
+        EXPECT_LE(x, toe_x + 1e-9) << u;
+      }
+      if (u > shift.toe_cross_fraction) {
+        EXPECT_GT(x, toe_x) << u;
+      }
     }
     EXPECT_LE(zmpPassesToeLine(crossing, iv, A, toe_x - 1e-9), shift.toe_cross_fraction + 0.01);  // its 1 ms grid
     EXPECT_GT(zmpPassesToeLine(plain, iv, A, toe_x - 1e-6), shift.toe_cross_fraction + 0.1);

@@ -1,6 +1,6 @@
 #pragma once
 // The suite (scenarios/*.yaml, walked by walk-scenarios) and the open scenarios that do not pass
-// yet (scenarios/open/*.yaml, blocked by the stair / slope IK of issue 4): both must load and plan.
+// yet (scenarios/open/*.yaml, scenarios/open/README.md): both must load and plan.
 #include <string>
 #include <vector>
 

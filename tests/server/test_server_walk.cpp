@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
 
 #include "server_test_helpers.hpp"
+#include "walk/server/loop_clock.hpp"
+#include "walk/server/session.hpp"
 
 namespace walk::server::test {
 namespace {
@@ -95,6 +98,43 @@ TEST_F(ServerWalk, FlatRouteIsWalkedToTheGoal) {
   ASSERT_TRUE(s);
   EXPECT_NE(s->mode, robot_mode::kFallen);
   EXPECT_LT((feetMiddle(*s) - Eigen::Vector2d(0.30, 0.0)).norm(), 0.05) << feetMiddle(*s).transpose();
+}
+
+// Issue 6's "a route over stairs is walked to the goal": the small robot's stairs (scenario
+// small_stairs: 3 treads of 3 cm up, 3 down), a route across them; the server plans the footsteps
+// over the current terrain (RoutePlanner: one step per tread, the sole 5 mm from every edge, a
+// longer double support at each step down) with the scenario's stair timing.
+TEST_F(ServerWalk, RouteOverStairsIsWalkedToTheGoal) {
+  LoadScenarioRequest load;
+  load.name = "small_stairs";
+  const Reply loaded = mustReply(load);
+  ASSERT_TRUE(loaded.accepted) << loaded.reason;
+  RouteRequest route;
+  route.waypoints = {{0.85, 0.0, 0.0}};
+  const Reply r = mustReply(route);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  double max_sole_z = 0.0;
+  auto ended = [&] {
+    if (auto st = client->latestState(0.0))
+      max_sole_z = std::max({max_sole_z, st->X_WSole[0].p.z(), st->X_WSole[1].p.z()});
+    return watch.saw(walking_status::kCompleted) || watch.saw(walking_status::kFell) || watch.saw(walking_status::kFailed);
+  };
+  ASSERT_TRUE(watch.until(*client, ended, 120.0)) << watch.describe();
+  EXPECT_TRUE(watch.saw(walking_status::kCompleted)) << watch.describe();
+  EXPECT_FALSE(watch.saw(walking_status::kFell)) << watch.describe();
+  EXPECT_GE(watch.completedSteps(), 12);  // at least one step per tread, up and down, and the closing step
+  EXPECT_GT(max_sole_z, 0.085);           // it stood on the top tread (0.09 m)
+  // Settled on the ground beyond the stairs.
+  std::optional<StateMsg> s;
+  const double t_end = watch.walking.back().t_s;
+  do {
+    s = client->latestState(5.0);
+  } while (s && s->t_s < t_end + 1.0);
+  ASSERT_TRUE(s);
+  EXPECT_NE(s->mode, robot_mode::kFallen) << watch.describe();
+  EXPECT_LT((feetMiddle(*s) - Eigen::Vector2d(0.85, 0.0)).norm(), 0.05) << feetMiddle(*s).transpose();
+  EXPECT_NEAR(s->X_WSole[0].p.z(), 0.0, 0.004);
+  EXPECT_NEAR(s->X_WSole[1].p.z(), 0.0, 0.004);
 }
 
 // A block appearing on the remaining path triggers a re-plan over the edited terrain. Walking onto
@@ -218,6 +258,108 @@ TEST_F(ServerWalk, FootstepPlanOverrideWhileWalkingRePlansFromTheCurrentFoothold
       << watch.describe();
   EXPECT_TRUE(watch.saw(walking_status::kReplanned)) << watch.describe();
   EXPECT_FALSE(watch.saw(walking_status::kFell)) << watch.describe();
+}
+
+
+// Issue 6, "applied from the current state without a jump": a walk aborted mid-walk stops in
+// double support and stands; a new walk then starts from the posture the robot holds. Lockstep
+// Session without DDS (sim motors); the commands of every cycle are read from the session.
+void newWalkAfterAnAbortStartsWithoutAJump(MotorBackendKind motors) {
+  EventQueue events(1 << 16);
+  SessionOptions so;
+  so.motor_backend.kind = motors;
+  Session session(so, events);
+  const int nq = session.model().nq();
+  const int waist = Model::qIndex(session.model().jointIndex("waist_yaw"));
+  ReplyTo none;
+  Event e;
+  std::vector<std::uint8_t> statuses;
+  std::vector<std::string> alarms;
+  auto cycle = [&] {
+    session.beginCycle();
+    session.step();
+    while (events.pop(e)) {
+      if (e.type == Event::Type::walking) statuses.push_back(e.status);
+      if (e.type == Event::Type::alarm) alarms.emplace_back(e.text.c_str());
+    }
+  };
+  auto saw = [&](std::uint8_t st) { return std::find(statuses.begin(), statuses.end(), st) != statuses.end(); };
+  // Largest per-cycle change of each joint command over `cycles` cycles (the first from the held command).
+  auto largestSteps = [&](int cycles, Eigen::VectorXd& largest, std::vector<double>* waist_q) {
+    largest = Eigen::VectorXd::Zero(nq);
+    Eigen::VectorXd prev = session.lastCommand().q_target;
+    for (int i = 0; i < cycles; ++i) {
+      cycle();
+      const Eigen::VectorXd& q = session.lastCommand().q_target;
+      largest = largest.cwiseMax((q - prev).cwiseAbs());
+      if (waist_q) waist_q->push_back(q(waist));
+      prev = q;
+    }
+  };
+  RouteRequest route;
+  route.waypoints = {{0.35, 0.0, 0.0}};
+  ASSERT_FALSE(session.route(route, monotonicSeconds(), none).reason);
+  // The first walk's own largest per-cycle command change (from standing, over its first 20 cycles).
+  Eigen::VectorXd first_walk, walking;
+  largestSteps(20, first_walk, nullptr);
+  // ... and over its steps up to the abort (the largest step the walking motion itself needs).
+  Eigen::VectorXd prev = session.lastCommand().q_target;
+  walking = Eigen::VectorXd::Zero(nq);
+  for (int i = 0; i < 4000 && session.stepsCompleted() < 3; ++i) {
+    cycle();
+    walking = walking.cwiseMax((session.lastCommand().q_target - prev).cwiseAbs());
+    prev = session.lastCommand().q_target;
+  }
+  ASSERT_GE(session.stepsCompleted(), 3);
+  ASSERT_FALSE(session.abort(monotonicSeconds()).reason);
+  Eigen::VectorXd stopping = Eigen::VectorXd::Zero(nq);  // the stop plan's take-over and ramp
+  for (int i = 0; i < 4000 && !saw(walking_status::kAborted) && !saw(walking_status::kFell); ++i) {
+    cycle();
+    stopping = stopping.cwiseMax((session.lastCommand().q_target - prev).cwiseAbs());
+    prev = session.lastCommand().q_target;
+  }
+  ASSERT_TRUE(saw(walking_status::kAborted));
+  for (int i = 0; i < 400; ++i) cycle();  // stands
+  ASSERT_EQ(session.mode(), robot_mode::kStanding);
+  const Eigen::VectorXd held = session.lastCommand().q_target;
+
+  route.waypoints = {{0.0, 0.0, 0.0}};
+  statuses.clear();
+  ASSERT_FALSE(session.route(route, monotonicSeconds(), none).reason);
+  Eigen::VectorXd largest;
+  std::vector<double> waist_q;
+  largestSteps(20, largest, &waist_q);
+  Eigen::VectorXd later;  // cycles 20..100 (the start blend runs 0.3 s = 60 cycles)
+  largestSteps(80, later, nullptr);
+  std::string waist_text;
+  for (double q : waist_q) waist_text += std::to_string(q) + " ";
+  for (int j = 0; j < nq; ++j)
+    std::printf("joint %2d %-16s held %+.3f max step: first walk 20 cycles %.4f, walking %.4f; new walk 20 cycles %.4f, cycles 20-100 %.4f\n", j,
+                session.model().bodies[Model::bodyOfQ(j)].joint_name.c_str(), held(j), first_walk(j), walking(j), largest(j), later(j));
+  std::printf("waist yaw held %+.3f, new walk: %s\n", held(waist), waist_text.c_str());
+  std::printf("waist yaw max step while stopping %.4f (walking %.4f)\n", stopping(waist), walking(waist));
+  // The waist yaw's own largest per-cycle change while walking is 0.053 rad (the L_z row swings
+  // the upper body against the legs); a start from standing needs far less (0.0011 rad in the
+  // first walk's first 20 cycles). The jump of issue 6 was 0.24 rad in one cycle.
+  EXPECT_LT(largest(waist), 0.05) << "waist yaw held at " << held(waist) << ", new walk's commands: " << waist_text;
+  // No joint steps further in a cycle than the walking motion itself does (floor 1 mrad).
+  for (int j = 0; j < nq; ++j)
+    EXPECT_LE(largest(j), std::max(walking(j), 1e-3)) << session.model().bodies[Model::bodyOfQ(j)].joint_name;
+  for (int i = 0; i < 8000 && !saw(walking_status::kCompleted) && !saw(walking_status::kFell) && !saw(walking_status::kFailed); ++i)
+    cycle();
+  EXPECT_TRUE(saw(walking_status::kCompleted));
+  EXPECT_FALSE(saw(walking_status::kFell));
+  for (const std::string& a : alarms) ADD_FAILURE() << "alarm: " << a;
+}
+
+TEST(ServerWalkSession, NewWalkAfterAnAbortStartsFromTheHeldPostureWithoutAJump) {
+  newWalkAfterAnAbortStartsWithoutAJump(MotorBackendKind::sim);
+}
+
+// The `can` motors (emulated CANopen drives): the jump tripped a following-error EMCY 25 ms into
+// the new walk.
+TEST(ServerWalkSession, NewWalkAfterAnAbortOnCanMotorsRaisesNoAlarm) {
+  newWalkAfterAnAbortStartsWithoutAJump(MotorBackendKind::can);
 }
 
 }  // namespace

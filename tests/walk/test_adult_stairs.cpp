@@ -13,7 +13,9 @@
 #include "walk/gait/leg_reach.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "adult_stairs_options.hpp"
 #include "planar_leg.hpp"
+#include "stairs_walk_dump.hpp"
 #include "walk_test_helpers.hpp"
 
 namespace walk::gait {
@@ -30,86 +32,70 @@ double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reac
   return test::legMargin(test::kAdultLeg, p_WHip, X_WSole, reach_m);
 }
 
-// The options this walk is solved with (docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry"):
-// test::stairsGaitOptions with the trailing heel lifted over the whole DSP (dsp_fraction 1.0:
-// a step-down DSP with both feet flat leaves the upper ankle ~0.03 rad from its limit) and the
-// swing rising over 45% of the SSP instead of 35% (a foot raised 0.19 m flat under the hip needs
-// ~-1.0 rad of ankle; rising slower, it is further forward when high).
-GaitOptions adultStairsGaitOptions() {
-  GaitOptions o = test::stairsGaitOptions("adult");
-  o.heel_lift.dsp_fraction = 1.0;
-  o.swing.rise_fraction = 0.45;
-  return o;
-}
+using test::adultStairsFilterOptions;
+using test::adultStairsGaitOptions;
+using test::adultStairsPlannerOptions;
+using test::LimitStats;
+using test::limitStats;
 
-// test::stairsPlannerOptions with a posture objective on the waist pitch only (gain 0.1, weight
-// 1 on waist_pitch, 0 elsewhere; reference: the middle of its range): without it the waist
-// drifts to -0.29 rad (0.01 from its limit) on the way down and stays there.
-WalkPlannerOptions adultStairsPlannerOptions(const Model& model) {
-  WalkPlannerOptions o = test::stairsPlannerOptions("adult");
-  o.ik.posture_gain = 0.1;
-  o.ik.posture_weights = Eigen::VectorXd::Zero(model.nq());
-  o.ik.posture_weights(qIndex(model, "waist_pitch")) = 1.0;
-  return o;
-}
-
-// Smallest joint-limit margin of the plan over every joint and sample, the joint and sample, and
-// how many samples have some joint within near_rad of a limit.
-struct LimitStats {
-  double margin_rad = 1e9;
-  int joint = -1;
-  std::size_t sample = 0;
-  int samples_near = 0;
-};
-LimitStats limitStats(const Model& model, const WalkPlan& plan, double near_rad) {
-  LimitStats s;
-  for (std::size_t k = 0; k < plan.size(); ++k) {
-    double mk = 1e9;
-    for (int i = 0; i < model.nq(); ++i) {
-      const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-      const double m = std::min(plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - plan.q[k](i));
-      mk = std::min(mk, m);
-      if (m < s.margin_rad) s.margin_rad = m, s.joint = i, s.sample = k;
-    }
-    if (mk < near_rad) ++s.samples_near;
+// Which bodies move the true ZMP away from the COG's point-mass ZMP: at the `count` worst true-ZMP
+// samples (at least 40 samples apart), each body group's share of the centroidal moment of the
+// inertial forces, divided by the vertical ground force (so in metres of ZMP shift):
+//   orbital  m_i [(c_i - c) x (a_i - a_c)] (the links' accelerations relative to the COG's),
+//   spin     R_i I_i R_i^T alpha_i (finite differences of the body orientations),
+// with c, a_c the COG and its acceleration (central differences of the FK, as walkDynamics).
+// The groups: left/right leg (hip, knee, ankle joints), left/right arm (every other l_/r_ joint),
+// torso (the pelvis and the waist).
+void printZmpContributions(const Model& model, const test::Walk& w, int count) {
+  const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);
+  const char* names[5] = {"l_leg", "r_leg", "l_arm", "r_arm", "torso"};
+  std::vector<int> group(model.bodies.size(), 4);
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    const std::string& jn = model.bodies[b].joint_name;
+    const bool leg = jn.find("hip") != std::string::npos || jn.find("knee") != std::string::npos ||
+                     jn.find("ankle") != std::string::npos;
+    if (jn.rfind("l_", 0) == 0) group[b] = leg ? 0 : 2;
+    if (jn.rfind("r_", 0) == 0) group[b] = leg ? 1 : 3;
   }
-  return s;
-}
-
-// Per-sample dump: hip relative to each sole (world x, z), leg pitch joints, waist pitch, heel
-// lifts, the nearest joint to a limit and its margin.
-void dump(const Model& model, const test::Walk& w, const char* path) {
-  FILE* f = std::fopen(path, "w");
-  if (!f) return;
-  KinematicsData kin(model);
-  std::fprintf(f, "t,phase,stance,step,cz,lhx,lhz,rhx,rhz,lhp,lkn,lap,rhp,rkn,rap,waist,lheel,rheel,margin,joint\n");
-  const int wp = qIndex(model, "waist_pitch");
-  for (std::size_t k = 0; k < w.plan.size(); ++k) {
+  std::vector<std::size_t> order(d.support_margin_m.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return d.support_margin_m[a] < d.support_margin_m[b]; });
+  std::vector<std::size_t> shown;
+  KinematicsData kin[3] = {KinematicsData(model), KinematicsData(model), KinematicsData(model)};
+  const double dt = w.plan.dt_s, M = [&] { double m = 0; for (const Body& b : model.bodies) m += b.mass_kg; return m; }();
+  for (std::size_t k : order) {
+    if (static_cast<int>(shown.size()) >= count) break;
+    bool near = false;
+    for (std::size_t s : shown) near = near || (k > s ? k - s : s - k) < 40;
+    if (near || k < 1 || k + 1 >= w.plan.size()) continue;
+    shown.push_back(k);
+    for (int j = 0; j < 3; ++j)
+      forwardKinematicsFixedFoot(model, w.plan.q[k - 1 + j], w.plan.stance[k], w.plan.X_WStance[k], kin[j]);
+    const Eigen::Vector3d c = kin[1].p_WCog, a_c = (kin[2].p_WCog - 2.0 * c + kin[0].p_WCog) / (dt * dt);
+    const double F = M * (9.81 + a_c.z());
+    Eigen::Vector3d orb[5], spin[5];
+    for (int g = 0; g < 5; ++g) orb[g].setZero(), spin[g].setZero();
+    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
+      const Body& body = model.bodies[b];
+      const Eigen::Vector3d a = (kin[2].p_WBcom[b] - 2.0 * kin[1].p_WBcom[b] + kin[0].p_WBcom[b]) / (dt * dt);
+      orb[group[b]] += body.mass_kg * (kin[1].p_WBcom[b] - c).cross(a - a_c);
+      const Eigen::Vector3d alpha =
+          (rotationError(kin[2].X_WB[b].R, kin[1].X_WB[b].R) - rotationError(kin[1].X_WB[b].R, kin[0].X_WB[b].R)) / (dt * dt);
+      spin[group[b]] += kin[1].X_WB[b].R * body.I_Com_B * kin[1].X_WB[b].R.transpose() * alpha;
+    }
     const GaitSample& s = w.gait.samples[k];
-    forwardKinematicsFixedFoot(model, w.plan.q[k], s.stance, s.sole(s.stance), kin);
-    std::fprintf(f, "%.3f,%d,%d,%d,%.4f", s.t_s, s.phase == SupportPhase::ssp ? 1 : 0, s.stance == Side::Left ? 0 : 1,
-                 s.step, s.p_WCog.z());
-    for (Side side : {Side::Left, Side::Right}) {
-      const Leg& leg = model.legs[index(side)];
-      const Eigen::Vector3d d = kin.X_WB[leg.body[static_cast<int>(LegJoint::HipPitch)]].p - s.sole(side).p;
-      std::fprintf(f, ",%.4f,%.4f", d.x(), d.z());
-    }
-    for (Side side : {Side::Left, Side::Right}) {
-      const Leg& leg = model.legs[index(side)];
-      for (LegJoint j : {LegJoint::HipPitch, LegJoint::KneePitch, LegJoint::AnklePitch})
-        std::fprintf(f, ",%.3f", w.plan.q[k](leg.body[static_cast<int>(j)] - 1));
-    }
-    double mk = 1e9;
-    int jk = 0;
-    for (int i = 0; i < model.nq(); ++i) {
-      const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-      const double m = std::min(w.plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - w.plan.q[k](i));
-      if (m < mk) mk = m, jk = i;
-    }
-    std::fprintf(f, ",%.3f,%.3f,%.3f,%.4f,%s\n", w.plan.q[k](wp), s.heel_lift_rad[0], s.heel_lift_rad[1], mk,
-                 model.bodies[Model::bodyOfQ(jk)].joint_name.c_str());
+    const Eigen::Vector2d e = d.p_WZmp[k].head<2>() - s.p_WZmpRef.head<2>();
+    std::printf("t = %.3f s (sample %zu) %s step %d stance %s heel lift l %.3f r %.3f: true-ZMP margin %.1f mm, "
+                "reference margin %.1f mm, true - reference (%.1f, %.1f) mm, COG accel (%.2f, %.2f, %.2f) m/s^2\n",
+                s.t_s, k, supportPhaseName(s.phase), s.step, sideName(s.stance), s.heel_lift_rad[0], s.heel_lift_rad[1],
+                d.support_margin_m[k] * 1e3, supportPolygonMargin(w.limits, s, s.p_WZmpRef.head<2>()) * 1e3, e.x() * 1e3,
+                e.y() * 1e3, a_c.x(), a_c.y(), a_c.z());
+    // The rate n of the centroidal angular momentum moves the ZMP by (-n_y, n_x) / F from the
+    // point-mass ZMP c - (c_z - p_z) a_c / (g + a_cz).
+    for (int g = 0; g < 5; ++g)
+      std::printf("    %-5s orbital dx %7.1f dy %7.1f mm, spin dx %7.1f dy %7.1f mm\n", names[g], -orb[g].y() / F * 1e3,
+                  orb[g].x() / F * 1e3, -spin[g].y() / F * 1e3, spin[g].x() / F * 1e3);
   }
-  std::fclose(f);
 }
 
 // Scratch driver (prints, asserts nothing): the gait -> IK -> multibody ZMP filter pipeline on a
@@ -124,6 +110,10 @@ void dump(const Model& model, const test::Walk& w, const char* path) {
 //   AS_ZL=toe_cross_fraction,margin_m,min_behind_fraction,min_drop_m (ZmpShiftOptions toe-line crossing)
 //   AS_HLM=toe_line_margin_m (HeelLiftOptions, with AS_HLZ)
 //   AS_COG=step_down_over_higher_foot,reach_cap_fraction,landing_descent_in_ssp  AS_RISE=rise_fraction
+//   AS_LOCK=shoulder,elbow,wrist (lock every joint whose name contains one of them)  AS_HANDS=1 (hand tasks)
+//   AS_LZ=0|1 (the z angular-momentum row)  AS_FILTER=max_passes,gain,target_inset_m,min_improvement_m,max_shift_m,stop_margin_m
+//   AS_PW=ankle_pitch:0.3,... (posture weight of the joints whose names contain the substring)
+//   AS_BODIES=n (each body group's share of the true-ZMP shift at the n worst samples, printZmpContributions)
 TEST(AdultStairs, DISABLED_ScratchDriver) {
   const Model& model = robot("adult");
   const char* plan_env = std::getenv("ADULT_STAIRS_PLAN");
@@ -159,8 +149,47 @@ TEST(AdultStairs, DISABLED_ScratchDriver) {
     po.ik.posture_weights = Eigen::VectorXd::Constant(model.nq(), other);
     po.ik.posture_weights(qIndex(model, "waist_pitch")) = ww;
   }
-  ZmpDynamicsFilterOptions fo;
+  if (const char* lk = std::getenv("AS_LOCK")) {  // substrings of joint names to lock, e.g. "shoulder,elbow,wrist"
+    const std::string names = lk;
+    for (int i = 0; i < model.nq(); ++i) {
+      const std::string& jn = model.bodies[Model::bodyOfQ(i)].joint_name;
+      std::size_t b = 0;
+      while (b < names.size()) {
+        std::size_t e = names.find(',', b);
+        if (e == std::string::npos) e = names.size();
+        if (e > b && jn.find(names.substr(b, e - b)) != std::string::npos) {
+          if (std::find(po.ik.locked_joints.begin(), po.ik.locked_joints.end(), i) == po.ik.locked_joints.end())
+            po.ik.locked_joints.push_back(i);
+        }
+        b = e + 1;
+      }
+    }
+  }
+  if (const char* pw = std::getenv("AS_PW")) {  // substring:weight,... (posture weight of the matching joints)
+    std::string list = pw;
+    std::size_t b = 0;
+    while (b < list.size()) {
+      std::size_t e = list.find(',', b);
+      if (e == std::string::npos) e = list.size();
+      const std::string item = list.substr(b, e - b);
+      const std::size_t colon = item.find(':');
+      if (colon != std::string::npos) {
+        if (po.ik.posture_weights.size() != model.nq()) po.ik.posture_weights = Eigen::VectorXd::Ones(model.nq());
+        for (int i = 0; i < model.nq(); ++i)
+          if (model.bodies[Model::bodyOfQ(i)].joint_name.find(item.substr(0, colon)) != std::string::npos)
+            po.ik.posture_weights(i) = std::atof(item.c_str() + colon + 1);
+      }
+      b = e + 1;
+    }
+  }
+  if (std::getenv("AS_HANDS")) po.limb_frames = {"l_hand", "r_hand"};
+  if (const char* lz = std::getenv("AS_LZ")) po.angular_momentum_task = std::atoi(lz) != 0;
+  ZmpDynamicsFilterOptions fo = adultStairsFilterOptions();
   if (std::getenv("AS_NOFILTER")) fo.max_passes = 0;
+  if (const char* f = std::getenv("AS_FILTER")) {  // max_passes,gain,target_inset_m,min_improvement_m,max_shift_m,stop_margin_m
+    std::sscanf(f, "%d,%lf,%lf,%lf,%lf,%lf", &fo.max_passes, &fo.gain, &fo.target_inset_m, &fo.min_improvement_m,
+                &fo.max_shift_m, &fo.stop_margin_m);
+  }
   const test::Walk w = test::runFilteredWalk(model, fp, po, go, fo);
   test::printFilterPasses("adult_stairs", w);
   std::printf("samples %zu of %zu: %s\n", w.plan.size(), w.gait.samples.size(), w.plan.message.c_str());
@@ -171,10 +200,14 @@ TEST(AdultStairs, DISABLED_ScratchDriver) {
       max_o = std::max(max_o, w.plan.max_orientation_error_rad[k]);
     }
     const LimitStats ls = limitStats(model, w.plan, 0.02);
+    double max_acc = 0;
+    for (std::size_t k = 1; k + 1 < w.plan.size(); ++k)
+      max_acc = std::max(max_acc, ((w.plan.q[k + 1] - 2.0 * w.plan.q[k] + w.plan.q[k - 1]) / (w.plan.dt_s * w.plan.dt_s))
+                                      .cwiseAbs().maxCoeff());
     std::printf("max residual %.3f mm / %.3f mrad, min joint-limit margin %.4f rad (%s, t = %.3f s), %d samples "
-                "within 0.02 rad of a limit\n",
+                "within 0.02 rad of a limit, max |q_ddot| %.1f rad/s^2\n",
                 max_p * 1e3, max_o * 1e3, ls.margin_rad, model.bodies[Model::bodyOfQ(ls.joint)].joint_name.c_str(),
-                w.gait.samples[ls.sample].t_s, ls.samples_near);
+                w.gait.samples[ls.sample].t_s, ls.samples_near, max_acc);
   }
   if (w.plan.success && std::getenv("AS_ACCEL")) {  // the largest joint accelerations at the worst true-ZMP samples
     const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);
@@ -199,7 +232,8 @@ TEST(AdultStairs, DISABLED_ScratchDriver) {
       std::printf("\n");
     }
   }
-  if (const char* csv = std::getenv("ADULT_STAIRS_CSV")) dump(model, w, csv);
+  if (w.plan.success && std::getenv("AS_BODIES")) printZmpContributions(model, w, std::atoi(std::getenv("AS_BODIES")));
+  if (const char* csv = std::getenv("ADULT_STAIRS_CSV")) test::dumpStairsWalk(model, test::kAdultLeg, w, csv);
 }
 
 
@@ -311,13 +345,14 @@ TEST(AdultStairs, GaitClearsTheStairEdges) {
 }
 
 // Issue 4 on the adult stairs: every sample solved within the IK tolerances, no joint within
-// 0.02 rad of a limit, and no joint-acceleration spike (central differences, as walkDynamics).
-// The true ZMP after the multibody ZMP filter is printed, not asserted (it is still outside:
-// docs/FOOTSTEP_PLAN.md, "Adult stairs: geometry").
+// 0.02 rad of a limit, no joint-acceleration spike (central differences, as walkDynamics), and
+// after the multibody ZMP filter the true ZMP inside the support polygon at every sample
+// (docs/IK.md, "Adult stairs: where the true ZMP left").
 TEST(AdultStairs, EverySampleSolvedOffTheLimits) {
   const Model& model = robot("adult");
   const FootstepPlan fp = loadFootstepPlan(test::planPath("adult_stairs.yaml"));
-  const test::Walk w = test::runFilteredWalk(model, fp, adultStairsPlannerOptions(model), adultStairsGaitOptions());
+  const test::Walk w = test::runFilteredWalk(model, fp, adultStairsPlannerOptions(model), adultStairsGaitOptions(),
+                                             adultStairsFilterOptions());
   test::printFilterPasses("adult_stairs", w);
   ASSERT_TRUE(w.plan.success) << w.plan.message;
   ASSERT_EQ(w.plan.size(), w.gait.samples.size());
@@ -339,13 +374,42 @@ TEST(AdultStairs, EverySampleSolvedOffTheLimits) {
   EXPECT_LE(max_o, tol.orientation_tolerance_rad);
   EXPECT_EQ(ls.samples_near, 0);
   EXPECT_GT(ls.margin_rad, 0.02);
-  EXPECT_LT(max_acc, 150.0);  // 103.7 rad/s^2 (knee); thousands with test::stairs*Options
+  EXPECT_LT(max_acc, 150.0);  // thousands with test::stairs*Options
+  EXPECT_GT(w.filter_passes[static_cast<std::size_t>(w.best_pass)].min_margin_m, 0.0);
   std::printf("adult_stairs: %zu samples, max residual %.3f mm / %.3f mrad, min joint-limit margin %.4f rad (%s, "
               "t = %.3f s), max |q_ddot| %.1f rad/s^2 (%s, t = %.3f s), true ZMP min margin %.2f mm (best pass %d)\n",
               w.plan.size(), max_p * 1e3, max_o * 1e3, ls.margin_rad,
               model.bodies[Model::bodyOfQ(ls.joint)].joint_name.c_str(), w.gait.samples[ls.sample].t_s, max_acc,
               model.bodies[Model::bodyOfQ(acc_joint)].joint_name.c_str(), w.gait.samples[acc_k].t_s,
               w.filter_passes[static_cast<std::size_t>(w.best_pass)].min_margin_m * 1e3, w.best_pass);
+}
+
+// The toe-line crossing of the closed loop's toe-roll stairs gait (closedLoopToeRollStairsGaitOptions)
+// acts only where the trailing sole is above or below the next stance sole
+// (ZmpShiftOptions::toe_cross_min_height_change_m): on the adult's flat 0.2 m steps (more than half a
+// foot length, where it would otherwise fire) the ZMP reference is the one without it; on the
+// stairs (every trailing foot 15 cm above or below) it is the one with the crossing everywhere.
+TEST(AdultStairs, ToeLineCrossingOnlyWhereTheGroundSteps) {
+  const GaitLimits L = gaitLimitsFromModel(robot("adult"));
+  const GaitOptions with = closedLoopToeRollStairsGaitOptions("adult");
+  GaitOptions without = with;
+  without.zmp_shift.toe_cross_fraction = 0.0;
+  GaitOptions everywhere = with;
+  everywhere.zmp_shift.toe_cross_min_height_change_m = 0.0;
+  auto maxDifference = [&](const std::string& plan, const GaitOptions& a, const GaitOptions& b) {
+    const FootstepPlan fp = loadFootstepPlan(test::planPath(plan));
+    const GaitTrajectory ga = GaitGenerator(L, a).generate(fp), gb = GaitGenerator(L, b).generate(fp);
+    EXPECT_EQ(ga.samples.size(), gb.samples.size());
+    double d = 0.0;
+    for (std::size_t k = 0; k < std::min(ga.samples.size(), gb.samples.size()); ++k)
+      d = std::max(d, (ga.samples[k].p_WZmpRef - gb.samples[k].p_WZmpRef).norm());
+    return d;
+  };
+  EXPECT_LT(maxDifference("adult_flat_10.yaml", with, without), 1e-12);
+  EXPECT_GT(maxDifference("adult_flat_10.yaml", everywhere, without), 0.01);  // it would fire there
+  // On the stairs every crossing stays (without them the gait is out of the legs' reach: PlanError).
+  EXPECT_LT(maxDifference("adult_stairs.yaml", with, everywhere), 1e-12);
+  EXPECT_THROW(GaitGenerator(L, without).generate(loadFootstepPlan(test::planPath("adult_stairs.yaml"))), PlanError);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "planar_leg.hpp"
+#include "stairs_walk_dump.hpp"
 #include "walk_test_helpers.hpp"
 
 namespace walk::gait {
@@ -28,39 +29,6 @@ using test::qIndex;
 PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) { return test::planarLeg(test::kSmallLeg, p_WHip, X_WSole); }
 double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
   return test::legMargin(test::kSmallLeg, p_WHip, X_WSole, reach_m);
-}
-
-// Per-sample dump: hip relative to each sole (world x, z), leg pitch joints, waist pitch.
-void dump(const Model& model, const test::Walk& w, const char* path) {
-  FILE* f = std::fopen(path, "w");
-  if (!f) return;
-  KinematicsData kin(model);
-  std::fprintf(f, "t,phase,stance,step,cz,lhx,lhz,rhx,rhz,lhp,lkn,lap,rhp,rkn,rap,waist,lheel,rheel,plhp,plkn,plap,prhp,prkn,prap\n");
-  const int wp = qIndex(model, "waist_pitch");
-  for (std::size_t k = 0; k < w.plan.size(); ++k) {
-    const GaitSample& s = w.gait.samples[k];
-    forwardKinematicsFixedFoot(model, w.plan.q[k], s.stance, s.sole(s.stance), kin);
-    std::fprintf(f, "%.3f,%d,%d,%d,%.4f", s.t_s, s.phase == SupportPhase::ssp ? 1 : 0, s.stance == Side::Left ? 0 : 1,
-                 s.step, s.p_WCog.z());
-    for (Side side : {Side::Left, Side::Right}) {
-      const Leg& leg = model.legs[index(side)];
-      const Eigen::Vector3d d = kin.X_WB[leg.body[static_cast<int>(LegJoint::HipPitch)]].p - s.sole(side).p;
-      std::fprintf(f, ",%.4f,%.4f", d.x(), d.z());
-    }
-    for (Side side : {Side::Left, Side::Right}) {
-      const Leg& leg = model.legs[index(side)];
-      for (LegJoint j : {LegJoint::HipPitch, LegJoint::KneePitch, LegJoint::AnklePitch})
-        std::fprintf(f, ",%.3f", w.plan.q[k](leg.body[static_cast<int>(j)] - 1));
-    }
-    std::fprintf(f, ",%.3f,%.3f,%.3f", w.plan.q[k](wp), s.heel_lift_rad[0], s.heel_lift_rad[1]);
-    for (Side side : {Side::Left, Side::Right}) {  // the planar model at the solved hip
-      const Leg& leg = model.legs[index(side)];
-      const PlanarLeg p = planarLeg(kin.X_WB[leg.body[static_cast<int>(LegJoint::HipPitch)]].p, kin.X_WF[leg.sole_frame]);
-      std::fprintf(f, ",%.3f,%.3f,%.3f", p.hip_pitch_rad, p.knee_rad, p.ankle_pitch_rad);
-    }
-    std::fprintf(f, "\n");
-  }
-  std::fclose(f);
 }
 
 void gaitGeometry(const GaitTrajectory& g, const GaitLimits& lim, double hip_dx, const char* path) {
@@ -128,16 +96,13 @@ TEST(SmallStairs, DISABLED_ScratchDriver) {
   const test::Walk w = test::runWalk(model, fp, po, go);
   std::printf("samples %zu of %zu: %s\n", w.plan.size(), w.gait.samples.size(), w.plan.message.c_str());
   if (w.plan.success) {
-    double max_p = 0, max_o = 0, lim_margin = 1e9, min_zmp = 1e9, t_zmp = 0;
+    double max_p = 0, max_o = 0, min_zmp = 1e9, t_zmp = 0;
     int outside = 0;
     for (std::size_t k = 0; k < w.plan.size(); ++k) {
       max_p = std::max(max_p, w.plan.max_position_error_m[k]);
       max_o = std::max(max_o, w.plan.max_orientation_error_rad[k]);
-      for (int i = 0; i < model.nq(); ++i) {
-        const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-        lim_margin = std::min({lim_margin, w.plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - w.plan.q[k](i)});
-      }
     }
+    const double lim_margin = test::limitStats(model, w.plan, 0.0).margin_rad;
     const WalkDynamics d = walkDynamics(model, w.limits, w.gait, w.plan);
     for (std::size_t k = 0; k < d.support_margin_m.size(); ++k) {
       if (d.support_margin_m[k] < 0) ++outside;
@@ -146,7 +111,7 @@ TEST(SmallStairs, DISABLED_ScratchDriver) {
     std::printf("max residual %.3f mm / %.3f mrad, min joint-limit margin %.4f rad, min true-ZMP margin %.2f mm at t = %.3f s, %d samples outside\n",
                 max_p * 1e3, max_o * 1e3, lim_margin, min_zmp * 1e3, t_zmp, outside);
   }
-  if (const char* csv = std::getenv("SMALL_STAIRS_CSV")) dump(model, w, csv);
+  if (const char* csv = std::getenv("SMALL_STAIRS_CSV")) test::dumpStairsWalk(model, test::kSmallLeg, w, csv);
 }
 
 // --- Feasibility of the stairs from the planar leg (URDF: thigh = shank = 0.09 m, ankle 0.025 m
@@ -251,16 +216,13 @@ TEST(SmallStairs, EverySampleSolvedInsideTheLimits) {
   ASSERT_TRUE(w.plan.success) << w.plan.message;
   ASSERT_EQ(w.plan.size(), w.gait.samples.size());
   const ik::IkOptions tol;
-  double max_p = 0, max_o = 0, lim_margin = 1e9;
+  double max_p = 0, max_o = 0;
+  const double lim_margin = test::limitStats(model, w.plan, 0.0).margin_rad;
   KinematicsData kin(model);
   double knee_diff = 0;
   for (std::size_t k = 0; k < w.plan.size(); ++k) {
     max_p = std::max(max_p, w.plan.max_position_error_m[k]);
     max_o = std::max(max_o, w.plan.max_orientation_error_rad[k]);
-    for (int i = 0; i < model.nq(); ++i) {
-      const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-      lim_margin = std::min({lim_margin, w.plan.q[k](i) - lim.q_min_rad, lim.q_max_rad - w.plan.q[k](i)});
-    }
     // The planar model reproduces the solved knees (hip-pitch axis to the solved sole).
     const GaitSample& s = w.gait.samples[k];
     forwardKinematicsFixedFoot(model, w.plan.q[k], s.stance, s.sole(s.stance), kin);

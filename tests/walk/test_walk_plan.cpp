@@ -12,6 +12,7 @@
 
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "adult_stairs_options.hpp"
 #include "walk_test_helpers.hpp"
 
 namespace walk::gait {
@@ -100,8 +101,9 @@ std::string accelerationsAt(const Model& model, const WalkPlan& plan, const Gait
 struct WalkCase {
   std::string name, robot, plan_file;
   // flat: the defaults; terrain: test::terrainGaitOptions (heel lift, slope-following swing);
-  // stairs: test::stairs{Gait,Planner}Options (COG over the higher foot at a step down, no L_z row).
-  enum class Setup { flat, terrain, stairs } setup = Setup::flat;
+  // stairs: test::stairs{Gait,Planner}Options (COG over the higher foot at a step down, no L_z row);
+  // adult_stairs: test::adultStairs{Gait,Planner,Filter}Options (adult_stairs_options.hpp).
+  enum class Setup { flat, terrain, stairs, adult_stairs } setup = Setup::flat;
   friend void PrintTo(const WalkCase& c, std::ostream* os) { *os << c.name << " (" << c.plan_file << ")"; }
 };
 
@@ -114,11 +116,16 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
   // The multibody ZMP filter (zmp_dynamics_filter.hpp) on every walk; it stops at pass 0 when
   // the true ZMP is already inside with its margin (the flat walks).
   const bool stairs = c.setup == WalkCase::Setup::stairs;
-  const GaitOptions gait_options = stairs                                   ? test::stairsGaitOptions(c.robot)
+  const bool adult_stairs = c.setup == WalkCase::Setup::adult_stairs;
+  const GaitOptions gait_options = adult_stairs                             ? test::adultStairsGaitOptions()
+                                   : stairs                                 ? test::stairsGaitOptions(c.robot)
                                    : c.setup == WalkCase::Setup::terrain ? test::terrainGaitOptions(c.robot)
                                                                           : GaitOptions{};
-  const test::Walk w = test::runFilteredWalk(
-      model, fp, stairs ? test::stairsPlannerOptions(c.robot) : test::walkOptionsFor(c.robot), gait_options);
+  const WalkPlannerOptions planner_options = adult_stairs ? test::adultStairsPlannerOptions(model)
+                                             : stairs     ? test::stairsPlannerOptions(c.robot)
+                                                          : test::walkOptionsFor(c.robot);
+  const test::Walk w = test::runFilteredWalk(model, fp, planner_options, gait_options,
+                                             adult_stairs ? test::adultStairsFilterOptions() : ZmpDynamicsFilterOptions{});
   test::printFilterPasses(c.name, w);
   ASSERT_TRUE(w.plan.success) << w.plan.message << legReach(model, w.plan, w.gait, w.plan.size() - 1);
   ASSERT_EQ(w.plan.size(), w.gait.samples.size());
@@ -155,21 +162,17 @@ TEST_P(EveryWalk, EverySampleMeetsTheTasksInsideTheLimitsWithTheTrueZmpInsideThe
 // heel lift and the slope-following swing (test::terrainGaitOptions), where the multibody ZMP
 // filter brings the true ZMP inside (docs/IK.md, "Multibody ZMP filter"); the small robot up and
 // down 3 stairs of 3 cm with the COG over the higher foot at a step down (test::stairsGaitOptions,
-// docs/FOOTSTEP_PLAN.md, "Small stairs: geometry").
+// docs/FOOTSTEP_PLAN.md, "Small stairs: geometry"); the adult up and down 3 stairs of 15 cm with the
+// reference ZMP past the trailing toe line before that heel lifts, a posture objective on every
+// joint and the damped filter (adult_stairs_options.hpp, docs/IK.md "Adult stairs: where the true
+// ZMP left").
 INSTANTIATE_TEST_SUITE_P(Walks, EveryWalk,
                          ::testing::Values(WalkCase{"small_flat", "small", "small_flat_10.yaml"},
                                            WalkCase{"adult_flat", "adult", "adult_flat_10.yaml"},
                                            WalkCase{"small_slope", "small", "small_slope_10deg.yaml", WalkCase::Setup::terrain},
                                            WalkCase{"adult_slope", "adult", "adult_slope_10deg.yaml", WalkCase::Setup::terrain},
-                                           WalkCase{"small_stairs", "small", "small_stairs.yaml", WalkCase::Setup::stairs}),
-                         [](const auto& info) { return info.param.name; });
-
-// Not yet passing (docs/IK.md, "Multibody ZMP filter"): the adult's 3 stairs of 15 cm. Its plan
-// is solved off every joint limit with the options of tests/walk/test_adult_stairs.cpp
-// (AdultStairs.EverySampleSolvedOffTheLimits), but the true ZMP stays 0.12-0.15 m outside where the
-// trailing heel lifts in the step-down DSPs while the reference ZMP is still on that foot.
-INSTANTIATE_TEST_SUITE_P(DISABLED_OpenWalks, EveryWalk,
-                         ::testing::Values(WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", WalkCase::Setup::stairs}),
+                                           WalkCase{"small_stairs", "small", "small_stairs.yaml", WalkCase::Setup::stairs},
+                                           WalkCase{"adult_stairs", "adult", "adult_stairs.yaml", WalkCase::Setup::adult_stairs}),
                          [](const auto& info) { return info.param.name; });
 
 // Fig. 3-19: the z angular-momentum task, using the waist and the arms, reduces the yaw moment

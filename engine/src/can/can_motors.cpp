@@ -7,7 +7,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "walk/can/hub_link.hpp"
 #include "walk/can/sdo.hpp"
+#include "walk/can/socketcan_transport.hpp"
 #include "walk/can/transport_probe.hpp"
 
 namespace walk::can {
@@ -18,8 +20,21 @@ double steadyNow_s() { return std::chrono::duration<double>(std::chrono::steady_
 CanMotors::CanMotors(const CanConfig& config, int n_joints, CanMotorsOptions options) : config_(config), n_(n_joints), options_(std::move(options)) {
   loads_ = checkBusLoads(config_);
   std::vector<std::unique_ptr<CanTransport>> transports;
+  std::shared_ptr<HubLink> link;  // one connection for every bus without SocketCAN
   for (std::size_t b = 0; b < config_.buses.size(); ++b) {
     const BusConfig& bus = config_.buses[b];
+    if (!options_.hub_link_address.empty()) {
+      std::string why;
+      if (!bus.interface.empty() && SocketCanTransport::available(bus.interface, &why)) {
+        transports.push_back(std::make_unique<SocketCanTransport>(bus.interface));
+        reasons_.push_back(bus.name + ": socketcan " + bus.interface);
+        continue;
+      }
+      if (!link) link = std::make_shared<HubLink>(options_.hub_link_address, static_cast<int>(config_.buses.size()));
+      transports.push_back(std::make_unique<HubLinkTransport>(link, static_cast<int>(b), bus.name));
+      reasons_.push_back(bus.name + ": user-space link at " + options_.hub_link_address + " bus " + std::to_string(b) + " (SocketCAN not used: " + why + ")");
+      continue;
+    }
     const std::string hub = b < options_.hub_addresses.size() ? options_.hub_addresses[b] : "@walk-can-" + bus.name;
     TransportChoice c = openTransport(bus.interface, hub, bus.name);
     reasons_.push_back(bus.name + ": " + c.reason);
@@ -53,7 +68,7 @@ void CanMotors::init(std::vector<std::unique_ptr<CanTransport>> transports) {
   }
   for (int q = 0; q < n_; ++q)
     if (joints_[static_cast<std::size_t>(q)].bus < 0) throw std::invalid_argument("CanMotors: joint index " + std::to_string(q) + " is on no bus");
-  q_last_ = q_hold_ = Eigen::VectorXd::Zero(n_);
+  q_last_ = q_hold_ = tau_hold_ = q_cmd_ = tau_cmd_ = Eigen::VectorXd::Zero(n_);
   kp_sent_ = kd_sent_ = Eigen::VectorXd::Constant(n_, -1.0);
   for (int q = 0; q < n_; ++q) {
     const JointRef r = joints_[static_cast<std::size_t>(q)];
@@ -91,15 +106,20 @@ void CanMotors::checkCommand(const hw::JointCommand& c) const {
 }
 
 void CanMotors::setTargets(const hw::JointCommand& c) {
-  for (auto& m : masters_) m->setHalt(safe_stop_);
+  const bool hold = safe_stop_ && !following_;
+  for (auto& m : masters_) m->setHalt(hold);
   for (int j = 0; j < n_; ++j) {
     const JointRef r = joints_[static_cast<std::size_t>(j)];
     CanopenMaster& m = *masters_[static_cast<std::size_t>(r.bus)];
-    if (safe_stop_) {
-      m.setTarget(r.k, q_hold_[j], 0.0);
+    if (hold) {
+      m.setTarget(r.k, q_hold_[j], tau_hold_[j]);
       continue;
     }
+    // Following (or no safe stop): the caller's command, also to a faulted node - a silent node
+    // still listens and follows it; a lost node or a drive in Fault ignores it (limp).
     m.setTarget(r.k, c.q_target[j], c.tau_ff[j]);
+    q_cmd_[j] = c.q_target[j];
+    tau_cmd_[j] = c.tau_ff[j];
     if (c.kp[j] != kp_sent_[j] && m.queueSdoWrite(r.k, canopen::kPidGains, 1, sdo::floatBits(static_cast<float>(c.kp[j])), 4)) kp_sent_[j] = c.kp[j];
     if (c.kd[j] != kd_sent_[j] && m.queueSdoWrite(r.k, canopen::kPidGains, 3, sdo::floatBits(static_cast<float>(c.kd[j])), 4)) kd_sent_[j] = c.kd[j];
   }
@@ -110,6 +130,7 @@ void CanMotors::write(const hw::JointCommand& c) {
   setTargets(c);
   const double t = time_s();
   for (auto& m : masters_) m->sendCycle(t);
+  flushSends();
   ++cycles_;
 }
 
@@ -119,12 +140,20 @@ void CanMotors::pushSetpoint(const hw::JointCommand& c) {
   setTargets(c);
   const double t = time_s();
   for (auto& m : masters_) m->sendSetpoints(t);
+  flushSends();
+}
+
+void CanMotors::flushSends() {
+  // Buses sharing one hub link: the first flush sends the frames of all of them in one packet.
+  for (auto& m : masters_) m->transport().flushSends();
 }
 
 void CanMotors::updateSafeStop() {
   if (safe_stop_ || !anyAlarm()) return;
   safe_stop_ = true;
+  following_ = options_.safe_stop_follows_commands;
   q_hold_ = q_last_;
+  tau_hold_.setZero();
   alarm_t_s_ = time_s();
   for (const auto& m : masters_) {
     alarm_text_ = m->alarmText();
@@ -139,8 +168,8 @@ void CanMotors::read(hw::JointState& s) {
   std::array<CanopenMaster*, 16> ms{};
   const int nb = std::min<int>(static_cast<int>(masters_.size()), 16);
   for (int b = 0; b < nb; ++b) ms[static_cast<std::size_t>(b)] = masters_[static_cast<std::size_t>(b)].get();
-  CanopenMaster::receiveAll(ms.data(), nb, t);  // one poll() over all buses
-  for (std::size_t b = static_cast<std::size_t>(nb); b < masters_.size(); ++b) masters_[b]->receive(t);
+  wait_s_ += CanopenMaster::receiveAll(ms.data(), nb, t);  // one poll() over all buses
+  for (std::size_t b = static_cast<std::size_t>(nb); b < masters_.size(); ++b) wait_s_ += masters_[b]->receive(t);
   for (auto& m : masters_) m->supervise(t);
   s.t_s = t;
   for (int j = 0; j < n_; ++j) {
@@ -175,11 +204,23 @@ bool CanMotors::start(int max_cycles, double min_wall_s) {
   return false;
 }
 
+void CanMotors::holdSafeStop(SafeStopHold at) {
+  if (!safe_stop_ || !following_) return;
+  following_ = false;
+  if (at == SafeStopHold::last_command) {
+    q_hold_ = q_cmd_;
+    tau_hold_ = tau_cmd_;
+  } else {
+    q_hold_ = q_last_;
+    tau_hold_.setZero();
+  }
+}
+
 bool CanMotors::acknowledgeFaults() {
   for (auto& m : masters_)
     for (int k = 0; k < m->numNodes(); ++k)
       if (m->node(k).drive == canopen::DriveState::Fault) m->requestFaultReset(k);
-  if (anyAlarm() || !allReady()) return false;
+  if (anyAlarm() || !allReady() || following_) return false;
   safe_stop_ = false;
   alarm_text_.clear();
   return true;

@@ -309,23 +309,25 @@ void CanopenMaster::continueSdo(double now_s) {
   if (more) flush();
 }
 
-void CanopenMaster::receive(double now_s) {
+double CanopenMaster::receive(double now_s) {
   CanopenMaster* self = this;
-  receiveAll(&self, 1, now_s);
+  return receiveAll(&self, 1, now_s);
 }
 
-void CanopenMaster::receiveAll(CanopenMaster* const* masters, int n_masters, double now_s) {
+double CanopenMaster::receiveAll(CanopenMaster* const* masters, int n_masters, double now_s) {
   constexpr int kMaxBuses = 16;
   if (n_masters > kMaxBuses) {  // more buses than one poll set: one after the other
-    for (int k = 0; k < n_masters; k += kMaxBuses) receiveAll(masters + k, std::min(kMaxBuses, n_masters - k), now_s);
-    return;
+    double waited = 0.0;
+    for (int k = 0; k < n_masters; k += kMaxBuses) waited += receiveAll(masters + k, std::min(kMaxBuses, n_masters - k), now_s);
+    return waited;
   }
+  double waited_s = 0.0;
   const double start = wallNow_s();
   std::array<std::uint64_t, kMaxBuses> rx_before{};
   std::array<double, kMaxBuses> rest_deadline{};
   std::array<bool, kMaxBuses> waiting{};
   std::array<pollfd, kMaxBuses> fds{};
-  std::array<int, kMaxBuses> which{};
+  for (int k = 0; k < n_masters; ++k) masters[k]->transport_->flushSends();  // a held-back SYNC goes out before we wait for its answers
   for (int k = 0; k < n_masters; ++k) {
     rx_before[static_cast<std::size_t>(k)] = masters[k]->stats_.rx_frames;
     rest_deadline[static_cast<std::size_t>(k)] = -1.0;
@@ -335,6 +337,17 @@ void CanopenMaster::receiveAll(CanopenMaster* const* masters, int n_masters, dou
     if (!waiting[static_cast<std::size_t>(k)]) masters[k]->drain(now_s);
   }
   for (;;) {
+    // Frames already in user space (a shared link read them with another bus's): no system call.
+    for (bool more = true; more;) {
+      more = false;
+      for (int k = 0; k < n_masters; ++k) {
+        const auto K = static_cast<std::size_t>(k);
+        if (!waiting[K] || !masters[k]->transport_->rxPending()) continue;
+        masters[k]->drain(now_s);
+        waiting[K] = masters[k]->waitingForNodes();
+        more = true;
+      }
+    }
     const double now = wallNow_s();
     int n_fds = 0;
     double next_deadline = 1e300;
@@ -351,21 +364,33 @@ void CanopenMaster::receiveAll(CanopenMaster* const* masters, int n_masters, dou
         continue;
       }
       next_deadline = std::min(next_deadline, deadline);
-      fds[static_cast<std::size_t>(n_fds)] = {m.transport_->fd(), POLLIN, 0};
-      which[static_cast<std::size_t>(n_fds)] = k;
-      ++n_fds;
+      const int fd = m.transport_->fd();
+      bool listed = false;  // buses sharing one connection share one poll entry
+      for (int i = 0; i < n_fds && !listed; ++i) listed = fds[static_cast<std::size_t>(i)].fd == fd;
+      if (!listed) fds[static_cast<std::size_t>(n_fds++)] = {fd, POLLIN, 0};
     }
     if (n_fds == 0) break;
     const int ms = static_cast<int>(std::ceil(std::max(0.0, next_deadline - now) * 1e3));
-    if (poll(fds.data(), static_cast<nfds_t>(n_fds), ms) <= 0) continue;  // deadlines are checked above
+    const int ready = poll(fds.data(), static_cast<nfds_t>(n_fds), ms);
+    waited_s += wallNow_s() - now;  // blocked for the nodes (and the hub): not the master's own time
+    if (ready <= 0) continue;       // deadlines are checked above
     for (int i = 0; i < n_fds; ++i) {
       if (!(fds[static_cast<std::size_t>(i)].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      CanopenMaster& m = *masters[which[static_cast<std::size_t>(i)]];
-      m.drain(now_s);
-      waiting[static_cast<std::size_t>(which[static_cast<std::size_t>(i)])] = m.waitingForNodes();
+      // One read per connection: the first bus waiting on it reads the socket; frames of the
+      // other buses of a shared link land in their inboxes (rxPending, above).
+      for (int k = 0; k < n_masters; ++k) {
+        const auto K = static_cast<std::size_t>(k);
+        CanopenMaster& m = *masters[k];
+        if (!waiting[K] || m.transport_->fd() != fds[static_cast<std::size_t>(i)].fd) continue;
+        m.drain(now_s);
+        waiting[K] = m.waitingForNodes();
+        break;
+      }
     }
   }
   for (int k = 0; k < n_masters; ++k) masters[k]->continueSdo(now_s);
+  for (int k = 0; k < n_masters; ++k) masters[k]->transport_->flushSends();
+  return waited_s;
 }
 
 void CanopenMaster::supervise(double now_s) {

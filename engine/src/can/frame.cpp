@@ -32,19 +32,72 @@ CanFrame makeFrame(std::uint32_t id, std::initializer_list<std::uint8_t> data) {
 
 namespace {
 
-struct BitStream {
-  std::array<std::uint8_t, 160> bit{};
-  int n = 0;
-  void push(std::uint32_t value, int width) {
-    for (int i = width - 1; i >= 0; --i) bit[static_cast<std::size_t>(n++)] = static_cast<std::uint8_t>((value >> i) & 1u);
-  }
-};
-
 bool isExtended(const CanFrame& f) { return (f.can_id & CAN_EFF_FLAG) != 0; }
 bool isRemote(const CanFrame& f) { return (f.can_id & CAN_RTR_FLAG) != 0; }
 int dataBytes(const CanFrame& f) { return isRemote(f) ? 0 : (f.len > 8 ? 8 : f.len); }
 
-// SOF .. end of CRC: the stuffed part of the frame.
+// SOF .. end of CRC, the stuffed part of the frame, as bits (first bit most significant; at most
+// 118 bits: extended, 8 bytes).
+__extension__ typedef unsigned __int128 Bits128;  // GCC / Clang; __extension__: no -Wpedantic warning
+struct BitStream {
+  Bits128 bits = 0;
+  int n = 0;
+  void push(std::uint32_t value, int width) {
+    bits = (bits << width) | (value & ((width == 32 ? 0u : (1u << width)) - 1u));
+    n += width;
+  }
+  unsigned bitAt(int i) const { return static_cast<unsigned>((bits >> (n - 1 - i)) & 1u); }
+  unsigned byteAt(int i) const { return static_cast<unsigned>((bits >> (n - 8 - i)) & 0xFFu); }  // bits i..i+7
+};
+
+// CRC-15 (polynomial 0x4599) over 8 bits at once: crc' = (crc << 8) ^ T[(crc >> 7) ^ byte].
+const std::array<std::uint16_t, 256>& crcTable() {
+  static const std::array<std::uint16_t, 256> t = [] {
+    std::array<std::uint16_t, 256> out{};
+    for (unsigned i = 0; i < 256; ++i) {
+      unsigned c = i << 7;
+      for (int k = 0; k < 8; ++k) c = (c & 0x4000u) ? ((c << 1) ^ 0x4599u) : (c << 1);
+      out[i] = static_cast<std::uint16_t>(c & 0x7FFFu);
+    }
+    return out;
+  }();
+  return t;
+}
+
+// Bit stuffing over 8 bits at once. State: last bit and length of its run (1..4) = last * 4 + run - 1.
+struct StuffStep {
+  std::uint8_t stuffed, state;
+};
+StuffStep stuffBit(std::uint8_t state, unsigned b, int& stuffed) {
+  unsigned last = state >> 2, run = (state & 3u) + 1;
+  if (b == last) {
+    ++run;
+  } else {
+    last = b;
+    run = 1;
+  }
+  if (run == 5) {  // insert the complement; it starts the next run
+    ++stuffed;
+    last = 1 - b;
+    run = 1;
+  }
+  return {0, static_cast<std::uint8_t>(last * 4 + run - 1)};
+}
+const std::array<std::array<StuffStep, 256>, 8>& stuffTable() {
+  static const std::array<std::array<StuffStep, 256>, 8> t = [] {
+    std::array<std::array<StuffStep, 256>, 8> out{};
+    for (unsigned s = 0; s < 8; ++s)
+      for (unsigned x = 0; x < 256; ++x) {
+        int stuffed = 0;
+        std::uint8_t state = static_cast<std::uint8_t>(s);
+        for (int k = 7; k >= 0; --k) state = stuffBit(state, (x >> k) & 1u, stuffed).state;
+        out[s][x] = {static_cast<std::uint8_t>(stuffed), state};
+      }
+    return out;
+  }();
+  return t;
+}
+
 BitStream stuffedRegion(const CanFrame& f) {
   BitStream s;
   const int n = dataBytes(f);
@@ -65,12 +118,16 @@ BitStream stuffedRegion(const CanFrame& f) {
   }
   s.push(f.len > 8 ? 8u : f.len, 4);
   for (int i = 0; i < n; ++i) s.push(f.data[i], 8);
+  // CRC-15 of SOF .. data: the leading bits one at a time, then whole bytes from the table.
   std::uint32_t crc = 0;
-  for (int i = 0; i < s.n; ++i) {
-    const std::uint32_t next = s.bit[static_cast<std::size_t>(i)] ^ ((crc >> 14) & 1u);
+  const int lead = s.n % 8;
+  for (int i = 0; i < lead; ++i) {
+    const std::uint32_t next = s.bitAt(i) ^ ((crc >> 14) & 1u);
     crc = (crc << 1) & 0x7FFFu;
     if (next) crc ^= 0x4599u;
   }
+  const auto& T = crcTable();
+  for (int i = lead; i < s.n; i += 8) crc = ((crc << 8) ^ T[((crc >> 7) ^ s.byteAt(i)) & 0xFFu]) & 0x7FFFu;
   s.push(crc, 15);
   return s;
 }
@@ -81,22 +138,17 @@ int unstuffedFrameBits(const CanFrame& f) { return (isExtended(f) ? 67 : 47) + 8
 
 int stuffBits(const CanFrame& f) {
   const BitStream s = stuffedRegion(f);
-  int stuffed = 0, run = 0;
-  std::uint8_t last = 2;
-  for (int i = 0; i < s.n; ++i) {
-    const std::uint8_t b = s.bit[static_cast<std::size_t>(i)];
-    if (b == last) {
-      ++run;
-    } else {
-      last = b;
-      run = 1;
-    }
-    if (run == 5) {  // insert the complement; it starts the next run
-      ++stuffed;
-      last = static_cast<std::uint8_t>(1 - b);
-      run = 1;
-    }
+  // The SOF (0) starts a run of 1; then 8 bits at a time from the table, the rest one at a time.
+  int stuffed = 0;
+  std::uint8_t state = 0;
+  int i = 1;
+  const auto& T = stuffTable();
+  for (; i + 8 <= s.n; i += 8) {
+    const StuffStep st = T[state][s.byteAt(i)];
+    stuffed += st.stuffed;
+    state = st.state;
   }
+  for (; i < s.n; ++i) state = stuffBit(state, s.bitAt(i), stuffed).state;
   return stuffed;
 }
 

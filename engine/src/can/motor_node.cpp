@@ -104,6 +104,12 @@ void MotorNode::emit(const CanFrame& f, std::vector<CanFrame>& out) {
 }
 
 std::uint16_t MotorNode::statusword() const {
+  std::uint16_t sw = statuswordFlags();
+  if (drive_ == DriveState::OperationEnabled && std::abs(q_to_ - measuredPosition()) * counts_per_rad_ < 64) sw |= kSwTargetReached;
+  return sw;
+}
+
+std::uint16_t MotorNode::statuswordFlags() const {
   std::uint16_t sw = 0;
   switch (drive_) {
     case DriveState::SwitchOnDisabled: sw = 0x0040; break;
@@ -115,7 +121,6 @@ std::uint16_t MotorNode::statusword() const {
   }
   sw |= 0x0200;  // remote
   if (drive_ == DriveState::OperationEnabled) {
-    if (std::abs(q_to_ - measuredPosition()) * counts_per_rad_ < 64) sw |= kSwTargetReached;
     const bool bit12 = (mode_ == Mode::CyclicSyncPosition && !halt_) || (mode_ == Mode::InterpolatedPosition && (last_cw_ & kCwOperationModeBit4)) ||
                        (mode_ == Mode::Homing && homing_attained_);
     if (bit12) sw |= kSwOperationModeBit12;
@@ -126,10 +131,13 @@ std::uint16_t MotorNode::statusword() const {
 
 void MotorNode::sendStatusIfChanged(std::vector<CanFrame>& out, bool force) {
   if (nmt_ != NmtState::Operational) return;
-  const std::uint16_t sw = statusword();
-  const bool changed = (sw & ~kSwTargetReached) != (last_status_sent_ & ~kSwTargetReached) || error_code_ != last_error_sent_;
+  // Target reached alone is no event (it flickers with the encoder): compare without it, and read
+  // the encoder only for a frame that goes out.
+  const std::uint16_t flags = statuswordFlags();
+  const bool changed = flags != (last_status_sent_ & ~kSwTargetReached) || error_code_ != last_error_sent_;
   if (!changed && !force) return;
   if (!force && t_s_ - last_status_s_ < status_inhibit_s_ - 1e-9) return;  // inhibit time: sent later
+  const std::uint16_t sw = statusword();
   std::uint8_t d[4];
   putU16(d, sw);
   putU16(d + 2, error_code_);

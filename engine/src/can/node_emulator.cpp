@@ -45,6 +45,11 @@ void NodeEmulator::flush(int bus) {
   out.clear();
 }
 
+void NodeEmulator::sendStaged() {
+  for (const auto& t : transports_)
+    if (t) t->flushSends();
+}
+
 void NodeEmulator::attachPlant(ExternalPlant& plant) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!options_.lockstep) throw std::invalid_argument("NodeEmulator::attachPlant: an external plant needs lockstep (free running has no common clock)");
@@ -83,12 +88,22 @@ void NodeEmulator::powerOn() {
   std::lock_guard<std::mutex> lock(mutex_);
   for (Entry& e : nodes_) e.node.powerOn(outbox_[static_cast<std::size_t>(e.bus)]);
   for (int b = 0; b < static_cast<int>(transports_.size()); ++b) flush(b);
+  sendStaged();
 }
 
 int NodeEmulator::pollOnce(double timeout_s) {
-  std::vector<pollfd> fds;
-  for (const auto& t : transports_) fds.push_back({t ? t->fd() : -1, POLLIN, 0});
-  poll(fds.data(), fds.size(), timeout_s <= 0 ? 0 : static_cast<int>(timeout_s * 1e3 + 0.999));
+  // One poll entry per connection (the buses of a hub link share one); none when frames already
+  // wait in user space.
+  fds_.clear();
+  bool pending = false;
+  for (const auto& t : transports_) {
+    if (!t) continue;
+    pending = pending || t->rxPending();
+    bool listed = false;
+    for (const pollfd& p : fds_) listed = listed || p.fd == t->fd();
+    if (!listed) fds_.push_back({t->fd(), POLLIN, 0});
+  }
+  poll(fds_.data(), fds_.size(), pending || timeout_s <= 0 ? 0 : static_cast<int>(timeout_s * 1e3 + 0.999));
   std::lock_guard<std::mutex> lock(mutex_);
   int handled = 0;
   if (!options_.lockstep) {  // free running: whole PID ticks of the wall time since the last poll
@@ -106,6 +121,12 @@ int NodeEmulator::pollOnce(double timeout_s) {
   for (std::size_t b = 0; b < transports_.size(); ++b) {
     CanTransport* t = transports_[b].get();
     if (!t) continue;
+    pollfd* p = nullptr;
+    for (pollfd& q : fds_)
+      if (q.fd == t->fd()) p = &q;
+    const bool readable = p && (p->revents & (POLLIN | POLLHUP | POLLERR));
+    if (!readable && !t->rxPending()) continue;  // no system call for a bus with nothing to read
+    if (p) p->revents = 0;                       // a shared link's socket is read once per round
     CanFrame rx[64];
     double ts[64];
     for (int n; (n = t->receiveBatch(rx, ts, 64)) > 0;) {
@@ -122,10 +143,12 @@ int NodeEmulator::pollOnce(double timeout_s) {
         }
       }
       flush(static_cast<int>(b));
+      if (n < 64) break;  // the bus had no more (no empty read of the socket)
     }
     flush(static_cast<int>(b));
   }
   runPlantCycleIfSynced();
+  sendStaged();  // the answers of every bus: one packet on a hub link
   return handled;
 }
 
@@ -156,6 +179,7 @@ void NodeEmulator::injectFault(int q_index, NodeFault fault) {
   Entry& e = entry(q_index);
   e.node.injectFault(fault, outbox_[static_cast<std::size_t>(e.bus)]);
   flush(e.bus);
+  sendStaged();
 }
 
 void NodeEmulator::clearFault(int q_index) {
@@ -163,6 +187,7 @@ void NodeEmulator::clearFault(int q_index) {
   Entry& e = entry(q_index);
   e.node.clearFault(outbox_[static_cast<std::size_t>(e.bus)]);
   flush(e.bus);
+  sendStaged();
 }
 
 NodeSnapshot NodeEmulator::snapshot(int q_index) const {

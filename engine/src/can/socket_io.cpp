@@ -3,8 +3,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <ctime>
+#include <stdexcept>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -59,6 +61,26 @@ RecvStatus recvFrame(int fd, CanFrame& f, double& t_s, int* msg_flags) {
   }
   if (t_s < 0) t_s = realtimeNow_s();
   return RecvStatus::Frame;
+}
+
+double timestampOf(msghdr& msg) {
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+      timeval tv{};
+      std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+      return static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec);
+    }
+  }
+  return realtimeNow_s();
+}
+
+socklen_t unixAddress(const std::string& address, sockaddr_un& sa) {
+  std::memset(&sa, 0, sizeof sa);
+  sa.sun_family = AF_UNIX;
+  if (address.empty() || address.size() >= sizeof(sa.sun_path)) throw std::invalid_argument("user-space CAN bus: bad socket address '" + address + "'");
+  std::memcpy(sa.sun_path, address.data(), address.size());
+  if (address[0] == '@') sa.sun_path[0] = '\0';  // abstract namespace
+  return static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + address.size() + (address[0] == '@' ? 0 : 1));
 }
 
 bool waitFd(int fd, double timeout_s) {

@@ -22,18 +22,10 @@ namespace {
 constexpr int kRxPackets = 16;
 constexpr int kTxPackets = 16;
 constexpr std::size_t kFrameBytes = sizeof(CanFrame);
+constexpr std::size_t kMaxBacklog = 65536;
 
 double monotonic_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-socklen_t makeAddress(const std::string& address, sockaddr_un& sa) {
-  std::memset(&sa, 0, sizeof sa);
-  sa.sun_family = AF_UNIX;
-  if (address.empty() || address.size() >= sizeof(sa.sun_path)) throw std::invalid_argument("user-space CAN bus: bad socket address '" + address + "'");
-  std::memcpy(sa.sun_path, address.data(), address.size());
-  if (address[0] == '@') sa.sun_path[0] = '\0';  // abstract namespace
-  return static_cast<socklen_t>(offsetof(sockaddr_un, sun_path) + address.size() + (address[0] == '@' ? 0 : 1));
 }
 
 }  // namespace
@@ -43,40 +35,75 @@ std::string BusHub::uniqueAddress(const std::string& tag) {
   return "@walk-can-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" + tag;
 }
 
-BusHub::BusHub(const std::string& address, double bitrate_bps)
-    : address_(address), arbiter_(bitrate_bps, 0), rx_scratch_(static_cast<std::size_t>(kRxPackets * kFramesPerPacket)) {
-  listen_fd_ = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) throw std::system_error(errno, std::generic_category(), "user-space CAN hub socket");
+BusHub::BusHub(const std::string& address, double bitrate_bps) { open({{address, bitrate_bps, address}}, ""); }
+
+BusHub::BusHub(const std::vector<HubBusSpec>& buses, const std::string& link_address) { open(buses, link_address); }
+
+int BusHub::listenOn(const std::string& address) {
+  const int fd = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
+  if (fd < 0) throw std::system_error(errno, std::generic_category(), "user-space CAN hub socket");
   sockaddr_un sa;
-  const socklen_t len = makeAddress(address, sa);
+  const socklen_t len = detail::unixAddress(address, sa);
   if (address[0] != '@') unlink(address.c_str());
-  if (bind(listen_fd_, reinterpret_cast<sockaddr*>(&sa), len) < 0 || listen(listen_fd_, 16) < 0) {
+  if (bind(fd, reinterpret_cast<sockaddr*>(&sa), len) < 0 || listen(fd, 16) < 0) {
     const int e = errno;
-    close(listen_fd_);
+    close(fd);
     throw std::system_error(e, std::generic_category(), "user-space CAN hub bind/listen at " + address);
   }
-  detail::setNonBlocking(listen_fd_);
+  detail::setNonBlocking(fd);
+  return fd;
+}
+
+void BusHub::open(const std::vector<HubBusSpec>& buses, const std::string& link_address) {
+  if (buses.empty()) throw std::invalid_argument("user-space CAN hub: no bus");
+  rx_scratch_.resize(static_cast<std::size_t>(kRxPackets * kLinkPacketRecords));
+  buses_.resize(buses.size());
+  try {
+    for (std::size_t b = 0; b < buses.size(); ++b) {
+      if (!(buses[b].bitrate_bps > 0)) throw std::invalid_argument("user-space CAN hub: bus '" + buses[b].name + "' has bit rate " + std::to_string(buses[b].bitrate_bps));
+      buses_[b].address = buses[b].address;
+      buses_[b].arbiter = BusArbiter(buses[b].bitrate_bps, 0);
+      buses_[b].listen_fd = listenOn(buses[b].address);
+    }
+    if (!link_address.empty()) {
+      link_address_ = link_address;
+      link_listen_fd_ = listenOn(link_address);
+    }
+  } catch (...) {
+    for (Bus& b : buses_)
+      if (b.listen_fd >= 0) close(b.listen_fd);
+    throw;
+  }
+  n_listen_ = static_cast<int>(buses_.size()) + (link_listen_fd_ >= 0 ? 1 : 0);
   t0_s_ = monotonic_s();
 }
 
 BusHub::~BusHub() {
   for (const Client& c : clients_) close(c.fd);
-  if (listen_fd_ >= 0) close(listen_fd_);
-  if (!address_.empty() && address_[0] != '@') unlink(address_.c_str());
+  for (const Bus& b : buses_) {
+    if (b.listen_fd >= 0) close(b.listen_fd);
+    if (!b.address.empty() && b.address[0] != '@') unlink(b.address.c_str());
+  }
+  if (link_listen_fd_ >= 0) close(link_listen_fd_);
+  if (!link_address_.empty() && link_address_[0] != '@') unlink(link_address_.c_str());
 }
 
-void BusHub::setLog(CandumpWriter* log, const std::string& iface) {
-  log_ = log;
-  log_iface_ = iface;
+void BusHub::setLog(int bus, CandumpWriter* log, const std::string& iface) {
+  Bus& b = buses_.at(static_cast<std::size_t>(bus));
+  b.log = log;
+  b.log_iface = iface;
 }
 
-void BusHub::acceptClients() {
+void BusHub::acceptClients(int listen_fd, int bus) {
   for (;;) {
-    const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    const int fd = accept4(listen_fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
     const int buf = 1 << 20;
     setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &buf, sizeof buf);
-    clients_.push_back({fd, arbiter_.addPort(), {}});
+    Client c{fd, bus, std::vector<int>(buses_.size(), -1), {}, 0, -1};
+    for (std::size_t b = 0; b < buses_.size(); ++b)
+      if (bus < 0 || static_cast<std::size_t>(bus) == b) c.ports[b] = buses_[b].arbiter.addPort();
+    clients_.push_back(std::move(c));
   }
 }
 
@@ -86,42 +113,45 @@ void BusHub::removeClient(std::size_t k) {
 }
 
 void BusHub::drainBacklog(Client& c) {
-  // The frames in order, kFramesPerPacket to a packet, up to kTxPackets packets per sendmmsg.
+  // The frames in order, kFramesPerPacket to a packet (link: whole segments, kLinkPacketRecords
+  // records), up to kTxPackets packets per sendmmsg.
   while (c.out_head < c.out.size()) {
     mmsghdr msgs[kTxPackets];
     iovec iov[kTxPackets];
-    std::size_t frames[kTxPackets];
+    std::size_t records[kTxPackets];
     std::size_t at = c.out_head;
     int m = 0;
     for (; m < kTxPackets && at < c.out.size(); ++m) {
-      frames[m] = std::min<std::size_t>(kFramesPerPacket, c.out.size() - at);
-      iov[m] = {&c.out[at], frames[m] * kFrameBytes};
+      records[m] = c.bus < 0 ? linkPacketRecords(c.out, at) : std::min<std::size_t>(kFramesPerPacket, c.out.size() - at);
+      iov[m] = {&c.out[at], records[m] * kFrameBytes};
       msgs[m] = {};
       msgs[m].msg_hdr.msg_iov = &iov[m];
       msgs[m].msg_hdr.msg_iovlen = 1;
-      at += frames[m];
+      at += records[m];
     }
     const int r = sendmmsg(c.fd, msgs, static_cast<unsigned>(m), MSG_DONTWAIT | MSG_NOSIGNAL);
     if (r <= 0) break;
-    for (int i = 0; i < r; ++i) c.out_head += frames[i];
+    for (int i = 0; i < r; ++i) c.out_head += records[i];
     if (r < m) break;
   }
   if (c.out_head == c.out.size()) {
     c.out.clear();
     c.out_head = 0;
+    c.open_segment = -1;
   } else {
     std::lock_guard<std::mutex> lock(stats_mutex_);
-    ++stats_.deferred;
+    ++deferred_;
   }
 }
 
-void BusHub::deliver(Client& c, const CanFrame& f) {
-  if (c.out.size() - c.out_head >= 65536) {
+void BusHub::deliver(Client& c, int bus, const CanFrame& f) {
+  if (c.out.size() - c.out_head >= kMaxBacklog) {
     std::lock_guard<std::mutex> lock(stats_mutex_);
-    ++stats_.dropped;
+    ++buses_[static_cast<std::size_t>(bus)].stats.dropped;
     return;
   }
-  c.out.push_back(f);
+  if (c.bus < 0) appendLinkRecord(c.out, c.open_segment, c.out_head, bus, f);
+  else c.out.push_back(f);
 }
 
 void BusHub::readClient(std::size_t k, short revents, double now_s) {
@@ -130,7 +160,7 @@ void BusHub::readClient(std::size_t k, short revents, double now_s) {
     mmsghdr msgs[kRxPackets];
     iovec iov[kRxPackets];
     for (int i = 0; i < kRxPackets; ++i) {
-      iov[i] = {&rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket)], kFramesPerPacket * kFrameBytes};
+      iov[i] = {&rx_scratch_[static_cast<std::size_t>(i * kLinkPacketRecords)], kLinkPacketRecords * kFrameBytes};
       msgs[i] = {};
       msgs[i].msg_hdr.msg_iov = &iov[i];
       msgs[i].msg_hdr.msg_iovlen = 1;
@@ -143,8 +173,25 @@ void BusHub::readClient(std::size_t k, short revents, double now_s) {
           closed = true;
           continue;
         }
-        const std::size_t n = msgs[i].msg_len / kFrameBytes;  // a packet of n frames
-        for (std::size_t j = 0; j < n; ++j) arbiter_.enqueue(c.port, rx_scratch_[static_cast<std::size_t>(i * kFramesPerPacket) + j], now_s);
+        const std::size_t n = msgs[i].msg_len / kFrameBytes;  // a packet of n records
+        const CanFrame* rec = &rx_scratch_[static_cast<std::size_t>(i * kLinkPacketRecords)];
+        if (c.bus >= 0) {  // plain frames of its bus
+          BusArbiter& a = buses_[static_cast<std::size_t>(c.bus)].arbiter;
+          for (std::size_t j = 0; j < n; ++j) a.enqueue(c.ports[static_cast<std::size_t>(c.bus)], rec[j], now_s);
+          continue;
+        }
+        for (std::size_t at = 0; at < n;) {  // link: segments
+          const int bus = linkHeaderBus(rec[at]);
+          const std::size_t count = static_cast<std::size_t>(linkHeaderCount(rec[at]));
+          if (!isLinkHeader(rec[at]) || bus >= numBuses() || at + 1 + count > n) {
+            std::lock_guard<std::mutex> lock(stats_mutex_);
+            ++malformed_;
+            break;
+          }
+          BusArbiter& a = buses_[static_cast<std::size_t>(bus)].arbiter;
+          for (std::size_t j = 0; j < count; ++j) a.enqueue(c.ports[static_cast<std::size_t>(bus)], rec[at + 1 + j], now_s);
+          at += 1 + count;
+        }
       }
       if (closed) {
         c.fd = -c.fd - 1;
@@ -161,31 +208,36 @@ void BusHub::readClient(std::size_t k, short revents, double now_s) {
 
 int BusHub::pollOnce(double timeout_s) {
   fds_.clear();
-  fds_.push_back({listen_fd_, POLLIN, 0});
+  for (const Bus& b : buses_) fds_.push_back({b.listen_fd, POLLIN, 0});
+  if (link_listen_fd_ >= 0) fds_.push_back({link_listen_fd_, POLLIN, 0});
   for (const Client& c : clients_) fds_.push_back({c.fd, static_cast<short>(POLLIN | (c.out_head < c.out.size() ? POLLOUT : 0)), 0});
   const int ms = timeout_s <= 0 ? 0 : static_cast<int>(timeout_s * 1e3 + 0.999);
   if (poll(fds_.data(), fds_.size(), ms) <= 0) return 0;
-  const std::size_t n_fds = fds_.size();
-  for (std::size_t k = 1; k < n_fds; ++k)
-    if (fds_[k].revents & POLLOUT) drainBacklog(clients_[k - 1]);
-  const short listen_revents = fds_[0].revents;
+  const std::size_t n_fds = fds_.size(), L = static_cast<std::size_t>(n_listen_);
+  for (std::size_t k = L; k < n_fds; ++k)
+    if (fds_[k].revents & POLLOUT) drainBacklog(clients_[k - L]);
   const double now = monotonic_s() - t0_s_;
-  // Read everything each client has sent: its controller FIFO.
-  for (std::size_t k = 1; k < n_fds; ++k)
-    if (fds_[k].revents & (POLLIN | POLLHUP | POLLERR)) readClient(k - 1, fds_[k].revents, now);
-  if (listen_revents & POLLIN) acceptClients();
-  // The wire: identifier order among the FIFO heads, bus time per frame.
+  // Read everything each client has sent: its controller FIFO on each of its buses.
+  for (std::size_t k = L; k < n_fds; ++k)
+    if (fds_[k].revents & (POLLIN | POLLHUP | POLLERR)) readClient(k - L, fds_[k].revents, now);
+  for (std::size_t b = 0; b < buses_.size(); ++b)
+    if (fds_[b].revents & POLLIN) acceptClients(buses_[b].listen_fd, static_cast<int>(b));
+  if (link_listen_fd_ >= 0 && (fds_[buses_.size()].revents & POLLIN)) acceptClients(link_listen_fd_, -1);
+  // Each wire: identifier order among the FIFO heads, bus time per frame.
   int delivered = 0;
   Transmission tx;
-  while (arbiter_.transmit(tx)) {
-    for (Client& c : clients_) {
-      if (c.port == tx.port || c.fd < 0) continue;
-      deliver(c, tx.frame);
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    Bus& bus = buses_[b];
+    while (bus.arbiter.transmit(tx)) {
+      for (Client& c : clients_) {
+        if (c.fd < 0 || c.ports[b] < 0 || c.ports[b] == tx.port) continue;
+        deliver(c, static_cast<int>(b), tx.frame);
+      }
+      if (bus.log) bus.log->write(detail::realtimeNow_s(), bus.log_iface.c_str(), tx.frame);
+      ++delivered;
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      bus.stats.max_wait_s = std::max(bus.stats.max_wait_s, tx.start_s - tx.queued_s);
     }
-    if (log_) log_->write(detail::realtimeNow_s(), log_iface_.c_str(), tx.frame);
-    ++delivered;
-    std::lock_guard<std::mutex> lock(stats_mutex_);
-    stats_.max_wait_s = std::max(stats_.max_wait_s, tx.start_s - tx.queued_s);
   }
   for (Client& c : clients_)
     if (c.fd >= 0) drainBacklog(c);
@@ -196,10 +248,15 @@ int BusHub::pollOnce(double timeout_s) {
     }
   }
   std::lock_guard<std::mutex> lock(stats_mutex_);
-  stats_.frames = arbiter_.frames();
-  stats_.bits = arbiter_.bits();
-  stats_.busy_s = arbiter_.busy_s();
-  stats_.clients = static_cast<int>(clients_.size());
+  for (std::size_t b = 0; b < buses_.size(); ++b) {
+    Bus& bus = buses_[b];
+    bus.stats.frames = bus.arbiter.frames();
+    bus.stats.bits = bus.arbiter.bits();
+    bus.stats.busy_s = bus.arbiter.busy_s();
+    int n = 0;
+    for (const Client& c : clients_) n += c.ports[b] >= 0 ? 1 : 0;
+    bus.stats.clients = n;
+  }
   return delivered;
 }
 
@@ -207,9 +264,11 @@ void BusHub::run(std::stop_token stop) {
   while (!stop.stop_requested()) pollOnce(0.005);
 }
 
-HubStats BusHub::stats() const {
+HubStats BusHub::stats(int bus) const {
   std::lock_guard<std::mutex> lock(stats_mutex_);
-  HubStats s = stats_;
+  HubStats s = buses_.at(static_cast<std::size_t>(bus)).stats;
+  s.deferred = deferred_;
+  s.malformed = malformed_;
   s.elapsed_s = monotonic_s() - t0_s_;
   return s;
 }
@@ -221,7 +280,7 @@ UserSpaceTransport::UserSpaceTransport(const std::string& address, const std::st
   fd_ = socket(AF_UNIX, SOCK_SEQPACKET | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::system_error(errno, std::generic_category(), "user-space CAN client socket");
   sockaddr_un sa;
-  const socklen_t len = makeAddress(address, sa);
+  const socklen_t len = detail::unixAddress(address, sa);
   if (connect(fd_, reinterpret_cast<sockaddr*>(&sa), len) < 0) {
     const int e = errno;
     close(fd_);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "walk/gait/gait_limits.hpp"
+#include "walk/cog_opt/knee_reach.hpp"
 #include "walk/gait/leg_reach.hpp"
 #include "walk/ik/initial_posture.hpp"
 
@@ -46,12 +47,17 @@ gait::FootstepPlan withoutOptimisedHeight(gait::FootstepPlan plan, const gait::G
   return plan;
 }
 
+gait::GaitLimits reachLimits(const Model& model, const CzPipelineOptions& o) {
+  return o.reach_margin_m >= 0.0 ? gait::gaitLimitsFromModel(model, kneeMarginLimitFactors(model, o.knee_margin_rad))
+                                 : gait::gaitLimitsFromModel(model);
+}
+
 }  // namespace
 
 CzPipeline::CzPipeline(const Model& model, const gait::FootstepPlan& plan, CzPipelineOptions options)
     : model_(&model),
       options_(std::move(options)),
-      limits_(gait::gaitLimitsFromModel(model)),
+      limits_(reachLimits(model, options_)),
       gait_(gait::GaitGenerator(limits_, options_.gait).generate(withoutOptimisedHeight(plan, limits_))),
       lqsi_(options_.gait.lqsi,
             static_cast<int>(gait_.samples.size()) - 1 + static_cast<int>(std::lround(options_.gait.end_padding_s / gait_.dt_s))),
@@ -179,6 +185,20 @@ const CzEvaluation& CzPipeline::evaluate(std::span<const double> cz) {
     else q = 2.0 * q_[k - 1] - q_[k - 2];
     const int steps = k == 0 ? 10 * options_.max_newton_steps : options_.max_newton_steps;
     if (!ik_.solve(s.stance, s.sole(s.stance), t, q, steps, options_.newton_tolerance)) return fail(k, ik_.message());
+    // The knee margin of the reach bound, on the supporting legs of the IK posture.
+    if (options_.reach_margin_m >= 0.0) {
+      for (Side leg : {Side::Left, Side::Right}) {
+        if (s.phase == gait::SupportPhase::ssp && leg != s.stance) continue;
+        const int b = model_->legs[static_cast<std::size_t>(index(leg))].body[static_cast<int>(LegJoint::KneePitch)];
+        const double knee = q(Model::qIndex(b)), lo = model_->bodies[static_cast<std::size_t>(b)].limits.q_min_rad;
+        if (knee < lo + options_.knee_margin_rad) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "the %s knee is at %.4f rad, inside the knee margin of %.4f rad above its limit %.4f rad",
+                        sideName(leg), knee, options_.knee_margin_rad, lo);
+          return fail(k, buf);
+        }
+      }
+    }
     lu_[k] = ik_.factor();
   }
   derivatives();

@@ -12,10 +12,12 @@
 #include "walk/control/planned_motion.hpp"
 #include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/gait/terrain_gait_options.hpp"
 #include "walk/gait/walk_planner.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/global_jacobian.hpp"
 #include "walk/lqsi/lqsi_controller.hpp"
+#include "walk/lqsi/zmp_reference.hpp"
 #include "walk/lqsi/preview_control.hpp"
 #include "walk/sim/joint_gains.hpp"
 
@@ -43,6 +45,12 @@ gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerO
   p.ik.momentum_tolerance = 2e-2;  // the L_z row's tolerance in the planned motion
   p.ik.posture_gain = o.posture_gain;
   p.angular_momentum_task = o.angular_momentum_task;
+  // Fingers locked and the posture objective, as the stairs are planned offline.
+  if (o.stairs_posture) {
+    if (o.angular_momentum_task)
+      throw std::invalid_argument("ControllerOptions: stairs_posture needs angular_momentum_task = false (it plans without the L_z row)");
+    p = gait::noMomentumRowPlannerOptions(model, p);
+  }
   return p;
 }
 
@@ -55,6 +63,9 @@ TaskSet taskSetFor(const Model& model, const gait::WalkPlannerOptions& p) {
 }
 
 Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
+
+// Heading of a frame: the yaw of its x axis projected on the ground (tilted soles included).
+double headingOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 }  // namespace
 
@@ -96,6 +107,22 @@ struct WalkingController::Impl {
   std::vector<ik::IkTaskTarget> targets;
   int n_limbs = 0, cog_task = 0, lz_task = 0;
   std::vector<Eigen::Vector3d> limb_offset_P;
+  // Start blend: the posture the walk starts from (q_now) against the gait's first sample, whose
+  // targets come from the planned footholds and COG (after an abort: the feet where they were
+  // measured, the held command still carrying the previous walk's landing corrections and servo
+  // deflection). The differences at q_now, faded out over the first blend_samples samples (9th
+  // degree smooth step), so the first command is q_now and not a one-cycle jump onto the gait.
+  Eigen::Vector3d start_dp_WCog = Eigen::Vector3d::Zero();    // COG
+  Eigen::Vector3d start_dp_WSwing = Eigen::Vector3d::Zero();  // swing sole position
+  Eigen::Vector3d start_rot_WSwing = Eigen::Vector3d::Zero(); // swing sole R_q0 R_planned^T (rotation vector)
+  Eigen::Vector3d start_rot_RF = Eigen::Vector3d::Zero();     // stance sole in the pelvis, R_q0 R_planned^T
+  Side start_stance = Side::Left;
+  int blend_samples = 0;
+  // 1 at the start, 0 from blend_samples on (and once the stance side changes).
+  double startWeight(int j) const {
+    if (j >= blend_samples) return 0.0;
+    return 1.0 - lqsi::smoothStep9(static_cast<double>(j) / blend_samples);
+  }
   CogEstimator estimator;
   std::unique_ptr<Stabiliser> stabiliser;
 
@@ -135,6 +162,9 @@ struct WalkingController::Impl {
   // sole's horizontal offset from its planned foothold.
   bool drift_correction = false;
   std::array<Eigen::Vector2d, 2> drift_xy{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  std::array<double, 2> drift_yaw{0.0, 0.0};  // each sole's heading offset (IMU-based kinematics)
+  bool yaw_correction = false;
+  double max_yaw_drift_rad = 0.0;
   std::vector<double> swing_progress;  // 0 at lift-off .. 1 at touch-down (SSP samples), 1 else
   std::vector<char> odometry_sample;   // 1: the DSP sample where the odometry reads the feet
   // Leg odometry in a DSP: the sole `moved` (the one that landed) relative to the toe of the sole
@@ -148,7 +178,21 @@ struct WalkingController::Impl {
         (k.X_WF[model.legs[index(moved)].sole_frame].p - (X_WFixed.p + X_WFixed.R * toe_F)).head<2>();
     const Pose& X_WFixedPlanned = s.sole(fixed);
     const Eigen::Vector2d rel_planned = (s.sole(moved).p - (X_WFixedPlanned.p + X_WFixedPlanned.R * toe_F)).head<2>();
-    drift_xy[index(moved)] = drift_xy[index(fixed)] + (rel_measured - rel_planned);
+    // Headings: absolute from the IMU's orientation (no odometry chain needed), both soles.
+    if (yaw_correction) {
+      for (const Side side : {fixed, moved}) {
+        const int i = index(side);
+        const double d = std::remainder(headingOf(k.X_WF[model.legs[i].sole_frame].R) - headingOf(s.sole(side).R), 2.0 * M_PI);
+        drift_yaw[i] = std::clamp(d, -max_yaw_drift_rad, max_yaw_drift_rad);
+      }
+    }
+    // fixed's toe is off its planned place by drift(fixed) plus, when that foot has turned by
+    // drift_yaw(fixed) about its sole origin, (Rz(drift_yaw) - I) R toe (the heel lift turns the
+    // foot about the toe and does not move it).
+    Eigen::Vector2d toe_offset = drift_xy[index(fixed)];
+    if (yaw_correction)
+      toe_offset += ((yawRotation(drift_yaw[index(fixed)]) - Eigen::Matrix3d::Identity()) * (X_WFixedPlanned.R * toe_F)).head<2>();
+    drift_xy[index(moved)] = toe_offset + (rel_measured - rel_planned);
     // Millimetres of slip, not a missed step: capped at 10 % of the foot length.
     const double cap = 0.1 * limits.footLength(), norm = drift_xy[index(moved)].norm();
     if (norm > cap) drift_xy[index(moved)] *= cap / norm;
@@ -238,6 +282,24 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
       const Eigen::Vector3d p = t.frame >= 0 ? kin.X_WF[t.frame].p : kin.X_WB[t.body].p;
       m.limb_offset_P[l] = R_WP.transpose() * (p - kin.p_WCog);
     }
+    // The start blend: the first sample's targets as q0 meets them (same kinematics).
+    const gait::GaitSample& g0 = gait.samples[0];
+    const Side st = g0.stance, sw = otherSide(st);
+    const Pose& X_WSwing = kin.X_WF[model_.legs[index(sw)].sole_frame];
+    m.start_stance = st;
+    m.start_dp_WCog = kin.p_WCog - g0.p_WCog;
+    m.start_dp_WSwing = X_WSwing.p - g0.sole(sw).p;
+    const Eigen::AngleAxisd a_sw(X_WSwing.R * g0.sole(sw).R.transpose());
+    m.start_rot_WSwing = a_sw.angle() * a_sw.axis();
+    const Eigen::Matrix3d R_RF_q0 = kin.X_WB[0].R.transpose() * g0.sole(st).R;
+    const Eigen::AngleAxisd a_st(R_RF_q0 * (R_WP.transpose() * g0.sole(st).R).transpose());
+    m.start_rot_RF = a_st.angle() * a_st.axis();
+    // Over start_blend_s, ending early where the stance side changes (the IK's fixed foot).
+    const int n_samples = static_cast<int>(gait.samples.size());
+    const int max_blend = std::max(1, static_cast<int>(std::lround(options_.start_blend_s / options_.control_period_s)));
+    int b = 1;
+    while (b < max_blend && b < n_samples - 1 && gait.samples[static_cast<std::size_t>(b)].stance == st) ++b;
+    m.blend_samples = options_.start_blend_s > 0.0 ? b : 0;
   }
   // Reference arrays, padded by the horizon (the multibody correction is added as the planned
   // motion is solved, advancePlan()).
@@ -283,6 +345,9 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
     k = last + 1;
   }
   m.drift_xy = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  m.drift_yaw = {0.0, 0.0};
+  m.yaw_correction = m.drift_correction && options_.landing_yaw_correction;
+  m.max_yaw_drift_rad = std::max(0.0, options_.max_yaw_drift_rad);
   m.correction_gain = options_.multibody_zmp_correction_gain;
   m.corrected = -1;
   m.planned->begin(m.gait, q0, m.limb_offset_P);
@@ -355,8 +420,10 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   if (m.drift_correction) {
     // A swing sole aimed at its foothold lands on it (offset 0); in the DSP after it the odometry
     // reads how far it really is from it, relative to the standing foot.
-    if (s.phase == gait::SupportPhase::ssp && s1.phase == gait::SupportPhase::dsp)
+    if (s.phase == gait::SupportPhase::ssp && s1.phase == gait::SupportPhase::dsp) {
       m.drift_xy[index(otherSide(s.stance))].setZero();
+      m.drift_yaw[index(otherSide(s.stance))] = 0.0;
+    }
     else if (m.odometry_sample[static_cast<std::size_t>(k_)])
       m.updateDrift(model_, otherSide(s.stance), s.stance, s);
   }
@@ -428,7 +495,9 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   Eigen::Vector3d p_des = p_model1;
   if (options_.stabiliser) {
     const Eigen::Vector2d dcm_est = c_est.head<2>() + v_est.head<2>() / omega;
-    const Eigen::Vector2d dcm_model = c_model_k + v_model_k / omega;
+    // The model's COG with the start blend's offset (the robot starts where q_now puts it).
+    const double w_k = s.stance == m.start_stance ? m.startWeight(k_) : 0.0;
+    const Eigen::Vector2d dcm_model = c_model_k + w_k * m.start_dp_WCog.head<2>() + v_model_k / omega;
     p_des = m.stabiliser->desiredZmp(p_model1, dcm_est, dcm_model, omega);
     m.stabiliser->update(s1, p_des, sensors);
   }
@@ -437,22 +506,53 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   const Eigen::Matrix3d R_WP = yawRotation(s1.yaw_WPelvis_rad);
   const Side stance = s1.stance, swing = otherSide(stance);
   Pose X_WS = s1.sole(stance), X_WSw = s1.sole(swing);
+  // Start blend (start()): the first sample's targets as the start posture meets them, faded out.
+  const double w_start = stance == m.start_stance ? m.startWeight(k_ + 1) : 0.0;
+  Eigen::Vector3d c_start = Eigen::Vector3d::Zero();
+  if (w_start > 0.0) {
+    X_WSw.p += w_start * m.start_dp_WSwing;
+    const double ang = w_start * m.start_rot_WSwing.norm();
+    if (ang > 0.0) X_WSw.R = axisAngle(m.start_rot_WSwing.normalized(), ang) * X_WSw.R;
+    c_start = w_start * m.start_dp_WCog;
+  }
+  // The IK's frame: the world rotated by -drift_yaw(stance) about the planned stance sole (identity
+  // without the yaw correction); the COG and hand targets are mapped into it.
+  Eigen::Matrix3d R_IkW = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d pivot = s1.sole(stance).p;
+  Eigen::Vector3d c_ik = c_cmd + c_start;
   if (m.drift_correction) {
     // The IK's frame puts the stance sole on its foothold; the robot's is off by drift(stance).
     // The swing sole starts where it stands (drift(swing) - drift(stance) in that frame) and is
-    // aimed at its foothold in the world (- drift(stance)), blended over the swing.
-    const double r = s1.phase == gait::SupportPhase::ssp ? m.swing_progress[static_cast<std::size_t>(k_ + 1)] : 0.0;
+    // aimed at its foothold in the world (- drift(stance)): its start offset is blended out with
+    // the swing's own horizontal profile s (the 9th-degree blend of swing_trajectory.hpp), as a
+    // swing from where the foot stands would be (a linear blend left a quarter of the offset at
+    // the start of the descent, and with it the heel over a tread's edge).
+    const double r = s1.phase == gait::SupportPhase::ssp ? lqsi::smoothStep9(m.swing_progress[static_cast<std::size_t>(k_ + 1)]) : 0.0;
     X_WSw.p.head<2>() += (1.0 - r) * m.drift_xy[index(swing)] - m.drift_xy[index(stance)];
+    if (m.yaw_correction) {
+      // The same for the heading: the stance foot turned by d_st really turns what the IK places
+      // by d_st about it, so the targets are turned by -d_st; the swing sole starts at its own
+      // heading offset d_sw and ends on its foothold's heading.
+      const double d_st = m.drift_yaw[index(stance)], d_sw = m.drift_yaw[index(swing)];
+      R_IkW = yawRotation(-d_st);
+      X_WSw.p = pivot + R_IkW * (X_WSw.p - pivot);
+      X_WSw.R = yawRotation((1.0 - r) * d_sw - d_st) * X_WSw.R;
+      c_ik = pivot + R_IkW * (c_cmd + c_start - pivot);
+    }
   }
   if (options_.stabiliser) {
     X_WS.p.z() += m.stabiliser->footHeightCorrection(stance);
     X_WSw.p.z() += m.stabiliser->footHeightCorrection(swing);
   }
-  m.targets[0].R_RF = R_WP.transpose() * X_WS.R;
+  // Stance orientation relative to the pelvis heading: in the IK's frame the pelvis heads
+  // R_IkW R_WP, so the pelvis keeps the planned heading in the world.
+  m.targets[0].R_RF = R_WP.transpose() * R_IkW.transpose() * X_WS.R;
+  if (w_start > 0.0 && m.start_rot_RF.norm() > 0.0)
+    m.targets[0].R_RF = axisAngle(m.start_rot_RF.normalized(), w_start * m.start_rot_RF.norm()) * m.targets[0].R_RF;
   m.targets[1].p_W = X_WSw.p;
   m.targets[1].R_W = X_WSw.R;
-  for (int l = 0; l < m.n_limbs; ++l) m.targets[2 + l].p_W = c_cmd + R_WP * m.limb_offset_P[l];
-  m.targets[m.cog_task].p_W = c_cmd;
+  for (int l = 0; l < m.n_limbs; ++l) m.targets[2 + l].p_W = c_ik + R_IkW * (R_WP * m.limb_offset_P[l]);
+  m.targets[m.cog_task].p_W = c_ik;
   if (m.lz_task >= 0) {
     // L_z about the stance sole (3-34): the COG's orbital part m (d x v)_z, plus the spin of the
     // turning heading, I_zz psi_dot (I_zz the whole body's vertical inertia about the COG at the
@@ -544,6 +644,11 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
   record_.ik_worst_error_m = worst_m;
   record_.planned_motion_ahead = m.planned->readyThrough() - (k_ + 1);
   record_.p_WZmpDesired = p_des;
+  for (int side = 0; side < 2; ++side) {
+    record_.sole_drift_m[side] = m.drift_xy[side];
+    record_.sole_yaw_drift_rad[side] = m.drift_yaw[side];
+  }
+  record_.p_WSwingTarget = X_WSw.p;
   for (int side = 0; side < 2; ++side) {
     record_.ankle_correction_rad[side] = m.stabiliser->ankleCorrection(static_cast<Side>(side));
     record_.foot_height_correction_m[side] = m.stabiliser->footHeightCorrection(static_cast<Side>(side));

@@ -63,7 +63,9 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
       toe.peak_fraction = hl.peak_fraction;
       toe.end_fraction = hl.end_fraction;
     }
-    swings.emplace_back(X0, X1, ssp.duration(), top, options_.swing, toe);
+    SwingOptions swing = options_.swing;
+    swing.descent_fraction = swingDescentFraction(plan.terrain, limits_, side, X0, X1, ssp.duration(), top, swing);
+    swings.emplace_back(X0, X1, ssp.duration(), top, swing, toe);
   }
 
   // Reference samples, padded at the end so the LQSI plan ends at rest (section 4.4.1).

@@ -69,9 +69,56 @@ double swingLiftAboveLine(const terrain::Terrain& terrain, const GaitLimits& lim
   return need + swing_height_m;
 }
 
+double swingDescentFraction(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
+                            const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
+                            const SwingOptions& options) {
+  const double a = options.rise_fraction;
+  if (!(options.edge_lag_s > 0.0) || swingFollowsSlope(X_start, X_end, options) || !(duration_s > 0.0)) return a;
+  const Eigen::Vector2d m(options.edge_margin_m, options.edge_margin_m);
+  const Eigen::Vector2d lo = limits.footMin(side) - m, hi = limits.footMax(side) + m;
+  // The foot rectangle (grown by the margin) as a 5 x 3 grid (corners, edge points, centre).
+  constexpr int kNx = 5, kNy = 3;
+  const Eigen::Vector2d dxy = X_end.p.head<2>() - X_start.p.head<2>();
+  const double yaw0 = std::atan2(X_start.R(1, 0), X_start.R(0, 0));
+  const double dyaw = std::remainder(std::atan2(X_end.R(1, 0), X_end.R(0, 0)) - yaw0, 2.0 * M_PI);
+  const double z1 = X_end.p.z(), z_land_tol = 1e-3;
+  const int n = 4 * std::max(2, options.path_samples);
+  const double d_min = std::clamp(options.min_descent_fraction, 0.01, a);
+  double d = a;
+  for (;; d -= 0.025) {
+    if (d < d_min) d = d_min;
+    bool clear = true;
+    for (int k = 0; k <= n && clear; ++k) {
+      const double tau = 1.0 - d + d * k / n;
+      const double s = smoothStep9(tau), v = smoothStep9Derivative(tau) / duration_s;
+      // The flat sole's height in the descent (toe-off only raises points behind the toe).
+      const double z = top_z_m + (z1 - top_z_m) * smoothStep9(k / static_cast<double>(n));
+      const Eigen::Vector2d p = X_start.p.head<2>() + (s - options.edge_lag_s * v) * dxy;
+      const double yaw = yaw0 + s * dyaw, c = std::cos(yaw), sn = std::sin(yaw);
+      for (int ix = 0; ix < kNx && clear; ++ix) {
+        for (int iy = 0; iy < kNy; ++iy) {
+          const double qx = lo.x() + (hi.x() - lo.x()) * ix / (kNx - 1), qy = lo.y() + (hi.y() - lo.y()) * iy / (kNy - 1);
+          const double h = terrain.groundHeight(p.x() + c * qx - sn * qy, p.y() + sn * qx + c * qy);
+          if (h > z1 + z_land_tol && z < h + options.edge_clearance_m) {
+            clear = false;
+            break;
+          }
+        }
+      }
+    }
+    if (clear || d <= d_min) return d;
+  }
+}
+
 double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
                         const Pose& X_stance) {
   if (!options.enabled) return 0.0;
+  if (options.flat_lift_off_on_level_ground) {
+    const double min_cos = std::cos(options.level_tilt_tolerance_rad);
+    if (std::abs(X_lift.p.z() - X_stance.p.z()) <= options.level_height_tolerance_m && X_lift.R(2, 2) >= min_cos &&
+        X_stance.R(2, 2) >= min_cos)
+      return 0.0;
+  }
   const double behind = -(X_stance.inverse() * X_lift.p).x();
   return behind > options.min_behind_fraction * limits.footLength() ? options.lift_off_pitch_rad : 0.0;
 }
@@ -88,7 +135,7 @@ Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m) {
 SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
                                  const SwingOptions& options, const ToeOff& toe_off)
     : X0_(X_start), X1_(X_end), duration_s_(duration_s), top_z_m_(top_z_m), rise_(options.rise_fraction),
-      toe_off_(toe_off) {
+      descent_(options.descent_fraction > 0.0 ? options.descent_fraction : options.rise_fraction), toe_off_(toe_off) {
   if (!(toe_off.start_pitch_rad >= 0.0 && toe_off.pitch_rad >= toe_off.start_pitch_rad && toe_off.pitch_rad < 1.5))
     throw std::invalid_argument("SwingTrajectory: toe-off needs 0 <= start_pitch_rad <= pitch_rad < 1.5, got " +
                                 std::to_string(toe_off.start_pitch_rad) + ", " + std::to_string(toe_off.pitch_rad));
@@ -97,6 +144,9 @@ SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double 
                                 std::to_string(toe_off.peak_fraction) + ", " + std::to_string(toe_off.end_fraction));
   if (!(duration_s > 0.0)) throw std::invalid_argument("SwingTrajectory: duration must be > 0");
   if (!(rise_ > 0.0 && rise_ <= 0.5)) throw std::invalid_argument("SwingTrajectory: rise_fraction must be in (0, 0.5]");
+  if (!(descent_ > 0.0 && rise_ + descent_ <= 1.0))
+    throw std::invalid_argument("SwingTrajectory: descent_fraction " + std::to_string(descent_) +
+                                " must be > 0 with rise_fraction + descent_fraction <= 1");
   follow_slope_ = swingFollowsSlope(X_start, X_end, options);
   if (follow_slope_ && !(top_z_m >= 0.0)) {
     throw std::invalid_argument("SwingTrajectory: the lift above the start-to-end line must be >= 0, got " +
@@ -151,10 +201,10 @@ SwingTrajectory::State SwingTrajectory::at(double t_s) const {
     const double u = tau / a;
     st.X_WSole.p.z() = X0_.p.z() + (top_z_m_ - X0_.p.z()) * smoothStep9(u);
     st.v_WSole.z() = (top_z_m_ - X0_.p.z()) * smoothStep9Derivative(u) / (a * T);
-  } else if (tau >= 1.0 - a) {
-    const double u = (tau - (1.0 - a)) / a;
+  } else if (tau >= 1.0 - descent_) {
+    const double d = descent_, u = (tau - (1.0 - d)) / d;
     st.X_WSole.p.z() = top_z_m_ + (X1_.p.z() - top_z_m_) * smoothStep9(u);
-    st.v_WSole.z() = (X1_.p.z() - top_z_m_) * smoothStep9Derivative(u) / (a * T);
+    st.v_WSole.z() = (X1_.p.z() - top_z_m_) * smoothStep9Derivative(u) / (d * T);
   } else {
     st.X_WSole.p.z() = top_z_m_;
   }

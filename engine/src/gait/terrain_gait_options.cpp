@@ -1,6 +1,19 @@
 #include "walk/gait/terrain_gait_options.hpp"
 
+#include <utility>
+
+#include <Eigen/Core>
+
 namespace walk::gait {
+namespace {
+
+// Sets the posture weight of the joint named `joint`, if the model has it.
+void setPostureWeight(const Model& model, const std::string& joint, double weight, Eigen::VectorXd& weights) {
+  for (int i = 0; i < model.nq(); ++i)
+    if (model.bodies[Model::bodyOfQ(i)].joint_name == joint) weights(i) = weight;
+}
+
+}  // namespace
 
 GaitOptions terrainGaitOptions(const std::string& robot_name) {
   GaitOptions o;
@@ -20,9 +33,65 @@ GaitOptions stairsGaitOptions(const std::string& robot_name) {
   return o;
 }
 
+GaitOptions toeRollStairsGaitOptions(const std::string& robot_name) {
+  GaitOptions o = stairsGaitOptions(robot_name);
+  o.swing.rise_fraction = 0.45;
+  o.heel_lift.dsp_fraction = 1.0;  // where the lift is not tied to the crossing (the initial DSP)
+  o.zmp_shift.toe_cross_fraction = 0.1;
+  o.zmp_shift.toe_cross_margin_m = 0.01;
+  o.zmp_shift.toe_cross_min_behind_fraction = 0.5;
+  o.zmp_shift.toe_cross_min_drop_m = 0.0;
+  o.zmp_shift.toe_cross_min_height_change_m = 0.005;  // stairs and blocks only, not level ground
+  o.heel_lift.after_zmp_passes_toe = true;
+  o.heel_lift.toe_line_margin_m = 0.005;
+  o.heel_lift.min_dsp_lift_s = 0.1;
+  o.heel_lift.lift_off_pitch_rad = 0.4;
+  o.heel_lift.peak_pitch_rad = 0.5;
+  return o;
+}
+
+WalkPlannerOptions noMomentumRowPlannerOptions(const Model& model, WalkPlannerOptions base) {
+  WalkPlannerOptions o = std::move(base);
+  o.angular_momentum_task = false;
+  o.ik.locked_joints = fingerJoints(model);
+  o.ik.posture_gain = 0.08;
+  o.ik.posture_weights = Eigen::VectorXd::Constant(model.nq(), 0.05);
+  setPostureWeight(model, "waist_pitch", 0.5, o.ik.posture_weights);
+  setPostureWeight(model, "l_ankle_pitch", 0.4, o.ik.posture_weights);
+  setPostureWeight(model, "r_ankle_pitch", 0.4, o.ik.posture_weights);
+  return o;
+}
+
+ZmpDynamicsFilterOptions dampedZmpFilterOptions() {
+  ZmpDynamicsFilterOptions o;
+  o.gain = 0.6;
+  o.max_passes = 8;
+  o.target_inset_m = 0.01;
+  o.stop_margin_m = 0.02;
+  return o;
+}
+
 GaitOptions closedLoopGaitOptions(const std::string& robot_name) {
-  if (robot_name == "adult") return GaitOptions{};
-  return stairsGaitOptions(robot_name);
+  GaitOptions o = stairsGaitOptions(robot_name);
+  o.heel_lift.flat_lift_off_on_level_ground = true;
+  // Position servos: the swing foot runs ~40 ms behind its target (small_stairs: the heel 2-6 mm
+  // behind where the target heel had passed the tread's edge), so a step down descends only once
+  // the lagged foot is past the edge (SwingOptions::edge_lag_s).
+  o.swing.edge_lag_s = 0.04;
+  o.swing.min_descent_fraction = 0.25;
+  return o;
+}
+
+GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name) {
+  GaitOptions o = toeRollStairsGaitOptions(robot_name);
+  const GaitOptions base = closedLoopGaitOptions(robot_name);
+  // The swing rises over the stairs preset's 35 % of the SSP: with the toe-roll preset's 45 % the
+  // adult stairs' mean measured-ZMP error in Bullet was 40.1 mm (bound 40 mm), with 35 % 35.0 mm.
+  o.swing.rise_fraction = base.swing.rise_fraction;
+  o.heel_lift.flat_lift_off_on_level_ground = base.heel_lift.flat_lift_off_on_level_ground;
+  o.swing.edge_lag_s = base.swing.edge_lag_s;
+  o.swing.min_descent_fraction = base.swing.min_descent_fraction;
+  return o;
 }
 
 }  // namespace walk::gait

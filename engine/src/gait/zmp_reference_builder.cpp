@@ -1,6 +1,8 @@
 // ZMP reference along the footsteps, 9th-degree joins (section 7.3).
 #include "walk/gait/zmp_reference_builder.hpp"
 
+#include <cmath>
+
 namespace walk::gait {
 
 Eigen::Vector3d soleCenter(const GaitLimits& limits, Side side, const Pose& X_WSole) {
@@ -19,6 +21,7 @@ bool toeCrossPoint(const ZmpShiftOptions& o, const GaitLimits& limits, const Pos
   const Eigen::Vector3d p_SA = X_stance.inverse() * X_trail.p;
   if (-p_SA.x() <= o.toe_cross_min_behind_fraction * limits.footLength()) return false;
   if (o.toe_cross_min_drop_m > 0.0 && p_SA.z() < o.toe_cross_min_drop_m) return false;
+  if (o.toe_cross_min_height_change_m > 0.0 && std::abs(p_SA.z()) < o.toe_cross_min_height_change_m) return false;
   const Pose X_inv = X_trail.inverse();
   const double x0 = (X_inv * p_from).x(), x1 = (X_inv * p_to).x();
   const double x_cross = limits.foot_max_S.x() + o.toe_cross_margin_m;

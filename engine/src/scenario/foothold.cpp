@@ -10,11 +10,16 @@ const char* footSampleName(int sample) {
   static constexpr std::array<const char*, 9> names = {"rear-right corner", "front-right corner", "front-left corner",
                                                         "rear-left corner",  "right edge",        "front edge",
                                                         "left edge",         "rear edge",         "centre"};
+  static constexpr std::array<const char*, 8> margin_names = {
+      "rear-right corner + edge margin", "front-right corner + edge margin", "front-left corner + edge margin",
+      "rear-left corner + edge margin",  "right edge + edge margin",         "front edge + edge margin",
+      "left edge + edge margin",         "rear edge + edge margin"};
+  if (sample >= 9 && sample < 17) return margin_names[static_cast<std::size_t>(sample - 9)];
   return sample >= 0 && sample < 9 ? names[static_cast<std::size_t>(sample)] : "?";
 }
 
 FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits& limits, Side side, double x_m,
-                        double y_m, double yaw_rad, double tolerance_m) {
+                        double y_m, double yaw_rad, double tolerance_m, double edge_margin_m) {
   FootholdFit fit;
   const terrain::Terrain::Support centre = terrain.supportUnder(x_m, y_m);
   fit.z_m = centre.z_m;
@@ -30,8 +35,18 @@ FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits&
   // Plane of the support at the sole frame: z = z0 + g . (p - p0), g the slope from the normal.
   const Eigen::Vector3d& n = centre.normal_W;
   const Eigen::Vector2d grad(-n.x() / n.z(), -n.y() / n.z());
-  for (int k = 0; k < 9; ++k) {
-    const Eigen::Vector2d d(c * local[k].x() - s * local[k].y(), s * local[k].x() + c * local[k].y());
+  // Samples 9..16: the 8 outer samples of the rectangle grown by the edge margin.
+  const int n_samples = edge_margin_m > 0.0 ? 17 : 9;
+  for (int k = 0; k < n_samples; ++k) {
+    Eigen::Vector2d q = k < 9 ? local[k] : local[k - 9];
+    if (k >= 9) {
+      // Grow away from the centre along each axis where the sample lies on the rectangle's boundary.
+      for (int a = 0; a < 2; ++a) {
+        if (q[a] == lo[a]) q[a] -= edge_margin_m;
+        else if (q[a] == hi[a]) q[a] += edge_margin_m;
+      }
+    }
+    const Eigen::Vector2d d(c * q.x() - s * q.y(), s * q.x() + c * q.y());
     const double px = x_m + d.x(), py = y_m + d.y();
     const terrain::Terrain::Support sup = terrain.supportUnder(px, py);
     const double plane_z = centre.z_m + grad.dot(d);

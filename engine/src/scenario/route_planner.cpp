@@ -87,7 +87,7 @@ class Stepper {
 
   Check check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G) const {
     Check c;
-    c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m);
+    c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
     c.placement = {x, y, c.fit.z_m, yaw};
     const gait::FootPlacement& F = c.placement;
     if (!c.fit.ok) {
@@ -187,6 +187,7 @@ StepLimits RoutePlanner::resolveLimits(const RouteLimits& r) const {
   s.turn_step_rad = r.turn_step_rad > 0 ? r.turn_step_rad
                                         : std::min(options_.turn_step_rad, 0.9 * L.max_relative_yaw_rad);
   s.max_distance_m = options_.max_reach_fraction * L.max_step_reach_m;
+  s.edge_margin_m = r.edge_margin_m >= 0 ? r.edge_margin_m : options_.edge_margin_m;
   return s;
 }
 
@@ -264,6 +265,10 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
           gait::FootstepPlanStep st;
           st.side = swing;
           st.placement = c.placement;
+          if (req.timing && c.placement.z_m < G.z_m - options_.step_down_min_m && options_.step_down_dsp_extension_s > 0) {
+            st.step_time_s = req.timing->step_time_s + options_.step_down_dsp_extension_s;
+            st.dsp_time_s = req.timing->dsp_time_s + options_.step_down_dsp_extension_s;
+          }
           if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
             fail.failed = true;
             fail.too_many_steps = true;
@@ -354,6 +359,7 @@ gait::FootstepPlan RoutePlanner::planFootsteps(const Route& route, const std::ar
   req.waypoints = route.waypoints;
   req.limits = route.limits;
   req.face_travel_min_m = route.face_travel_min_m;
+  req.timing = &plan.defaults;
   plan.steps.reserve(64);
   this->plan(req, terrain, plan.steps);
   if (plan.steps.empty()) throw RouteError(-1, "route: the robot is already at every waypoint (no steps to walk)");

@@ -45,6 +45,89 @@ std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gai
   return feet;
 }
 
+gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& planner_model) {
+  return gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
+}
+
+gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
+  // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
+  gait::GaitOptions o = scenario.controller.gait == ClosedLoopGait::toe_roll_stairs
+                            ? gait::closedLoopToeRollStairsGaitOptions(scenario.robot)
+                            : gait::closedLoopGaitOptions(scenario.robot);
+  o.lqsi.dt_s = scenario.sim.control_period_s;
+  return o;
+}
+
+control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, std::optional<Pattern> pattern_override) {
+  control::ControllerOptions o;
+  o.control_period_s = scenario.sim.control_period_s;
+  o.zmp_feedback = scenario.controller.zmp_feedback;
+  o.stabiliser = scenario.controller.stabiliser;
+  o.angular_momentum_task = scenario.controller.angular_momentum_task;
+  o.stairs_posture = scenario.controller.stairs_posture;
+  o.pattern = toPattern(pattern_override.value_or(scenario.controller.pattern));
+  return o;
+}
+
+ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits) {
+  const std::string& where = scenario.source.empty() ? scenario.name : scenario.source;
+  if (!scenario.plan && !scenario.route) throw ScenarioError(where + ": no plan or route to walk");
+  ScenarioWalk w;
+  gait::FootstepPlan& plan = w.plan;
+  // Footsteps.
+  try {
+    if (scenario.route) {
+      const auto feet = feetAtStart(scenario.start, limits, scenario.terrain);
+      plan = RoutePlanner(limits).planFootsteps(*scenario.route, feet, scenario.terrain, *scenario.timing,
+                                                *scenario.cog_height);
+      w.goal = scenario.route->waypoints.back();
+    } else {
+      plan = *scenario.plan;
+      if (!plan.initial_left || !plan.initial_right) {
+        const auto feet = scenario.start_given ? feetAtStart(scenario.start, limits, plan.terrain)
+                                               : gait::initialFeet(plan, limits);
+        plan.initial_left = feet[0];
+        plan.initial_right = feet[1];
+      }
+    }
+  } catch (const RouteError& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+  if (scenario.height_sweep) {
+    const gait::SupportSchedule schedule(plan);
+    const double ground = 0.5 * (plan.initial_left->z_m + plan.initial_right->z_m);
+    plan.cog_height = heightSweepProfile(*scenario.height_sweep, schedule.intervals().front().t1_s,
+                                         schedule.intervals().back().t0_s, ground);
+  }
+  // COG-height mode 'optimised': a profile from the database (cog_opt::resolveOptimisedHeight).
+  try {
+    if (plan.cog_height.mode == gait::CogHeightMode::optimised && plan.robot.empty()) plan.robot = limits.robot;
+    plan = cog_opt::resolveOptimisedHeight(plan, limits);
+  } catch (const gait::PlanError& e) {
+    throw ScenarioError(where + ": " + e.what());
+  }
+  // Gait.
+  try {
+    w.gait = gait::GaitGenerator(limits, scenarioGaitOptions(scenario)).generate(plan);
+  } catch (const gait::PlanError& e) {
+    throw ScenarioError(where + ": the footstep plan is rejected: " + e.what());
+  }
+  if (!scenario.route) {
+    const auto& last = w.gait.footholds.back();
+    w.goal.x_m = 0.5 * (last[0].p.x() + last[1].p.x());
+    w.goal.y_m = 0.5 * (last[0].p.y() + last[1].p.y());
+  }
+  if (scenario.expect.goal) w.goal = *scenario.expect.goal;
+  return w;
+}
+
+Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait) {
+  KinematicsData kin(model);
+  const gait::GaitSample& s0 = gait.samples.front();
+  forwardKinematicsFixedFoot(model, q, s0.stance, s0.sole(s0.stance), kin);
+  return kin.X_WB[0];
+}
+
 ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario), options_(options) {
   const std::string& where = scenario_.source.empty() ? scenario_.name : scenario_.source;
@@ -55,65 +138,18 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
   planner_model_ = std::make_unique<Model>(
       perturbMasses(*true_model_, scenario_.mass_error.fraction, scenario_.mass_error.seed));
-  const gait::GaitLimits limits = gait::gaitLimitsFromModel(*planner_model_, scenario_.limit_factors);
+  const gait::GaitLimits limits = scenarioGaitLimits(scenario_, *planner_model_);
 
-  // Footsteps.
-  try {
-    if (scenario_.route) {
-      const auto feet = feetAtStart(scenario_.start, limits, scenario_.terrain);
-      plan_ = RoutePlanner(limits).planFootsteps(*scenario_.route, feet, scenario_.terrain, *scenario_.timing,
-                                                 *scenario_.cog_height);
-      const Waypoint& last = scenario_.route->waypoints.back();
-      goal_ = last;
-    } else {
-      plan_ = *scenario_.plan;
-      if (!plan_.initial_left || !plan_.initial_right) {
-        const auto feet = scenario_.start_given ? feetAtStart(scenario_.start, limits, plan_.terrain)
-                                                : gait::initialFeet(plan_, limits);
-        plan_.initial_left = feet[0];
-        plan_.initial_right = feet[1];
-      }
-    }
-  } catch (const RouteError& e) {
-    throw ScenarioError(where + ": " + e.what());
+  // Footsteps, COG height and gait (shared with the server's session).
+  {
+    ScenarioWalk w = scenarioWalk(scenario_, limits);
+    plan_ = std::move(w.plan);
+    gait_ = std::move(w.gait);
+    goal_ = w.goal;
   }
-  if (scenario_.height_sweep) {
-    const gait::SupportSchedule schedule(plan_);
-    const double ground = 0.5 * (plan_.initial_left->z_m + plan_.initial_right->z_m);
-    plan_.cog_height = heightSweepProfile(*scenario_.height_sweep, schedule.intervals().front().t1_s,
-                                          schedule.intervals().back().t0_s, ground);
-  }
-
-  // COG-height mode 'optimised': a profile from the database (cog_opt::resolveOptimisedHeight).
-  try {
-    plan_ = cog_opt::resolveOptimisedHeight(plan_, limits);
-  } catch (const gait::PlanError& e) {
-    throw ScenarioError(where + ": " + e.what());
-  }
-
-  // Gait.
-  // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
-  gait::GaitOptions gait_options = gait::closedLoopGaitOptions(scenario_.robot);
-  gait_options.lqsi.dt_s = scenario_.sim.control_period_s;
-  try {
-    gait_ = gait::GaitGenerator(limits, gait_options).generate(plan_);
-  } catch (const gait::PlanError& e) {
-    throw ScenarioError(where + ": the footstep plan is rejected: " + e.what());
-  }
-  if (!scenario_.route) {
-    const auto& last = gait_.footholds.back();
-    goal_.x_m = 0.5 * (last[0].p.x() + last[1].p.x());
-    goal_.y_m = 0.5 * (last[0].p.y() + last[1].p.y());
-  }
-  if (scenario_.expect.goal) goal_ = *scenario_.expect.goal;
 
   // Controller and the robot standing at the gait's first posture.
-  control::ControllerOptions copts;
-  copts.control_period_s = scenario_.sim.control_period_s;
-  copts.zmp_feedback = scenario_.controller.zmp_feedback;
-  copts.stabiliser = scenario_.controller.stabiliser;
-  copts.angular_momentum_task = scenario_.controller.angular_momentum_task;
-  copts.pattern = toPattern(options_.pattern.value_or(scenario_.controller.pattern));
+  const control::ControllerOptions copts = scenarioControllerOptions(scenario_, options_.pattern);
   Eigen::VectorXd q0;
   try {
     q0 = control::WalkingController::initialPosture(*planner_model_, gait_, copts);
@@ -173,10 +209,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
 ScenarioRun::~ScenarioRun() = default;
 
 void ScenarioRun::placeRobot(const Eigen::VectorXd& q) {
-  KinematicsData kin(*true_model_);
-  const gait::GaitSample& s0 = gait_.samples.front();
-  forwardKinematicsFixedFoot(*true_model_, q, s0.stance, s0.sole(s0.stance), kin);
-  world_->setRobotState(q, Eigen::VectorXd::Zero(true_model_->nq()), kin.X_WB[0]);
+  world_->setRobotState(q, Eigen::VectorXd::Zero(true_model_->nq()), startPelvisPose(*true_model_, q, gait_));
 }
 
 double ScenarioRun::time() const { return world_->time(); }

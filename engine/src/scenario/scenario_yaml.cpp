@@ -70,7 +70,7 @@ Waypoint parseWaypoint(const YAML::Node& n, const std::string& where) {
 
 Route parseRoute(const YAML::Node& n, const std::string& where) {
   yf::rejectUnknownKeys<ScenarioError>(n, {"waypoints", "step_length_m", "back_step_m", "side_step_m",
-                                           "turn_step_rad", "foot_separation_m", "face_travel_min_m"},
+                                           "turn_step_rad", "foot_separation_m", "face_travel_min_m", "edge_margin_m"},
                                        where);
   Route r;
   const YAML::Node wps = yf::requireField<ScenarioError>(n, "waypoints", where);
@@ -92,6 +92,10 @@ Route parseRoute(const YAML::Node& n, const std::string& where) {
   limit("foot_separation_m", r.limits.foot_separation_m);
   r.face_travel_min_m = yf::optionalNumber<ScenarioError>(n, "face_travel_min_m", r.face_travel_min_m, where);
   requireNonNegative(r.face_travel_min_m, "face_travel_min_m", where);
+  if (has(n, "edge_margin_m")) {
+    r.limits.edge_margin_m = yf::requireNumber<ScenarioError>(n, "edge_margin_m", where);
+    requireNonNegative(r.limits.edge_margin_m, "edge_margin_m", where);
+  }
   return r;
 }
 
@@ -173,11 +177,25 @@ HeightSweep parseHeightSweep(const YAML::Node& n, const std::string& where) {
 }
 
 ControllerSettings parseController(const YAML::Node& n, const std::string& where) {
-  yf::rejectUnknownKeys<ScenarioError>(n, {"zmp_feedback", "stabiliser", "pattern", "angular_momentum_task"}, where);
+  yf::rejectUnknownKeys<ScenarioError>(n, {"zmp_feedback", "stabiliser", "pattern", "angular_momentum_task", "stairs_posture", "gait"},
+                                       where);
   ControllerSettings c;
   c.zmp_feedback = optionalBool(n, "zmp_feedback", c.zmp_feedback, where);
   c.stabiliser = optionalBool(n, "stabiliser", c.stabiliser, where);
   c.angular_momentum_task = optionalBool(n, "angular_momentum_task", c.angular_momentum_task, where);
+  c.stairs_posture = optionalBool(n, "stairs_posture", c.stairs_posture, where);
+  if (c.stairs_posture && c.angular_momentum_task)
+    throw ScenarioError(where + ": 'stairs_posture: true' needs 'angular_momentum_task: false' (the stairs posture plans without the L_z row)");
+  if (has(n, "gait")) {
+    const std::string g = yf::requireString<ScenarioError>(n, "gait", where);
+    if (g == "closed_loop") {
+      c.gait = ClosedLoopGait::closed_loop;
+    } else if (g == "toe_roll_stairs") {
+      c.gait = ClosedLoopGait::toe_roll_stairs;
+    } else {
+      throw ScenarioError(where + ": field 'gait' is '" + g + "', expected 'closed_loop' or 'toe_roll_stairs'");
+    }
+  }
   if (has(n, "pattern")) {
     const std::string p = yf::requireString<ScenarioError>(n, "pattern", where);
     if (p == "lqsi") {

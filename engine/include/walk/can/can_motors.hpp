@@ -13,6 +13,12 @@
 // node returns (boot-up: configured and enabled again; EMCY cleared) the alarm clears; a lost node
 // is brought up again by itself, a faulted drive needs acknowledgeFaults() (fault reset).
 // acknowledgeFaults() releases the safe stop once no alarm is left and every node is ready.
+// Following safe stop (CanMotorsOptions::safe_stop_follows_commands, the server's walking robot):
+// the alarm latches the safe stop but the caller's commands keep going to every node (halt bit
+// clear), so that the controller can finish the step in progress into double support; the caller
+// then calls holdSafeStop(), which holds either the measured positions (as above) or its last
+// command (targets and feed-forward torques: the controller's final standing command). The safe
+// stop is not released while it follows.
 //
 // Time: lockstep, t_s = cycles x control period (the emulator advances on each SYNC); otherwise
 // the steady clock.
@@ -32,7 +38,16 @@ struct CanMotorsOptions {
   MasterOptions master;
   std::string log_path;                     // candump log of all buses ("" = none)
   std::vector<std::string> hub_addresses;   // per bus, for the user-space transport (default "@walk-can-<bus>")
+  // One connection for all buses without SocketCAN: the hub's link address (hub_link.hpp; its bus
+  // order is the configuration's). "" = a connection per bus (hub_addresses).
+  std::string hub_link_address;
+  // An alarm latches a following safe stop (see above) instead of holding at once.
+  bool safe_stop_follows_commands = false;
 };
+
+// What holdSafeStop() holds: the positions read when the alarm came (feed-forward torque 0), or
+// the last command written (its targets and feed-forward torques).
+enum class SafeStopHold { measured, last_command };
 
 class CanMotors final : public hw::MotorInterface {
  public:
@@ -55,6 +70,10 @@ class CanMotors final : public hw::MotorInterface {
   void pushSetpoint(const hw::JointCommand& command);
 
   bool safeStopped() const { return safe_stop_; }
+  // A following safe stop not yet held: the caller's commands still go out.
+  bool safeStopFollowing() const { return safe_stop_ && following_; }
+  // Ends the following of a safe stop: from the next write() every node holds `at`.
+  void holdSafeStop(SafeStopHold at);
   const std::string& alarmText() const { return alarm_text_; }
   double alarmTime_s() const { return alarm_t_s_; }
   bool anyAlarm() const;
@@ -63,6 +82,9 @@ class CanMotors final : public hw::MotorInterface {
   bool acknowledgeFaults();
 
   double time_s() const;
+  // Wall time read() has spent blocked waiting for the nodes' answers so far (lockstep): the rest
+  // of write() + read() is the master's own work, transport system calls included.
+  double lockstepWait_s() const { return wait_s_; }
   const std::vector<BusLoad>& busLoads() const { return loads_; }
   int numBuses() const { return static_cast<int>(masters_.size()); }
   CanopenMaster& master(int bus) { return *masters_[static_cast<std::size_t>(bus)]; }
@@ -76,6 +98,7 @@ class CanMotors final : public hw::MotorInterface {
   void checkCommand(const hw::JointCommand& c) const;
   void setTargets(const hw::JointCommand& c);
   void updateSafeStop();
+  void flushSends();
 
   CanConfig config_;
   int n_;
@@ -86,12 +109,13 @@ class CanMotors final : public hw::MotorInterface {
   std::vector<std::string> reasons_;
   std::vector<JointRef> joints_;
   std::vector<std::string> joint_names_;
-  Eigen::VectorXd q_last_, q_hold_, kp_sent_, kd_sent_;
-  bool safe_stop_ = false;
+  Eigen::VectorXd q_last_, q_hold_, tau_hold_, q_cmd_, tau_cmd_, kp_sent_, kd_sent_;
+  bool safe_stop_ = false, following_ = false;
   std::string alarm_text_;
   double alarm_t_s_ = 0.0;
   long long cycles_ = 0;
   double t0_wall_s_ = 0.0;
+  double wait_s_ = 0.0;
 };
 
 }  // namespace walk::can

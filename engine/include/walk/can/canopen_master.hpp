@@ -110,11 +110,13 @@ class CanopenMaster {
   // IP mode: one RPDO (a set-point into the node's 0x60C4 FIFO) per ready node, no SYNC.
   void sendSetpoints(double now_s);
   void sendCycle(double now_s);
-  void receive(double now_s);
+  // Returns the wall time spent blocked in poll() waiting for the nodes (lockstep).
+  double receive(double now_s);
   // receive() of several buses at once: every bus is drained, then one poll() waits on all the
-  // buses still waiting for their nodes (one wake-up serves every bus whose frames came in),
-  // each bus with its own lockstep deadlines.
-  static void receiveAll(CanopenMaster* const* masters, int n, double now_s);
+  // buses still waiting for their nodes (one entry per connection: the buses of a hub link share
+  // one, and one read serves them all), each bus with its own lockstep deadlines. Returns the wall
+  // time spent blocked in poll().
+  static double receiveAll(CanopenMaster* const* masters, int n, double now_s);
   void supervise(double now_s);
 
   // Expedited SDO (queued, Bulk priority). False when the node's request ring is full.

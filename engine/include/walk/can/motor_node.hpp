@@ -92,6 +92,7 @@ class MotorNode {
   canopen::DriveState driveState() const { return drive_; }
   canopen::NmtState nmtState() const { return nmt_; }
   std::uint16_t statusword() const;
+  std::uint16_t statuswordFlags() const;  // statusword() without target reached (no encoder read)
   std::uint16_t errorCode() const { return error_code_; }
   int ipBufferLevel() const { return ip_count_; }
   bool homed() const { return homed_; }

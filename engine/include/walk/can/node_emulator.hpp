@@ -17,6 +17,7 @@
 // thread and drives the emulator from another.
 #include <memory>
 #include <mutex>
+#include <poll.h>
 #include <stop_token>
 #include <vector>
 
@@ -81,7 +82,8 @@ class NodeEmulator {
   };
   Entry& entry(int q_index);
   const Entry& entry(int q_index) const;
-  void flush(int bus);
+  void flush(int bus);       // the bus's outbox to its transport
+  void sendStaged();         // what the transports hold back (a hub link: all buses in one packet)
   void runPlantCycleIfSynced();
 
   CanConfig config_;
@@ -91,6 +93,7 @@ class NodeEmulator {
   std::vector<int> by_joint_;                 // q_index -> index into nodes_
   std::vector<std::unique_ptr<CanTransport>> transports_;
   std::vector<std::vector<CanFrame>> outbox_;
+  std::vector<pollfd> fds_;
   mutable std::mutex mutex_;
   double last_wall_s_ = -1.0;
   ExternalPlant* plant_ = nullptr;

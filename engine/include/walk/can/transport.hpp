@@ -48,6 +48,14 @@ class CanTransport {
   virtual bool waitReadable(double timeout_s) = 0;
   virtual int fd() const = 0;
   virtual void setFilters(const std::vector<CanFilter>& filters) = 0;
+  // A transport may hold sent frames back to put several buses' frames into one packet (the
+  // user-space link, hub_link.hpp): they go out at flushSends() at the latest (and before
+  // waitReadable on that transport). SocketCAN and the per-bus user-space client send at once.
+  virtual void flushSends() {}
+  // True when received frames wait in user space (a receive returns them although the socket
+  // itself may not be readable: a shared link read them for another bus, or a packet was larger
+  // than the caller's buffer).
+  virtual bool rxPending() const { return false; }
   // True when the controller has no frame of ours pending (bulk frames are handed over only then).
   virtual bool txIdle() const { return true; }
   virtual BusState busState() const { return BusState::ErrorActive; }

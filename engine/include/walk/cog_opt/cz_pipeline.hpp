@@ -33,11 +33,14 @@ struct CzPipelineOptions {
   CostWeights weights;
   int max_newton_steps = 12;       // per sample (the first sample: 10x)
   double newton_tolerance = 1e-11;  // task error [m, rad] at which a sample's IK stops
-  // The gait generator's leg-reach check (gait_generator.cpp with leg_reach.hpp's hip model):
-  // a c_z at which a supporting leg's hip would be farther than GaitLimits::reject_hip_to_sole_m
-  // minus this margin from its sole is infeasible (cost +inf, like a joint limit), so every
-  // optimised profile is one the gait accepts. The margin covers the database's interpolation.
-  // Negative: no reach constraint (only the square leg IK's own limits).
+  // Leg reach from the real leg geometry (knee_reach.hpp): at every sample each supporting knee
+  // of the leg-IK posture stays knee_margin_rad above its lower limit, and the gait generator's
+  // reach check (gait_generator.cpp with leg_reach.hpp's hip model) passes with the limit
+  // GaitLimitFactors kneeMarginLimitFactors(model, knee_margin_rad) gives, reach_margin_m inside
+  // it (the margin covers the database's interpolation). A c_z beyond either is infeasible (cost
+  // +inf, like a joint limit), so every optimised profile is one that a GaitGenerator with those
+  // factors accepts. Negative reach_margin_m: no reach constraint (only the leg IK's own limits).
+  double knee_margin_rad = 0.25;
   double reach_margin_m = 0.001;
 };
 
@@ -59,6 +62,9 @@ class CzPipeline {
   double dt() const { return gait_.dt_s; }
   const gait::GaitTrajectory& gait() const { return gait_; }
   const CzPipelineOptions& options() const { return options_; }
+  // The gait limits of the reach check (kneeMarginLimitFactors of the options; the defaults when
+  // the reach constraint is off).
+  const gait::GaitLimits& limits() const { return limits_; }
   const Model& model() const { return *model_; }
   // The nominal c_z per sample (the plan's own mode).
   const std::vector<double>& nominalCz() const { return nominal_cz_; }

@@ -98,12 +98,21 @@ struct ControllerOptions {
   std::vector<std::string> limb_frames;   // hand tasks (small robot: l_hand, r_hand); default by robot
   bool limb_frames_default = true;   // true: {"l_hand","r_hand"} for the small robot, none else
   bool angular_momentum_task = true;  // the L_z row of (3-39) in the IK (and the feed-forward plan)
+  // Without the L_z row: fingers locked and the posture objective of the offline stairs plans
+  // (gait::noMomentumRowPlannerOptions) in the IK and the planned motion. Needs
+  // angular_momentum_task = false (WalkingController throws otherwise).
+  bool stairs_posture = false;
   double posture_gain = 0.0;         // IK null-space pull towards the first posture (IkOptions::posture_gain)
   bool feedforward_torque = true;    // Newton-Euler of the planned motion
   // Planned motion (planned_motion.hpp): how far ahead of the cycle it is solved (the multibody
   // ZMP correction covers this much of the LQSI horizon) and how many of its samples update()
   // solves at most per cycle (start() solves the first 3).
   double planned_motion_window_s = 1.0;
+  // Start blend: the walk's first commands are the start posture (start()'s q_now), its
+  // differences from the gait's first sample (COG, swing sole pose, stance sole in the pelvis -
+  // e.g. the held command after an abort against the measured feet) faded out over this long (or
+  // until the stance side changes). 0: the first cycle goes straight onto the gait.
+  double start_blend_s = 0.3;
   int planned_motion_samples_per_cycle = 8;
   // Landing drift correction: leg odometry (encoders + IMU) of each sole's horizontal offset from
   // its planned foothold, read in every DSP (at odometry_dsp_fraction of it, when the landed foot
@@ -115,6 +124,17 @@ struct ControllerOptions {
   // sweep run without any feedback), 0: off, 1: on.
   int landing_drift_correction = -1;
   double odometry_dsp_fraction = 0.6;
+  // With the landing drift correction: the soles' yaw offsets from their footholds too (measured
+  // with the IMU's orientation at the same DSP sample, capped at max_yaw_drift_rad). The IK's
+  // frame puts the stance sole on its foothold with the planned heading; a stance foot that has
+  // turned by d really turns everything the IK places by d about it, so a swing aimed relative
+  // to it lands d x step length sideways (small_second_sim: the feet turned 0.02-0.04 rad and
+  // every step landed a few mm to the side, 20 mm after 20 steps). The IK's targets (swing sole,
+  // COG, hands, the stance foot's heading relative to the pelvis) are rotated by -d about the
+  // stance sole, so the swing lands on its foothold in the world and the pelvis keeps the planned
+  // heading.
+  bool landing_yaw_correction = true;
+  double max_yaw_drift_rad = 0.1;
   int max_ik_failure_cycles = 40;    // consecutive cycles with a task > 10 mm off that stop the walk
   double saturation_error_rad = 0.1; // kp = effort_max / this (sim::servoGains)
   double damping_time_s = 0.05;      // kd = kp * this
@@ -141,6 +161,11 @@ struct CycleRecord {
   bool ik_failed = false;            // the IK missed a task by > 10 mm (the best posture was held)
   double ik_worst_error_m = 0.0;     // largest task position residual of this cycle's IK
   int planned_motion_ahead = 0;      // samples of the planned motion ready beyond k + 1
+  // Landing drift correction (ControllerOptions::landing_drift_correction): each sole's odometry
+  // offset from its foothold, horizontal [m] and yaw [rad], per side, as used in this cycle.
+  Eigen::Vector2d sole_drift_m[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  double sole_yaw_drift_rad[2] = {0.0, 0.0};
+  Eigen::Vector3d p_WSwingTarget = Eigen::Vector3d::Zero();    // the swing (non-stance) sole's IK target
 };
 
 class WalkingController {

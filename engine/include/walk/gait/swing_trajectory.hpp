@@ -3,7 +3,8 @@
 // With tau = t / T in [0, 1] and s(.) the 9th-degree blend of walk::lqsi::smoothStep9:
 //   horizontal  p_xy(tau) = p0 + (p1 - p0) s(tau)
 //   vertical    rises to z_top over tau in [0, a], stays there, descends to z1 over [1 - a, 1]
-//               (each a 9th-degree blend; a = rise_fraction), z_top = swing height above the
+//               (each a 9th-degree blend; a = rise_fraction, the descent over
+//               [1 - d, 1] with d = descent_fraction, default a), z_top = swing height above the
 //               highest terrain under the foot along the straight path (blocks, stairs)
 //               With SwingOptions::follow_slope and a tilted start or end sole (a ramp), the
 //               vertical is instead z(tau) = z0 + (z1 - z0) s(tau) + H b(tau): the straight
@@ -38,6 +39,21 @@ struct SwingOptions {
   // above it (see above) instead of a plateau at z_top. Flat ground: the same trajectory. Off by
   // default (docs/IK.md "Open": the walk tests turn it on for the slope walks).
   bool follow_slope = false;
+  // Share of the SSP spent descending to the landing (plateau swings); <= 0: rise_fraction.
+  // rise_fraction + descent_fraction <= 1.
+  double descent_fraction = -1.0;
+  // Edge clearance at a step down (plateau swings; 0: off): the swing foot of a position-
+  // controlled robot runs behind its target by about its velocity x edge_lag_s, so its heel is
+  // still over the higher tread when the target heel has passed the edge. The descent is
+  // shortened (from rise_fraction in steps of 0.025, to at least min_descent_fraction) until the
+  // foot rectangle, grown by edge_margin_m and moved back by edge_lag_s x its velocity, stays
+  // edge_clearance_m above every terrain point under it that is higher than the landing
+  // (swingDescentFraction). A swing that does not pass over higher terrain near its end keeps the
+  // descent of rise_fraction. edge_margin_m must stay below the landing's distance from the edge.
+  double edge_lag_s = 0.0;
+  double edge_clearance_m = 0.005;
+  double edge_margin_m = 0.003;
+  double min_descent_fraction = 0.15;
 };
 
 // True when the swing from X_start to X_end follows the slope line (SwingOptions::follow_slope
@@ -57,6 +73,15 @@ double swingLiftAboveLine(const terrain::Terrain& terrain, const GaitLimits& lim
 double swingTopHeight(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
                       const Pose& X_start, const Pose& X_end, double swing_height_m,
                       const SwingOptions& options = {});
+
+// The descent fraction of a plateau swing from X_start to X_end over duration_s at top_z_m with
+// SwingOptions::edge_lag_s (see there): rise_fraction when edge_lag_s <= 0 or the swing follows
+// the slope, else the largest of rise_fraction, rise_fraction - 0.025, ... (>= min_descent_fraction)
+// whose lagged foot clears the terrain above the landing by edge_clearance_m; the smallest
+// when none does. No allocation.
+double swingDescentFraction(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
+                            const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
+                            const SwingOptions& options = {});
 
 // Heel-up pitch of the swing sole about its toe line (see above). pitch_rad = 0: a flat sole.
 struct ToeOff {
@@ -96,6 +121,14 @@ struct HeelLiftOptions {
   // With after_zmp_passes_toe, whether a foot that lifts off flat (the DSP too short after the
   // crossing) still raises its heel in the swing (ToeOff 0 -> peak_pitch_rad), or keeps it flat.
   bool swing_lift_after_flat_lift_off = true;
+  // Level ground: a foot lifting from the stance sole's height (within level_height_tolerance_m)
+  // with both soles level (z axes within level_tilt_tolerance_rad of vertical) lifts off flat,
+  // however far behind it is. The trailing ankle needs the heel lift where the ground tilts or
+  // steps (a slope, a block, stairs); on flat ground a foot lifted from min_behind_fraction of
+  // the foot length behind only disturbs the measured ZMP (the adult's 0.2 m flat steps).
+  bool flat_lift_off_on_level_ground = false;
+  double level_height_tolerance_m = 0.005;
+  double level_tilt_tolerance_rad = 0.02;
 };
 
 // Heel-up pitch at lift-off of a foot lifting from X_lift while the stance foot is at X_stance
@@ -130,7 +163,7 @@ class SwingTrajectory {
 
  private:
   Pose X0_, X1_;
-  double duration_s_, top_z_m_, rise_;
+  double duration_s_, top_z_m_, rise_, descent_;
   bool follow_slope_ = false;
   Eigen::Vector3d axis_R01_;  // rotation R0^T R1 as axis (in the start frame) and angle
   double angle_R01_;

@@ -38,6 +38,10 @@ struct ZmpShiftOptions {
   double toe_cross_margin_m = 0.02;
   double toe_cross_min_behind_fraction = 0.9;
   double toe_cross_min_drop_m = 0.0;
+  // > 0: the crossing only where the trailing sole is at least this far above or below the next
+  // stance sole (|z| in the stance sole frame: steps up and down of stairs and blocks), not on
+  // level ground, where a trailing foot lifts off flat (HeelLiftOptions::flat_lift_off_on_level_ground).
+  double toe_cross_min_height_change_m = 0.0;
 };
 
 // Centre of the foot rectangle of a sole pose, in world (on the sole plane).

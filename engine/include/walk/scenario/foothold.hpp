@@ -23,11 +23,14 @@ struct FootholdFit {
   double height_mismatch_m = 0.0;          // that sample's support height - the plane's height there
 };
 
-// Samples: 0 rear-right, 1 front-right, 2 front-left, 3 rear-left, 4..7 edge midpoints, 8 centre.
+// Samples: 0 rear-right, 1 front-right, 2 front-left, 3 rear-left, 4..7 edge midpoints, 8 centre,
+// 9..16 samples 0..7 of the rectangle grown by the edge margin.
 const char* footSampleName(int sample);
 
 // tolerance_m: allowed height difference between a sample's support and the foot's plane.
+// edge_margin_m > 0: the same 8 outer samples of the rectangle grown by this on every side must be
+// on the plane too (the foot keeps that distance from an edge; bad_sample then is 9 + k).
 FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits& limits, Side side, double x_m,
-                        double y_m, double yaw_rad, double tolerance_m = 1e-3);
+                        double y_m, double yaw_rad, double tolerance_m = 1e-3, double edge_margin_m = 0.0);
 
 }  // namespace walk::scenario

@@ -57,7 +57,17 @@ struct RoutePlannerOptions {
   double max_shift_foot_lengths = 1.2;  // how far the search goes
   double min_progress_fraction = 0.2;   // a shifted step advances >= this x one increment
   double height_tolerance_m = 1e-3;     // sole plane vs support height
+  // RouteLimits::edge_margin_m where the route leaves it unset: 5 mm, the margin of the hand-made
+  // small_stairs plan (heel 5 mm after a riser); at 0 the route over those stairs put the heel on
+  // the riser's edge at the first step down and the small robot fell (walk-sim).
+  double edge_margin_m = 0.005;
   int max_steps = 4000;                 // a route needing more is rejected
+  // Stairs gait: a step onto a support lower than the stance foot by more than step_down_min_m
+  // gets a double support longer by step_down_dsp_extension_s (its step time too), so that the
+  // weight moves onto the lower foot while the trailing heel rises (the hand-made small_stairs
+  // plan: DSP 0.15 -> 0.40 s at each leading step down). Only when RouteRequest::timing is given.
+  double step_down_min_m = 0.01;
+  double step_down_dsp_extension_s = 0.25;
 };
 
 struct RouteRequest {
@@ -65,12 +75,16 @@ struct RouteRequest {
   std::span<const Waypoint> waypoints;
   RouteLimits limits;                        // overrides of the defaults (negative: default)
   double face_travel_min_m = 0.15;
+  // The plan's default step timing: step-down steps get their own (step_down_dsp_extension_s).
+  // Null: every step keeps the defaults.
+  const gait::StepTiming* timing = nullptr;
 };
 
 // Resolved limits of one request (for tests and reports).
 struct StepLimits {
   double step_length_m = 0, back_step_m = 0, side_step_m = 0, turn_step_rad = 0, foot_separation_m = 0;
   double max_distance_m = 0;  // 3D sole-to-sole, terrain-adjusted steps included
+  double edge_margin_m = 0;   // footholds this far from a terrain edge (fitFoothold)
 };
 
 class RoutePlanner {

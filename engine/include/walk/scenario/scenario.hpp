@@ -39,6 +39,10 @@ struct RouteLimits {
   double side_step_m = -1.0;     // sideways change of the feet's middle per step
   double turn_step_rad = -1.0;   // heading change per step
   double foot_separation_m = -1.0;  // nominal sole-to-sole distance across the heading
+  // Footholds keep the sole this far from a terrain edge: the sole rectangle grown by it must lie
+  // on the foot's support plane too (a heel exactly on a block's edge lands on the edge when the
+  // swing foot lags its target by a few millimetres). < 0: RoutePlannerOptions::edge_margin_m.
+  double edge_margin_m = -1.0;
 };
 
 struct Route {
@@ -61,6 +65,8 @@ struct HeightSweep {
 enum class Pattern { lqsi, preview };
 const char* patternName(Pattern p);
 
+enum class ClosedLoopGait { closed_loop, toe_roll_stairs };
+
 struct ControllerSettings {
   bool zmp_feedback = true;
   bool stabiliser = true;
@@ -68,6 +74,11 @@ struct ControllerSettings {
   // The L_z row of (3-39) in the controller's IK; off for the stairs, where it lets the swing heel
   // lag its target by about 1.3 cm at the tread edge (docs/CONTROL.md, "Landing drift correction").
   bool angular_momentum_task = true;
+  // `stairs_posture: true`: fingers locked and the offline stairs plans' posture objective in the
+  // controller's IK (ControllerOptions::stairs_posture; needs angular_momentum_task: false).
+  bool stairs_posture = false;
+  // `gait: closed_loop | toe_roll_stairs`: the closed-loop gait preset (terrain_gait_options.hpp).
+  ClosedLoopGait gait = ClosedLoopGait::closed_loop;
 };
 
 struct SimSettings {

@@ -32,6 +32,32 @@ namespace walk::scenario {
 std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gait::GaitLimits& L,
                                                const terrain::Terrain& terrain);
 
+// The walk of a scenario as both ScenarioRun and the server's session (server/src/session.cpp)
+// start it, so that a scenario walked over DDS is the same simulation as in walk-sim:
+//   - footsteps: the scenario's plan (its initial feet, else feetAtStart / gait::initialFeet), or
+//     the RoutePlanner's from feetAtStart over the scenario's terrain;
+//   - a height sweep's c_z profile (4-59) and the 'optimised' COG height resolved;
+//   - the gait: GaitGenerator with scenarioGaitOptions();
+//   - the goal: the last waypoint, the middle of the gait's final footholds, or expect.goal.
+struct ScenarioWalk {
+  gait::FootstepPlan plan;
+  gait::GaitTrajectory gait;
+  Waypoint goal;
+};
+// Throws ScenarioError naming the scenario (route, footstep plan or gait rejected).
+ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits);
+// The planner's gait limits of a scenario (its `gait_limits:` factors applied).
+gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& planner_model);
+// The gait options of a closed-loop walk: the scenario's preset (`controller: {gait: ...}`,
+// gait::closedLoopGaitOptions by default) at the control period.
+gait::GaitOptions scenarioGaitOptions(const Scenario& scenario);
+// The controller options from the scenario's `controller:` and `sim:` keys (pattern overridable).
+control::ControllerOptions scenarioControllerOptions(const Scenario& scenario,
+                                                     std::optional<Pattern> pattern_override = std::nullopt);
+// The pelvis pose that puts the stance sole of the gait's first sample on its foothold with the
+// joints at q (forwardKinematicsFixedFoot): where the robot is placed at the start.
+Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait);
+
 // One logged control cycle (plots, reports).
 struct CycleLog {
   double t_s = 0.0;

@@ -12,12 +12,18 @@
 // only when every bus has had its SYNC, so a walk gives the same numbers on every run. The control
 // thread touches the world only between the TPDO1s of one SYNC and the next SYNC.
 //
-// Faults (docs/CAN.md): any alarm of CanMotors (heartbeat lost, EMCY, drive fault) latches its safe
-// stop - every joint held at the position read when the alarm came. cycle() reports the change
-// (Change::safe_stop with the alarm text naming bus, node, joint and cause); the session raises an
-// alarm and stops the walk. When nothing is left to report (a lost node has booted and is enabled
-// again, a silent one speaks again, an EMCY cause has gone and the fault reset was accepted) the
-// backend releases the safe stop by itself (Change::recovered).
+// Faults (docs/CAN.md): any alarm of CanMotors (heartbeat lost, EMCY, drive fault) latches a
+// following safe stop (can_motors.hpp): the commands keep going to the drives. cycle() reports the
+// change (Change::safe_stop with the alarm text naming bus, node, joint and cause); the session
+// raises an alarm and decides: walking, the controller is told to stop (abort: the step in
+// progress finishes, double support, queue cleared) and the healthy joints follow it until it has
+// finished, then holdSafeStop(last_command) holds every joint at the controller's final standing
+// command; standing (or paused), at once holdSafeStop(last_command): the posture the servos held;
+// fallen, holdSafeStop(measured).
+// The faulted joint itself is limp whatever is sent (a lost node's motor is unpowered, a drive in
+// Fault has its H-bridge off). When nothing is left to report (a lost node has booted and is
+// enabled again, a silent one speaks again, an EMCY cause has gone and the fault reset was
+// accepted) and the safe stop holds, the backend releases it by itself (Change::recovered).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -28,6 +34,7 @@
 #include <Eigen/Core>
 
 #include "walk/can/can_config.hpp"
+#include "walk/can/can_motors.hpp"
 #include "walk/can/motor_node.hpp"
 #include "walk/hw/motor_interface.hpp"
 #include "walk/model/model.hpp"
@@ -90,7 +97,9 @@ void writeTrackingCsv(const std::string& path, const TrackingStats& stats);
 
 class CanMotorBackend {
  public:
-  enum class Change { none, safe_stop, recovered };
+  // safe_stop / recovered: what cycle() reports; held: never returned by cycle(), the session's
+  // own name for the moment it calls holdSafeStop().
+  enum class Change { none, safe_stop, held, recovered };
 
   // Loads and resolves the CAN configuration against `model` (its control period must equal
   // control_period_s and the physics step must divide it), checks the bus loads (refused above
@@ -115,6 +124,10 @@ class CanMotorBackend {
   Change cycle(const hw::JointCommand& command);
 
   bool safeStopped() const;
+  // The safe stop is latched but the commands still go out (the session's stop is under way).
+  bool safeStopFollowing() const;
+  // Ends the following: from the next cycle every drive holds `at` (can_motors.hpp).
+  void holdSafeStop(can::SafeStopHold at);
   const std::string& alarmText() const;
   // The joint named first in the alarm text ("" when none).
   std::string alarmJoint() const;

@@ -40,6 +40,9 @@ struct PlanJob {
   gait::FootstepPlan plan;  // defaults, cog_height, terrain (a copy); steps for PlanKind::steps
   std::optional<scenario::Route> route;
   std::optional<scenario::HeightSweep> height_sweep;
+  // A gait generated already for the standing robot (the scenario's own walk, scenario::scenarioWalk)
+  // with its steps in plan.steps: no footsteps are planned and no gait generated.
+  std::shared_ptr<const gait::GaitTrajectory> prepared;
   double stop_ramp_s = 0.3, stop_hold_s = 1.0;
   Eigen::VectorXd q_now;  // joint targets expected at the take-over (the controller's warm start)
   // Shared with the control thread only through this job (the spare controller is not in use).

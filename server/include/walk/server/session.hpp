@@ -109,6 +109,8 @@ class Session {
   int replans() const { return replans_; }
   bool planning() const { return in_flight_ || pending_.has_value() || ready_.has_value(); }
   const terrain::Terrain& terrain() const;
+  // The joint command of the last cycle (what the motors were sent).
+  const hw::JointCommand& lastCommand() const;
 
  private:
   struct Rig;
@@ -186,6 +188,13 @@ class Session {
   int steps_completed_total_ = 0;
   bool walked_since_load_ = false;
   std::array<gait::FootPlacement, 2> start_feet_{};
+  // The loaded scenario's own walk (scenario::scenarioWalk, the gait ScenarioRun walks): the robot
+  // is placed in its first posture at the load, and "run" walks this gait while the robot has not
+  // walked since the load. Null for a scenario without a walk; scenario_walk_error_ when it does not plan.
+  std::shared_ptr<const gait::GaitTrajectory> scenario_gait_;
+  std::vector<gait::FootstepPlanStep> scenario_steps_;
+  std::string scenario_walk_error_;
+  std::uint64_t load_cycle_ = 0;  // cycle_ when the scenario was set up (build)
   scenario::ZmpErrorStats zmp_error_;
   std::optional<std::string> sync_error_;
   bool stop_after_failed_replan_ = false;

@@ -11,6 +11,11 @@ terrain:
 route:
   waypoints:
     - {x: 3.70, y: 0.0, yaw: 0.0}
+  # Footholds 2 cm from every terrain edge: without a margin the route put the right toe of
+  # step 8 4 mm short of block_a's riser; the landed foot drifts ~1 cm forward in Bullet and its
+  # toe came down on the block's edge at t = 10.7 s (sole 3.4 cm high, tilted), the robot fell
+  # at 12.1 s. 3-4 cm: fewer, longer steps (18) and a mean ZMP error of 45-53 mm.
+  edge_margin_m: 0.02
 timing: {step_time_s: 1.0, dsp_time_s: 0.25, swing_height_m: 0.05, initial_dsp_s: 2.0, final_dsp_s: 1.2}
 cog_height: {mode: terrain, height_m: 0.70, smoothing_s: 0.6}
 expect:
