@@ -18,6 +18,22 @@ namespace walk::can {
 namespace {
 
 #ifdef WALK_CAN_EMULATOR
+// 40 cycles holding the measured posture: no node faults and no safe stop.
+void expectHoldsWithoutFault(CanMotors& motors) {
+  hw::JointState s(24);
+  motors.read(s);
+  hw::JointCommand hold(24);
+  hold.q_target = s.q;
+  hold.kp.setConstant(300.0);
+  hold.kd.setConstant(3.0);
+  for (int i = 0; i < 40; ++i) {
+    motors.write(hold);
+    motors.read(s);
+  }
+  for (std::uint32_t f : s.fault) EXPECT_EQ(f, hw::kFaultNone);
+  EXPECT_FALSE(motors.safeStopped());
+}
+
 TEST(EmulatorTool, ServesTheRobotFromAnotherProcess) {
   const CanConfig config = test::smallConfig();
   const std::string prefix = "@walk-can-tool-" + std::to_string(getpid()) + "-";
@@ -47,18 +63,7 @@ TEST(EmulatorTool, ServesTheRobotFromAnotherProcess) {
     CanMotors motors(config, 24, o);
     for (const std::string& r : motors.transportReasons()) std::printf("%s\n", r.c_str());
     ASSERT_TRUE(motors.start(400));
-    hw::JointState s(24);
-    motors.read(s);
-    hw::JointCommand hold(24);
-    hold.q_target = s.q;
-    hold.kp.setConstant(300.0);
-    hold.kd.setConstant(3.0);
-    for (int i = 0; i < 40; ++i) {
-      motors.write(hold);
-      motors.read(s);
-    }
-    for (std::uint32_t f : s.fault) EXPECT_EQ(f, hw::kFaultNone);
-    EXPECT_FALSE(motors.safeStopped());
+    expectHoldsWithoutFault(motors);
   }
   {  // the same robot over the tool's link address: every bus on one connection
     CanMotorsOptions o;
@@ -70,18 +75,7 @@ TEST(EmulatorTool, ServesTheRobotFromAnotherProcess) {
     }
     ASSERT_TRUE(motors.start(400));
     EXPECT_STREQ(motors.master(2).transport().kind(), "userspace-link");
-    hw::JointState s(24);
-    motors.read(s);
-    hw::JointCommand hold(24);
-    hold.q_target = s.q;
-    hold.kp.setConstant(300.0);
-    hold.kd.setConstant(3.0);
-    for (int i = 0; i < 40; ++i) {
-      motors.write(hold);
-      motors.read(s);
-    }
-    for (std::uint32_t f : s.fault) EXPECT_EQ(f, hw::kFaultNone);
-    EXPECT_FALSE(motors.safeStopped());
+    expectHoldsWithoutFault(motors);
   }
   kill(child, SIGTERM);
   int status = 0;
