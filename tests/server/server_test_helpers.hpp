@@ -3,8 +3,12 @@
 // domain id, plus a client for it.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "walk/server/client.hpp"
 #include "walk/server/dds_domain.hpp"
@@ -49,5 +53,59 @@ inline FootstepRequest straightSteps(const Eigen::Vector2d& left_xy, const Eigen
   }
   return r;
 }
+
+// Everything a client saw of one walk: walking and footstep status, alarms.
+struct WalkWatch {
+  std::vector<WalkingStatusMsg> walking;
+  std::vector<FootstepStatusMsg> footsteps;
+  std::vector<AlarmMsg> alarms;
+  bool saw(std::uint8_t status) const {
+    for (const auto& w : walking)
+      if (w.status == status) return true;
+    return false;
+  }
+  bool ended() const { return saw(walking_status::kCompleted) || saw(walking_status::kFell) || saw(walking_status::kFailed); }
+  int completedSteps() const {
+    int n = 0;
+    for (const auto& f : footsteps) n += f.status == footstep_status::kCompleted;
+    return n;
+  }
+  // The first alarm whose message starts with prefix, or null.
+  const AlarmMsg* alarm(const std::string& prefix) const {
+    for (const auto& a : alarms)
+      if (a.message.rfind(prefix, 0) == 0) return &a;
+    return nullptr;
+  }
+  void poll(Client& c) {
+    for (auto& w : c.takeWalkingStatus()) walking.push_back(std::move(w));
+    for (auto& f : c.takeFootstepStatus()) footsteps.push_back(std::move(f));
+    for (auto& a : c.takeAlarms()) alarms.push_back(std::move(a));
+  }
+  // Polls until pred() or wall timeout; returns pred().
+  template <typename P>
+  bool until(Client& c, P pred, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+      poll(c);
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    poll(c);
+    return pred();
+  }
+  std::string describe() const {
+    std::string s;
+    char t[32];
+    for (const auto& w : walking) {
+      std::snprintf(t, sizeof t, "%.3f s ", w.t_s);
+      s += t + std::string(walking_status::name(w.status)) + " (" + w.detail + "); ";
+    }
+    for (const auto& a : alarms) {
+      std::snprintf(t, sizeof t, "%.3f s ", a.t_s);
+      s += t + std::string("alarm [") + a.source + "]: " + a.message + "; ";
+    }
+    return s;
+  }
+};
 
 }  // namespace walk::server::test

@@ -24,52 +24,6 @@
 namespace walk::server::test {
 namespace {
 
-struct Seen {
-  std::vector<WalkingStatusMsg> walking;
-  std::vector<FootstepStatusMsg> footsteps;
-  std::vector<AlarmMsg> alarms;
-  bool saw(std::uint8_t status) const {
-    for (const auto& w : walking)
-      if (w.status == status) return true;
-    return false;
-  }
-  const AlarmMsg* alarm(const std::string& prefix) const {
-    for (const auto& a : alarms)
-      if (a.message.rfind(prefix, 0) == 0) return &a;
-    return nullptr;
-  }
-  void poll(Client& c) {
-    for (auto& w : c.takeWalkingStatus()) walking.push_back(std::move(w));
-    for (auto& f : c.takeFootstepStatus()) footsteps.push_back(std::move(f));
-    for (auto& a : c.takeAlarms()) alarms.push_back(std::move(a));
-  }
-  template <typename P>
-  bool until(Client& c, P pred, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
-      poll(c);
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    poll(c);
-    return pred();
-  }
-  bool ended() const { return saw(walking_status::kCompleted) || saw(walking_status::kFell) || saw(walking_status::kFailed); }
-  std::string describe() const {
-    std::string s;
-    char t[32];
-    for (const auto& w : walking) {
-      std::snprintf(t, sizeof t, "%.3f s ", w.t_s);
-      s += t + std::string(walking_status::name(w.status)) + " (" + w.detail + "); ";
-    }
-    for (const auto& a : alarms) {
-      std::snprintf(t, sizeof t, "%.3f s ", a.t_s);
-      s += t + std::string("alarm [") + a.source + "]: " + a.message + "; ";
-    }
-    return s;
-  }
-};
-
 ServerOptions canServerOptions(const std::string& prefix, const std::vector<std::string>& faults, const std::string& report) {
   ServerOptions o = testServerOptions(prefix);
   o.session.scenario = "small_flat_10";
@@ -116,13 +70,30 @@ std::string tempPath(const std::string& name) { return ::testing::TempDir() + na
 // new walk's first command jumps it to about -0.93 rad, which trips the waist's following-error
 // window (EMCY 0x8611) 25 ms into the walk - a controller start-up matter (docs/CAN.md, Not done);
 // that second fault is then stopped the same way.
-void expectWalkAgainAfterRecovery(Client& client, Seen& seen) {
+// While the safe stop holds (until the node is back), a run request is refused with the reason.
+void expectRunRefusedWhileHeld(Client& client, WalkWatch& seen) {
+  const auto refused = client.request(commandRequest(command::kRun), 30.0);
+  ASSERT_TRUE(refused);
+  seen.poll(client);
+  if (!seen.alarm("recovered")) {
+    EXPECT_FALSE(refused->accepted) << "a plan was accepted during the safe stop";
+    EXPECT_NE(refused->reason.find("safe stop"), std::string::npos) << refused->reason;
+  }
+}
+
+// Recovered: commands pass again - two steps in place from where the robot stands (s).
+void expectWalkAgainAfterRecovery(Client& client, WalkWatch& seen, const StateMsg& s) {
+  seen.walking.clear();
+  const FootstepRequest steps = straightSteps(s.X_WSole[0].p.head<2>(), s.X_WSole[1].p.head<2>(), 2, 0.0);
+  const auto again = client.request(steps, 30.0);
+  ASSERT_TRUE(again);
+  ASSERT_TRUE(again->accepted) << again->reason;
   ASSERT_TRUE(seen.until(client, [&] { return seen.ended() || seen.saw(walking_status::kAborted); }, 300.0)) << seen.describe();
   EXPECT_TRUE(seen.saw(walking_status::kStarted)) << seen.describe();
   EXPECT_FALSE(seen.saw(walking_status::kFell)) << seen.describe();
-  const auto s = client.latestState(5.0);
-  ASSERT_TRUE(s);
-  EXPECT_NE(s->mode, robot_mode::kFallen);
+  const auto now = client.latestState(5.0);
+  ASSERT_TRUE(now);
+  EXPECT_NE(now->mode, robot_mode::kFallen);
   std::printf("  the walk after the release: %s\n", seen.saw(walking_status::kCompleted) ? "completed" : seen.describe().c_str());
 }
 
@@ -133,7 +104,7 @@ TEST(CanBackend, SmallRobotWalksFlatToTheGoalOverDdsWithCanMotors) {
   auto server = std::make_unique<Server>(o);
   server->start();
   auto client = connect(o, "can_walker");
-  Seen seen;
+  WalkWatch seen;
   const auto reply = client->request(commandRequest(command::kRun), 30.0);
   ASSERT_TRUE(reply) << "no reply to run";
   ASSERT_TRUE(reply->accepted) << reply->reason;
@@ -176,7 +147,7 @@ TEST(CanBackend, SilencedNodeMidWalkRaisesAlarmSafeStopsAndRecoversWhenItReturns
   auto server = std::make_unique<Server>(o);
   server->start();
   auto client = connect(o, "can_fault_test");
-  Seen seen;
+  WalkWatch seen;
   const auto reply = client->request(commandRequest(command::kRun), 30.0);
   ASSERT_TRUE(reply && reply->accepted) << (reply ? reply->reason : "no reply");
   ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("safe stop") != nullptr; }, 300.0)) << seen.describe();
@@ -197,13 +168,7 @@ TEST(CanBackend, SilencedNodeMidWalkRaisesAlarmSafeStopsAndRecoversWhenItReturns
   ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("held") != nullptr; }, 60.0)) << seen.describe();
   std::printf("%s\n", seen.alarm("held")->message.c_str());
   // Held: while stopped, new plans are refused.
-  const auto refused = client->request(commandRequest(command::kRun), 30.0);
-  ASSERT_TRUE(refused);
-  seen.poll(*client);
-  if (!seen.alarm("recovered")) {
-    EXPECT_FALSE(refused->accepted) << "a plan was accepted during the safe stop";
-    EXPECT_NE(refused->reason.find("safe stop"), std::string::npos) << refused->reason;
-  }
+  expectRunRefusedWhileHeld(*client, seen);
 
   ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("recovered") != nullptr; }, 300.0)) << seen.describe();
   const AlarmMsg back = *seen.alarm("recovered");
@@ -214,13 +179,7 @@ TEST(CanBackend, SilencedNodeMidWalkRaisesAlarmSafeStopsAndRecoversWhenItReturns
   EXPECT_NE(s->mode, robot_mode::kFallen) << seen.describe();
   EXPECT_FALSE(seen.saw(walking_status::kFell)) << seen.describe();
 
-  // Recovered: commands pass again - two steps in place from where the robot stands.
-  seen.walking.clear();
-  FootstepRequest steps = straightSteps(s->X_WSole[0].p.head<2>(), s->X_WSole[1].p.head<2>(), 2, 0.0);
-  const auto again = client->request(steps, 30.0);
-  ASSERT_TRUE(again);
-  ASSERT_TRUE(again->accepted) << again->reason;
-  expectWalkAgainAfterRecovery(*client, seen);
+  expectWalkAgainAfterRecovery(*client, seen, *s);
   client.reset();
   server->stop();
 }
@@ -229,7 +188,7 @@ TEST(CanBackend, SilencedNodeMidWalkRaisesAlarmSafeStopsAndRecoversWhenItReturns
 // healthy joints keep following the controller, which aborts - the swing foot lands, the robot
 // settles in double support - and then every joint holds; the node returns: recovered, and the
 // robot walks again.
-void expectSafeStopIntoDoubleSupport(const std::string& prefix, const std::string& joint, const std::string& kind, double t_fault, double t_back) {
+void expectSafeStopEndsInDoubleSupport(const std::string& prefix, const std::string& joint, const std::string& kind, double t_fault, double t_back) {
   const double hb = 0.05;
   char fault[96];
   std::snprintf(fault, sizeof fault, "%s=%s@%.3f:%.3f", joint.c_str(), kind.c_str(), t_fault, t_back);
@@ -237,7 +196,7 @@ void expectSafeStopIntoDoubleSupport(const std::string& prefix, const std::strin
   auto server = std::make_unique<Server>(o);
   server->start();
   auto client = connect(o, prefix + "_client");
-  Seen seen;
+  WalkWatch seen;
   const auto s0 = client->latestState(5.0);
   ASSERT_TRUE(s0);
   const double pelvis_z0 = s0->X_WPelvis.p.z();
@@ -290,13 +249,7 @@ void expectSafeStopIntoDoubleSupport(const std::string& prefix, const std::strin
   EXPECT_NE(s->mode, robot_mode::kFallen);
   for (int side = 0; side < 2; ++side) EXPECT_LT(std::abs(s->X_WSole[static_cast<std::size_t>(side)].p.z()), 0.005) << "side " << side;
   EXPECT_GT(s->X_WPelvis.p.z(), 0.9 * pelvis_z0);
-  const auto refused = client->request(commandRequest(command::kRun), 30.0);
-  ASSERT_TRUE(refused);
-  seen.poll(*client);
-  if (!seen.alarm("recovered")) {
-    EXPECT_FALSE(refused->accepted) << "a plan was accepted during the safe stop";
-    EXPECT_NE(refused->reason.find("safe stop"), std::string::npos) << refused->reason;
-  }
+  expectRunRefusedWhileHeld(*client, seen);
 
   // The node returns: recovered, the robot stands where it was held and walks again.
   ASSERT_TRUE(seen.until(*client, [&] { return seen.alarm("recovered") != nullptr; }, 300.0)) << seen.describe();
@@ -306,18 +259,13 @@ void expectSafeStopIntoDoubleSupport(const std::string& prefix, const std::strin
   s = client->latestState(5.0);
   ASSERT_TRUE(s);
   EXPECT_NE(s->mode, robot_mode::kFallen) << seen.describe();
-  seen.walking.clear();
-  FootstepRequest steps = straightSteps(s->X_WSole[0].p.head<2>(), s->X_WSole[1].p.head<2>(), 2, 0.0);
-  const auto again = client->request(steps, 30.0);
-  ASSERT_TRUE(again);
-  ASSERT_TRUE(again->accepted) << again->reason;
-  expectWalkAgainAfterRecovery(*client, seen);
+  expectWalkAgainAfterRecovery(*client, seen, *s);
   client.reset();
   server->stop();
 }
 
-TEST(CanBackend, HeartbeatLossInSingleSupportStopsIntoDoubleSupportHoldsAndRecovers) {
-  expectSafeStopIntoDoubleSupport("canfault_ssp", "r_ankle_roll", "lost", 2.10, 3.50);
+TEST(CanBackend, HeartbeatLossInSingleSupportEndsInDoubleSupportHoldsAndRecovers) {
+  expectSafeStopEndsInDoubleSupport("canfault_ssp", "r_ankle_roll", "lost", 2.10, 3.50);
 }
 
 TEST(CanBackend, FaultSpecsAreParsedAndBadOnesNamed) {

@@ -18,46 +18,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// Everything a client saw of one walk.
-struct Watch {
-  std::vector<WalkingStatusMsg> walking;
-  std::vector<FootstepStatusMsg> footsteps;
-  std::vector<AlarmMsg> alarms;
-  bool saw(std::uint8_t status) const {
-    for (const auto& w : walking)
-      if (w.status == status) return true;
-    return false;
-  }
-  int completedSteps() const {
-    int n = 0;
-    for (const auto& f : footsteps) n += f.status == footstep_status::kCompleted;
-    return n;
-  }
-  void poll(Client& c) {
-    for (auto& w : c.takeWalkingStatus()) walking.push_back(std::move(w));
-    for (auto& f : c.takeFootstepStatus()) footsteps.push_back(std::move(f));
-    for (auto& a : c.takeAlarms()) alarms.push_back(std::move(a));
-  }
-  // Polls until pred() or wall timeout; returns pred().
-  template <typename P>
-  bool until(Client& c, P pred, double timeout_s) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < end) {
-      poll(c);
-      if (pred()) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    poll(c);
-    return pred();
-  }
-  std::string describe() const {
-    std::string s;
-    for (const auto& w : walking) s += std::string(walking_status::name(w.status)) + " (" + w.detail + "); ";
-    for (const auto& a : alarms) s += "alarm: " + a.message + "; ";
-    return s;
-  }
-};
-
 Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
 
 class ServerWalk : public ::testing::Test {
@@ -80,7 +40,7 @@ class ServerWalk : public ::testing::Test {
   ServerOptions options;
   std::unique_ptr<Server> server;
   std::unique_ptr<Client> client;
-  Watch watch;
+  WalkWatch watch;
 };
 
 TEST_F(ServerWalk, FlatRouteIsWalkedToTheGoal) {

@@ -57,6 +57,36 @@ inline double legMargin(const PlanarLegGeometry& g, const Eigen::Vector3d& p_WHi
 inline Pose flatSole(double x, double z) { return Pose{Eigen::Matrix3d::Identity(), Eigen::Vector3d(x, 0.0, z)}; }
 
 // The q index of a joint by name, -1 when the model has none.
+// Hip positions of a DSP feasibility scan: x = x0 + ix dx (ix = 0..nx-1), z = z0 + iz dz
+// (iz = 0..nz-1), in the world, y = 0.
+struct HipGrid {
+  double x0_m, dx_m;
+  int nx;
+  double z0_m, dz_m;
+  int nz;
+};
+// Over the grid: the largest limit margin of the worse leg (both legs' pitch joints inside their
+// limits, hip-to-sole <= reach_m) and how many x columns have a feasible cell.
+struct DspRoom {
+  double best_margin_rad = -1.0;
+  int columns = 0;
+};
+inline DspRoom dspRoom(const PlanarLegGeometry& g, const HipGrid& grid, const Pose& X_WSoleA, const Pose& X_WSoleB,
+                       double reach_m) {
+  DspRoom room;
+  for (int ix = 0; ix < grid.nx; ++ix) {
+    bool any = false;
+    for (int iz = 0; iz < grid.nz; ++iz) {
+      const Eigen::Vector3d hip(grid.x0_m + grid.dx_m * ix, 0, grid.z0_m + grid.dz_m * iz);
+      const double m = std::min(legMargin(g, hip, X_WSoleA, reach_m), legMargin(g, hip, X_WSoleB, reach_m));
+      room.best_margin_rad = std::max(room.best_margin_rad, m);
+      any = any || m >= 0.0;
+    }
+    room.columns += any ? 1 : 0;
+  }
+  return room;
+}
+
 inline int qIndex(const Model& m, const std::string& joint) {
   for (int i = 0; i < m.nq(); ++i)
     if (m.bodies[Model::bodyOfQ(i)].joint_name == joint) return i;

@@ -28,9 +28,6 @@ using test::qIndex;
 
 // The planar leg of this robot (planar_leg.hpp).
 PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) { return test::planarLeg(test::kAdultLeg, p_WHip, X_WSole); }
-double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
-  return test::legMargin(test::kAdultLeg, p_WHip, X_WSole, reach_m);
-}
 
 using test::adultStairsFilterOptions;
 using test::adultStairsGaitOptions;
@@ -253,26 +250,11 @@ TEST(AdultStairsGeometry, PlanarLegMatchesTheUrdf) {
 // higher (up) or lower (down)): over the hip positions x 0..0.30 m ahead of the trailing sole,
 // z 0.40..0.70 m above the higher sole (10 mm x 5 mm grid), the largest limit margin of the worse
 // leg (hip-to-sole <= 0.97 x leg length) and how many x columns have a feasible cell.
-struct DspRoom {
-  double best_margin_rad = -1.0;
-  int columns = 0;
-};
-DspRoom dspRoom(double spacing, double rise_m, double heel_pitch_rad) {
+test::DspRoom dspRoom(double spacing, double rise_m, double heel_pitch_rad) {
   const GaitLimits L = gaitLimitsFromModel(robot("adult"));
-  const double reach = 0.97 * L.leg_length_m;
   const Pose trailing = heelLiftPose(flatSole(0, 0), heel_pitch_rad, L.foot_max_S.x());
-  DspRoom room;
-  for (int ix = 0; ix <= 30; ++ix) {
-    bool any = false;
-    for (int iz = 0; iz <= 60; ++iz) {
-      const Eigen::Vector3d hip(0.01 * ix, 0, 0.40 + 0.005 * iz + std::max(0.0, rise_m));
-      const double m = std::min(legMargin(hip, trailing, reach), legMargin(hip, flatSole(spacing, rise_m), reach));
-      room.best_margin_rad = std::max(room.best_margin_rad, m);
-      any = any || m >= 0.0;
-    }
-    room.columns += any ? 1 : 0;
-  }
-  return room;
+  const test::HipGrid grid{0.0, 0.01, 31, 0.40 + std::max(0.0, rise_m), 0.005, 61};
+  return test::dspRoom(test::kAdultLeg, grid, trailing, flatSole(spacing, rise_m), 0.97 * L.leg_length_m);
 }
 
 // Going up, flat feet leave room everywhere (0.55 rad); going down, flat feet leave room at only
@@ -280,7 +262,7 @@ DspRoom dspRoom(double spacing, double rise_m, double heel_pitch_rad) {
 // the upper heel lifted 0.3 rad opens every column with three times the margin.
 TEST(AdultStairsGeometry, AStepDownDspNeedsTheTrailingHeelLifted) {
   for (double spacing : {0.245, 0.27}) {
-    const DspRoom up = dspRoom(spacing, 0.15, 0.0), flat = dspRoom(spacing, -0.15, 0.0), lifted = dspRoom(spacing, -0.15, 0.3);
+    const test::DspRoom up = dspRoom(spacing, 0.15, 0.0), flat = dspRoom(spacing, -0.15, 0.0), lifted = dspRoom(spacing, -0.15, 0.3);
     std::printf("DSP across a 15 cm riser, soles %.3f m apart: up, flat feet %d of 31 hip columns, best margin %.3f rad; "
                 "down, flat %d columns, best %.3f rad; down, upper heel lifted 0.3 rad: %d columns, best %.3f rad\n",
                 spacing, up.columns, up.best_margin_rad, flat.columns, flat.best_margin_rad, lifted.columns,

@@ -27,9 +27,6 @@ using test::qIndex;
 
 // The planar leg of this robot (planar_leg.hpp).
 PlanarLeg planarLeg(const Eigen::Vector3d& p_WHip, const Pose& X_WSole) { return test::planarLeg(test::kSmallLeg, p_WHip, X_WSole); }
-double legMargin(const Eigen::Vector3d& p_WHip, const Pose& X_WSole, double reach_m) {
-  return test::legMargin(test::kSmallLeg, p_WHip, X_WSole, reach_m);
-}
 
 void gaitGeometry(const GaitTrajectory& g, const GaitLimits& lim, double hip_dx, const char* path) {
   FILE* f = std::fopen(path, "w");
@@ -147,31 +144,16 @@ TEST(SmallStairsGeometry, FlatTrailingFootAtAStepDownNeedsMoreThanTheAnkleRange)
 // the hip positions a DSP passes (x 0.02..0.10 m ahead of the upper sole, z 0.10..0.18 m above it,
 // 5 mm x 2.5 mm grid) the largest limit margin of the worse leg (every joint inside its limits,
 // hip-to-sole <= 0.97 x leg length), and how many x columns have a feasible cell.
-struct DspRoom {
-  double best_margin_rad = -1.0;
-  int columns = 0;
-};
-DspRoom dspRoom(double spacing, double heel_pitch_rad) {
+test::DspRoom dspRoom(double spacing, double heel_pitch_rad) {
   const GaitLimits L = gaitLimitsFromModel(robot("small"));
-  const double reach = 0.97 * L.leg_length_m;
   const Pose upper = heelLiftPose(flatSole(0, 0), heel_pitch_rad, L.foot_max_S.x());
-  DspRoom room;
-  for (int ix = 0; ix <= 16; ++ix) {
-    bool any = false;
-    for (int iz = 0; iz <= 32; ++iz) {
-      const Eigen::Vector3d hip(0.02 + 0.005 * ix, 0, 0.10 + 0.0025 * iz);
-      const double m = std::min(legMargin(hip, upper, reach), legMargin(hip, flatSole(spacing, -0.03), reach));
-      room.best_margin_rad = std::max(room.best_margin_rad, m);
-      any = any || m >= 0.0;
-    }
-    room.columns += any ? 1 : 0;
-  }
-  return room;
+  const test::HipGrid grid{0.02, 0.005, 17, 0.10, 0.0025, 33};
+  return test::dspRoom(test::kSmallLeg, grid, upper, flatSole(spacing, -0.03), 0.97 * L.leg_length_m);
 }
 
 TEST(SmallStairsGeometry, AStepDownDspNeedsTheTrailingHeelLifted) {
   for (double spacing : {0.106, 0.11}) {
-    const DspRoom flat = dspRoom(spacing, 0.0), lifted = dspRoom(spacing, 0.5);
+    const test::DspRoom flat = dspRoom(spacing, 0.0), lifted = dspRoom(spacing, 0.5);
     std::printf("step-down DSP, soles %.3f m apart: flat feet %d of 17 hip columns feasible, best margin %.3f rad; "
                 "upper heel lifted 0.5 rad: %d columns, best margin %.3f rad\n",
                 spacing, flat.columns, flat.best_margin_rad, lifted.columns, lifted.best_margin_rad);
