@@ -14,7 +14,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
   cyclonedds-dev cyclonedds-tools liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache
 )
 
 install_packages() {
@@ -34,7 +34,14 @@ install_packages() {
 }
 
 build() {
-  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+  # ccache (when installed) makes a rebuild in a fresh clone cheap: paths below the checkout are
+  # hashed relative to it, so a clone in another folder reuses the same cache entries.
+  local launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    export CCACHE_BASEDIR="$ROOT" CCACHE_NOHASHDIR=1
+    launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
   cmake --build "$BUILD_DIR" -j "$JOBS"
 }
 
