@@ -15,6 +15,7 @@ PACKAGES=(
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
   cyclonedds-dev cyclonedds-tools liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache
+  libcairo2-dev
 )
 
 install_packages() {

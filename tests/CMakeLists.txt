@@ -6,7 +6,7 @@
 include(GoogleTest)
 set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
-set(WALK_TEST_LIBS_plot walk_plot)
+set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
 

@@ -1,11 +1,10 @@
-// Chart rendering + PNG encoding cost for the typical sizes the tools write.
+// Chart rendering (cairo) + PNG encoding cost for the typical sizes the tools write.
 //   walk-bench --benchmark_filter=Png --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "walk/plot/png_encoder.hpp"
 #include "walk/plot/png_plot.hpp"
 
 namespace wp = walk::plot;
@@ -30,7 +29,7 @@ std::string benchPath() {
   return (std::filesystem::temp_directory_path() / "walk_plot_bench.png").string();
 }
 
-// 1000 x 600, 5 series x 5000 points: layout, rasterisation, PNG encoding and the file write.
+// 1000 x 600, 5 series x 5000 points: layout, drawing, PNG encoding and the file write.
 void BM_WritePng_1000x600_5x5000(benchmark::State& state) {
   const wp::Chart chart = denseChart(5, 5000);
   const std::string path = benchPath();
@@ -58,26 +57,5 @@ void BM_WritePng_1000x600_noise_2x5000(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_WritePng_1000x600_noise_2x5000)->Unit(benchmark::kMillisecond);
-
-// Encoder alone on a 1000 x 600 image with smooth gradients.
-void BM_EncodePng_1000x600(benchmark::State& state) {
-  const int w = 1000, h = 600;
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      std::uint8_t* p = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
-      p[0] = static_cast<std::uint8_t>(x / 4);
-      p[1] = static_cast<std::uint8_t>(y / 3);
-      p[2] = static_cast<std::uint8_t>((x + y) / 7);
-    }
-  std::size_t bytes = 0;
-  for (auto _ : state) {
-    const auto png = wp::encodePng(rgb, w, h);
-    bytes = png.size();
-    benchmark::DoNotOptimize(png.data());
-  }
-  state.counters["bytes"] = static_cast<double>(bytes);
-}
-BENCHMARK(BM_EncodePng_1000x600)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -1,18 +1,20 @@
-// Charts written to disk and read back with the independent decoder in png_reader.hpp.
+// Charts written to disk and read back with cairo's PNG loader (cairo_png.hpp).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <string>
 
-#include "png_reader.hpp"
+#include "cairo_png.hpp"
 #include "walk/plot/png_plot.hpp"
 
 namespace wp = walk::plot;
-using walk::plot::test::DecodedPng;
+using DecodedPng = walk::plot::test::PngImage;
 using walk::plot::test::readPng;
 
 namespace {
@@ -25,9 +27,70 @@ std::string outPath(const std::string& name) {
   return (dir / name).string();
 }
 
-bool isColor(const DecodedPng& png, int x, int y, wp::Rgb c) {
-  const auto p = png.at(x, y);
-  return p[0] == c.r && p[1] == c.g && p[2] == c.b;
+bool isColor(const DecodedPng& png, int x, int y, wp::Rgb c) { return png.at(x, y) == c; }
+
+// The first 24 bytes of a PNG file: the signature, then the IHDR chunk's length, type, width and
+// height (big-endian).
+struct PngHeader {
+  bool signature_ok = false;
+  std::string first_chunk;
+  std::uint32_t width = 0, height = 0;
+};
+
+PngHeader readHeader(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::array<unsigned char, 24> b{};
+  f.read(reinterpret_cast<char*>(b.data()), b.size());
+  PngHeader h;
+  const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  h.signature_ok = f.gcount() == 24 && std::equal(sig, sig + 8, b.begin());
+  h.first_chunk.assign(b.begin() + 12, b.begin() + 16);
+  auto be32 = [&](int i) {
+    return (std::uint32_t{b[i]} << 24) | (std::uint32_t{b[i + 1]} << 16) |
+           (std::uint32_t{b[i + 2]} << 8) | b[i + 3];
+  };
+  h.width = be32(16);
+  h.height = be32(20);
+  return h;
+}
+
+// The plot area's frame: the bounding box of frame-coloured pixels in rows/columns that hold a
+// long run of them (tick marks are short).
+struct Frame {
+  int left = -1, right = -1, top = -1, bottom = -1;  // the frame pixels themselves
+};
+
+Frame findFrame(const DecodedPng& png, wp::Rgb frame_color, int y0 = 0, int y1 = -1) {
+  if (y1 < 0) y1 = png.height;
+  Frame f;
+  for (int y = y0; y < y1; ++y) {
+    int run = 0;
+    for (int x = 0; x < png.width; ++x) run += isColor(png, x, y, frame_color);
+    if (run > png.width / 3) {
+      if (f.top < 0) f.top = y;
+      f.bottom = y;
+    }
+  }
+  for (int x = 0; x < png.width; ++x) {
+    int run = 0;
+    for (int y = y0; y < y1; ++y) run += isColor(png, x, y, frame_color);
+    if (run > (y1 - y0) / 3) {
+      if (f.left < 0) f.left = x;
+      f.right = x;
+    }
+  }
+  return f;
+}
+
+// Pixels in a rectangle darker than the grid lines (text, lines, frame).
+long darkPixels(const DecodedPng& png, int x0, int y0, int x1, int y1) {
+  long n = 0;
+  for (int y = std::max(0, y0); y < std::min(png.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(png.width, x1); ++x) {
+      const wp::Rgb p = png.at(x, y);
+      n += p.r + p.g + p.b < 3 * 160;
+    }
+  return n;
 }
 
 long countColor(const DecodedPng& png, wp::Rgb c, int y0 = 0, int y1 = -1) {
@@ -70,10 +133,14 @@ TEST(PlotChart, WritesValidPngWithEverySeriesColour) {
                   {sineSeries("a", 0.0), sineSeries("b", 2.0), sineSeries("c", 4.0)}};
   const std::string path = outPath("three_sines.png");
   wp::writePng(path, chart, 640, 400);
-  const DecodedPng png = readPng(path);  // checks signature, every chunk CRC, zlib, Adler-32
+  const PngHeader header = readHeader(path);
+  EXPECT_TRUE(header.signature_ok);
+  EXPECT_EQ(header.first_chunk, "IHDR");
+  EXPECT_EQ(header.width, 640u);
+  EXPECT_EQ(header.height, 400u);
+  const DecodedPng png = readPng(path);  // libpng (through cairo) checks chunk CRCs and zlib
   EXPECT_EQ(png.width, 640);
   EXPECT_EQ(png.height, 400);
-  EXPECT_EQ(png.chunks.front(), "IHDR");
   for (std::size_t i = 0; i < 3; ++i) {
     // A 2-px line across the plot has full-coverage pixels in nearly every column; the legend
     // swatch alone has about 60.
@@ -260,4 +327,97 @@ TEST(PlotChart, SmallestSizesRender) {
   ASSERT_NO_THROW(wp::writePng(outPath("small_panels.png"), std::vector<wp::Chart>{chart, chart},
                                200, 150));
   EXPECT_EQ(readPng(outPath("small_panels.png")).height, 300);
+}
+
+TEST(PlotChart, LinesLandWhereTheDataSays) {
+  // A horizontal line at y = 0.25 and a vertical one at x = 0.75 on fixed [0, 1] axes.
+  wp::Series h{"", {0.0, 1.0}, {0.25, 0.25}}, v{"", {0.75, 0.75}, {0.0, 1.0}};
+  h.color = wp::Rgb{200, 0, 0};
+  v.color = wp::Rgb{0, 0, 200};
+  wp::Chart chart{"", "", "", {h, v}};
+  chart.x_range = wp::AxisRange{0.0, 1.0};
+  chart.y_range = wp::AxisRange{0.0, 1.0};
+  const std::string path = outPath("cross.png");
+  wp::writePng(path, chart, 500, 400);
+  const DecodedPng png = readPng(path);
+  const Frame f = findFrame(png, wp::Rgb{64, 64, 64});
+  ASSERT_GE(f.left, 0);
+  ASSERT_GT(f.right - f.left, 300);
+  ASSERT_GT(f.bottom - f.top, 250);
+  // The plot area lies between the frame pixels: data y = 0.25 is a quarter up from its bottom.
+  const double y_px = f.bottom - 0.25 * (f.bottom - f.top - 1);
+  const double x_px = f.left + 1 + 0.75 * (f.right - f.left - 1);
+  int rows = 0, cols = 0;
+  for (int y = f.top + 1; y < f.bottom; ++y)
+    if (isColor(png, (f.left + f.right) / 3, y, *h.color)) {
+      ++rows;
+      EXPECT_NEAR(y, y_px, 1.5) << "row " << y;
+    }
+  for (int x = f.left + 1; x < f.right; ++x)
+    if (isColor(png, x, (f.top + f.bottom) / 2, *v.color)) {
+      ++cols;
+      EXPECT_NEAR(x, x_px, 1.5) << "column " << x;
+    }
+  EXPECT_GE(rows, 1);  // a 2-px line: one or two fully covered pixels across
+  EXPECT_LE(rows, 2);
+  EXPECT_GE(cols, 1);
+  EXPECT_LE(cols, 2);
+  // Nothing of either colour outside the frame.
+  for (int y = 0; y < png.height; ++y)
+    for (int x = 0; x < png.width; ++x)
+      if (x <= f.left || x >= f.right || y <= f.top || y >= f.bottom) {
+        ASSERT_FALSE(isColor(png, x, y, *h.color)) << x << ", " << y;
+        ASSERT_FALSE(isColor(png, x, y, *v.color)) << x << ", " << y;
+      }
+}
+
+TEST(PlotChart, TextIsDrawnInItsPlace) {
+  wp::Series s{"", {0.0, 1.0}, {0.0, 1.0}};
+  const std::string path = outPath("labels.png");
+  const std::string bare_path = outPath("labels_bare.png");
+  wp::Chart chart{"Title", "x label", "y label", {s}};
+  wp::writePng(path, chart, 600, 400);
+  wp::writePng(bare_path, wp::Chart{"", "", "", {s}}, 600, 400);
+  const DecodedPng png = readPng(path), bare = readPng(bare_path);
+  const Frame f = findFrame(png, wp::Rgb{64, 64, 64});
+  ASSERT_GE(f.left, 0);
+  const int mid_x = (f.left + f.right) / 2, mid_y = (f.top + f.bottom) / 2;
+  // Title: above the frame, centred on the plot.
+  EXPECT_GT(darkPixels(png, mid_x - 40, 0, mid_x + 40, f.top), 30);
+  EXPECT_EQ(darkPixels(png, 0, 0, mid_x - 60, f.top), 0);
+  EXPECT_EQ(darkPixels(bare, 0, 0, bare.width, findFrame(bare, wp::Rgb{64, 64, 64}).top), 0);
+  // x label: below the tick labels (which end about 25 px below the frame), under the plot's
+  // centre; without it nothing is drawn there.
+  const Frame bf = findFrame(bare, wp::Rgb{64, 64, 64});
+  EXPECT_GT(darkPixels(png, mid_x - 40, f.bottom + 28, mid_x + 40, png.height), 20);
+  EXPECT_EQ(darkPixels(png, 0, f.bottom + 28, mid_x - 60, png.height), 0);
+  EXPECT_EQ(darkPixels(bare, 0, bf.bottom + 28, bare.width, bare.height), 0);
+  // y label: rotated, in the left edge band (the tick labels start right of it), level with the
+  // plot's centre; without it the plot area starts further left.
+  EXPECT_GT(darkPixels(png, 0, mid_y - 30, 30, mid_y + 30), 20);
+  EXPECT_EQ(darkPixels(png, 0, f.top, 30, mid_y - 45), 0);  // "y label" is ~45 px long
+  EXPECT_LT(bf.left, f.left - 15);
+  // Tick labels: left of the frame, and below it.
+  EXPECT_GT(darkPixels(png, 30, f.top, f.left - 6, f.bottom), 20);
+  EXPECT_GT(darkPixels(png, f.left, f.bottom + 6, f.right, f.bottom + 25), 20);
+}
+
+TEST(PlotChart, LegendGoesToTheEmptyCorner) {
+  // Data fills the top half: the legend goes to a bottom corner, with its swatch colour there.
+  wp::Series s{"the series", {}, {}};
+  for (int i = 0; i <= 200; ++i) {
+    s.x.push_back(i * 0.005);
+    s.y.push_back(0.75 + 0.2 * std::sin(i * 0.3));
+  }
+  s.color = wp::Rgb{0, 150, 0};
+  wp::Chart chart{"", "", "", {s}};
+  chart.y_range = wp::AxisRange{0.0, 1.0};
+  const std::string path = outPath("legend.png");
+  wp::writePng(path, chart, 600, 400);
+  const DecodedPng png = readPng(path);
+  const Frame f = findFrame(png, wp::Rgb{64, 64, 64});
+  const int mid_y = (f.top + f.bottom) / 2;
+  EXPECT_GT(countColor(png, *s.color, mid_y + 20, f.bottom), 20);  // the swatch
+  // Legend text (dark) in the lower half, inside the frame.
+  EXPECT_GT(darkPixels(png, f.left + 1, mid_y + 20, f.right, f.bottom), 50);
 }

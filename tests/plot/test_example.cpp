@@ -1,5 +1,5 @@
 // Example images for looking at (written to <build>/plot_examples/): a COG/ZMP gait plot with
-// three stacked panels and one dense single chart. The test checks they decode.
+// three stacked panels and one dense single chart. The test checks they read back at their size.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "png_reader.hpp"
+#include "cairo_png.hpp"
 #include "walk/plot/png_plot.hpp"
 
 namespace wp = walk::plot;

@@ -1,4 +1,5 @@
-// Public entry points: input validation, rendering of one or more stacked charts, file output.
+// Public entry points: input validation, rendering of one or more stacked charts with cairo, PNG
+// file output (cairo's encoder).
 #include "walk/plot/png_plot.hpp"
 
 #include <algorithm>
@@ -9,9 +10,9 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "canvas.hpp"
+#include <cairo.h>
+
 #include "chart_renderer.hpp"
-#include "walk/plot/png_encoder.hpp"
 
 namespace walk::plot {
 namespace {
@@ -73,34 +74,69 @@ void checkSize(const std::string& path, const char* name, int value, int min) {
                    std::to_string(min) + ", " + std::to_string(kMaxSide) + "]");
 }
 
-void writeFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) fail(path, std::string("cannot open for writing: ") + std::strerror(errno));
-  const std::size_t written = std::fwrite(bytes.data(), 1, bytes.size(), f);
-  const int write_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (written != bytes.size())
-    fail(path, "write failed after " + std::to_string(written) + " of " +
-                   std::to_string(bytes.size()) + " bytes: " + std::strerror(write_errno));
-  if (!closed) fail(path, std::string("close failed: ") + std::strerror(errno));
+// cairo's PNG stream callback: writes to the FILE*, keeping the first errno of a failure.
+struct PngSink {
+  std::FILE* file = nullptr;
+  std::size_t bytes = 0;
+  int error = 0;
+};
+
+cairo_status_t writeChunk(void* closure, const unsigned char* data, unsigned int length) {
+  auto* sink = static_cast<PngSink*>(closure);
+  const std::size_t n = std::fwrite(data, 1, length, sink->file);
+  sink->bytes += n;
+  if (n == length) return CAIRO_STATUS_SUCCESS;
+  if (sink->error == 0) sink->error = errno;
+  return CAIRO_STATUS_WRITE_ERROR;
 }
+
+// Owns a cairo surface and its context.
+struct Drawing {
+  cairo_surface_t* surface;
+  cairo_t* cr;
+  Drawing(int w, int h)
+      : surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h)), cr(cairo_create(surface)) {}
+  ~Drawing() {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+  }
+  Drawing(const Drawing&) = delete;
+  Drawing& operator=(const Drawing&) = delete;
+};
 
 void renderAndWrite(const std::string& path, const std::vector<Chart>& panels, int width_px,
                     int panel_height_px) {
   const int height = panel_height_px * static_cast<int>(panels.size());
-  Canvas canvas(width_px, height, Rgb{255, 255, 255});
+  Drawing d(width_px, height);
+  if (cairo_status(d.cr) != CAIRO_STATUS_SUCCESS)
+    fail(path, std::string("cairo image ") + std::to_string(width_px) + " x " +
+                   std::to_string(height) + ": " + cairo_status_to_string(cairo_status(d.cr)));
+  cairo_set_source_rgb(d.cr, 1.0, 1.0, 1.0);
+  cairo_paint(d.cr);
   // Two passes so stacked panels share the left edge of their plot areas.
   int left_margin = 0;
-  std::vector<ChartLayout> layouts;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const PixelRect area{0, static_cast<int>(i) * panel_height_px, width_px, panel_height_px};
-    left_margin = std::max(left_margin, layoutChart(panels[i], area).left_margin);
+    left_margin = std::max(left_margin, layoutChart(d.cr, panels[i], area).left_margin);
   }
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const PixelRect area{0, static_cast<int>(i) * panel_height_px, width_px, panel_height_px};
-    renderChart(canvas, panels[i], layoutChart(panels[i], area, left_margin));
+    renderChart(d.cr, panels[i], layoutChart(d.cr, panels[i], area, left_margin));
   }
-  writeFile(path, encodePng(canvas.rgb(), canvas.width(), canvas.height()));
+  if (cairo_status(d.cr) != CAIRO_STATUS_SUCCESS)
+    fail(path, std::string("drawing failed: ") + cairo_status_to_string(cairo_status(d.cr)));
+
+  PngSink sink;
+  sink.file = std::fopen(path.c_str(), "wb");
+  if (sink.file == nullptr)
+    fail(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  const cairo_status_t st = cairo_surface_write_to_png_stream(d.surface, writeChunk, &sink);
+  const bool closed = std::fclose(sink.file) == 0;
+  const int close_errno = errno;
+  if (st != CAIRO_STATUS_SUCCESS)
+    fail(path, "write failed after " + std::to_string(sink.bytes) + " bytes: " +
+                   (sink.error != 0 ? std::strerror(sink.error) : cairo_status_to_string(st)));
+  if (!closed) fail(path, std::string("close failed: ") + std::strerror(close_errno));
 }
 
 }  // namespace

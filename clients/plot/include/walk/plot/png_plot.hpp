@@ -1,12 +1,13 @@
-// Line charts written as PNG files, without external processes or libraries.
+// Line charts written as PNG files, drawn and encoded with cairo (no external processes).
 //
 //   walk::plot::Chart c{"COG and ZMP", "t [s]", "x [m]", {{"COG", t, cog_x}, {"ZMP", t, zmp_x}}};
 //   walk::plot::writePng("cog_zmp.png", c);
 //
 // Rendering: white background, grid at "nice" ticks (1, 2, 5 x 10^k), tick labels, axis labels
 // (y-label rotated), title, legend with colour swatches, anti-aliased 2-px lines clipped to the
-// plot area. Non-finite values (NaN, inf) in x or y break a line (gap). Axes auto-range over all
-// finite data with a small margin (limited to +-1e300) unless Chart::x_range / y_range fix them.
+// plot area, text in fontconfig's sans-serif face. Non-finite values (NaN, inf) in x or y break
+// a line (gap). Axes auto-range over all finite data with a small margin (limited to +-1e300)
+// unless Chart::x_range / y_range fix them.
 #pragma once
 
 #include <cstdint>
