@@ -3,7 +3,9 @@
 // accepted in scenario YAML.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
+#include <unistd.h>
 #include <string>
 
 #include "cog_opt_test_helpers.hpp"
@@ -89,6 +91,29 @@ TEST(OptimisedMode, ResolvesFromTheShippedDatabaseToAWalkableProfile) {
   const gait::FootstepPlan constant = resolveOptimisedHeight(test::table51Plan(), limits);
   EXPECT_EQ(constant.cog_height.mode, gait::CogHeightMode::constant);
   EXPECT_DOUBLE_EQ(constant.cog_height.height_m, test::table51Plan().cog_height.height_m);
+}
+
+// The database is read once per path and shared: a second resolve (as every re-plan of a session
+// does) uses the loaded copy, even with the file gone from the disk.
+TEST(OptimisedMode, TheDatabaseIsLoadedOnceAndShared) {
+  const auto dir = std::filesystem::temp_directory_path() / ("walk_cz_shared_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cz_database.json").string();
+  std::filesystem::copy_file(defaultCzDatabasePath(), path, std::filesystem::copy_options::overwrite_existing);
+  gait::FootstepPlan request = gait::parseFootstepPlan(kTable51Optimised);
+  request.cog_height.database = path;
+  const gait::GaitLimits limits = gait::gaitLimitsFromModel(test::adultRobot());
+  const gait::FootstepPlan first = resolveOptimisedHeight(request, limits);
+  const std::shared_ptr<const CzDatabase> shared = sharedCzDatabase(path);
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(sharedCzDatabase(path).get(), shared.get());  // the same loaded copy
+  const gait::FootstepPlan again = resolveOptimisedHeight(request, limits);
+  ASSERT_EQ(again.cog_height.profile.size(), first.cog_height.profile.size());
+  for (std::size_t k = 0; k < first.cog_height.profile.size(); ++k)
+    EXPECT_EQ(again.cog_height.profile[k], first.cog_height.profile[k]);
+  // A path that was never loaded is still read from disk, and its absence named.
+  EXPECT_NE(errorOf([&] { sharedCzDatabase((dir / "other.json").string()); }).find("does not exist"),
+            std::string::npos);
 }
 
 TEST(OptimisedMode, APlanOutsideTheGridIsRejectedNamingTheStepAndParameter) {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdlib>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "walk/cog_opt/cz_optimizer.hpp"
@@ -80,25 +83,34 @@ gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gai
   return toProfilePlan(plan, kt, kc);
 }
 
+std::shared_ptr<const CzDatabase> sharedCzDatabase(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const CzDatabase>> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (const auto it = loaded.find(path); it != loaded.end()) return it->second;
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error("the COG-height database '" + path +
+                             "' does not exist (build it with: walk-plan cz-database --out <folder>)");
+  auto db = std::make_shared<const CzDatabase>(loadCzDatabase(path));
+  loaded.emplace(path, db);
+  return db;
+}
+
 std::string defaultCzDatabasePath() { return std::string(WALK_DATA_DIR) + "/scenarios/cz_database/cz_database.json"; }
 
 gait::FootstepPlan resolveOptimisedHeight(const gait::FootstepPlan& plan, const gait::GaitLimits& limits) {
   if (plan.cog_height.mode != gait::CogHeightMode::optimised) return plan;
   const std::string prefix = "cog_height mode 'optimised': ";
   const std::string path = plan.cog_height.database.empty() ? defaultCzDatabasePath() : plan.cog_height.database;
-  if (!std::filesystem::exists(path)) {
-    throw gait::PlanError(-1, prefix + "the COG-height database '" + path +
-                                  "' does not exist (build it with: walk-plan cz-database --out <folder>)");
-  }
-  CzDatabase db;
+  std::shared_ptr<const CzDatabase> db;
   try {
-    db = loadCzDatabase(path);
+    db = sharedCzDatabase(path);
   } catch (const std::exception& e) {
     throw gait::PlanError(-1, prefix + e.what());
   }
   const CzDatabase::Robot* robot = nullptr;
   try {
-    robot = &db.robot(plan.robot);
+    robot = &db->robot(plan.robot);
   } catch (const std::exception& e) {
     throw gait::PlanError(-1, prefix + "database '" + path + "': " + e.what());
   }

@@ -10,6 +10,7 @@
 // times are the canonical fractions of the plan's own SSP/DSP intervals; c_z is above the mean
 // initial sole height. Throws std::invalid_argument (no steps) or std::out_of_range from the
 // lookup naming the step, the parameter and the grid's range.
+#include <memory>
 #include <string>
 
 #include "walk/cog_opt/cz_database.hpp"
@@ -26,8 +27,16 @@ gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gai
 // The shipped database: WALK_DATA_DIR "/scenarios/cz_database/cz_database.json".
 std::string defaultCzDatabasePath();
 
-// Resolves the request of cog_height mode `optimised` (footstep_plan.hpp): loads the database
-// (plan.cog_height.database, or defaultCzDatabasePath() when empty), takes plan.robot's table
+// The database at `path`, read from disk on its first use in the process and shared from then
+// on (every re-plan of every session, scenario run and planner thread uses the one loaded copy;
+// a database rebuilt on disk is seen after a restart). Thread-safe. Throws std::runtime_error
+// naming the path when it does not exist or does not parse (nothing is kept then: a later call
+// tries again).
+std::shared_ptr<const CzDatabase> sharedCzDatabase(const std::string& path);
+
+// Resolves the request of cog_height mode `optimised` (footstep_plan.hpp): takes the database
+// (plan.cog_height.database, or defaultCzDatabasePath() when empty) from sharedCzDatabase(),
+// takes plan.robot's table
 // and returns optimisedHeightPlan() - the plan in mode `profile`. A plan in any other mode is
 // returned unchanged. Throws gait::PlanError "cog_height mode 'optimised': ..." naming the
 // database path when it is missing or unreadable, the robot when the database has no table for
