@@ -8,10 +8,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <unistd.h>
 
+#include "walk/scenario/report.hpp"
 #include "walk/scenario/scenario.hpp"
 #include "walk/server/client.hpp"
 #include "walk/server/dds_domain.hpp"
@@ -99,18 +99,15 @@ int main(int argc, char** argv) {
     proc->stop();
   }
 
-  // Table and report.
-  nlohmann::json report = nlohmann::json::array();
+  // Table and report (the headless runner's report format, scenario/report.hpp, plus the DDS fields).
+  std::vector<nlohmann::json> report;
   std::printf("%-28s %-6s %-6s %10s %12s %11s %6s %8s  %s\n", "scenario", "robot", "result", "goal [m]", "mean ZMP [m]",
               "max ZMP [m]", "steps", "wall [s]", "failed checks");
   for (const auto& it : items) {
-    nlohmann::json j;
-    j["scenario"] = it.name;
+    const std::string source = (fs::path(scenarios_dir) / (it.name + ".yaml")).string();
     if (!it.s) {
       std::printf("%-28s %-6s %-6s  %s\n", it.name.c_str(), "-", "ERROR", it.error.c_str());
-      j["passed"] = false;
-      j["error"] = it.error;
-      report.push_back(j);
+      report.push_back(scenario::failedRunReport(it.name, source, "?", it.error));
       continue;
     }
     const auto& r = results.at(it.name);
@@ -120,35 +117,22 @@ int main(int argc, char** argv) {
     std::printf("%-28s %-6s %-6s %10.3f %12.4f %11.4f %6d %8.1f  %s\n", it.name.c_str(), it.s->robot.c_str(),
                 r.passed() ? "pass" : "FAIL", goal, r.outcome.zmp_error.mean_m(), r.outcome.zmp_error.max_m(),
                 r.steps_completed, r.wall_time_s, failed.c_str());
-    j["robot"] = it.s->robot;
+    nlohmann::json j = scenario::scenarioReport(it.name, *it.s, r.verdict, r.outcome, r.wall_time_s);
     j["passed"] = r.passed();
+    if (!failed.empty()) j["summary"] = failed;
     j["rejected"] = r.rejected;
     j["error"] = r.error;
-    j["wall_time_s"] = r.wall_time_s;
     j["steps_completed"] = r.steps_completed;
     j["replan_latencies_s"] = r.replan_latencies_s;
-    nlohmann::json checks = nlohmann::json::array();
-    for (const auto& c : r.verdict.results)
-      checks.push_back({{"name", c.name}, {"passed", c.passed}, {"measured", c.measured}, {"bound", c.bound}, {"detail", c.detail}});
-    j["checks"] = checks;
-    const auto& o = r.outcome;
-    j["outcome"] = {{"fell", o.fell},
-                    {"fall", o.fall_description},
-                    {"completed", o.completed},
-                    {"controller_failed", o.controller_failed},
-                    {"controller_error", o.controller_error},
-                    {"timed_out", o.timed_out},
-                    {"goal", {o.goal.x_m, o.goal.y_m, o.goal.yaw_rad}},
-                    {"final_feet_middle", {o.final_feet_middle.x(), o.final_feet_middle.y()}},
-                    {"final_heading_rad", o.final_heading_rad},
-                    {"zmp_error_mean_m", o.zmp_error.mean_m()},
-                    {"zmp_error_max_m", o.zmp_error.max_m()},
-                    {"zmp_error_samples", o.zmp_error.count()},
-                    {"sim_time_s", o.sim_time_s}};
-    report.push_back(j);
+    report.push_back(std::move(j));
   }
   const fs::path report_path = fs::path(out_dir) / "report.json";
-  std::ofstream(report_path) << report.dump(2) << "\n";
+  try {
+    scenario::writeSuiteReport(report_path.string(), report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "walk-scenarios: %s\n", e.what());
+    return 2;
+  }
   std::printf("report: %s%s\n", report_path.c_str(), plots ? "; plots: <out>/<scenario>.png" : "");
   return any_failed ? 1 : 0;
 }

@@ -55,8 +55,7 @@ int runScenarios(std::vector<std::string> files, bool all, const std::string& ou
         r["plot"] = png;
       }
     } catch (const std::exception& e) {
-      r = {{"scenario", fs::path(f).stem().string()}, {"source", f}, {"robot", robot}, {"passed", false},
-           {"summary", e.what()}};
+      r = walk::scenario::failedRunReport(fs::path(f).stem().string(), f, robot, e.what());
     }
     all_passed = all_passed && r["passed"].get<bool>();
     reports.push_back(r);
@@ -64,7 +63,7 @@ int runScenarios(std::vector<std::string> files, bool all, const std::string& ou
   std::printf("\n");
   walk::sim_tool::printTable(reports);
   const std::string json_path = (fs::path(out_dir) / "report.json").string();
-  walk::sim_tool::writeJson(json_path, nlohmann::json{{"runs", reports}, {"passed", all_passed}});
+  walk::scenario::writeSuiteReport(json_path, reports);
   std::printf("\nreport: %s%s\n", json_path.c_str(), plots ? (", plots: " + out_dir + "/<scenario>.png").c_str() : "");
   return all_passed ? 0 : 1;
 }
