@@ -9,31 +9,13 @@
 #include "walk/ik/whole_body_ik.hpp"
 
 namespace walk::control {
-namespace {
-
-Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
-
-}  // namespace
-
-double verticalInertiaAboutCog(const Model& model, const KinematicsData& kin) {
-  double I = 0.0;
-  for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-    const Body& body = model.bodies[b];
-    const Eigen::Vector3d r_z = kin.X_WB[b].R.row(2).transpose();  // world z in body axes
-    const Eigen::Vector3d r = kin.p_WBcom[b] - kin.p_WCog;
-    I += r_z.dot(body.I_Com_B * r_z) + body.mass_kg * r.head<2>().squaredNorm();
-  }
-  return I;
-}
-
 PlannedMotion::PlannedMotion(const Model& model, const gait::GaitLimits& limits, const TaskSet& tasks,
                              const ik::IkOptions& ik, int n_limbs, int lz_task, PlannedMotionOptions options)
     : model_(model),
       limits_(limits),
       options_(options),
       n_limbs_(n_limbs),
-      cog_task_(2 + n_limbs),
-      lz_task_(lz_task),
+      layout_{n_limbs, 2 + n_limbs, lz_task},
       ik_options_(ik),
       first_options_(ik),
       targets_(tasks.tasks.size()),
@@ -93,25 +75,10 @@ void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorX
 
 void PlannedMotion::solveSample(int j) {
   const gait::GaitSample& s = gait_->samples[static_cast<std::size_t>(j)];
-  const Eigen::Matrix3d R_WP = yawRotation(s.yaw_WPelvis_rad);
-  targets_[0].R_RF = R_WP.transpose() * s.sole(s.stance).R;
-  const Pose& swing = s.sole(otherSide(s.stance));
-  targets_[1].p_W = swing.p;
-  targets_[1].R_W = swing.R;
-  for (int l = 0; l < n_limbs_; ++l) targets_[2 + l].p_W = s.p_WCog + R_WP * limb_offset_P_[static_cast<std::size_t>(l)];
-  targets_[cog_task_].p_W = s.p_WCog;
-  if (lz_task_ >= 0) {
-    // (3-34) about the stance sole: the COG's orbital part plus the heading's spin I_zz psi_dot.
-    const Eigen::Vector3d d = s.p_WCog - s.sole(s.stance).p;
-    double spin = 0.0;
-    if (j > 0) {
-      const double yaw_rate =
-          std::remainder(s.yaw_WPelvis_rad - gait_->samples[static_cast<std::size_t>(j - 1)].yaw_WPelvis_rad, 2.0 * M_PI) /
-          gait_->dt_s;
-      if (yaw_rate != 0.0) spin = verticalInertiaAboutCog(model_, ik_->kinematics()) * yaw_rate;
-    }
-    targets_[lz_task_].momentum_W = Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s.v_WCog).z() + spin);
-  }
+  const double yaw_rate =
+      j > 0 ? gait::headingRate(gait_->samples[static_cast<std::size_t>(j - 1)], s, gait_->dt_s) : 0.0;
+  gait::setSampleIkTargets(model_, layout_, s, gait::plannedPlacement(s), yaw_rate, ik_->kinematics(),
+                           limb_offset_P_, targets_);
   ik::IkRequest req;
   req.stance = s.stance;
   req.X_WS = s.sole(s.stance);

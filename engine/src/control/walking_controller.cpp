@@ -12,6 +12,7 @@
 #include "walk/control/planned_motion.hpp"
 #include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/gait/sample_ik_targets.hpp"
 #include "walk/gait/terrain_gait_options.hpp"
 #include "walk/gait/walk_planner.hpp"
 #include "walk/ik/whole_body_ik.hpp"
@@ -54,14 +55,6 @@ gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerO
   return p;
 }
 
-// The planner's task stack (3-39): stance orientation, swing pose, limbs, COG, [L_z].
-TaskSet taskSetFor(const Model& model, const gait::WalkPlannerOptions& p) {
-  TaskSet t = makeBipedTaskSet(model, p.limb_frames);
-  if (!p.angular_momentum_task) t.tasks.pop_back();
-  else t.tasks.back().weight = p.angular_momentum_weight;
-  return t;
-}
-
 Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
 
 // Heading of a frame: the yaw of its x axis projected on the ground (tilted soles included).
@@ -73,7 +66,8 @@ struct WalkingController::Impl {
   Impl(const Model& model, const ControllerOptions& o)
       : limits(gait::gaitLimitsFromModel(model)),
         planner_options(plannerOptionsFor(model, o)),
-        tasks(taskSetFor(model, planner_options)),
+        stack(gait::makeGaitTasks(model, planner_options.limb_frames, planner_options.angular_momentum_task,
+                                  planner_options.angular_momentum_weight)),
         estimator(model, o.control_period_s, o.dcm_filter_cutoff_hz),
         kin_scratch(model) {
     ik::IkOptions io = planner_options.ik;
@@ -82,17 +76,15 @@ struct WalkingController::Impl {
     io.position_tolerance_m = 1e-3;
     io.orientation_tolerance_rad = 5e-3;
     io.momentum_tolerance = 5e-2;
-    ik = std::make_unique<ik::WholeBodyIk>(model, tasks, io);
-    targets.resize(tasks.tasks.size());
-    n_limbs = static_cast<int>(tasks.tasks.size()) - (planner_options.angular_momentum_task ? 4 : 3);
-    cog_task = 2 + n_limbs;
-    lz_task = planner_options.angular_momentum_task ? cog_task + 1 : -1;
-    limb_offset_P.assign(n_limbs, Eigen::Vector3d::Zero());
+    ik = std::make_unique<ik::WholeBodyIk>(model, stack.tasks, io);
+    targets.resize(stack.tasks.tasks.size());
+    limb_offset_P.assign(stack.layout.n_limbs, Eigen::Vector3d::Zero());
     // The planned motion: the planner's IK options on the same task set (L_z with the heading's spin).
     window = std::max(2, static_cast<int>(std::lround(o.planned_motion_window_s / o.control_period_s)));
     PlannedMotionOptions pm;
     pm.window_samples = window + 2;
-    planned = std::make_unique<PlannedMotion>(model, limits, tasks, planner_options.ik, n_limbs, lz_task, pm);
+    planned = std::make_unique<PlannedMotion>(model, limits, stack.tasks, planner_options.ik, stack.layout.n_limbs,
+                                              stack.layout.lz_task, pm);
     horizon = std::max(2, static_cast<int>(std::lround(o.horizon_s / o.control_period_s)));
     lqsi::LqsiParams lp;
     lp.dt_s = o.control_period_s;
@@ -102,10 +94,9 @@ struct WalkingController::Impl {
 
   gait::GaitLimits limits;
   gait::WalkPlannerOptions planner_options;
-  TaskSet tasks;
+  gait::GaitTasks stack;  // the planner's task stack (3-39) and where its rows are
   std::unique_ptr<ik::WholeBodyIk> ik;
   std::vector<ik::IkTaskTarget> targets;
-  int n_limbs = 0, cog_task = 0, lz_task = 0;
   std::vector<Eigen::Vector3d> limb_offset_P;
   // Start blend: the posture the walk starts from (q_now) against the gait's first sample, whose
   // targets come from the planned footholds and COG (after an abort: the feet where they were
@@ -277,8 +268,8 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
     KinematicsData& kin = m.kin_scratch;
     forwardKinematicsFixedFoot(model_, q0, gait.samples[0].stance, gait.samples[0].sole(gait.samples[0].stance), kin);
     const Eigen::Matrix3d R_WP = yawRotation(gait.samples[0].yaw_WPelvis_rad);
-    for (int l = 0; l < m.n_limbs; ++l) {
-      const Task& t = m.tasks.tasks[2 + l];
+    for (int l = 0; l < m.stack.layout.n_limbs; ++l) {
+      const Task& t = m.stack.tasks.tasks[2 + l];
       const Eigen::Vector3d p = t.frame >= 0 ? kin.X_WF[t.frame].p : kin.X_WB[t.body].p;
       m.limb_offset_P[l] = R_WP.transpose() * (p - kin.p_WCog);
     }
@@ -544,27 +535,19 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
     X_WS.p.z() += m.stabiliser->footHeightCorrection(stance);
     X_WSw.p.z() += m.stabiliser->footHeightCorrection(swing);
   }
-  // Stance orientation relative to the pelvis heading: in the IK's frame the pelvis heads
-  // R_IkW R_WP, so the pelvis keeps the planned heading in the world.
-  m.targets[0].R_RF = R_WP.transpose() * R_IkW.transpose() * X_WS.R;
+  // The targets (sample_ik_targets.hpp) in the IK's frame; L_z with the turning heading's spin
+  // (with zero spin the IK keeps the upper body from turning with the pelvis and the waist yaw
+  // winds onto its limit over a 90-degree turn).
+  gait::SamplePlacement placed;
+  placed.X_WStance = X_WS;
+  placed.X_WSwing = X_WSw;
+  placed.p_WCog = c_ik;
+  placed.R_WPelvis = R_WP;
+  placed.R_IkW = R_IkW;
+  gait::setSampleIkTargets(model_, m.stack.layout, s1, placed, gait::headingRate(s, s1, T), m.ik->kinematics(),
+                           m.limb_offset_P, m.targets);
   if (w_start > 0.0 && m.start_rot_RF.norm() > 0.0)
     m.targets[0].R_RF = axisAngle(m.start_rot_RF.normalized(), w_start * m.start_rot_RF.norm()) * m.targets[0].R_RF;
-  m.targets[1].p_W = X_WSw.p;
-  m.targets[1].R_W = X_WSw.R;
-  for (int l = 0; l < m.n_limbs; ++l) m.targets[2 + l].p_W = c_ik + R_IkW * (R_WP * m.limb_offset_P[l]);
-  m.targets[m.cog_task].p_W = c_ik;
-  if (m.lz_task >= 0) {
-    // L_z about the stance sole (3-34): the COG's orbital part m (d x v)_z, plus the spin of the
-    // turning heading, I_zz psi_dot (I_zz the whole body's vertical inertia about the COG at the
-    // last IK posture, psi the gait's pelvis heading). With the spin part 0 (zero-spin, as
-    // WalkPlanner) the IK keeps the upper body from turning with the pelvis and the waist yaw
-    // winds onto its limit over a 90-degree turn.
-    const Eigen::Vector3d d = s1.p_WCog - s1.sole(stance).p;
-    const double yaw_rate = std::remainder(s1.yaw_WPelvis_rad - s.yaw_WPelvis_rad, 2.0 * M_PI) / T;
-    const double spin = yaw_rate != 0.0 ? verticalInertiaAboutCog(model_, m.ik->kinematics()) * yaw_rate : 0.0;
-    m.targets[m.lz_task].momentum_W =
-        Eigen::Vector3d(0.0, 0.0, model_.total_mass_kg * d.cross(s1.v_WCog).z() + spin);
-  }
   ik::IkRequest req;
   req.stance = stance;
   req.X_WS = X_WS;
@@ -589,7 +572,7 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
         std::snprintf(ik_failure_text_, sizeof ik_failure_text_, "whole-body IK at t = %.3f s: %s", s1.t_s, r.message.c_str());
       else
         std::snprintf(ik_failure_text_, sizeof ik_failure_text_, "whole-body IK at t = %.3f s: task '%s' %.1f mm from its target",
-                      s1.t_s, m.tasks.tasks[static_cast<std::size_t>(task)].label.c_str(), worst_m * 1e3);
+                      s1.t_s, m.stack.tasks.tasks[static_cast<std::size_t>(task)].label.c_str(), worst_m * 1e3);
     }
     if (++ik_failures_in_a_row_ > options_.max_ik_failure_cycles) {
       char buf[480];

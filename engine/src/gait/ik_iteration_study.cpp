@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "walk/gait/sample_ik_targets.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/kinematics/global_jacobian.hpp"
@@ -22,10 +23,10 @@ IkIterationCount countIkIterations(const Model& model, const GaitTrajectory& gai
     for (const char* f : {"l_hand", "r_hand"})
       if (model.frameIndex(f) >= 0) limbs.push_back(f);
   // (3-39) without the momentum row: stance orientation, swing pose, hands, COG.
-  TaskSet tasks = makeBipedTaskSet(model, limbs);
-  tasks.tasks.pop_back();
-  const int n_limbs = static_cast<int>(limbs.size());
-  const int cog_task = 2 + n_limbs;
+  const GaitTasks gt = makeGaitTasks(model, limbs, false, 0.0);
+  const TaskSet& tasks = gt.tasks;
+  const int n_limbs = gt.layout.n_limbs;
+  const std::vector<Eigen::Vector3d> no_offsets(static_cast<std::size_t>(n_limbs), Eigen::Vector3d::Zero());
   ik::IkOptions o;
   o.form = form;
   o.min_iterations = 0;
@@ -42,16 +43,11 @@ IkIterationCount countIkIterations(const Model& model, const GaitTrajectory& gai
   Eigen::VectorXd q = plan.q[0];
   for (std::size_t k = 1; k < plan.size(); ++k) {
     const GaitSample& s = gait.samples[k];
-    const Eigen::Matrix3d R_WP = axisAngle(Eigen::Vector3d::UnitZ(), s.yaw_WPelvis_rad);
-    targets[0].R_RF = R_WP.transpose() * s.sole(s.stance).R;
-    const Pose& swing = s.sole(otherSide(s.stance));
-    targets[1].p_W = swing.p;
-    targets[1].R_W = swing.R;
-    if (n_limbs > 0) {
+    setSampleIkTargets(model, gt.layout, s, plannedPlacement(s), 0.0, kin, no_offsets, targets);
+    if (n_limbs > 0) {  // the hands where the plan has them
       forwardKinematicsFixedFoot(model, plan.q[k], plan.stance[k], plan.X_WStance[k], kin);
       for (int l = 0; l < n_limbs; ++l) targets[2 + l].p_W = kin.X_WF[tasks.tasks[2 + l].frame].p;
     }
-    targets[cog_task].p_W = s.p_WCog;
     ik::IkRequest req;
     req.stance = s.stance;
     req.X_WS = s.sole(s.stance);

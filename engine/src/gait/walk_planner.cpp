@@ -5,17 +5,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "walk/gait/sample_ik_targets.hpp"
 #include "walk/ik/initial_posture.hpp"
 #include "walk/ik/whole_body_ik.hpp"
 #include "walk/kinematics/global_jacobian.hpp"
 
 namespace walk::gait {
-
-namespace {
-
-Eigen::Matrix3d yawRotation(double yaw_rad) { return axisAngle(Eigen::Vector3d::UnitZ(), yaw_rad); }
-
-}  // namespace
 
 WalkPlanner::WalkPlanner(const Model& model, WalkPlannerOptions options) : model_(&model), options_(std::move(options)) {
   if (!model.hasLegs()) throw std::invalid_argument("WalkPlanner: robot '" + model.name + "' has no legs");
@@ -42,30 +37,20 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
   WalkPlan out;
   out.dt_s = gait.dt_s;
   if (gait.samples.empty()) return out;
-  // Task set (3-39): stance orientation, swing pose, limbs, COG, [L_z].
-  TaskSet tasks = makeBipedTaskSet(model, options_.limb_frames);
-  if (!options_.angular_momentum_task) tasks.tasks.pop_back();
-  else tasks.tasks.back().weight = options_.angular_momentum_weight;
-  const int n_limbs = static_cast<int>(tasks.tasks.size()) - (options_.angular_momentum_task ? 4 : 3);
-  const int cog_task = 2 + n_limbs;
-  const int lz_task = options_.angular_momentum_task ? cog_task + 1 : -1;
+  // Task set (3-39): stance orientation, swing pose, limbs, COG, [L_z] (sample_ik_targets.hpp).
+  const GaitTasks gt = makeGaitTasks(model, options_.limb_frames, options_.angular_momentum_task,
+                                     options_.angular_momentum_weight);
+  const TaskSet& tasks = gt.tasks;
+  const int n_limbs = gt.layout.n_limbs;
   ik::WholeBodyIk solver(model, tasks, options_.ik);
   std::vector<ik::IkTaskTarget> targets(tasks.tasks.size());
   std::vector<Eigen::Vector3d> limb_offset_P(n_limbs, Eigen::Vector3d::Zero());  // pelvis-heading frame
 
-  auto setTargets = [&](const GaitSample& s) {
-    const Eigen::Matrix3d R_WP = yawRotation(s.yaw_WPelvis_rad);
-    targets[0].R_RF = R_WP.transpose() * s.sole(s.stance).R;
-    const Pose& swing = s.sole(otherSide(s.stance));
-    targets[1].p_W = swing.p;
-    targets[1].R_W = swing.R;
-    for (int l = 0; l < n_limbs; ++l) targets[2 + l].p_W = s.p_WCog + R_WP * limb_offset_P[l];
-    targets[cog_task].p_W = s.p_WCog;
-    if (lz_task >= 0) {
-      // L about the stance sole with zero spin about the COG: m ((c - p_S) x c_dot)_z.
-      const Eigen::Vector3d d = s.p_WCog - s.sole(s.stance).p;
-      targets[lz_task].momentum_W = Eigen::Vector3d(0.0, 0.0, model.total_mass_kg * d.cross(s.v_WCog).z());
-    }
+  // prev: the sample before (nullptr for the first), for the heading rate of the L_z spin term.
+  auto setTargets = [&](const GaitSample& s, const GaitSample* prev) {
+    const double yaw_rate = prev != nullptr ? headingRate(*prev, s, gait.dt_s) : 0.0;
+    setSampleIkTargets(model, gt.layout, s, plannedPlacement(s), yaw_rate, solver.kinematics(),
+                       limb_offset_P, targets);
   };
   auto record = [&](const GaitSample& s, const Eigen::VectorXd& q, const ik::IkResult& r) {
     out.t_s.push_back(s.t_s);
@@ -106,7 +91,7 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
       const Task& t = tasks.tasks[2 + l];
       limb_offset_P[l] = (t.frame >= 0 ? kin.X_WF[t.frame].p : kin.X_WB[t.body].p) - kin.p_WCog;
     }
-    setTargets(s0);
+    setTargets(s0, nullptr);
     ik::IkOptions first = options_.ik;
     first.max_iterations = std::max(first.max_iterations, options_.initial_max_iterations);
     solver.setOptions(first);
@@ -130,7 +115,7 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
   Eigen::VectorXd q = out.q.back(), q_prev = q;
   for (std::size_t k = 1; k < gait.samples.size(); ++k) {
     const GaitSample& s = gait.samples[k];
-    setTargets(s);
+    setTargets(s, &gait.samples[k - 1]);
     ik::IkRequest req;
     req.stance = s.stance;
     req.X_WS = s.sole(s.stance);

@@ -26,6 +26,7 @@
 #include "walk/control/planned_torques.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/gait/sample_ik_targets.hpp"
 #include "walk/ik/ik_types.hpp"
 #include "walk/kinematics/global_jacobian.hpp"
 #include "walk/model/model.hpp"
@@ -35,10 +36,6 @@ class WholeBodyIk;
 }
 
 namespace walk::control {
-
-// Whole-body (locked) rotational inertia about the vertical axis through the COG [kg m^2]:
-// sum over the bodies of (R I_Com R^T)_zz + m (r_x^2 + r_y^2), r = body COM - COG. No allocation.
-double verticalInertiaAboutCog(const Model& model, const KinematicsData& kin);
 
 struct PlannedMotionOptions {
   int window_samples = 200;        // torques and multibody ZMP kept this many samples ahead (>= 4)
@@ -85,7 +82,8 @@ class PlannedMotion {
   const Model& model_;
   const gait::GaitLimits& limits_;
   PlannedMotionOptions options_;
-  int n_limbs_, cog_task_, lz_task_;
+  int n_limbs_;
+  gait::GaitTaskLayout layout_;  // rows of the task stack (sample_ik_targets.hpp)
   ik::IkOptions ik_options_, first_options_;
   std::unique_ptr<ik::WholeBodyIk> ik_;
   std::vector<ik::IkTaskTarget> targets_;

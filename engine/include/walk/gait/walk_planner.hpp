@@ -5,8 +5,9 @@
 // GaitSample::yaw_WPelvis_rad), swing-foot pose (the other sole's target; in DSP its fixed
 // foothold), the hands (their offset from the COG at the initial posture, turned with the pelvis
 // heading), the COG (LQSI x, y and the gait's c_z) and, optionally, the angular momentum about
-// z (target 0 about the robot COG, i.e. about the stance sole the orbital term m ((c - p_S) x c_dot)_z
-// of the gait's COG velocity, so the target is continuous when the stance foot changes).
+// z about the stance sole: the orbital term m ((c - p_S) x c_dot)_z of the gait's COG velocity
+// (continuous when the stance foot changes) plus the turning heading's spin I_zz psi_dot, the
+// controller's target (sample_ik_targets.hpp, which builds the targets for all three users).
 // The first sample is solved from crouchGuess() (the zero posture is singular and on the knee
 // limit) with the momentum task off. Its posture is the reference of the IK's null-space
 // objective (IkOptions::posture_gain, off by default) for every later sample.
