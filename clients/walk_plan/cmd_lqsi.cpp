@@ -54,7 +54,7 @@ void writePlanCsv(const std::string& path, const PlanResult& p) {
 
 void run(const LqsiOptions& o) {
   PlanOptions plan;
-  plan.controller = parseController(o.controller);
+  plan.controller = parsePatternGenerator(o.controller);
   plan.lqsi.dt_s = o.dt_s;
   plan.lqsi.Q = o.q;
   plan.lqsi.R = o.r;

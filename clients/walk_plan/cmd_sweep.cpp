@@ -82,9 +82,9 @@ void run(const SweepOptions& o) {
   const ReferenceSamples ref = heightSweepReference(c6);
   writeReferenceCsv(o.out_dir + "/ref_6mps2.csv", ref);
   PlanOptions po;
-  po.controller = Controller::lqsi;
+  po.controller = PatternGenerator::lqsi;
   const PlanResult lqsi = planOffline(ref, po);
-  po.controller = Controller::preview;
+  po.controller = PatternGenerator::preview;
   const PlanResult prev = planOffline(ref, po);
   walk::plot::Chart history{"Lateral ZMP at max c_z acceleration 6 m/s^2 (dt " +
                                 std::to_string(o.dt_s).substr(0, 5) + " s)",

@@ -75,7 +75,7 @@ double mean(double sum, int n) { return n > 0 ? sum / n : 0.0; }
 
 }  // namespace
 
-SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::Pattern pattern,
+SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::PatternGenerator pattern,
                                const FeedbackVariant& variant, double accel_mps2) {
   SweepPointResult pt;
   pt.max_accel_mps2 = accel_mps2;
@@ -271,7 +271,7 @@ nlohmann::json runHeightSweep(const scenario::Scenario& base, const std::string&
                    {"step_mps2", st.step_mps2},
                    {"refine_bisections", st.refine}};
   std::vector<walk::plot::Chart> charts;
-  const scenario::Pattern patterns[2] = {scenario::Pattern::lqsi, scenario::Pattern::preview};
+  const scenario::PatternGenerator patterns[2] = {scenario::PatternGenerator::lqsi, scenario::PatternGenerator::preview};
   std::printf("height sweep (4-59) of %s: h0 %.3f m, A %.3f m, patterns LQSI / preview\n", base_file.c_str(),
               hs.mean_height_m, hs.amplitude_m);
   // The grid, plus the edge of the feasible range kEdgeOfFeasible (just below g: at the top of a
@@ -298,7 +298,7 @@ nlohmann::json runHeightSweep(const scenario::Scenario& base, const std::string&
     bool fell_below[2] = {false, false}, failed[2] = {false, false};
     nlohmann::json jv;
     for (int p = 0; p < 2; ++p) {
-      const char* name = scenario::patternName(patterns[p]);
+      const char* name = lqsi::patternGeneratorName(patterns[p]);
       std::vector<SweepPointResult> pts;
       double last_ok = 0.0, first_fail = -1.0;
       for (double a : grid) {

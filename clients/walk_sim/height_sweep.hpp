@@ -62,7 +62,7 @@ struct SweepPointResult {
 };
 
 // One walk of `base` (a scenario with height_sweep) at max c_z acceleration `accel`.
-SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::Pattern pattern,
+SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::PatternGenerator pattern,
                                const FeedbackVariant& variant, double accel_mps2);
 
 struct SweepSettings {

@@ -80,7 +80,7 @@ TEST(ClosedLoopWalk, SmallRobotWalksWithThePreviewPatternGenerator) {
   WalkSetup setup;
   setup.plan_file = planPath("small_flat_10.yaml");
   setup.sim_model = &walk::test::smallRobot();
-  setup.options.pattern = PatternGenerator::Preview;
+  setup.options.pattern = PatternGenerator::preview;
   const WalkResult r = runWalk(setup);
   print("small_flat, preview pattern", r);
   expectCompleted(r);
@@ -164,6 +164,14 @@ TEST(WalkingController, RejectsAGaitOfAnotherPeriodAndWrongSizes) {
   ControllerOptions bad;
   bad.ik_iterations = 0;
   EXPECT_THROW(WalkingController(model, bad), std::invalid_argument);
+  ControllerOptions offline_only;
+  offline_only.pattern = PatternGenerator::tracking;  // an offline baseline of the one enum
+  try {
+    WalkingController refused(model, offline_only);
+    ADD_FAILURE() << "the tracking pattern generator was accepted by the closed loop";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'tracking'"), std::string::npos) << e.what();
+  }
   EXPECT_FALSE(c.running());
 }
 

@@ -6,6 +6,7 @@
 
 #include "lqsi_test_helpers.hpp"
 #include "walk/lqsi/optimal_tracking.hpp"
+#include "walk/lqsi/pattern_generator.hpp"
 #include "walk/lqsi/preview_control.hpp"
 #include "walk/lqsi/true_zmp.hpp"
 
@@ -86,4 +87,19 @@ TEST(PreviewControl, TracksTheReferenceAtConstantHeight) {
   double gmax = 0.0;
   for (double g : pc.previewGains()) gmax = std::max(gmax, std::abs(g));
   EXPECT_LT(std::abs(pc.previewGains().back()), 0.01 * gmax);
+}
+
+// One enum names the pattern generators everywhere (offline planner, controller, scenarios).
+TEST(PatternGenerator, NamesRoundTripAndUnknownIsNamed) {
+  using walk::lqsi::PatternGenerator;
+  for (PatternGenerator p : {PatternGenerator::lqsi, PatternGenerator::preview, PatternGenerator::tracking,
+                             PatternGenerator::modified})
+    EXPECT_EQ(walk::lqsi::parsePatternGenerator(walk::lqsi::patternGeneratorName(p)), p);
+  EXPECT_STREQ(walk::lqsi::patternGeneratorName(PatternGenerator::preview), "preview");
+  try {
+    walk::lqsi::parsePatternGenerator("cart");
+    ADD_FAILURE() << "'cart' was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'cart'"), std::string::npos) << e.what();
+  }
 }

@@ -26,7 +26,7 @@ struct OpenLoopWalk {
   double pattern_zmp_error_m = 0.0;  // mean |true point-mass ZMP of the commanded COG - model ZMP|
 };
 
-OpenLoopWalk walk(double max_accel_mps2, Pattern pattern) {
+OpenLoopWalk walk(double max_accel_mps2, PatternGenerator pattern) {
   RunOptions ro;
   ro.pattern = pattern;
   ro.log = false;
@@ -60,7 +60,7 @@ OpenLoopWalk walk(double max_accel_mps2, Pattern pattern) {
 }
 
 TEST(HeightSweepBullet, PreviewPatternsZmpErrorGrowsWithTheCzAccelerationTheLqsisDoesNot) {
-  const OpenLoopWalk lqsi = walk(6.0, Pattern::lqsi), preview = walk(6.0, Pattern::preview);
+  const OpenLoopWalk lqsi = walk(6.0, PatternGenerator::lqsi), preview = walk(6.0, PatternGenerator::preview);
   ASSERT_TRUE(lqsi.outcome.completed && !lqsi.outcome.fell) << lqsi.outcome.fall_description;
   ASSERT_TRUE(preview.outcome.completed && !preview.outcome.fell) << preview.outcome.fall_description;
   std::printf("open loop, 6 m/s^2: pattern ZMP error LQSI %.2f mm, preview %.2f mm; measured ZMP error %.1f / %.1f mm\n",
@@ -69,7 +69,7 @@ TEST(HeightSweepBullet, PreviewPatternsZmpErrorGrowsWithTheCzAccelerationTheLqsi
   // Measured (walk-sim height-sweep, open): 0.82 vs 6.87 mm.
   EXPECT_LT(lqsi.pattern_zmp_error_m, 0.3 * preview.pattern_zmp_error_m);
   // Without height change the two patterns are alike (error from the sampling only).
-  const OpenLoopWalk preview_low = walk(1.0, Pattern::preview);
+  const OpenLoopWalk preview_low = walk(1.0, PatternGenerator::preview);
   EXPECT_GT(preview.pattern_zmp_error_m, 3.0 * preview_low.pattern_zmp_error_m);
 }
 
@@ -77,7 +77,7 @@ TEST(HeightSweepBullet, OpenLoopTheLqsiWalksWhereThePreviewPatternFalls) {
   // Measured open-loop limits (walk-sim height-sweep --feedback open): preview 7.75 m/s^2 (falls
   // at 8), LQSI 12 m/s^2 (falls at 13, beyond g). 9 m/s^2: below g, the ground force at the top of
   // a swing is 8 % of the weight.
-  const OpenLoopWalk lqsi = walk(9.0, Pattern::lqsi), preview = walk(9.0, Pattern::preview);
+  const OpenLoopWalk lqsi = walk(9.0, PatternGenerator::lqsi), preview = walk(9.0, PatternGenerator::preview);
   EXPECT_TRUE(lqsi.outcome.completed) << lqsi.outcome.controller_error;
   EXPECT_FALSE(lqsi.outcome.fell) << lqsi.outcome.fall_description;
   EXPECT_TRUE(preview.outcome.fell);

@@ -59,7 +59,7 @@ expect: {goal_tolerance_m: 0.03, max_mean_zmp_error_m: 0.02}
   ASSERT_TRUE(s.route);
   EXPECT_EQ(s.route->waypoints.size(), 1u);
   EXPECT_DOUBLE_EQ(s.start.yaw_rad, 0.5);
-  EXPECT_EQ(s.controller.pattern, Pattern::preview);
+  EXPECT_EQ(s.controller.pattern, PatternGenerator::preview);
   EXPECT_FALSE(s.controller.stabiliser);
   EXPECT_DOUBLE_EQ(s.mass_error.fraction, 0.1);
   EXPECT_EQ(s.mass_error.seed, 42u);

@@ -24,8 +24,6 @@
 
 namespace walk::control {
 
-const char* patternGeneratorName(PatternGenerator p) { return p == PatternGenerator::Lqsi ? "LQSI" : "preview"; }
-
 namespace {
 
 std::vector<std::string> limbFramesFor(const Model& model, const ControllerOptions& o) {
@@ -200,6 +198,9 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
     throw std::invalid_argument("WalkingController: ik_iterations must be at least 1, got " +
                                 std::to_string(options_.ik_iterations));
   if (!(options_.horizon_s > 0.0)) throw std::invalid_argument("WalkingController: horizon_s must be positive");
+  if (options_.pattern != PatternGenerator::lqsi && options_.pattern != PatternGenerator::preview)
+    throw std::invalid_argument(std::string("WalkingController: pattern '") + lqsi::patternGeneratorName(options_.pattern) +
+                                "' is an offline baseline; the closed loop runs lqsi or preview");
   sim::GainParams gp;
   gp.saturation_error_rad = options_.saturation_error_rad;
   gp.damping_time_s = options_.damping_time_s;
@@ -295,7 +296,7 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   // Reference arrays, padded by the horizon (the multibody correction is added as the planned
   // motion is solved, advancePlan()).
   const int n = static_cast<int>(gait.samples.size());
-  if (options_.pattern == PatternGenerator::Preview) {
+  if (options_.pattern == PatternGenerator::preview) {
     lqsi::PreviewParams pp;
     pp.dt_s = gait.dt_s;
     double mean_h = 0.0;
@@ -434,7 +435,7 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
     Eigen::Vector2d e = (p_meas - m.p_model_k).head<2>();
     const double norm = e.norm();
     if (norm > m.max_zmp_offset_m) e *= m.max_zmp_offset_m / norm;
-    if (options_.pattern == PatternGenerator::Lqsi) {
+    if (options_.pattern == PatternGenerator::lqsi) {
       m.sx.z() -= options_.zmp_feedback_gain * e.x();
       m.sy.z() -= options_.zmp_feedback_gain * e.y();
     } else {
@@ -444,9 +445,9 @@ void WalkingController::update(const hw::JointState& joints, const sim::SensorRe
       m.pv_y.x.z() += options_.zmp_feedback_gain * e.y() * g_zc;
     }
   }
-  const int len = (options_.pattern == PatternGenerator::Lqsi ? m.horizon : m.preview->previewSamples()) + 1;
+  const int len = (options_.pattern == PatternGenerator::lqsi ? m.horizon : m.preview->previewSamples()) + 1;
   const std::span<const double> wx(m.rx.data() + k_, len), wy(m.ry.data() + k_, len);
-  if (options_.pattern == PatternGenerator::Lqsi) {
+  if (options_.pattern == PatternGenerator::lqsi) {
     if (options_.cog_feedback_gain > 0.0) {
       m.sx.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.x(), v_est.x()) - m.sx.head<2>());
       m.sy.head<2>() += options_.cog_feedback_gain * (Eigen::Vector2d(c_est.y(), v_est.y()) - m.sy.head<2>());

@@ -19,9 +19,9 @@ HeightSweepResult runHeightSweepCase(const HeightSweepCase& c) {
   r.omega_rad_s = std::sqrt(c.max_cog_z_accel_mps2 / c.amplitude_m);
   PlanOptions o;
   o.lqsi.hold = c.hold;
-  o.controller = Controller::lqsi;
+  o.controller = PatternGenerator::lqsi;
   r.lqsi_mean_error_m = meanTrueZmpError(planOffline(ref, o), ref);
-  o.controller = Controller::preview;
+  o.controller = PatternGenerator::preview;
   r.preview_mean_error_m = meanTrueZmpError(planOffline(ref, o), ref);
   return r;
 }

@@ -11,12 +11,21 @@
 
 namespace walk::lqsi {
 
-Controller parseController(const std::string& name) {
-  if (name == "lqsi") return Controller::lqsi;
-  if (name == "preview") return Controller::preview;
-  if (name == "tracking") return Controller::tracking;
-  if (name == "modified") return Controller::modified;
-  throw std::invalid_argument("unknown controller '" + name +
+const char* patternGeneratorName(PatternGenerator p) {
+  switch (p) {
+    case PatternGenerator::lqsi: return "lqsi";
+    case PatternGenerator::preview: return "preview";
+    case PatternGenerator::tracking: return "tracking";
+    case PatternGenerator::modified: return "modified";
+  }
+  return "?";
+}
+
+PatternGenerator parsePatternGenerator(const std::string& name) {
+  for (PatternGenerator p : {PatternGenerator::lqsi, PatternGenerator::preview, PatternGenerator::tracking,
+                             PatternGenerator::modified})
+    if (name == patternGeneratorName(p)) return p;
+  throw std::invalid_argument("unknown pattern generator '" + name +
                               "' (expected lqsi, preview, tracking or modified)");
 }
 
@@ -114,10 +123,10 @@ PlanResult planOffline(const ReferenceSamples& ref, const PlanOptions& o) {
     v->resize(len);
   }
   switch (o.controller) {
-    case Controller::lqsi: planLqsi(ref, o, out); break;
-    case Controller::preview: planPreview(ref, o, out); break;
-    case Controller::tracking: planTracking(ref, o, false, out); break;
-    case Controller::modified: planTracking(ref, o, true, out); break;
+    case PatternGenerator::lqsi: planLqsi(ref, o, out); break;
+    case PatternGenerator::preview: planPreview(ref, o, out); break;
+    case PatternGenerator::tracking: planTracking(ref, o, false, out); break;
+    case PatternGenerator::modified: planTracking(ref, o, true, out); break;
   }
   out.zmp_true_x_m = trueZmp(out.cog_x_m, ref.cog_z_m, ref.zmp_z_m, ref.dt_s, o.lqsi.gravity_mps2);
   out.zmp_true_y_m = trueZmp(out.cog_y_m, ref.cog_z_m, ref.zmp_z_m, ref.dt_s, o.lqsi.gravity_mps2);

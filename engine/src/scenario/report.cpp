@@ -48,7 +48,7 @@ nlohmann::json runReport(const ScenarioRun& run, double wall_time_s, double setu
   nlohmann::json tracking = nlohmann::json::object();
   for (std::size_t i = 0; i < t.joint.size(); ++i) tracking[t.joint[i]] = t.mean_abs_error_rad[i];
   j["steps"] = run.plan().steps.size();
-  j["pattern"] = run.controller().options().pattern == control::PatternGenerator::Lqsi ? "lqsi" : "preview";
+  j["pattern"] = lqsi::patternGeneratorName(run.controller().options().pattern);
   j["mass_error"] = {{"fraction", s.mass_error.fraction}, {"seed", s.mass_error.seed},
                      {"planner_total_mass_ratio", run.plannerMassRatio()}};
   j["timing"]["gait_duration_s"] = run.gait().duration();

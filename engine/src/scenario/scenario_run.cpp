@@ -19,10 +19,6 @@ namespace walk::scenario {
 
 namespace {
 
-control::PatternGenerator toPattern(Pattern p) {
-  return p == Pattern::lqsi ? control::PatternGenerator::Lqsi : control::PatternGenerator::Preview;
-}
-
 constexpr std::array<LegJoint, 6> kLegJoints = {LegJoint::HipYaw,     LegJoint::HipRoll,    LegJoint::HipPitch,
                                                LegJoint::KneePitch,  LegJoint::AnklePitch, LegJoint::AnkleRoll};
 
@@ -58,14 +54,14 @@ gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
   return o;
 }
 
-control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, std::optional<Pattern> pattern_override) {
+control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, std::optional<PatternGenerator> pattern_override) {
   control::ControllerOptions o;
   o.control_period_s = scenario.sim.control_period_s;
   o.zmp_feedback = scenario.controller.zmp_feedback;
   o.stabiliser = scenario.controller.stabiliser;
   o.angular_momentum_task = scenario.controller.angular_momentum_task;
   o.stairs_posture = scenario.controller.stairs_posture;
-  o.pattern = toPattern(pattern_override.value_or(scenario.controller.pattern));
+  o.pattern = pattern_override.value_or(scenario.controller.pattern);
   return o;
 }
 

@@ -17,7 +17,6 @@ namespace walk::scenario {
 namespace yf = walk::yaml_fields;
 namespace fs = std::filesystem;
 
-const char* patternName(Pattern p) { return p == Pattern::lqsi ? "lqsi" : "preview"; }
 
 namespace {
 
@@ -199,9 +198,9 @@ ControllerSettings parseController(const YAML::Node& n, const std::string& where
   if (has(n, "pattern")) {
     const std::string p = yf::requireString<ScenarioError>(n, "pattern", where);
     if (p == "lqsi") {
-      c.pattern = Pattern::lqsi;
+      c.pattern = PatternGenerator::lqsi;
     } else if (p == "preview") {
-      c.pattern = Pattern::preview;
+      c.pattern = PatternGenerator::preview;
     } else {
       throw ScenarioError(where + ": field 'pattern' = '" + p + "' is not lqsi or preview");
     }

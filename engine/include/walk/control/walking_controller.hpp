@@ -13,12 +13,12 @@
 //  1. state estimate (cog_estimator.hpp): forward kinematics of the measured joints with the
 //     pelvis orientation of the IMU, translated so the stance sole sits on its planned foothold
 //     -> p_WCogEstimated; COG velocity by a filtered difference;
-//  2. pattern (PatternGenerator::Lqsi): the LQSI state [c, c_dot, p] per axis, advanced by the
+//  2. pattern (PatternGenerator::lqsi): the LQSI state [c, c_dot, p] per axis, advanced by the
 //     previous re-plan, is corrected from the measured ZMP (Fig. 4-5),
 //        p -= zmp_feedback_gain (p_measured - p_model)     (capped at 25 % of the foot length),
 //     and optionally [c, c_dot] += cog_feedback_gain ([c, c_dot]_estimated - [c, c_dot]); then the
 //     LQSI re-plans over the next horizon_s of the gait's ZMP reference and c_z
-//     (lqsi_controller.hpp) and its state at k+1 is the COG target. PatternGenerator::Preview runs
+//     (lqsi_controller.hpp) and its state at k+1 is the COG target. PatternGenerator::preview runs
 //     Kajita's constant-height cart-table preview servo (z_c = mean c_z - p_z of the gait) with the
 //     same corrections (the ZMP one through its acceleration state);
 //  3. stabiliser (stabiliser.hpp, after Kajita et al. 2010): desired ZMP = model ZMP + DCM
@@ -43,6 +43,7 @@
 
 #include "walk/gait/gait_generator.hpp"
 #include "walk/hw/motor_interface.hpp"
+#include "walk/lqsi/pattern_generator.hpp"
 #include "walk/model/model.hpp"
 #include "walk/sim/sensors.hpp"
 
@@ -58,8 +59,8 @@ struct PreviewAxisState;
 
 namespace walk::control {
 
-enum class PatternGenerator { Lqsi, Preview };
-const char* patternGeneratorName(PatternGenerator p);  // "LQSI", "preview"
+// lqsi or preview (the offline baselines tracking and modified are refused by WalkingController).
+using lqsi::PatternGenerator;
 
 struct ControllerOptions {
   double control_period_s = 0.005;
@@ -67,7 +68,7 @@ struct ControllerOptions {
   bool stabiliser = true;    // ZMP / COG feedback and landing control on top of the pattern
 
   // --- pattern generator ---------------------------------------------------------------------
-  PatternGenerator pattern = PatternGenerator::Lqsi;
+  PatternGenerator pattern = PatternGenerator::lqsi;
   double horizon_s = 1.9;            // LQSI receding horizon (1.6 s preview + 0.3 s settling)
   double zmp_feedback_gain = 0.3;    // p -= gain (measured - model ZMP) per cycle (capped at 25 % foot length)
   double cog_feedback_gain = 0.0;    // fraction of (estimated - model) COG added to [c, c_dot] per cycle

@@ -12,14 +12,10 @@
 #include <vector>
 
 #include "walk/lqsi/lqsi_controller.hpp"
+#include "walk/lqsi/pattern_generator.hpp"
 #include "walk/lqsi/zmp_reference.hpp"
 
 namespace walk::lqsi {
-
-enum class Controller { lqsi, preview, tracking, modified };
-
-// "lqsi", "preview", "tracking", "modified"; throws std::invalid_argument otherwise.
-Controller parseController(const std::string& name);
 
 // Reference samples at t_k = k dt_s, k = 0..N (N >= 2).
 struct ReferenceSamples {
@@ -29,7 +25,7 @@ struct ReferenceSamples {
 };
 
 struct PlanOptions {
-  Controller controller = Controller::lqsi;
+  PatternGenerator controller = PatternGenerator::lqsi;
   // Weights for lqsi, tracking and modified (Q is also Q_N; hold applies to all three).
   // dt_s is taken from the reference.
   LqsiParams lqsi;

@@ -11,6 +11,7 @@
 
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/lqsi/pattern_generator.hpp"
 #include "walk/terrain/terrain.hpp"
 
 namespace walk::scenario {
@@ -62,15 +63,14 @@ struct HeightSweep {
   double start_s = -1.0;           // when the oscillation begins (<0: at the end of the initial DSP)
 };
 
-enum class Pattern { lqsi, preview };
-const char* patternName(Pattern p);
+using lqsi::PatternGenerator;  // lqsi or preview in a scenario (the closed loop's two)
 
 enum class ClosedLoopGait { closed_loop, toe_roll_stairs };
 
 struct ControllerSettings {
   bool zmp_feedback = true;
   bool stabiliser = true;
-  Pattern pattern = Pattern::lqsi;  // preview: the constant-height cart-table servo (section 4.3)
+  PatternGenerator pattern = PatternGenerator::lqsi;  // preview: the constant-height cart-table servo (section 4.3)
   // The L_z row of (3-39) in the controller's IK; off for the stairs, where it lets the swing heel
   // lag its target by about 1.3 cm at the tread edge (docs/CONTROL.md, "Landing drift correction").
   bool angular_momentum_task = true;

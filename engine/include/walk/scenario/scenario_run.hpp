@@ -53,7 +53,7 @@ gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& plann
 gait::GaitOptions scenarioGaitOptions(const Scenario& scenario);
 // The controller options from the scenario's `controller:` and `sim:` keys (pattern overridable).
 control::ControllerOptions scenarioControllerOptions(const Scenario& scenario,
-                                                     std::optional<Pattern> pattern_override = std::nullopt);
+                                                     std::optional<PatternGenerator> pattern_override = std::nullopt);
 // The pelvis pose that puts the stance sole of the gait's first sample on its foothold with the
 // joints at q (forwardKinematicsFixedFoot): where the robot is placed at the start.
 Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait);
@@ -88,7 +88,7 @@ struct RunOptions {
   // Extra simulated time beyond the gait and settle_s before the run is stopped as timed out.
   double timeout_margin_s = 5.0;
   // Overrides of the scenario's controller settings (height sweep: the pattern).
-  std::optional<Pattern> pattern;
+  std::optional<PatternGenerator> pattern;
   bool log = true;  // keep the per-cycle log
 };
 
