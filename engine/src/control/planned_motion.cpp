@@ -79,11 +79,7 @@ void PlannedMotion::solveSample(int j) {
       j > 0 ? gait::headingRate(gait_->samples[static_cast<std::size_t>(j - 1)], s, gait_->dt_s) : 0.0;
   gait::setSampleIkTargets(model_, layout_, s, gait::plannedPlacement(s), yaw_rate, ik_->kinematics(),
                            limb_offset_P_, targets_);
-  ik::IkRequest req;
-  req.stance = s.stance;
-  req.X_WS = s.sole(s.stance);
-  req.targets = targets_;
-  req.dt_s = gait_->dt_s;
+  ik::IkRequest req = gait::sampleIkRequest(s, targets_, gait_->dt_s);
   if (j > 0) {
     q_prev_ = q_;
     req.q_prev = &q_prev_;

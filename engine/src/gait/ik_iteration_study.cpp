@@ -48,12 +48,7 @@ IkIterationCount countIkIterations(const Model& model, const GaitTrajectory& gai
       forwardKinematicsFixedFoot(model, plan.q[k], plan.stance[k], plan.X_WStance[k], kin);
       for (int l = 0; l < n_limbs; ++l) targets[2 + l].p_W = kin.X_WF[tasks.tasks[2 + l].frame].p;
     }
-    ik::IkRequest req;
-    req.stance = s.stance;
-    req.X_WS = s.sole(s.stance);
-    req.targets = targets;
-    req.dt_s = gait.dt_s;
-    const ik::IkResult& r = solver.solve(req, q);
+    const ik::IkResult& r = solver.solve(sampleIkRequest(s, targets, gait.dt_s), q);
     if (!r.success()) ++out.failed_samples;
     if (!r.success() && out.success) {
       char buf[96];

@@ -71,4 +71,13 @@ void setSampleIkTargets(const Model& model, const GaitTaskLayout& layout, const 
   }
 }
 
+ik::IkRequest sampleIkRequest(const GaitSample& s, std::span<const ik::IkTaskTarget> targets, double dt_s) {
+  ik::IkRequest req;
+  req.stance = s.stance;
+  req.X_WS = s.sole(s.stance);
+  req.targets = targets;
+  req.dt_s = dt_s;
+  return req;
+}
+
 }  // namespace walk::gait

@@ -95,12 +95,7 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
     ik::IkOptions first = options_.ik;
     first.max_iterations = std::max(first.max_iterations, options_.initial_max_iterations);
     solver.setOptions(first);
-    ik::IkRequest req;
-    req.stance = s0.stance;
-    req.X_WS = s0.sole(s0.stance);
-    req.targets = targets;
-    req.dt_s = gait.dt_s;
-    const ik::IkResult& r = solver.solve(req, q);
+    const ik::IkResult& r = solver.solve(sampleIkRequest(s0, targets, gait.dt_s), q);
     record(s0, q, r);
     if (!r.success()) {
       failAt(0, s0, r);
@@ -116,13 +111,9 @@ WalkPlan WalkPlanner::plan(const GaitTrajectory& gait) const {
   for (std::size_t k = 1; k < gait.samples.size(); ++k) {
     const GaitSample& s = gait.samples[k];
     setTargets(s, &gait.samples[k - 1]);
-    ik::IkRequest req;
-    req.stance = s.stance;
-    req.X_WS = s.sole(s.stance);
-    req.targets = targets;
+    ik::IkRequest req = sampleIkRequest(s, targets, gait.dt_s);
     req.q_prev = &q_prev;
     req.q_posture = &q_posture;
-    req.dt_s = gait.dt_s;
     const ik::IkResult& r = solver.solve(req, q);
     record(s, q, r);
     if (!r.success()) {

@@ -73,4 +73,8 @@ void setSampleIkTargets(const Model& model, const GaitTaskLayout& layout, const 
                         std::span<const Eigen::Vector3d> limb_offset_P,
                         std::span<ik::IkTaskTarget> targets);
 
+// The IK request of sample s as planned: its stance sole held at its foothold, `targets` (kept
+// by reference), dt_s; q_prev and q_posture unset (the caller sets them).
+ik::IkRequest sampleIkRequest(const GaitSample& s, std::span<const ik::IkTaskTarget> targets, double dt_s);
+
 }  // namespace walk::gait
