@@ -15,6 +15,7 @@ PACKAGES=(
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
   cyclonedds-dev cyclonedds-tools liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache
+  pybind11-dev python3-numpy python3-pytest
 )
 
 install_packages() {
@@ -78,6 +79,16 @@ case "${1:-}" in
   demo) run_demo ;;
   test)
     (cd "$BUILD_DIR" && ctest --no-tests=error --output-on-failure -j "$JOBS")
+    # The Python client (python/tests): pytest starts its own lockstep walk-server.
+    # Exit codes: 0 passed; 5 (no tests collected) and every other code fail the job.
+    pytest_rc=0
+    PYTHONPATH="$BUILD_DIR/python${PYTHONPATH:+:$PYTHONPATH}" WALK_SERVER="$BUILD_DIR/server/walk-server" \
+      /usr/bin/python3 -m pytest -q -p no:cacheprovider "$ROOT/python/tests" || pytest_rc=$?
+    case $pytest_rc in
+      0) ;;
+      5) echo "setup: pytest collected no tests in python/tests" >&2; exit 1 ;;
+      *) echo "setup: the Python client tests failed (pytest exit code $pytest_rc)" >&2; exit 1 ;;
+    esac
     # The scenario suite over DDS: a lockstep walk-server per robot, every scenarios/*.yaml, its
     # expectations checked (scenarios/open/ holds the ones that do not pass yet, see its README).
     "$BUILD_DIR/clients/walk_scenarios/walk-scenarios" --out "$BUILD_DIR/scenario-report" ;;

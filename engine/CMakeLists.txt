@@ -34,9 +34,9 @@ foreach(area ${WALK_AREAS})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
   if(sources)
     add_library(walk_${area} STATIC ${sources})
-    target_include_directories(walk_${area} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_include_directories(walk_${area} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(walk_${area} PUBLIC Eigen3::Eigen)
-    target_compile_definitions(walk_${area} PUBLIC WALK_DATA_DIR="${WALK_DATA_DIR}")
     target_link_libraries(walk_engine INTERFACE walk_${area})
   endif()
 endforeach()
@@ -50,5 +50,20 @@ foreach(area ${WALK_AREAS})
     endforeach()
   endif()
 endforeach()
+# Where the data is at run time (walk::dataDir(), data_dir.hpp): the source tree and the install
+# prefix are compiled into this one file only.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/model/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS
+  "WALK_SOURCE_DATA_DIR=\"${WALK_DATA_DIR}\";WALK_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/humanoid_walk\"")
 # File loading is private to the model area.
 target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp)
+
+# Install (the package humanoid_walk, top-level CMakeLists.txt): each area library as
+# humanoid_walk::<area> under lib/humanoid_walk/, walk_engine as humanoid_walk::engine.
+foreach(area ${WALK_AREAS})
+  if(TARGET walk_${area})
+    set_target_properties(walk_${area} PROPERTIES EXPORT_NAME ${area})
+    install(TARGETS walk_${area} EXPORT humanoid_walkTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/humanoid_walk)
+  endif()
+endforeach()
+set_target_properties(walk_engine PROPERTIES EXPORT_NAME engine)
+install(TARGETS walk_engine EXPORT humanoid_walkTargets)

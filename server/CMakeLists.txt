@@ -38,3 +38,6 @@ target_compile_definitions(walk_server PRIVATE WALK_SERVER_EXECUTABLE="$<TARGET_
 if(TARGET walk_plot)
   target_link_libraries(walk_server PUBLIC walk_plot)
 endif()
+
+# Install: the server program (its data: top-level CMakeLists.txt, share/humanoid_walk).
+install(TARGETS walk-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

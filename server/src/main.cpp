@@ -14,6 +14,7 @@
 #include <fstream>
 #include <thread>
 
+#include "walk/model/data_dir.hpp"
 #include "walk/server/dds_domain.hpp"
 #include "walk/server/server.hpp"
 
@@ -67,9 +68,9 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     server.start();
-    std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s, motors %s\n", o.robot.c_str(),
-                o.session.model.c_str(), o.domain_id, o.dds_config.empty() ? "loopback" : o.dds_config.c_str(),
-                clock.c_str(), o.session.control_period_s, motors.c_str());
+    std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s, motors %s, data %s\n",
+                o.robot.c_str(), o.session.model.c_str(), o.domain_id, o.dds_config.empty() ? "loopback" : o.dds_config.c_str(),
+                clock.c_str(), o.session.control_period_s, motors.c_str(), walk::dataDir().c_str());
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();
     while (!g_stop) {

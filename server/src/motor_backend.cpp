@@ -12,6 +12,7 @@
 #include "walk/can/hub_link.hpp"
 #include "walk/can/node_emulator.hpp"
 #include "walk/can/user_space_bus.hpp"
+#include "walk/model/data_dir.hpp"
 #include "walk/sim/world.hpp"
 
 namespace walk::server {
@@ -75,7 +76,7 @@ void writeTrackingCsv(const std::string& path, const TrackingStats& s) {
 
 namespace {
 
-std::string defaultCanConfig(const std::string& model_name) { return std::string(WALK_DATA_DIR) + "/clients/can_tools/config/" + model_name + ".yaml"; }
+std::string defaultCanConfig(const std::string& model_name) { return walk::dataDir() + "/clients/can_tools/config/" + model_name + ".yaml"; }
 
 }  // namespace
 

@@ -57,6 +57,13 @@ int ServerProcess::stop() {
 }
 
 std::string defaultServerExecutable(const char* argv0) {
+  // An installed tool (<prefix>/bin) runs the walk-server installed with it.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path next_to_exe = exe.parent_path() / "walk-server";
+    if (access(next_to_exe.c_str(), X_OK) == 0) return next_to_exe.string();
+  }
 #ifdef WALK_SERVER_EXECUTABLE
   if (access(WALK_SERVER_EXECUTABLE, X_OK) == 0) return WALK_SERVER_EXECUTABLE;
 #endif

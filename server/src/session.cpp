@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "walk/model/data_dir.hpp"
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/control/planned_torques.hpp"
@@ -75,7 +76,7 @@ struct Session::Walk {
 
 Session::Session(const SessionOptions& options, EventQueue& events)
     : options_(options), events_(events), model_(loadUrdf(robotUrdfPath(options.model))) {
-  if (options_.scenarios_dir.empty()) options_.scenarios_dir = std::string(WALK_DATA_DIR) + "/scenarios";
+  if (options_.scenarios_dir.empty()) options_.scenarios_dir = walk::dataDir() + "/scenarios";
   scenario::Scenario s = options_.scenario.empty() ? defaultScenario(model_.name)
                                                    : loadNamedScenario(options_.scenarios_dir, options_.scenario, model_.name);
   build(s);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "walk/gait/gait_generator.hpp"
+#include "walk/model/data_dir.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/gait/walk_planner.hpp"
 #include "walk/gait/zmp_dynamics_filter.hpp"
@@ -14,7 +15,7 @@
 
 namespace {
 
-std::string planPath(const char* name) { return std::string(WALK_DATA_DIR) + "/scenarios/plans/" + name; }
+std::string planPath(const char* name) { return walk::dataDir() + "/scenarios/plans/" + name; }
 
 const walk::gait::GaitLimits& smallLimits() {
   static const walk::gait::GaitLimits limits =

@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <unistd.h>
 
+#include "walk/model/data_dir.hpp"
 #include "walk/model/mesh.hpp"
 #include "walk/model/urdf_loader.hpp"
 
@@ -93,7 +94,7 @@ TEST_F(UrdfFiles, TheBaseFileLoads) {
   EXPECT_EQ(m.frames.at(m.frameIndex("tip")).body, 1);
   EXPECT_DOUBLE_EQ(m.total_mass_kg, 1.5);
   EXPECT_DOUBLE_EQ(m.bodies[1].limits.velocity_max_rad_s, 3.0);
-  EXPECT_EQ(m.bodies[0].visuals.at(0).mesh_path, std::string(WALK_DATA_DIR) + "/meshes/small/pelvis.stl");
+  EXPECT_EQ(m.bodies[0].visuals.at(0).mesh_path, walk::dataDir() + "/meshes/small/pelvis.stl");
 }
 
 TEST_F(UrdfFiles, MissingLimitNamesTheJoint) {

@@ -9,6 +9,7 @@
 
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/kinematics/robot_facts.hpp"
+#include "walk/model/data_dir.hpp"
 #include "walk/model/mesh.hpp"
 #include "walk/model/urdf_loader.hpp"
 
@@ -195,6 +196,6 @@ TEST(SmallRobot, HandsHeadAndImuAreFrames) {
 }
 
 TEST(RobotUrdfPath, PointsIntoTheRepository) {
-  EXPECT_EQ(robotUrdfPath("small"), std::string(WALK_DATA_DIR) + "/meshes/small/small.urdf");
+  EXPECT_EQ(robotUrdfPath("small"), walk::dataDir() + "/meshes/small/small.urdf");
   EXPECT_TRUE(std::filesystem::exists(robotUrdfPath("adult")));
 }

@@ -1,6 +1,8 @@
 // Plan with optimised COG height from the database (see optimised_plan.hpp).
 #include "walk/cog_opt/optimised_plan.hpp"
 
+#include "walk/model/data_dir.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <cstdlib>
@@ -80,7 +82,7 @@ gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gai
   return toProfilePlan(plan, kt, kc);
 }
 
-std::string defaultCzDatabasePath() { return std::string(WALK_DATA_DIR) + "/scenarios/cz_database/cz_database.json"; }
+std::string defaultCzDatabasePath() { return dataDir() + "/scenarios/cz_database/cz_database.json"; }
 
 gait::FootstepPlan resolveOptimisedHeight(const gait::FootstepPlan& plan, const gait::GaitLimits& limits) {
   if (plan.cog_height.mode != gait::CogHeightMode::optimised) return plan;

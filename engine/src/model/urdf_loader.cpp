@@ -1,5 +1,7 @@
 #include "walk/model/urdf_loader.hpp"
 
+#include "walk/model/data_dir.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -214,7 +216,7 @@ std::string resolveMeshPath(const std::string& filename, const std::string& base
     if (package != "walk" || slash == std::string::npos)
       throw ModelError("mesh " + quoted(filename) + ": unknown package " + quoted(package) +
                        " (only package://walk/ is known)");
-    path = fs::path(WALK_DATA_DIR) / rest.substr(slash + 1);
+    path = fs::path(dataDir()) / rest.substr(slash + 1);
   } else if (filename.rfind(kFile, 0) == 0) {
     path = filename.substr(kFile.size());
   } else {
@@ -241,7 +243,7 @@ Model loadUrdf(const std::string& urdf_path) {
 }
 
 std::string robotUrdfPath(const std::string& robot_name) {
-  return std::string(WALK_DATA_DIR) + "/meshes/" + robot_name + "/" + robot_name + ".urdf";
+  return dataDir() + "/meshes/" + robot_name + "/" + robot_name + ".urdf";
 }
 
 }  // namespace walk

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "walk/scenario/scenario.hpp"
+#include "walk/model/data_dir.hpp"
 #include "walk/terrain/terrain_yaml.hpp"
 #include "walk/terrain/yaml_fields.hpp"
 
@@ -447,7 +448,7 @@ std::vector<std::string> listScenarioFiles(const std::string& dir) {
   return files;
 }
 
-std::string scenarioDir() { return std::string(WALK_DATA_DIR) + "/scenarios"; }
+std::string scenarioDir() { return dataDir() + "/scenarios"; }
 
 gait::CogHeightSpec heightSweepProfile(const HeightSweep& h, double walk_start_s, double walk_end_s,
                                        double ground_z_m) {

@@ -23,7 +23,7 @@ std::vector<CzQuery> stepQueries(const gait::FootstepPlan& plan, const gait::Gai
 
 gait::FootstepPlan optimisedHeightPlan(const gait::FootstepPlan& plan, const gait::GaitLimits& limits, const CzLookup& lookup);
 
-// The shipped database: WALK_DATA_DIR "/scenarios/cz_database/cz_database.json".
+// The shipped database: walk::dataDir() + "/scenarios/cz_database/cz_database.json".
 std::string defaultCzDatabasePath();
 
 // Resolves the request of cog_height mode `optimised` (footstep_plan.hpp): loads the database

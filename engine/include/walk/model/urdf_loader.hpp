@@ -6,7 +6,7 @@
 //  - Fixed joints: a massless child link (sole, hand, IMU frame) becomes a walk::Frame on the body
 //    it is welded to; a massive fixed child is lumped into that body (mass, COM, inertia by the
 //    parallel-axis theorem with rotated axes; its meshes move along) and is also kept as a Frame.
-//  - Mesh file names: package://walk/... is the repository root (WALK_DATA_DIR), file:// and
+//  - Mesh file names: package://walk/... is the data folder (walk::dataDir(), data_dir.hpp), file:// and
 //    absolute paths are used as they are, anything else is relative to the URDF's folder. Every
 //    mesh must exist and load (assimp).
 //  - Only revolute and fixed joints; every revolute joint needs <limit lower upper effort velocity>;
@@ -27,7 +27,7 @@ Model loadUrdfString(const std::string& urdf_xml, const std::string& base_dir);
 // Absolute path of a mesh file name as written in a URDF (see above); no existence check.
 std::string resolveMeshPath(const std::string& filename, const std::string& base_dir);
 
-// WALK_DATA_DIR "/meshes/<name>/<name>.urdf": the robots shipped with the project ("small", "adult").
+// walk::dataDir() + "/meshes/<name>/<name>.urdf": the robots shipped with the project ("small", "adult").
 std::string robotUrdfPath(const std::string& robot_name);
 
 }  // namespace walk

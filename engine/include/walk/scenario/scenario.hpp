@@ -144,7 +144,7 @@ Scenario loadScenario(const std::string& path);
 // Every scenarios/*.yaml of a folder, sorted by file name.
 std::vector<std::string> listScenarioFiles(const std::string& dir);
 
-// The folder of the shipped scenarios (WALK_DATA_DIR "/scenarios").
+// The folder of the shipped scenarios (walk::dataDir() + "/scenarios").
 std::string scenarioDir();
 
 // The COG-height profile knots of a height sweep (4-59) for a schedule whose walking part spans

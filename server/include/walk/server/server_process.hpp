@@ -26,7 +26,8 @@ class ServerProcess {
   bool reaped_ = false;
 };
 
-// The walk-server built with this tree (WALK_SERVER_EXECUTABLE), or "walk-server" next to argv0.
+// The walk-server next to the running executable (installed tools), else the one built with this
+// tree (WALK_SERVER_EXECUTABLE), else "walk-server" next to argv0.
 std::string defaultServerExecutable(const char* argv0);
 
 }  // namespace walk::server
