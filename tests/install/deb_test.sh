@@ -7,14 +7,14 @@
 # 2. apt-get install ./humanoid-walk_*.deb (refuses to run when the package is installed already);
 # 3. /usr/bin/walk-server (lockstep, DDS on loopback) + /usr/bin/walk-cli walk a route, and the
 #    Python module from /usr walks one too (no build or source tree on PATH / PYTHONPATH);
-# 4. apt-get remove: every file the package installed is gone again.
+# 4. apt-get purge: every file the package installed is gone again, dpkg no longer lists it.
 set -euo pipefail
 build=$(cd "$1" && pwd)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 fail() { echo "deb_test: FAIL: $*" >&2; exit 1; }
 [ "$(id -u)" -eq 0 ] || fail "needs root (apt-get install)"
 if dpkg-query -W -f='${Status}' humanoid-walk 2>/dev/null | grep -q "install ok installed"; then
-  fail "humanoid-walk is installed already; remove it first (apt-get remove humanoid-walk)"
+  fail "humanoid-walk is installed already; remove it first (apt-get purge humanoid-walk)"
 fi
 grep -q "^CMAKE_INSTALL_PREFIX:PATH=/usr$" "$build/CMakeCache.txt" ||
   echo "deb_test: note: $build is not configured with -DCMAKE_INSTALL_PREFIX=/usr: the package's programs find /usr/share/humanoid_walk next to /usr/bin, but programs of your own linked against its engine would look in $(sed -n 's/^CMAKE_INSTALL_PREFIX:PATH=//p' "$build/CMakeCache.txt")/share/humanoid_walk"
@@ -68,12 +68,15 @@ tail -2 "$work/server.log"
 [ $cli_rc -eq 0 ] || fail "walk-cli route --watch exited with $cli_rc"
 [ $py_rc -eq 0 ] || fail "the Python walk exited with $py_rc"
 
-echo "== apt-get remove humanoid-walk"
-DEBIAN_FRONTEND=noninteractive apt-get remove -y humanoid-walk
+echo "== apt-get purge humanoid-walk"
+DEBIAN_FRONTEND=noninteractive apt-get purge -y humanoid-walk
+if dpkg-query -W -f='${Status}' humanoid-walk 2>/dev/null | grep -q "installed\|config-files"; then
+  fail "dpkg still lists humanoid-walk: $(dpkg-query -W -f='${Status}' humanoid-walk)"
+fi
 left=0
 while read -r f; do
   [ -f "$f" ] && { echo "left behind: $f"; left=1; }
 done <"$work/files"
 [ -e /usr/share/humanoid_walk ] && { echo "left behind: /usr/share/humanoid_walk"; left=1; }
-[ $left -eq 0 ] || fail "files remain after apt-get remove"
+[ $left -eq 0 ] || fail "files remain after apt-get purge"
 echo "deb_test: PASS (installed, walked, removed: no file of the package remains)"
