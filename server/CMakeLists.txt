@@ -20,7 +20,7 @@ file(GLOB WALK_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 list(REMOVE_ITEM WALK_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(walk_server STATIC ${WALK_SERVER_SOURCES})
 target_include_directories(walk_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(walk_server PUBLIC walk_dds_types walk_gait walk_sim walk_terrain yaml-cpp Threads::Threads)
+target_link_libraries(walk_server PUBLIC walk_dds_types walk_gait walk_sim walk_terrain yaml-cpp Threads::Threads spdlog::spdlog)
 foreach(area control scenario can)
   if(TARGET walk_${area})
     target_link_libraries(walk_server PUBLIC walk_${area})

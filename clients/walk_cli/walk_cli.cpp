@@ -5,8 +5,8 @@
 //   walk-cli --robot walker terrain add block --center 0.3,0,0.01 --size 0.1,0.3,0.02
 //   walk-cli --robot walker terrain move block --delta 0.05,0,0 | terrain remove block
 //   walk-cli --robot walker pause | resume | abort | status | watch [--seconds 10]
-// Exit codes: 0 accepted, 2 rejected (the reason is printed), 3 no server answered (timeout),
-// 1 bad usage or input.
+// Exit codes: 0 accepted, 2 rejected (the reason is printed), 3 no server answered (timeout) or
+// the server went away (its writers' liveliness lapsed: said within 1.5 s), 1 bad usage or input.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -18,6 +18,7 @@
 
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/server/client.hpp"
+#include "walk/server/topics.hpp"
 
 namespace {
 
@@ -58,8 +59,30 @@ void printStatusLine(const StateMsg& s, int steps_done) {
   std::fflush(stdout);
 }
 
+// Watches the server's liveliness: true (and says so once) when a server seen alive is gone.
+struct ServerWatch {
+  bool seen_alive = false;
+  bool lost(Client& client) {
+    const bool alive = client.serverAlive();
+    seen_alive = seen_alive || alive;
+    if (seen_alive && !alive) {
+      std::fprintf(stderr, "\nwalk-cli: the server is gone: the liveliness of its writers lapsed (lease %.1f s)\n",
+                   topics::kServerLease_s);
+      return true;
+    }
+    return false;
+  }
+};
+
 int sendAndReport(Client& client, Request request, double timeout_s) {
-  auto reply = client.request(std::move(request), timeout_s);
+  const std::uint64_t seq = client.send(request);
+  std::optional<Reply> reply;
+  ServerWatch server;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (seq != 0 && !reply && std::chrono::steady_clock::now() < end) {
+    reply = client.waitReply(seq, 0.05);
+    if (!reply && server.lost(client)) return kExitNoServer;
+  }
   if (!reply) {
     std::fprintf(stderr, "walk-cli: no reply from robot within %.1f s\n", timeout_s);
     return kExitNoServer;
@@ -78,7 +101,9 @@ int watch(Client& client, double seconds, bool until_walk_ends) {
   int steps_done = 0;
   int rc = 0;
   bool saw_state = false;
+  ServerWatch server;
   while (std::chrono::steady_clock::now() < end) {
+    if (server.lost(client)) return kExitNoServer;
     for (const auto& f : client.takeFootstepStatus())
       if (f.status == footstep_status::kCompleted) ++steps_done;
     for (const auto& a : client.takeAlarms())

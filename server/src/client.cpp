@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <random>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -32,6 +34,12 @@ Client::Client(const ClientOptions& options) : options_(options) {
     options_.client_id = "client-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
   if (!validRobotName(options_.robot))
     throw std::runtime_error("robot name '" + options_.robot + "' is not a ROS 2 name token");
+  if (options_.first_seq != 0) {
+    next_seq_ = options_.first_seq;
+  } else {
+    std::random_device rd;
+    next_seq_ = ((std::uint64_t{rd()} << 32 | rd()) & ((std::uint64_t{1} << 62) - 1)) + 1;
+  }
   ensureDomain(options_.domain_id, options_.dds_config);
   participant_ = dds_create_participant(options_.domain_id, nullptr, nullptr);
   check(participant_, "create participant");
@@ -89,10 +97,70 @@ bool Client::waitForServer(double timeout_s) {
     }
     dds_subscription_matched_status_t r{};
     dds_get_subscription_matched_status(r_reply_, &r);
-    if (all && r.current_count > 0) return true;
+    if (all && r.current_count > 0) {
+      // The server: a participant with a reader on the command topic and a writer on the reply topic.
+      dds_instance_handle_t subs[16], pubs[16];
+      const dds_return_t ns = dds_get_matched_subscriptions(w_[static_cast<int>(RequestKind::command)], subs, 16);
+      const dds_return_t np = dds_get_matched_publications(r_reply_, pubs, 16);
+      // A pinned server that is no longer matched (it stopped) gives way to the one matched now.
+      bool pinned_matched = false;
+      for (dds_return_t j = 0; j < std::min<dds_return_t>(np, 16); ++j)
+        pinned_matched = pinned_matched || (server_participant_ != 0 && participantOf(r_reply_, pubs[j]) == server_participant_);
+      if (!pinned_matched) server_participant_ = 0;
+      for (dds_return_t i = 0; i < std::min<dds_return_t>(ns, 16) && server_participant_ == 0; ++i) {
+        std::uint64_t p = 0;
+        if (dds_builtintopic_endpoint_t* ep =
+                dds_get_matched_subscription_data(w_[static_cast<int>(RequestKind::command)], subs[i])) {
+          p = participantId(ep->participant_key);
+          dds_builtintopic_free_endpoint(ep);
+        }
+        for (dds_return_t j = 0; j < std::min<dds_return_t>(np, 16) && p != 0; ++j)
+          if (participantOf(r_reply_, pubs[j]) == p) {
+            server_participant_ = p;
+            break;
+          }
+      }
+      if (server_participant_ != 0) return true;
+    }
     if (now_s() > end) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+}
+
+std::uint64_t Client::participantOf(dds_entity_t reader, std::uint64_t publication) {
+  auto it = participant_of_.find(publication);
+  if (it != participant_of_.end()) return it->second;
+  std::uint64_t p = 0;
+  if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication)) {
+    p = participantId(ep->participant_key);
+    dds_builtintopic_free_endpoint(ep);
+  }
+  if (p != 0) participant_of_.emplace(publication, p);
+  return p;
+}
+
+std::uint64_t Client::participantId(const dds_guid_t& guid) {
+  const std::string key(reinterpret_cast<const char*>(guid.v), sizeof guid.v);
+  return participant_ids_.try_emplace(key, participant_ids_.size() + 1).first->second;
+}
+
+bool Client::fromServer(dds_entity_t reader, std::uint64_t publication) {
+  if (server_participant_ == 0) waitForServer(0.0);
+  const bool ok = server_participant_ != 0 && participantOf(reader, publication) == server_participant_;
+  if (!ok) ++foreign_ignored_;
+  return ok;
+}
+
+bool Client::serverAlive() {
+  if (server_participant_ == 0) return false;
+  dds_liveliness_changed_status_t l{};
+  dds_get_liveliness_changed_status(r_state_, &l);
+  if (l.alive_count == 0) return false;
+  dds_instance_handle_t pubs[16];
+  const dds_return_t n = dds_get_matched_publications(r_state_, pubs, 16);
+  for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 16); ++i)
+    if (participantOf(r_state_, pubs[i]) == server_participant_) return true;
+  return false;
 }
 
 std::uint64_t Client::send(Request& request) {
@@ -109,8 +177,9 @@ std::uint64_t Client::send(Request& request) {
 
 std::size_t Client::pollReplies() {
   std::size_t n = 0;
-  takeAll<walk_msg_dds__Reply_>(r_reply_, [&](const walk_msg_dds__Reply_& m) {
+  takeAll<walk_msg_dds__Reply_>(r_reply_, [&](const walk_msg_dds__Reply_& m, const dds_sample_info_t& info) {
     if (m.client_id == nullptr || options_.client_id != m.client_id) return;
+    if (!fromServer(r_reply_, info.publication_handle)) return;
     replies_[m.seq] = fromDds(m);
     ++replies_received_;
     ++n;
@@ -143,7 +212,8 @@ std::optional<Reply> Client::request(Request request, double timeout_s) {
 
 std::vector<WalkingStatusMsg> Client::takeWalkingStatus() {
   std::vector<WalkingStatusMsg> out;
-  takeAll<walk_msg_dds__WalkingStatus_>(r_walking_, [&](const walk_msg_dds__WalkingStatus_& m) {
+  takeAll<walk_msg_dds__WalkingStatus_>(r_walking_, [&](const walk_msg_dds__WalkingStatus_& m, const dds_sample_info_t& info) {
+    if (!fromServer(r_walking_, info.publication_handle)) return;
     out.push_back({m.time, m.plan_id, m.status, m.steps_completed, m.steps_total, m.replan_latency, str(m.detail),
                    m.zmp_error_mean, m.zmp_error_max, m.zmp_error_samples});
   });
@@ -152,7 +222,8 @@ std::vector<WalkingStatusMsg> Client::takeWalkingStatus() {
 
 std::vector<FootstepStatusMsg> Client::takeFootstepStatus() {
   std::vector<FootstepStatusMsg> out;
-  takeAll<walk_msg_dds__FootstepStatus_>(r_footstep_, [&](const walk_msg_dds__FootstepStatus_& m) {
+  takeAll<walk_msg_dds__FootstepStatus_>(r_footstep_, [&](const walk_msg_dds__FootstepStatus_& m, const dds_sample_info_t& info) {
+    if (!fromServer(r_footstep_, info.publication_handle)) return;
     out.push_back({m.time, m.plan_id, m.step_index, m.status, m.robot_side, fromDds(m.desired), fromDds(m.actual)});
   });
   return out;
@@ -160,7 +231,8 @@ std::vector<FootstepStatusMsg> Client::takeFootstepStatus() {
 
 std::vector<AlarmMsg> Client::takeAlarms() {
   std::vector<AlarmMsg> out;
-  takeAll<walk_msg_dds__Alarm_>(r_alarm_, [&](const walk_msg_dds__Alarm_& m) {
+  takeAll<walk_msg_dds__Alarm_>(r_alarm_, [&](const walk_msg_dds__Alarm_& m, const dds_sample_info_t& info) {
+    if (!fromServer(r_alarm_, info.publication_handle)) return;
     out.push_back({m.time, m.kind, str(m.source), str(m.message)});
   });
   return out;
@@ -170,7 +242,9 @@ std::optional<StateMsg> Client::latestState(double timeout_s) {
   const double end = now_s() + timeout_s;
   for (;;) {
     std::optional<StateMsg> out;
-    takeAll<walk_msg_dds__RobotState_>(r_state_, [&](const walk_msg_dds__RobotState_& m) {
+    takeAll<walk_msg_dds__RobotState_>(r_state_, [&](const walk_msg_dds__RobotState_& m, const dds_sample_info_t& info) {
+      if (!fromServer(r_state_, info.publication_handle)) return;
+      ++states_received_;
       StateMsg s;
       s.t_s = m.time;
       s.cycle = m.cycle;
@@ -203,7 +277,8 @@ std::optional<ScenarioInfo> Client::scenario(double timeout_s) {
   const double end = now_s() + timeout_s;
   for (;;) {
     std::optional<ScenarioInfo> out;
-    takeAll<walk_msg_dds__ScenarioInfo_>(r_scenario_, [&](const walk_msg_dds__ScenarioInfo_& m) {
+    takeAll<walk_msg_dds__ScenarioInfo_>(r_scenario_, [&](const walk_msg_dds__ScenarioInfo_& m, const dds_sample_info_t& info) {
+      if (!fromServer(r_scenario_, info.publication_handle)) return;
       out = ScenarioInfo{str(m.name), str(m.model), str(m.yaml), m.revision};
     });
     if (out) return out;

@@ -2,37 +2,38 @@
 
 namespace walk::server {
 
-std::optional<std::string> ControlAuthority::authorize(const std::string& client_id, std::uint64_t handle) {
-  if (holder_.empty()) return take(client_id, handle);
-  if (holder_ == client_id) {
-    holder_handle_ = handle;  // the holder's latest writer keeps its control alive
+std::optional<std::string> ControlAuthority::authorize(const std::string& client_id, const WriterIdentity& writer) {
+  if (!held()) return take(client_id, writer);
+  if (isHolder(client_id, writer)) {
+    holder_.publication = writer.publication;  // the holder's latest writer (watched by the server)
     return std::nullopt;
   }
-  return "client '" + client_id + "' is not in control: client '" + holder_ +
-         "' holds control until it releases it or its writer goes away";
+  return "client '" + client_id +
+         "' is not in control: another client holds control until it releases it or its writers go away";
 }
 
-std::optional<std::string> ControlAuthority::take(const std::string& client_id, std::uint64_t handle) {
-  if (!holder_.empty() && holder_ != client_id)
-    return "take control refused for client '" + client_id + "': client '" + holder_ + "' holds control";
-  holder_ = client_id;
-  holder_handle_ = handle;
+std::optional<std::string> ControlAuthority::take(const std::string& client_id, const WriterIdentity& writer) {
+  if (writer.participant == 0) return "take control refused for client '" + client_id + "': its DDS writer is not known";
+  if (held() && !isHolder(client_id, writer))
+    return "take control refused for client '" + client_id + "': another client holds control";
+  holder_id_ = client_id;
+  holder_ = writer;
   return std::nullopt;
 }
 
-std::optional<std::string> ControlAuthority::release(const std::string& client_id) {
-  if (holder_.empty()) return "release control refused for client '" + client_id + "': nobody holds control";
-  if (holder_ != client_id)
-    return "release control refused for client '" + client_id + "': client '" + holder_ + "' holds control";
-  holder_.clear();
-  holder_handle_ = 0;
+std::optional<std::string> ControlAuthority::release(const std::string& client_id, const WriterIdentity& writer) {
+  if (!held()) return "release control refused for client '" + client_id + "': nobody holds control";
+  if (!isHolder(client_id, writer))
+    return "release control refused for client '" + client_id + "': it does not hold control (another client does)";
+  holder_id_.clear();
+  holder_ = {};
   return std::nullopt;
 }
 
-bool ControlAuthority::writerLost(std::uint64_t handle) {
-  if (holder_.empty() || handle != holder_handle_) return false;
-  holder_.clear();
-  holder_handle_ = 0;
+bool ControlAuthority::participantLost(std::uint64_t participant) {
+  if (!held() || participant != holder_.participant) return false;
+  holder_id_.clear();
+  holder_ = {};
   return true;
 }
 

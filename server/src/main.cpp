@@ -79,10 +79,14 @@ int main(int argc, char** argv) {
     server.stop();
     const auto& c = server.counters();
     std::printf("walk-server: %s\n", server.loopStats().summary().c_str());
-    std::printf("walk-server: sim time %.3f s, requests %llu (invalid %llu, refused %llu, accepted %llu), states %llu\n",
-                server.simTime_s(), (unsigned long long)c.requests.load(), (unsigned long long)c.rejected_invalid.load(),
-                (unsigned long long)c.rejected_state.load(), (unsigned long long)c.accepted.load(),
-                (unsigned long long)c.states_published.load());
+    std::printf(
+        "walk-server: sim time %.3f s, requests %llu (invalid %llu, rate limited %llu, busy %llu, refused %llu, accepted %llu), "
+        "states %llu, DDS log lines %llu (%llu suppressed)\n",
+        server.simTime_s(), (unsigned long long)c.requests.load(), (unsigned long long)c.rejected_invalid.load(),
+        (unsigned long long)c.rejected_rate.load(), (unsigned long long)c.rejected_busy.load(),
+        (unsigned long long)c.rejected_state.load(), (unsigned long long)c.accepted.load(),
+        (unsigned long long)c.states_published.load(), (unsigned long long)walk::server::ddsLogLinesSeen(),
+        (unsigned long long)walk::server::ddsLogLinesSuppressed());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "walk-server: %s\n", e.what());
     return 1;

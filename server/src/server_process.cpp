@@ -1,6 +1,7 @@
 #include "walk/server/server_process.hpp"
 
 #include <csignal>
+#include <fcntl.h>
 #include <filesystem>
 #include <stdexcept>
 #include <sys/prctl.h>
@@ -10,7 +11,8 @@
 
 namespace walk::server {
 
-ServerProcess::ServerProcess(const std::string& executable, const std::vector<std::string>& args) {
+ServerProcess::ServerProcess(const std::string& executable, const std::vector<std::string>& args,
+                             const std::string& output_path) {
   if (access(executable.c_str(), X_OK) != 0) throw std::runtime_error("walk-server executable '" + executable + "' not found");
   std::vector<std::string> argv_s{executable};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
@@ -23,12 +25,24 @@ ServerProcess::ServerProcess(const std::string& executable, const std::vector<st
   if (pid_ == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (getppid() != parent) _exit(1);
+    if (!output_path.empty()) {
+      const int fd = open(output_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, 1);
+        dup2(fd, 2);
+        close(fd);
+      }
+    }
     execv(executable.c_str(), argv.data());
     _exit(127);
   }
 }
 
 ServerProcess::~ServerProcess() { stop(); }
+
+void ServerProcess::kill(int signal) {
+  if (pid_ > 0 && !reaped_) ::kill(pid_, signal);
+}
 
 bool ServerProcess::alive() {
   if (reaped_ || pid_ <= 0) return false;
@@ -43,12 +57,12 @@ bool ServerProcess::alive() {
 
 int ServerProcess::stop() {
   if (pid_ <= 0 || reaped_) return status_;
-  kill(pid_, SIGTERM);
+  ::kill(pid_, SIGTERM);
   for (int i = 0; i < 500; ++i) {
     if (!alive()) return status_;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  kill(pid_, SIGKILL);
+  ::kill(pid_, SIGKILL);
   int st = 0;
   waitpid(pid_, &st, 0);
   reaped_ = true;

@@ -23,6 +23,10 @@
 
 namespace walk::server {
 
+// A plan (real time) not ready this long after its request is refused, not walked: with the
+// validation's work bounds a route or footstep plan is ready in milliseconds (docs/SERVER.md).
+constexpr double kPlanBudget_s = 2.0;
+
 // The simulated robot of one scenario.
 struct Session::Rig {
   Rig(const Model& model, const scenario::Scenario& s, double physics_dt_s, int solver_iterations)
@@ -70,6 +74,10 @@ struct Session::Walk {
   gait::CogHeightSpec cog_height;
   int last_started = -1, last_completed = -1;
   bool end_reported = false, failure_reported = false;
+  // A stop (pause / abort) of a walk: that walk's plan id, its steps done before the stop's first
+  // step and its step count (the paused status reports the walk's progress, resume its id).
+  std::uint64_t origin_id = 0;
+  int origin_done = 0, origin_total = 0;
   int stepCount() const { return static_cast<int>(steps.size()); }
 };
 
@@ -262,6 +270,10 @@ void Session::emitWalking(std::uint8_t status, std::uint64_t plan_id, double lat
   e.status = status;
   e.steps_completed = walk_ ? walk_->last_completed + 1 : 0;
   e.steps_total = walk_ ? walk_->stepCount() : 0;
+  if (walk_ && walk_->origin_id != 0) {
+    e.steps_total = walk_->origin_total;
+    e.steps_completed = std::min(walk_->origin_total, walk_->origin_done + walk_->last_completed + 1);
+  }
   e.replan_latency_s = latency_s;
   e.zmp_error_mean_m = zmp_error_.mean_m();
   e.zmp_error_max_m = zmp_error_.max_m();
@@ -367,6 +379,10 @@ HandlerResult Session::submit(Intent intent) {
     return {sync_error_, false};
   }
   if (pending_) replyTo(pending_->reply, std::string("superseded by a newer request before it was planned"));
+  // A newer walk (not queued) preempts the plan in flight: its result is dropped when it comes.
+  if (in_flight_ && in_flight_intent_ && intent.kind != PlanKind::stop && !intent.queue &&
+      in_flight_intent_->kind != PlanKind::stop && in_flight_intent_->cancelled.empty())
+    in_flight_intent_->cancelled = "superseded by a newer request while it was planned";
   pending_ = std::move(intent);
   if (!in_flight_) {
     in_flight_intent_ = std::move(*pending_);
@@ -450,6 +466,13 @@ std::optional<std::string> Session::take(PlanResult&& r) {
   std::optional<std::string> reason;
   if (rig_->fall->fallen()) {
     reason = "the robot has fallen: reset or load a scenario first";
+  } else if (!it.cancelled.empty()) {
+    reason = it.cancelled;
+  } else if (r.ok && r.ready_s - r.arrival_s > kPlanBudget_s) {
+    char text[160];
+    std::snprintf(text, sizeof text, "the plan took %.2f s from the request, more than the planning budget of %.1f s",
+                  r.ready_s - r.arrival_s, kPlanBudget_s);
+    reason = text;
   } else if (!r.ok) {
     reason = r.error;
     if (it.terrain_replan) {
@@ -541,7 +564,13 @@ void Session::handOver() {
     w->last_started = 0;
   }
   w->route = it.route;
-  if (r.kind == PlanKind::stop && walk_) w->route = walk_->route;
+  if (r.kind == PlanKind::stop && walk_) {
+    w->route = walk_->route;
+    w->origin_id = walk_->origin_id != 0 ? walk_->origin_id : walk_->id;
+    w->origin_done = walk_->origin_id != 0 ? walk_->origin_done
+                                           : (r.carried_step >= 0 ? r.carried_step : walk_->last_completed + 1);
+    w->origin_total = walk_->origin_id != 0 ? walk_->origin_total : walk_->stepCount();
+  }
   w->defaults = it.defaults;
   w->cog_height = it.cog_height;
   if (!r.spliced) zmp_error_ = {};
@@ -711,10 +740,11 @@ HandlerResult Session::resume(double arrival_s, const ReplyTo& reply) {
   }
   if (it.kind == PlanKind::steps && it.steps.empty()) {
     paused_ = false;
-    emitWalking(walking_status::kResumed, walk_ ? walk_->id : 0, 0.0, "resumed: no steps were left");
+    emitWalking(walking_status::kResumed, walk_ ? (walk_->origin_id != 0 ? walk_->origin_id : walk_->id) : 0, 0.0,
+                "resumed: no steps were left");
     return HandlerResult::ok();
   }
-  const std::uint64_t id = walk_ ? walk_->id : 0;
+  const std::uint64_t id = walk_ ? (walk_->origin_id != 0 ? walk_->origin_id : walk_->id) : 0;
   HandlerResult h = submit(std::move(it));
   if (!h.reason) emitWalking(walking_status::kResumed, id, 0.0, "resumed: the remaining steps are planned");
   return h;
@@ -725,6 +755,8 @@ HandlerResult Session::abort(double arrival_s) {
     replyTo(pending_->reply, std::string("aborted before it was planned"));
     pending_.reset();
   }
+  if (in_flight_ && in_flight_intent_ && in_flight_intent_->kind != PlanKind::stop && in_flight_intent_->cancelled.empty())
+    in_flight_intent_->cancelled = "aborted while it was planned";
   paused_steps_.clear();
   paused_route_.reset();
   if (paused_) {
@@ -854,7 +886,7 @@ void Session::step() {
           emitWalking(walking_status::kAborted, w.id, 0.0, "aborted in double support; queue cleared");
         } else {
           paused_ = true;
-          emitWalking(walking_status::kPaused, w.id, 0.0, "paused in double support");
+          emitWalking(walking_status::kPaused, w.origin_id != 0 ? w.origin_id : w.id, 0.0, "paused in double support");
         }
       } else if (c.finished() && w.kind != PlanKind::stop && !w.end_reported) {
         w.end_reported = true;

@@ -16,6 +16,17 @@ dds_qos_t* makeQos(bool reliable, dds_history_kind_t history, int32_t depth, dds
   return q;
 }
 
+// A server writer: never waits long for a reader (a dead reader's unacknowledged samples fall out
+// of the keep-last history), and announces its liveliness with a short lease.
+dds_qos_t* serverWriter(dds_qos_t* q) {
+  dds_reliability_kind_t kind{};
+  dds_duration_t blocking = 0;
+  if (dds_qget_reliability(q, &kind, &blocking) && kind == DDS_RELIABILITY_RELIABLE)
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(10));
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, static_cast<dds_duration_t>(kServerLease_s * 1e9));
+  return q;
+}
+
 }  // namespace
 
 dds_qos_t* requestQos() {
@@ -29,5 +40,13 @@ dds_qos_t* statusQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 64, DDS_DUR
 dds_qos_t* stateQos() { return makeQos(false, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_VOLATILE); }
 dds_qos_t* scenarioQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 dds_qos_t* alarmQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 64, DDS_DURABILITY_TRANSIENT_LOCAL); }
+
+dds_qos_t* replyWriterQos() {
+  return serverWriter(makeQos(true, DDS_HISTORY_KEEP_LAST, kReplyWriterDepth, DDS_DURABILITY_VOLATILE));
+}
+dds_qos_t* statusWriterQos() { return serverWriter(statusQos()); }
+dds_qos_t* stateWriterQos() { return serverWriter(stateQos()); }
+dds_qos_t* scenarioWriterQos() { return serverWriter(scenarioQos()); }
+dds_qos_t* alarmWriterQos() { return serverWriter(alarmQos()); }
 
 }  // namespace walk::server::topics

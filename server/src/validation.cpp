@@ -1,7 +1,10 @@
 #include "walk/server/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "walk/scenario/route_planner.hpp"
 
 namespace walk::server {
 namespace {
@@ -84,7 +87,10 @@ Reason validate(const RouteRequest& r, const ValidationLimits& limits) {
     return "waypoints has " + std::to_string(r.waypoints.size()) + " waypoints, more than the limit of " +
            std::to_string(limits.max_waypoints);
   if (auto e = checkOptionalPositive("step_length", r.step_length_m, limits.max_step_length_m)) return e;
-  const double c = limits.max_abs_coordinate_m;
+  if (r.step_length_m != 0.0 && r.step_length_m < limits.min_step_length_m)
+    return "step_length is " + num(r.step_length_m) + " m, below the smallest step of " + num(limits.min_step_length_m) +
+           " m for this robot (0: the default " + num(limits.default_step_length_m) + " m)";
+  const double c = std::min(limits.max_abs_coordinate_m, limits.world_bound_m);
   for (std::size_t i = 0; i < r.waypoints.size(); ++i) {
     const std::string f = "waypoints[" + std::to_string(i) + "].";
     const Waypoint& w = r.waypoints[i];
@@ -144,13 +150,27 @@ Reason validate(const TerrainEditRequest& r, const ValidationLimits& limits) {
     const int n_size = r.object_type == terrain_type::kSlope ? 2 : 3;
     for (int i = 0; i < n_size; ++i) {
       const std::string f = "size[" + std::to_string(i) + "]";
-      if (auto e = checkNumber(f, r.size_m[i], 0.0, limits.max_object_size_m)) return e;
+      if (!std::isfinite(r.size_m[i])) return f + " is " + num(r.size_m[i]);
       if (r.size_m[i] <= 0.0) return f + " is " + num(r.size_m[i]) + ", not positive";
+      if (r.size_m[i] > limits.max_object_size_m)
+        return f + " is " + num(r.size_m[i]) + " m, more than the largest terrain object of " + num(limits.max_object_size_m) +
+               " m for this robot";
     }
     if (r.object_type == terrain_type::kSlope) {
       if (auto e = checkNumber("height_start", r.height_start_m, -c, c)) return e;
       if (auto e = checkNumber("height_end", r.height_end_m, -c, c)) return e;
     }
+    // The object's footprint (its bounding circle in x, y) and height inside the world bound.
+    const double reach = 0.5 * std::hypot(r.size_m[0], r.size_m[1]);
+    const double B = limits.world_bound_m;
+    for (int i = 0; i < 2; ++i)
+      if (std::abs(r.center_m[i]) + reach > B)
+        return std::string("the object reaches ") + (i == 0 ? "x" : "y") + " = " + num(r.center_m[i] + (r.center_m[i] < 0 ? -reach : reach)) +
+               " m, outside the world bound of +-" + num(B) + " m";
+    const double top = r.object_type == terrain_type::kSlope ? std::max(std::abs(r.height_start_m), std::abs(r.height_end_m))
+                                                             : std::abs(r.center_m[2]) + 0.5 * r.size_m[2];
+    if (top > limits.world_bound_z_m)
+      return "the object reaches |z| = " + num(top) + " m, outside the world bound of +-" + num(limits.world_bound_z_m) + " m";
   } else if (r.action == terrain_action::kMove) {
     if (auto e = checkVector("delta", r.delta_m, -c, c)) return e;
     if (auto e = checkNumber("delta_yaw", r.delta_yaw_rad, -4.0 * M_PI, 4.0 * M_PI)) return e;
@@ -163,6 +183,41 @@ Reason validate(const CommandRequest& r, const ValidationLimits& limits) {
   if (r.command > command::kRun)
     return "command is " + std::to_string(int(r.command)) +
            ", not 0 (pause), 1 (resume), 2 (abort), 3 (take control), 4 (release control), 5 (ping) or 6 (run)";
+  return std::nullopt;
+}
+
+ValidationLimits robotValidationLimits(const gait::GaitLimits& robot, ValidationLimits base) {
+  const scenario::StepLimits steps = scenario::RoutePlanner(robot).resolveLimits({});
+  base.default_step_length_m = steps.step_length_m;
+  base.min_step_length_m = 0.1 * steps.step_length_m;
+  base.turn_step_rad = steps.turn_step_rad;
+  base.max_object_size_m = std::min(25.0 * robot.leg_length_m, 2.0 * base.world_bound_m);
+  return base;
+}
+
+double estimatedRouteSteps(const RouteRequest& r, double x, double y, const ValidationLimits& limits) {
+  const double step = r.step_length_m > 0.0 ? r.step_length_m : limits.default_step_length_m;
+  const double turn = limits.turn_step_rad > 0.0 ? limits.turn_step_rad : 0.39;
+  double steps = 0.0, yaw_prev = 0.0;
+  bool first = true;
+  for (const Waypoint& w : r.waypoints) {
+    const double d = std::hypot(w.x_m - x, w.y_m - y);
+    steps += std::ceil(d / step);
+    if (!first) steps += std::floor(std::abs(w.yaw_rad - yaw_prev) / turn);
+    first = false;
+    x = w.x_m;
+    y = w.y_m;
+    yaw_prev = w.yaw_rad;
+  }
+  return steps;
+}
+
+Reason checkRouteWork(const RouteRequest& r, double x, double y, const ValidationLimits& limits) {
+  const double n = estimatedRouteSteps(r, x, y, limits);
+  if (!(n <= static_cast<double>(limits.max_route_steps)))
+    return "route needs at least " + num(n) + " footsteps (step_length " +
+           num(r.step_length_m > 0 ? r.step_length_m : limits.default_step_length_m) + " m), more than the limit of " +
+           std::to_string(limits.max_route_steps);
   return std::nullopt;
 }
 

@@ -1,6 +1,10 @@
 // Request-to-reply latency over DDS on loopback (server and client in this process, separate
 // participants, the server in lockstep). Each iteration sends one request and waits for its reply.
-//   ServerPingReply          a ping: DDS thread -> SPSC queue -> control loop (start of a cycle) -> reply
+//   ServerPingReply/0        a ping: request thread -> SPSC queue -> control loop (start of a cycle) ->
+//                            writer thread -> reply
+//   ServerPingReply/1        the same with a dead client on the domain: a walk-cli watching the
+//                            robot killed -9 before the run (its reliable readers stay matched,
+//                            never acknowledging, until its lease expires)
 //   ServerInvalidReply       a malformed footstep list: rejected by the DDS thread's validation
 //   ServerFootstepPlanReply  a valid 4-step plan from standing: planned by the control loop (gait,
 //                            controller start), replied after the plan is ready (then reset)
@@ -43,17 +47,43 @@
 #include "walk/server/dds_domain.hpp"
 #include "walk/server/loop_clock.hpp"
 #include "walk/server/server.hpp"
+#include "walk/server/server_process.hpp"
 #include "walk/server/session.hpp"
+
+#include <csignal>
 
 namespace {
 
 using namespace walk::server;
 
+// A walk-cli watching the robot, killed -9 once it printed a state line: a dead reader.
+std::unique_ptr<ServerProcess> deadClient(const ServerOptions& o) {
+  const std::string out = "/tmp/walk_bench_dead_client_" + o.robot + ".txt";
+  auto cli = std::make_unique<ServerProcess>(
+      std::string(WALK_BINARY_DIR) + "/clients/walk_cli/walk-cli",
+      std::vector<std::string>{"--robot", o.robot, "--domain", std::to_string(o.domain_id), "--client-id", "victim",
+                               "watch", "--seconds", "60"},
+      out);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (;;) {
+    std::ifstream in(out);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("standing") != std::string::npos) break;
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(10)) return nullptr;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  cli->kill(SIGKILL);
+  while (cli->alive()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::remove(out.c_str());
+  return cli;
+}
+
 struct Rig {
-  Rig() {
+  explicit Rig(bool dead_client = false) {
     o.robot = uniqueRobotName("bench");
     o.domain_id = testDomainId();
     o.clock = ClockMode::lockstep;
+    o.client_rate_hz = 0.0;  // back-to-back requests
     server = std::make_unique<Server>(o);
     server->start();
     ClientOptions c;
@@ -62,6 +92,7 @@ struct Rig {
     c.client_id = "bench";
     client = std::make_unique<Client>(c);
     client->waitForServer(10.0);
+    if (dead_client) dead = deadClient(o);
   }
   ~Rig() {
     client.reset();
@@ -70,6 +101,7 @@ struct Rig {
   ServerOptions o;
   std::unique_ptr<Server> server;
   std::unique_ptr<Client> client;
+  std::unique_ptr<ServerProcess> dead;
 };
 
 double loadAverage1min() {
@@ -87,8 +119,12 @@ void report(benchmark::State& state, std::vector<double>& us) {
 }
 
 template <typename MakeRequest>
-void runLatency(benchmark::State& state, MakeRequest make, bool expect_accepted) {
-  Rig rig;
+void runLatency(benchmark::State& state, MakeRequest make, bool expect_accepted, bool dead_client = false) {
+  Rig rig(dead_client);
+  if (dead_client && !rig.dead) {
+    state.SkipWithError("the walk-cli to kill saw no state within 10 s");
+    return;
+  }
   std::vector<double> us;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -112,9 +148,9 @@ void runLatency(benchmark::State& state, MakeRequest make, bool expect_accepted)
 }
 
 void BM_ServerPingReply(benchmark::State& state) {
-  runLatency(state, [] { return Request(CommandRequest{{}, command::kPing}); }, true);
+  runLatency(state, [] { return Request(CommandRequest{{}, command::kPing}); }, true, state.range(0) == 1);
 }
-BENCHMARK(BM_ServerPingReply)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ServerPingReply)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 void BM_ServerInvalidReply(benchmark::State& state) {
   runLatency(

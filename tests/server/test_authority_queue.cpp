@@ -9,29 +9,47 @@
 namespace walk::server {
 namespace {
 
+// Identities: the participant of the sending writer and the writer.
+const WriterIdentity kAlice{100, 11}, kAliceRoute{100, 12}, kBob{200, 22}, kMallory{300, 33};
+
 TEST(ControlAuthority, FirstCommanderHoldsControlUntilRelease) {
   ControlAuthority a;
-  EXPECT_FALSE(a.authorize("alice", 11));
+  EXPECT_FALSE(a.authorize("alice", kAlice));
   EXPECT_EQ(a.holder(), "alice");
-  const auto refused = a.authorize("bob", 22);
+  EXPECT_FALSE(a.authorize("alice", kAliceRoute));  // another writer of the same participant
+  const auto refused = a.authorize("bob", kBob);
   ASSERT_TRUE(refused);
-  EXPECT_NE(refused->find("client 'bob' is not in control: client 'alice' holds control"), std::string::npos);
-  EXPECT_TRUE(a.take("bob", 22));
-  EXPECT_TRUE(a.release("bob"));
-  EXPECT_FALSE(a.release("alice"));
+  EXPECT_NE(refused->find("client 'bob' is not in control: another client holds control"), std::string::npos);
+  EXPECT_EQ(refused->find("alice"), std::string::npos) << "the refusal reveals the holder: " << *refused;
+  EXPECT_TRUE(a.take("bob", kBob));
+  EXPECT_TRUE(a.release("bob", kBob));
+  EXPECT_FALSE(a.release("alice", kAlice));
   EXPECT_FALSE(a.held());
-  EXPECT_FALSE(a.authorize("bob", 22));
+  EXPECT_FALSE(a.authorize("bob", kBob));
   EXPECT_EQ(a.holder(), "bob");
 }
 
-TEST(ControlAuthority, LostWriterReleasesOnlyTheHolder) {
+TEST(ControlAuthority, TheClientIdTextFromAnotherParticipantGrantsNothing) {
   ControlAuthority a;
-  EXPECT_FALSE(a.take("alice", 11));
-  EXPECT_FALSE(a.writerLost(99));
+  EXPECT_FALSE(a.take("alice", kAlice));
+  // Mallory sends as "alice" from her own participant: refused for commanding, release and take.
+  EXPECT_TRUE(a.authorize("alice", kMallory));
+  EXPECT_TRUE(a.release("alice", kMallory));
+  EXPECT_TRUE(a.take("alice", kMallory));
+  EXPECT_EQ(a.holderWriter().participant, kAlice.participant);
+  // A second client id inside alice's participant is another client too.
+  EXPECT_TRUE(a.authorize("alice2", kAlice));
+  EXPECT_FALSE(a.authorize("alice", kAlice));
+}
+
+TEST(ControlAuthority, LostParticipantReleasesOnlyTheHolder) {
+  ControlAuthority a;
+  EXPECT_FALSE(a.take("alice", kAlice));
+  EXPECT_FALSE(a.participantLost(999));
   EXPECT_EQ(a.holder(), "alice");
-  EXPECT_TRUE(a.writerLost(11));
+  EXPECT_TRUE(a.participantLost(kAlice.participant));
   EXPECT_FALSE(a.held());
-  EXPECT_FALSE(a.authorize("bob", 22));
+  EXPECT_FALSE(a.authorize("bob", kBob));
 }
 
 TEST(SpscQueue, FullAndEmpty) {

@@ -14,6 +14,7 @@ namespace walk::server::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 class ServerDds : public ::testing::Test {
  protected:
@@ -38,11 +39,14 @@ class ServerDds : public ::testing::Test {
 };
 
 TEST_F(ServerDds, PingRoundTripRepliesWithTheSequenceNumber) {
+  std::uint64_t first = 0;
   for (int i = 0; i < 20; ++i) {
     const Reply r = mustReply(commandRequest(command::kPing));
     EXPECT_TRUE(r.accepted) << r.reason;
     EXPECT_EQ(r.client_id, "alice");
-    EXPECT_EQ(r.seq, std::uint64_t(i + 1));
+    if (i == 0) first = r.seq;
+    EXPECT_GT(first, 0u);
+    EXPECT_EQ(r.seq, first + std::uint64_t(i));
     EXPECT_EQ(r.kind, RequestKind::command);
   }
 }
@@ -177,7 +181,8 @@ TEST_F(ServerDds, SecondClientIsRefusedWhileTheFirstHoldsControl) {
   auto r = bob->request(commandRequest(command::kAbort), 5.0);
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->accepted);
-  EXPECT_THAT(r->reason, HasSubstr("client 'bob' is not in control: client 'alice' holds control"));
+  EXPECT_THAT(r->reason, HasSubstr("client 'bob' is not in control: another client holds control"));
+  EXPECT_THAT(r->reason, Not(HasSubstr("alice")));
   r = bob->request(commandRequest(command::kTakeControl), 5.0);
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->accepted);
@@ -193,7 +198,7 @@ TEST_F(ServerDds, SecondClientIsRefusedWhileTheFirstHoldsControl) {
   // Now alice is refused.
   const Reply refused = mustReply(commandRequest(command::kAbort));
   EXPECT_FALSE(refused.accepted);
-  EXPECT_THAT(refused.reason, HasSubstr("client 'bob' holds control"));
+  EXPECT_THAT(refused.reason, HasSubstr("client 'alice' is not in control: another client holds control"));
 }
 
 TEST_F(ServerDds, ControlIsReleasedWhenTheHoldersWritersGoAway) {
@@ -240,7 +245,7 @@ TEST(ServerDdsTwoRobots, TwoServersOnOneDomainAreDrivenIndependently) {
   auto ro = other->request(commandRequest(command::kAbort), 5.0);
   ASSERT_TRUE(ro);
   EXPECT_FALSE(ro->accepted);  // "driver" took b's control with its remove above
-  EXPECT_THAT(ro->reason, HasSubstr("client 'driver' holds control"));
+  EXPECT_THAT(ro->reason, HasSubstr("client 'other' is not in control: another client holds control"));
   auto sa = ca->latestState(5.0), sb = cb->latestState(5.0);
   ASSERT_TRUE(sa);
   ASSERT_TRUE(sb);

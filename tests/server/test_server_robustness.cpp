@@ -1,10 +1,14 @@
-// The server survives hostile input: >= 100,000 random requests (valid and invalid) and samples
-// that are not requests at all (a foreign type published under a request topic's name and type
-// name), and still answers afterwards.
+// The server survives hostile input: >= 100,000 random requests of every request type (valid and
+// invalid fields) and >= 100,000 samples that are not requests at all (random bytes: a foreign
+// type published under each request topic's name and type name), seeded and bounded; it still
+// answers afterwards and walks a route, and its resident memory growth is reported.
 #include <gtest/gtest.h>
 
 #include <dds/dds.h>
 
+#include <unistd.h>
+
+#include <fstream>
 #include <random>
 #include <thread>
 
@@ -75,11 +79,33 @@ Request randomRequest(std::mt19937& rng) {
   }
 }
 
+// Resident set size of this process [MiB] (/proc/self/statm).
+double residentMiB() {
+  std::ifstream f("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  f >> pages_total >> pages_resident;
+  return pages_resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+// After the fuzzing: the server still plans and walks a short route to its end.
+void expectWalksARoute(Client& client) {
+  RouteRequest route;
+  route.waypoints.push_back({0.3, 0.0, 0.0});
+  auto r = client.request(route, 10.0);
+  ASSERT_TRUE(r) << "no reply to a route after the fuzzing";
+  ASSERT_TRUE(r->accepted) << r->reason;
+  WalkWatch watch;
+  EXPECT_TRUE(watch.until(client, [&] { return watch.ended(); }, 60.0)) << watch.describe();
+  EXPECT_TRUE(watch.saw(walking_status::kCompleted)) << watch.describe();
+}
+
 TEST(ServerRobustness, SurvivesOneHundredThousandRandomRequests) {
-  const ServerOptions options = testServerOptions("fuzz");
+  ServerOptions options = testServerOptions("fuzz");
+  options.client_rate_hz = 0.0;  // every request reaches validation
   Server server(options);
   server.start();
   auto client = connect(options, "fuzzer");
+  const double rss0 = residentMiB();
   std::mt19937 rng(12345);
   constexpr int kRequests = 100000, kWindow = 256;
   int sent = 0;
@@ -108,6 +134,16 @@ TEST(ServerRobustness, SurvivesOneHundredThousandRandomRequests) {
   ASSERT_TRUE(ping);
   EXPECT_TRUE(ping->accepted);
   EXPECT_TRUE(client->latestState(5.0));
+  const double rss1 = residentMiB();
+  std::printf("[ fuzz ] %d random requests: RSS %.1f -> %.1f MiB (%+.1f MiB)\n", kRequests, rss0, rss1, rss1 - rss0);
+  // Abort whatever the fuzzing started, put the robot back at its start, then walk.
+  ASSERT_TRUE(client->request(commandRequest(command::kAbort), 5.0));
+  LoadScenarioRequest reset;
+  reset.reset = true;
+  auto rr = client->request(reset, 10.0);
+  ASSERT_TRUE(rr);
+  ASSERT_TRUE(rr->accepted) << rr->reason;
+  expectWalksARoute(*client);
   server.stop();
 }
 
@@ -120,55 +156,82 @@ dds_topic_descriptor_t impostor(const dds_topic_descriptor_t& foreign, const cha
 }
 
 TEST(ServerRobustness, GarbageAndForeignSamplesOnRequestTopics) {
-  const ServerOptions options = testServerOptions("junk");
+  ServerOptions options = testServerOptions("junk");
+  options.client_rate_hz = 0.0;
   Server server(options);
   server.start();
   auto client = connect(options, "honest");
+  const double rss0 = residentMiB();
 
   const dds_entity_t participant = dds_create_participant(options.domain_id, nullptr, nullptr);
   ASSERT_GT(participant, 0);
-  const dds_topic_descriptor_t junk_fs = impostor(walktest_Junk__desc, "walk::msg::dds_::FootstepDataList_");
-  const dds_topic_descriptor_t junk_cmd = impostor(walktest_JunkString__desc, "walk::msg::dds_::Command_");
+  // Random bytes under every request type's name, and random text under the command's.
+  const std::pair<const char*, const char*> requests[5] = {
+      {"walk::msg::dds_::LoadScenario_", topics::kScenarioRequest},
+      {"walk::msg::dds_::Route_", topics::kRouteRequest},
+      {"walk::msg::dds_::FootstepDataList_", topics::kFootstepRequest},
+      {"walk::msg::dds_::TerrainEdit_", topics::kTerrainRequest},
+      {"walk::msg::dds_::Command_", topics::kCommandRequest}};
+  std::vector<dds_topic_descriptor_t> descs;
+  descs.reserve(6);
+  for (const auto& [type, topic] : requests) descs.push_back(impostor(walktest_Junk__desc, type));
+  descs.push_back(impostor(walktest_JunkString__desc, "walk::msg::dds_::Command_"));
   dds_qos_t* qos = topics::requestQos();
-  const dds_entity_t t_fs = dds_create_topic(participant, &junk_fs,
-                                             topics::name(options.robot, topics::kFootstepRequest).c_str(), nullptr, nullptr);
-  const dds_entity_t t_cmd = dds_create_topic(participant, &junk_cmd,
+  std::vector<dds_entity_t> writers;
+  for (std::size_t i = 0; i < 5; ++i) {
+    const dds_entity_t t = dds_create_topic(participant, &descs[i], topics::name(options.robot, requests[i].second).c_str(),
+                                            nullptr, nullptr);
+    ASSERT_GT(t, 0) << requests[i].first << ": " << dds_strretcode(t);
+    writers.push_back(dds_create_writer(participant, t, qos, nullptr));
+    ASSERT_GT(writers.back(), 0);
+  }
+  // A second participant for the string impostor (a topic name has one type per participant).
+  const dds_entity_t participant2 = dds_create_participant(options.domain_id, nullptr, nullptr);
+  ASSERT_GT(participant2, 0);
+  const dds_entity_t t_cmd = dds_create_topic(participant2, &descs[5],
                                               topics::name(options.robot, topics::kCommandRequest).c_str(), nullptr, nullptr);
-  ASSERT_GT(t_fs, 0) << dds_strretcode(t_fs);
   ASSERT_GT(t_cmd, 0) << dds_strretcode(t_cmd);
+  const dds_entity_t w_cmd = dds_create_writer(participant2, t_cmd, qos, nullptr);
+  ASSERT_GT(w_cmd, 0);
   // A foreign type under a request topic's name but its own type name.
-  const dds_entity_t t_other = dds_create_topic(participant, &walktest_Junk__desc,
+  const dds_entity_t t_other = dds_create_topic(participant2, &walktest_Junk__desc,
                                                 topics::name(options.robot, topics::kRouteRequest).c_str(), nullptr, nullptr);
   ASSERT_GT(t_other, 0) << dds_strretcode(t_other);
-  const dds_entity_t w_fs = dds_create_writer(participant, t_fs, qos, nullptr);
-  const dds_entity_t w_cmd = dds_create_writer(participant, t_cmd, qos, nullptr);
-  const dds_entity_t w_other = dds_create_writer(participant, t_other, qos, nullptr);
+  const dds_entity_t w_other = dds_create_writer(participant2, t_other, qos, nullptr);
   dds_delete_qos(qos);
-  ASSERT_GT(w_fs, 0);
-  ASSERT_GT(w_cmd, 0);
   ASSERT_GT(w_other, 0);
+  for (int i = 0; i < 300; ++i) {
+    dds_publication_matched_status_t m{};
+    dds_get_publication_matched_status(writers[4], &m);
+    if (m.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
 
+  const std::uint64_t logged0 = ddsLogLinesSeen(), suppressed0 = ddsLogLinesSuppressed();
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> byte(0, 255), length(0, 400);
   std::vector<unsigned char> bytes;
   std::string text;
-  for (int i = 0; i < 2000; ++i) {
+  constexpr int kSamples = 100000;
+  for (int i = 0; i < kSamples; ++i) {
     bytes.resize(static_cast<std::size_t>(length(rng)));
     for (auto& b : bytes) b = static_cast<unsigned char>(byte(rng));
     walktest_Junk_ junk{};
     junk.bytes._length = junk.bytes._maximum = static_cast<uint32_t>(bytes.size());
     junk.bytes._buffer = bytes.data();
     junk.bytes._release = false;
-    EXPECT_GE(dds_write(w_fs, &junk), 0);
-    EXPECT_GE(dds_write(w_other, &junk), 0);
-    text.assign(static_cast<std::size_t>(length(rng) % 80), 'x');
-    for (auto& c : text) c = static_cast<char>(1 + byte(rng) % 126);
-    walktest_JunkString_ js{const_cast<char*>(text.c_str()), static_cast<unsigned long long>(rng())};
-    EXPECT_GE(dds_write(w_cmd, &js), 0);
+    EXPECT_GE(dds_write(writers[static_cast<std::size_t>(i % 5)], &junk), 0);
+    if (i % 10 == 0) EXPECT_GE(dds_write(w_other, &junk), 0);
+    if (i % 10 == 5) {
+      text.assign(static_cast<std::size_t>(length(rng) % 80), 'x');
+      for (auto& c : text) c = static_cast<char>(1 + byte(rng) % 126);
+      walktest_JunkString_ js{const_cast<char*>(text.c_str()), static_cast<unsigned long long>(rng())};
+      EXPECT_GE(dds_write(w_cmd, &js), 0);
+    }
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   // The server still runs and answers.
-  auto ping = client->request(commandRequest(command::kPing), 5.0);
+  auto ping = client->request(commandRequest(command::kPing), 10.0);
   ASSERT_TRUE(ping);
   EXPECT_TRUE(ping->accepted);
   const auto before = server.cycles();
@@ -176,7 +239,16 @@ TEST(ServerRobustness, GarbageAndForeignSamplesOnRequestTopics) {
   EXPECT_GT(server.cycles(), before);
   // Whatever of the junk decoded as a request was rejected with a reason, never accepted.
   EXPECT_EQ(server.counters().accepted.load(), 1u);  // the ping
+  // Cyclone's complaints about the junk are rate limited: a count per interval, not a line each.
+  const std::uint64_t logged = ddsLogLinesSeen() - logged0, suppressed = ddsLogLinesSuppressed() - suppressed0;
+  const double rss1 = residentMiB();
+  std::printf("[ junk ] %d random-byte samples: %llu DDS log lines, %llu of them suppressed; RSS %.1f -> %.1f MiB (%+.1f MiB)\n",
+              kSamples, static_cast<unsigned long long>(logged), static_cast<unsigned long long>(suppressed), rss0, rss1,
+              rss1 - rss0);
+  EXPECT_LE(logged - suppressed, std::uint64_t(3 * (kDdsLogBurst + 2)));
   dds_delete(participant);
+  dds_delete(participant2);
+  expectWalksARoute(*client);
   server.stop();
 }
 

@@ -22,6 +22,9 @@ struct ClientOptions {
   std::uint32_t domain_id = 0;
   std::string dds_config;  // empty: the embedded loopback configuration
   std::string client_id;   // empty: "client-<pid>-<n>"
+  // The first request's sequence number; 0: a random one below 2^62, so that another process
+  // sending under the same client id cannot predict (and collide with) this client's replies.
+  std::uint64_t first_seq = 0;
 };
 
 struct WalkingStatusMsg {
@@ -69,8 +72,17 @@ class Client {
   Client& operator=(const Client&) = delete;
 
   const std::string& clientId() const { return options_.client_id; }
-  // True once the server's request readers and reply writer are matched.
+  // True once the server's request readers and reply writer are matched. Pins the server: the
+  // participant that has the request readers and writes the replies (docs/DDS.md, "Who is the
+  // server"); samples on the reply, status, state, scenario and alarm topics from any other
+  // participant are ignored (counted in foreignSamplesIgnored()).
   bool waitForServer(double timeout_s);
+  std::uint64_t serverParticipant() const { return server_participant_; }
+  std::uint64_t foreignSamplesIgnored() const { return foreign_ignored_; }
+  // Liveliness of the server's writers (automatic, lease topics::kServerLease_s): true while the
+  // pinned server's state writer is alive. After a server is killed it turns false within the
+  // lease plus the reader's lease check.
+  bool serverAlive();
 
   // Sends the request with this client's id and the next sequence number (written into the
   // request's header); returns the sequence number, 0 when the write failed.
@@ -88,6 +100,7 @@ class Client {
   std::vector<AlarmMsg> takeAlarms();
   // The newest state sample within timeout_s.
   std::optional<StateMsg> latestState(double timeout_s);
+  std::size_t statesReceived() const { return states_received_; }  // state samples taken so far
   std::optional<ScenarioInfo> scenario(double timeout_s);
 
   // The DDS writer of a request kind (tests: deleting a client releases control).
@@ -99,9 +112,16 @@ class Client {
   dds_entity_t w_[5] = {};  // by RequestKind
   dds_entity_t r_reply_ = 0, r_footstep_ = 0, r_walking_ = 0, r_state_ = 0, r_scenario_ = 0, r_alarm_ = 0;
   dds_entity_t reply_ws_ = 0;
+  bool fromServer(dds_entity_t reader, std::uint64_t publication);
+  std::uint64_t participantOf(dds_entity_t reader, std::uint64_t publication);
+  std::uint64_t server_participant_ = 0;
+  std::uint64_t foreign_ignored_ = 0;
+  std::map<std::uint64_t, std::uint64_t> participant_of_;  // writer -> participant id
+  std::map<std::string, std::uint64_t> participant_ids_;   // participant GUID -> id (1, 2, ...)
+  std::uint64_t participantId(const dds_guid_t& guid);
   std::uint64_t next_seq_ = 1;
   std::map<std::uint64_t, Reply> replies_;
-  std::size_t replies_received_ = 0;
+  std::size_t replies_received_ = 0, states_received_ = 0;
 };
 
 }  // namespace walk::server

@@ -1,31 +1,42 @@
 #pragma once
-// One commanding client at a time. A client takes control explicitly (take control) or with its
-// first commanding request while nobody holds it; it keeps control until it releases it or the DDS
-// writer it commanded through goes away (deleted, or its liveliness lapsed: writerLost()).
-// Another client's commanding requests are refused with a reason naming the holder.
+// One commanding client at a time, bound to the DDS identity that took control (docs/DDS.md,
+// "Control authority"). A request's identity is the participant of the DDS writer that sent it
+// (the participant GUID of the matched publication, from the sample info's publication handle) and the client id it carries; the text of client_id alone never grants control. A client
+// takes control explicitly (take control) or with its first commanding request while nobody holds
+// it; it keeps control until it releases it or its participant goes away (a writer of it deleted,
+// unmatched, or its liveliness lapsed: participantLost()). A refusal names the requesting client
+// only: the holder's id is not revealed.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 namespace walk::server {
 
+struct WriterIdentity {
+  std::uint64_t participant = 0;  // the writer's participant (its GUID, numbered by the server; 0: not known)
+  std::uint64_t publication = 0;  // instance handle of the writer
+};
+
 class ControlAuthority {
  public:
-  // A commanding request from client_id through writer `publication_handle`: std::nullopt when it
-  // may command (taking control when free), else the reason.
-  std::optional<std::string> authorize(const std::string& client_id, std::uint64_t publication_handle);
-  std::optional<std::string> take(const std::string& client_id, std::uint64_t publication_handle);
-  std::optional<std::string> release(const std::string& client_id);
-  // The writer went away: releases control when it was the holder's. True when released.
-  bool writerLost(std::uint64_t publication_handle);
+  // A commanding request from client_id through `writer`: std::nullopt when it may command
+  // (taking control when free), else the reason.
+  std::optional<std::string> authorize(const std::string& client_id, const WriterIdentity& writer);
+  std::optional<std::string> take(const std::string& client_id, const WriterIdentity& writer);
+  std::optional<std::string> release(const std::string& client_id, const WriterIdentity& writer);
+  // The participant went away: releases control when it held it. True when released.
+  bool participantLost(std::uint64_t participant);
 
-  bool held() const { return !holder_.empty(); }
-  const std::string& holder() const { return holder_; }
-  std::uint64_t holderHandle() const { return holder_handle_; }
+  bool held() const { return holder_.participant != 0; }
+  const std::string& holder() const { return holder_id_; }
+  const WriterIdentity& holderWriter() const { return holder_; }
 
  private:
-  std::string holder_;
-  std::uint64_t holder_handle_ = 0;
+  bool isHolder(const std::string& client_id, const WriterIdentity& writer) const {
+    return held() && writer.participant == holder_.participant && client_id == holder_id_;
+  }
+  std::string holder_id_;
+  WriterIdentity holder_;
 };
 
 }  // namespace walk::server

@@ -20,6 +20,16 @@ void ensureDomain(std::uint32_t domain_id, const std::string& config = "");
 std::uint32_t testDomainId();
 std::string uniqueRobotName(const std::string& prefix);
 
+// Routes Cyclone DDS's own log (warnings about malformed samples, ...) of this process through a
+// rate limiter to spdlog: the first kDdsLogBurst lines of an interval of kDdsLogInterval_s are
+// logged, the rest counted and summarised once at the end of the interval ("N more DDS log lines
+// suppressed"). Idempotent. Returns the number of lines suppressed so far.
+inline constexpr int kDdsLogBurst = 10;
+inline constexpr double kDdsLogInterval_s = 10.0;
+void installDdsLogLimiter();
+std::uint64_t ddsLogLinesSuppressed();
+std::uint64_t ddsLogLinesSeen();
+
 // A robot name is a ROS 2 name token: letters, digits and '_', starting with a letter.
 bool validRobotName(const std::string& name);
 

@@ -101,7 +101,8 @@ const RequestHeader& headerOf(const Request& request);
 // A request as the control loop receives it.
 struct ReceivedRequest {
   Request request;
-  std::uint64_t publication_handle = 0;  // DDS handle of the writer that sent it
+  std::uint64_t publication_handle = 0;  // DDS instance handle of the writer that sent it
+  std::uint64_t participant_handle = 0;  // ... and of that writer's participant (0: not known)
   double arrival_s = 0.0;                // steady clock (monotonicSeconds()) when taken from DDS
 };
 

@@ -12,12 +12,15 @@ namespace walk::server {
 class ServerProcess {
  public:
   // Throws std::runtime_error when the executable does not exist or fork fails.
-  ServerProcess(const std::string& executable, const std::vector<std::string>& args);
+  // output_path: the child's stdout and stderr go to this file (empty: inherited).
+  ServerProcess(const std::string& executable, const std::vector<std::string>& args,
+                const std::string& output_path = "");
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
   bool alive();
   int stop();  // exit status (or 128 + signal); idempotent
+  void kill(int signal);  // sends the signal (SIGKILL: a crashed process); alive() / stop() reap it
   pid_t pid() const { return pid_; }
 
  private:

@@ -132,6 +132,7 @@ class Session {
     std::shared_ptr<const gait::GaitTrajectory> base;  // the running gait the job spliced onto
     int dispatch_cycle = 0;     // the running controller's cycle when the job was made
     int wait_until_cycle = -1;  // async: dispatched once the running controller reaches this cycle
+    std::string cancelled;      // preempted (newer request, abort) while planned: the reply's reason
   };
 
   void build(const scenario::Scenario& s);

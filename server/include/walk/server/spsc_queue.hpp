@@ -63,6 +63,11 @@ class SpscQueue {
   void commitPop() { tail_.store(advance(tail_.load(std::memory_order_relaxed)), std::memory_order_release); }
 
   bool empty() const { return head_.load(std::memory_order_acquire) == tail_.load(std::memory_order_acquire); }
+  // Elements queued (exact for the calling side's own view; either side may call it).
+  std::size_t size() const {
+    const std::size_t h = head_.load(std::memory_order_acquire), t = tail_.load(std::memory_order_acquire);
+    return h >= t ? h - t : h + slots_.size() - t;
+  }
 
  private:
   std::size_t advance(std::size_t i) const { return i + 1 == slots_.size() ? 0 : i + 1; }

@@ -21,12 +21,28 @@ inline constexpr const char* kAlarm = "alarm";
 
 inline std::string name(const std::string& robot, const char* topic) { return "rt/" + robot + "/" + topic; }
 
-// Each returns a new dds_qos_t (dds_delete_qos after use).
+// The liveliness lease of every server writer (automatic): a client sees the server's writers
+// "not alive" at most this long after the server stops (docs/DDS.md, "Liveliness").
+inline constexpr double kServerLease_s = 0.5;
+// The history depth of the reply writer: a reader that stops acknowledging (a killed client) holds
+// at most this many replies unacknowledged; older ones are dropped for it, never waited for.
+inline constexpr int kReplyWriterDepth = 32768;
+
+// Each returns a new dds_qos_t (dds_delete_qos after use). Readers (clients) use these; the
+// server's writers use the *WriterQos variants: the same reliability, durability and depth
+// (keep last instead of keep all for replies) plus automatic liveliness with kServerLease_s and
+// a max blocking time of 10 ms.
 dds_qos_t* requestQos();  // reliable, keep all, volatile; writers: automatic liveliness, 1 s lease
 dds_qos_t* replyQos();    // reliable, keep all, volatile
 dds_qos_t* statusQos();   // reliable, keep last 64, volatile
 dds_qos_t* stateQos();    // best effort, keep last 1, volatile
 dds_qos_t* scenarioQos(); // reliable, transient local, keep last 1 (late joiners get the current scenario)
 dds_qos_t* alarmQos();    // reliable, transient local, keep last 64
+
+dds_qos_t* replyWriterQos();     // reliable, keep last kReplyWriterDepth, volatile
+dds_qos_t* statusWriterQos();    // statusQos + lease
+dds_qos_t* stateWriterQos();     // stateQos + lease
+dds_qos_t* scenarioWriterQos();  // scenarioQos + lease
+dds_qos_t* alarmWriterQos();     // alarmQos + lease
 
 }  // namespace walk::server::topics

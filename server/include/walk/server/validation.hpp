@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "walk/gait/gait_limits.hpp"
 #include "walk/server/requests.hpp"
 
 namespace walk::server {
@@ -27,7 +28,30 @@ struct ValidationLimits {
   double max_cog_height_m = 5.0;
   double max_object_size_m = 100.0;
   double quaternion_norm_tolerance = 1e-3;   // |q| within 1 +- this
+  // Bounded work (docs/SERVER.md, "Bounded work"): robotValidationLimits() derives these from the
+  // robot; the defaults here are for the small robot.
+  double min_step_length_m = 0.005;       // a route's step_length below this is refused
+  double default_step_length_m = 0.05;    // the route planner's step when step_length is 0
+  double turn_step_rad = 0.39;            // the route planner's turn per step
+  std::size_t max_route_steps = 1000;     // a route estimated to need more footsteps is refused
+  double world_bound_m = 100.0;           // terrain objects and waypoints lie within |x|, |y| <= this
+  double world_bound_z_m = 10.0;          // terrain objects lie within |z| <= this
 };
+
+// The limits of `base` with the robot-derived ones filled from the robot's gait limits: smallest
+// step 0.1 x the route planner's default step (0.25 x leg length), the largest terrain object
+// 25 x leg length (capped by the world bound), the turn step of the route planner.
+ValidationLimits robotValidationLimits(const gait::GaitLimits& robot, ValidationLimits base = {});
+
+// A lower bound of the footsteps a route needs from the robot at (start_x_m, start_y_m): the legs
+// between the waypoints over the step length (the request's, else the default) plus the turns
+// over the turn step.
+double estimatedRouteSteps(const RouteRequest& request, double start_x_m, double start_y_m,
+                           const ValidationLimits& limits = {});
+// The route's work bound: nullopt when estimatedRouteSteps() is within max_route_steps, else the
+// reason naming the limit.
+std::optional<std::string> checkRouteWork(const RouteRequest& request, double start_x_m, double start_y_m,
+                                          const ValidationLimits& limits = {});
 
 // std::nullopt when the request is well formed, else the reason.
 std::optional<std::string> validate(const Request& request, const ValidationLimits& limits = {});
