@@ -6,6 +6,7 @@
 
 #include <dds/dds.h>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -135,7 +136,10 @@ TEST(ServerRobustness, SurvivesOneHundredThousandRandomRequests) {
   EXPECT_TRUE(ping->accepted);
   EXPECT_TRUE(client->latestState(5.0));
   const double rss1 = residentMiB();
-  std::printf("[ fuzz ] %d random requests: RSS %.1f -> %.1f MiB (%+.1f MiB)\n", kRequests, rss0, rss1, rss1 - rss0);
+  malloc_trim(0);  // what the allocator keeps of freed memory is given back: the rest is in use
+  const double rss2 = residentMiB();
+  std::printf("[ fuzz ] %d random requests: RSS %.1f -> %.1f MiB (%+.1f MiB), %.1f MiB after malloc_trim (%+.1f MiB)\n",
+              kRequests, rss0, rss1, rss1 - rss0, rss2, rss2 - rss0);
   // Abort whatever the fuzzing started, put the robot back at its start, then walk.
   ASSERT_TRUE(client->request(commandRequest(command::kAbort), 5.0));
   LoadScenarioRequest reset;
