@@ -27,7 +27,7 @@ const char* const kLoopbackDdsConfig =
     // The heartbeat interval capped at 100 ms: a reader that never acknowledges (killed) would
     // otherwise back the writer's heartbeats off (up to 8 s) and with them the repair of a live
     // reader's lost samples.
-    "<Internal><Watermarks><WhcHigh>8MB</WhcHigh><WhcHighInit>8MB</WhcHighInit>"
+    "<Internal><Watermarks><WhcHigh>32MB</WhcHigh><WhcHighInit>32MB</WhcHighInit>"
     "<WhcAdaptive>false</WhcAdaptive></Watermarks>"
     "<HeartbeatInterval min=\"5ms\" minsched=\"20ms\" max=\"100ms\">50ms</HeartbeatInterval></Internal>"
     "</Domain></CycloneDDS>";

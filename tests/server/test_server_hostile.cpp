@@ -67,6 +67,7 @@ TEST(ServerHostile, TinyStepIsRefusedAtOnceAndAValidRouteIsStillServed) {
     ASSERT_TRUE(far);
     EXPECT_FALSE(far->accepted);
     EXPECT_THAT(far->reason, HasSubstr("more than the limit of 1000"));
+    std::printf("[ %s ] %s\n", clockModeName(clock), far->reason.c_str());
     // The next valid route is served as usual.
     const auto t1 = Clock::now();
     auto valid = client->request(routeTo(0.3, 0.0, 0.0), 10.0);
@@ -99,12 +100,14 @@ TEST(ServerHostile, RobotDerivedLimitsNameTheLimit) {
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->accepted);
   EXPECT_THAT(r->reason, HasSubstr("more than the largest terrain object of"));
+  std::printf("[ limits ] %s\n", r->reason.c_str());
   box.size_m = {0.5, 0.5, 0.1};
   box.center_m = {99.9, 0.0, 0.05};
   r = client->request(box, 5.0);
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->accepted);
   EXPECT_THAT(r->reason, HasSubstr("outside the world bound of +-100 m"));
+  std::printf("[ limits ] %s\n", r->reason.c_str());
   box.center_m = {0.0, 0.0, 50.0};
   r = client->request(box, 5.0);
   ASSERT_TRUE(r);
