@@ -117,6 +117,7 @@ bool Client::waitForServer(double timeout_s) {
         for (dds_return_t j = 0; j < std::min<dds_return_t>(np, 16) && p != 0; ++j)
           if (participantOf(r_reply_, pubs[j]) == p) {
             server_participant_ = p;
+            server_alive_ = server_seen_alive_ = false;
             break;
           }
       }
@@ -153,14 +154,25 @@ bool Client::fromServer(dds_entity_t reader, std::uint64_t publication) {
 
 bool Client::serverAlive() {
   if (server_participant_ == 0) return false;
+  // The liveliness changes of the state writers: only the pinned server's count (another
+  // participant's writer on the topic keeps nothing alive).
   dds_liveliness_changed_status_t l{};
   dds_get_liveliness_changed_status(r_state_, &l);
-  if (l.alive_count == 0) return false;
-  dds_instance_handle_t pubs[16];
-  const dds_return_t n = dds_get_matched_publications(r_state_, pubs, 16);
-  for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 16); ++i)
-    if (participantOf(r_state_, pubs[i]) == server_participant_) return true;
-  return false;
+  if (l.last_publication_handle != 0 && participantOf(r_state_, l.last_publication_handle) == server_participant_) {
+    if (l.not_alive_count_change > 0 || l.alive_count_change < 0) server_alive_ = false;
+    else if (l.alive_count_change > 0) server_alive_ = true;
+  }
+  if (l.alive_count == 0) server_alive_ = false;
+  else if (!server_alive_ && l.alive_count_change == 0 && l.not_alive_count_change == 0) {
+    // No change reported since the last call: alive when the server's state writer is matched
+    // and some writer is alive (the first call after the match).
+    dds_instance_handle_t pubs[16];
+    const dds_return_t n = dds_get_matched_publications(r_state_, pubs, 16);
+    for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 16) && !server_seen_alive_; ++i)
+      if (participantOf(r_state_, pubs[i]) == server_participant_) server_alive_ = true;
+  }
+  server_seen_alive_ = server_seen_alive_ || server_alive_;
+  return server_alive_;
 }
 
 std::uint64_t Client::send(Request& request) {

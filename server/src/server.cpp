@@ -362,11 +362,12 @@ void Server::ddsLoop() {
     }
     pushed = true;
   };
+  // A writer that never sent a request is not known and cannot hold control.
   auto lost = [&](std::uint64_t publication) {
     auto it = d.participant_of.find(publication);
-    const std::uint64_t p = it != d.participant_of.end() ? it->second : publication;
-    if (it != d.participant_of.end()) d.participant_of.erase(it);
-    d.lost_participants.push(std::uint64_t{p});
+    if (it == d.participant_of.end()) return;
+    d.lost_participants.push(std::uint64_t{it->second});
+    d.participant_of.erase(it);
   };
   std::int64_t last_holder_check = 0, last_log = monotonicNanoseconds();
   std::uint64_t logged_rate = 0, logged_invalid = 0;

@@ -81,6 +81,37 @@ TEST(ServerHostile, TinyStepIsRefusedAtOnceAndAValidRouteIsStillServed) {
   }
 }
 
+TEST(ServerHostile, NewerRequestAndAbortPreemptAPlanInFlight) {
+  const ServerOptions options = testServerOptions("preempt", ClockMode::realtime);
+  Server server(options);
+  server.start();
+  auto client = connect(options, "preempter");
+  // A long route, then at once a short one: the first is superseded (in flight or pending).
+  Request first = routeTo(1.5, 0.5, 1.0), second = routeTo(0.3, 0.0, 0.0);
+  const std::uint64_t s1 = client->send(first), s2 = client->send(second);
+  auto r1 = client->waitReply(s1, 10.0), r2 = client->waitReply(s2, 10.0);
+  ASSERT_TRUE(r1);
+  ASSERT_TRUE(r2);
+  EXPECT_FALSE(r1->accepted);
+  EXPECT_THAT(r1->reason, HasSubstr("superseded by a newer request"));
+  EXPECT_TRUE(r2->accepted) << r2->reason;
+  std::printf("[ preempt ] first route: %s\n", r1->reason.c_str());
+  ASSERT_TRUE(client->request(commandRequest(command::kAbort), 5.0));
+  WalkWatch watch;
+  ASSERT_TRUE(watch.until(*client, [&] { return watch.saw(walking_status::kAborted); }, 20.0)) << watch.describe();
+  // A route and at once an abort: the route never walks.
+  Request route = routeTo(1.0, 0.0, 0.0), abort = commandRequest(command::kAbort);
+  const std::uint64_t sr = client->send(route), sa = client->send(abort);
+  auto rr = client->waitReply(sr, 10.0), ra = client->waitReply(sa, 10.0);
+  ASSERT_TRUE(rr);
+  ASSERT_TRUE(ra);
+  EXPECT_TRUE(ra->accepted) << ra->reason;
+  EXPECT_FALSE(rr->accepted);
+  EXPECT_THAT(rr->reason, HasSubstr("aborted"));
+  std::printf("[ preempt ] route then abort: %s\n", rr->reason.c_str());
+  server.stop();
+}
+
 TEST(ServerHostile, RobotDerivedLimitsNameTheLimit) {
   const ServerOptions options = testServerOptions("bounds");
   Server server(options);

@@ -116,6 +116,7 @@ class Client {
   std::uint64_t participantOf(dds_entity_t reader, std::uint64_t publication);
   std::uint64_t server_participant_ = 0;
   std::uint64_t foreign_ignored_ = 0;
+  bool server_alive_ = false, server_seen_alive_ = false;
   std::map<std::uint64_t, std::uint64_t> participant_of_;  // writer -> participant id
   std::map<std::string, std::uint64_t> participant_ids_;   // participant GUID -> id (1, 2, ...)
   std::uint64_t participantId(const dds_guid_t& guid);
