@@ -13,7 +13,7 @@ target_include_directories(walk_client_objects
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/server/include ${PROJECT_SOURCE_DIR}/engine/include)
 # The generated walk_msgs.c/.h (the INTERFACE sources of walk_client_dds_idl are compiled here).
-target_link_libraries(walk_client_objects PUBLIC Eigen3::Eigen PRIVATE walk_client_dds_idl CycloneDDS::ddsc)
+target_link_libraries(walk_client_objects PUBLIC Eigen3::Eigen PRIVATE walk_client_dds_idl CycloneDDS::ddsc spdlog::spdlog)
 
 add_library(walk_client SHARED)
 target_link_libraries(walk_client PUBLIC Eigen3::Eigen PRIVATE walk_client_objects CycloneDDS::ddsc)
