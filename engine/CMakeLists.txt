@@ -51,4 +51,4 @@ foreach(area ${WALK_AREAS})
   endif()
 endforeach()
 # File loading is private to the model area.
-target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp)
+target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp)

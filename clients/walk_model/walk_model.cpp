@@ -1,7 +1,10 @@
-// walk-model PATH.urdf [--json]
+// walk-model ROBOT [--json]     (ROBOT: a shipped robot's name, or a path to a URDF)
 // Loads a robot description and prints its name, DOF per group (Table 7-2), total mass and
 // standing height (Table 7-1), the COG at the zero posture, the joints with their limits, the
-// frames and the mesh files it resolved. A bad URDF: "walk-model: <path>: <error>", exit code 1.
+// frames and the mesh files it resolved; then whether it can walk and why not (legs and their
+// joint roles, soles, placeholder limits, held <mimic> joints, the robot profile) and the walk
+// defaults derived from the leg (derivedWalkDefaults). A bad URDF: "walk-model: <path>: <error>",
+// exit code 1.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -104,22 +107,97 @@ nlohmann::ordered_json toJson(const std::string& path, const walk::Model& m, con
   return out;
 }
 
+const char* kRoleName[6] = {"hip yaw", "hip roll", "hip pitch", "knee", "ankle pitch", "ankle roll"};
+
+struct WalkReport {
+  std::vector<std::string> problems;
+  std::vector<std::string> placeholders;
+  walk::DerivedWalkDefaults defaults;
+};
+
+WalkReport walkReport(const walk::Model& m, const walk::RobotFacts& f) {
+  WalkReport r;
+  r.problems = walk::walkProblems(m);
+  r.placeholders = walk::placeholderLimits(m);
+  if (m.hasLegs()) r.defaults = walk::derivedWalkDefaults(m.leg_length_m, f.p_FCog.z());
+  return r;
+}
+
+void printWalk(const walk::Model& m, const WalkReport& r) {
+  std::printf("\nwalking\n");
+  std::printf("  can walk         %s\n", r.problems.empty() ? "yes" : "no");
+  for (const std::string& p : r.problems) std::printf("    - %s\n", p.c_str());
+  if (m.hasLegs()) {
+    for (walk::Side s : {walk::Side::Left, walk::Side::Right}) {
+      const walk::Leg& leg = m.legs[walk::index(s)];
+      std::printf("  %-5s leg        foot '%s', sole '%s'%s\n", walk::sideName(s), m.bodies[leg.foot_body].name.c_str(),
+                  m.frames[leg.sole_frame].name.c_str(),
+                  leg.sole_derived ? " (placed on the foot's lowest face)" : "");
+      for (int j = 0; j < 6; ++j)
+        std::printf("    %-12s %-20s axis sign %+.0f\n", kRoleName[j], m.bodies[leg.body[j]].joint_name.c_str(),
+                    leg.axis_sign[j]);
+    }
+    std::printf("  leg length       %.4f m  (hip-pitch axis to sole, zero posture)\n", m.leg_length_m);
+    std::printf("  derived defaults COG height %.4f m, step time %.3f s, DSP %.3f s, step length %.4f m, swing height %.4f m\n",
+                r.defaults.cog_height_m, r.defaults.step_time_s, r.defaults.dsp_time_s, r.defaults.step_length_m,
+                r.defaults.swing_height_m);
+  }
+  std::printf("  profile          %s\n", m.profile.path.empty() ? "none (everything derived from the model)" : m.profile.path.c_str());
+  for (const std::string& p : r.placeholders) std::printf("  limits           %s\n", p.c_str());
+  for (const std::string& j : m.held_mimic_joints) std::printf("  held (mimic)     %s\n", j.c_str());
+}
+
+nlohmann::ordered_json walkJson(const walk::Model& m, const WalkReport& r) {
+  nlohmann::ordered_json out;
+  out["can_walk"] = r.problems.empty();
+  out["problems"] = r.problems;
+  nlohmann::ordered_json legs = nlohmann::ordered_json::object();
+  if (m.hasLegs()) {
+    for (walk::Side s : {walk::Side::Left, walk::Side::Right}) {
+      const walk::Leg& leg = m.legs[walk::index(s)];
+      nlohmann::ordered_json roles = nlohmann::ordered_json::object();
+      for (int j = 0; j < 6; ++j)
+        roles[kRoleName[j]] = {{"joint", m.bodies[leg.body[j]].joint_name}, {"axis_sign", leg.axis_sign[j]}};
+      legs[walk::sideName(s)] = {{"foot_link", m.bodies[leg.foot_body].name},
+                                 {"sole_frame", m.frames[leg.sole_frame].name},
+                                 {"sole_derived", leg.sole_derived},
+                                 {"joints", roles}};
+    }
+    out["leg_length_m"] = m.leg_length_m;
+    out["derived_defaults"] = {{"cog_height_m", r.defaults.cog_height_m},
+                               {"step_time_s", r.defaults.step_time_s},
+                               {"dsp_time_s", r.defaults.dsp_time_s},
+                               {"step_length_m", r.defaults.step_length_m},
+                               {"swing_height_m", r.defaults.swing_height_m}};
+  }
+  out["legs"] = legs;
+  out["profile"] = m.profile.path.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(m.profile.path);
+  out["placeholder_limits"] = r.placeholders;
+  out["held_mimic_joints"] = m.held_mimic_joints;
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Load a URDF robot description and print its model: DOF, mass, height, COG, joints, meshes."};
   std::string path;
   bool json = false;
-  app.add_option("urdf", path, "URDF file (e.g. meshes/small/small.urdf)")->required();
+  app.add_option("robot", path, "a shipped robot's name (small, adult) or a URDF file (e.g. meshes/small/small.urdf)")->required();
   app.add_flag("--json", json, "print JSON instead of text");
   CLI11_PARSE(app, argc, argv);
   try {
-    const walk::Model model = walk::loadUrdf(path);
+    const walk::Model model = walk::loadRobot(path);
     const walk::RobotFacts facts = walk::computeRobotFacts(model);
-    if (json)
-      std::cout << toJson(path, model, facts).dump(2) << "\n";
-    else
+    const WalkReport report = walkReport(model, facts);
+    if (json) {
+      nlohmann::ordered_json out = toJson(path, model, facts);
+      out["walking"] = walkJson(model, report);
+      std::cout << out.dump(2) << "\n";
+    } else {
       printText(path, model, facts);
+      printWalk(model, report);
+    }
   } catch (const std::exception& e) {
     std::cerr << "walk-model: " << path << ": " << e.what() << "\n";
     return 1;

@@ -1,7 +1,10 @@
 #include "walk/kinematics/robot_facts.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 #include <map>
 
@@ -16,9 +19,11 @@ const char* jointGroupName(JointGroup g) {
 }
 
 JointGroup jointGroup(std::string_view joint_name) {
+  std::string lower(joint_name);
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   auto has = [&](std::initializer_list<std::string_view> words) {
     return std::any_of(words.begin(), words.end(),
-                       [&](std::string_view w) { return joint_name.find(w) != std::string_view::npos; });
+                       [&](std::string_view w) { return lower.find(w) != std::string::npos; });
   };
   if (has({"thumb", "index", "middle", "ring", "little", "finger"})) return JointGroup::Hands;
   if (has({"neck", "head"})) return JointGroup::Head;
@@ -28,12 +33,87 @@ JointGroup jointGroup(std::string_view joint_name) {
   return JointGroup::Other;
 }
 
+DerivedWalkDefaults derivedWalkDefaults(double leg_length_m, double zero_posture_cog_height_m) {
+  DerivedWalkDefaults d;
+  const double pendulum = std::sqrt(leg_length_m / 0.2);   // sqrt(L / g) relative to L = 0.2 m
+  d.step_time_s = 0.5 * pendulum;
+  d.dsp_time_s = 0.1 * pendulum;
+  d.step_length_m = 0.25 * leg_length_m;
+  d.swing_height_m = 0.07 * leg_length_m;
+  d.cog_height_m = 0.89 * zero_posture_cog_height_m;
+  return d;
+}
+
+std::vector<std::string> placeholderLimits(const Model& model) {
+  std::vector<std::string> out;
+  char buf[200];
+  for (std::size_t b = 1; b < model.bodies.size(); ++b) {
+    const JointLimits& l = model.bodies[b].limits;
+    if (effortLooksLikePlaceholder(l.effort_max_Nm)) {
+      std::snprintf(buf, sizeof buf, "joint '%s': effort limit %g N m looks like a placeholder (>= 1000 N m)",
+                    model.bodies[b].joint_name.c_str(), l.effort_max_Nm);
+      out.push_back(buf);
+    }
+    if (velocityLooksLikePlaceholder(l.velocity_max_rad_s)) {
+      std::snprintf(buf, sizeof buf, "joint '%s': velocity limit %g rad/s looks like a placeholder (>= 100 rad/s)",
+                    model.bodies[b].joint_name.c_str(), l.velocity_max_rad_s);
+      out.push_back(buf);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> walkProblems(const Model& model) {
+  std::vector<std::string> out;
+  if (!model.hasLegs()) {
+    out.push_back("no legs found: " + (model.legs_note.empty() ? std::string("the tree has no two leg chains")
+                                                               : model.legs_note));
+    return out;
+  }
+  KinematicsData data(model);
+  forwardKinematics(model, Eigen::VectorXd::Zero(model.nq()), Pose::Identity(), data);
+  char buf[240];
+  for (Side s : {Side::Left, Side::Right}) {
+    const Leg& leg = model.legs[index(s)];
+    const Body& foot = model.bodies[static_cast<std::size_t>(leg.foot_body)];
+    const double sole_z = framePose(model, data, leg.sole_frame).p.z();
+    double low = std::numeric_limits<double>::infinity();
+    for (const Geometry& g : foot.collisions.empty() ? foot.visuals : foot.collisions) {
+      const TriangleMesh mesh = loadTriangleMesh(g.mesh_path);
+      for (const Eigen::Vector3d& v : mesh.vertices)
+        low = std::min(low, (data.X_WB[static_cast<std::size_t>(leg.foot_body)] * (g.X_BG * v.cwiseProduct(g.scale))).z());
+    }
+    if (std::isfinite(low) && sole_z > low + 0.005) {
+      std::snprintf(buf, sizeof buf,
+                    "frame '%s': the sole is %.1f mm above the lowest point of foot '%s' (the sole must be on the "
+                    "foot's lowest face)",
+                    model.frames[static_cast<std::size_t>(leg.sole_frame)].name.c_str(), 1e3 * (sole_z - low),
+                    foot.name.c_str());
+      out.push_back(buf);
+    }
+    for (int b : leg.body)
+      if (effortLooksLikePlaceholder(model.bodies[static_cast<std::size_t>(b)].limits.effort_max_Nm)) {
+        std::snprintf(buf, sizeof buf,
+                      "joint '%s': effort limit %g N m looks like a placeholder (servo gains use the robot's weight instead)",
+                      model.bodies[static_cast<std::size_t>(b)].joint_name.c_str(),
+                      model.bodies[static_cast<std::size_t>(b)].limits.effort_max_Nm);
+        out.push_back(buf);
+      }
+  }
+  return out;
+}
+
 RobotFacts computeRobotFacts(const Model& model) {
   RobotFacts facts;
   facts.name = model.name;
   facts.dof = model.nq();
+  std::vector<bool> leg_body(model.bodies.size(), false);
+  if (model.hasLegs())
+    for (const Leg& leg : model.legs)
+      for (int b : leg.body) leg_body[static_cast<size_t>(b)] = true;
   for (int b = 1; b < static_cast<int>(model.bodies.size()); ++b)
-    ++facts.dof_per_group[static_cast<int>(jointGroup(model.bodies[b].joint_name))];
+    ++facts.dof_per_group[static_cast<int>(leg_body[static_cast<size_t>(b)] ? JointGroup::Legs
+                                                                            : jointGroup(model.bodies[b].joint_name))];
   facts.total_mass_kg = model.total_mass_kg;
 
   KinematicsData data(model);

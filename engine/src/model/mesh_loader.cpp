@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include <assimp/Importer.hpp>
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -37,6 +38,9 @@ TriangleMesh loadTriangleMesh(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec))
     throw ModelError("mesh '" + path + "': file not found");
   Assimp::Importer importer;
+  // URDF meshes are in their link's frame, z up: keep COLLADA coordinates as written (assimp would
+  // otherwise turn a Z_UP file into its own y-up convention).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr)

@@ -1,6 +1,7 @@
 #include "walk/model/urdf_loader.hpp"
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <set>
@@ -108,9 +109,19 @@ class Builder {
     const urdf::LinkConstSharedPtr root = link(structure_.root_link);
     Body body;
     body.name = root->name;
+    Pose X_BRoot = Pose::Identity();
+    if (structure_.merged_root_joint >= 0) {
+      // The massless root is merged with its welded child: the child's frame is the root body's.
+      const detail::UrdfJointInfo& info = structure_.joints[structure_.merged_root_joint];
+      const urdf::JointConstSharedPtr joint = urdf_.getJoint(info.name);
+      if (!joint) throw ModelError("joint " + quoted(info.name) + ": missing after parsing");
+      body.name = info.child;
+      X_BRoot = toPose(joint->parent_to_joint_origin_transform, "joint " + quoted(info.name)).inverse();
+      model_.frames.push_back({root->name, 0, X_BRoot});
+    }
     model_.bodies.push_back(body);
     sums_.emplace_back();
-    addLink(*root, 0, Pose::Identity());
+    addLink(*root, 0, X_BRoot);
     for (size_t b = 0; b < model_.bodies.size(); ++b) sums_[b].writeTo(model_.bodies[b]);
     model_.finalize();
     return std::move(model_);
@@ -146,6 +157,20 @@ class Builder {
       if (!joint) throw ModelError("joint " + quoted(info.name) + ": missing after parsing");
       const urdf::LinkConstSharedPtr child = link(info.child);
       const Pose X_BJ = X_BL * toPose(joint->parent_to_joint_origin_transform, "joint " + quoted(joint->name));
+      if (j == structure_.merged_root_joint) {
+        addLink(*child, b, Pose::Identity());
+        continue;
+      }
+      if (joint->mimic) {
+        // Held at the mimic's offset (the leader's zero posture): welded like a fixed joint.
+        const Eigen::Vector3d axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
+        Pose X_BC = X_BJ;
+        X_BC.R = X_BJ.R * Eigen::AngleAxisd(joint->mimic->offset, axis).toRotationMatrix();
+        model_.held_mimic_joints.push_back(joint->name + " (mimics " + joint->mimic->joint_name + ")");
+        model_.frames.push_back({child->name, b, X_BC});
+        addLink(*child, b, X_BC);
+        continue;
+      }
       if (joint->type == urdf::Joint::FIXED) {
         model_.frames.push_back({child->name, b, X_BJ});
         addLink(*child, b, X_BJ);
@@ -201,7 +226,44 @@ class Builder {
   std::set<std::string> checked_meshes_;
 };
 
+bool isPackageFolder(const fs::path& dir, const std::string& package) {
+  std::error_code ec;
+  return dir.filename() == package && fs::is_regular_file(dir / "package.xml", ec);
+}
+
 }  // namespace
+
+std::string findRosPackage(const std::string& package, const std::string& base_dir) {
+  std::error_code ec;
+  // ROS_PACKAGE_PATH: each entry is a package or holds packages below it (searched 3 levels deep).
+  if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
+    std::string list = env;
+    size_t begin = 0;
+    while (begin <= list.size()) {
+      const size_t end = std::min(list.find(':', begin), list.size());
+      const fs::path entry = list.substr(begin, end - begin);
+      begin = end + 1;
+      if (entry.empty() || !fs::is_directory(entry, ec)) continue;
+      if (isPackageFolder(entry, package)) return fs::absolute(entry).lexically_normal().string();
+      fs::recursive_directory_iterator it(entry, fs::directory_options::skip_permission_denied, ec), last;
+      for (; !ec && it != last; it.increment(ec)) {
+        if (it.depth() >= 3) {
+          it.disable_recursion_pending();
+          continue;
+        }
+        if (it->is_directory(ec) && isPackageFolder(it->path(), package))
+          return fs::absolute(it->path()).lexically_normal().string();
+      }
+    }
+  }
+  // The folders above the URDF: one of them is the package, or holds it.
+  for (fs::path dir = fs::absolute(base_dir).lexically_normal(); !dir.empty(); dir = dir.parent_path()) {
+    if (isPackageFolder(dir, package)) return dir.string();
+    if (isPackageFolder(dir / package, package)) return (dir / package).string();
+    if (dir == dir.parent_path()) break;
+  }
+  return {};
+}
 
 std::string resolveMeshPath(const std::string& filename, const std::string& base_dir) {
   static const std::string kPackage = "package://";
@@ -211,10 +273,18 @@ std::string resolveMeshPath(const std::string& filename, const std::string& base
     const std::string rest = filename.substr(kPackage.size());
     const size_t slash = rest.find('/');
     const std::string package = rest.substr(0, slash);
-    if (package != "walk" || slash == std::string::npos)
-      throw ModelError("mesh " + quoted(filename) + ": unknown package " + quoted(package) +
-                       " (only package://walk/ is known)");
+    if (slash == std::string::npos || package.empty())
+      throw ModelError("mesh " + quoted(filename) + ": package URL needs package://NAME/path");
+    if (package == "walk") {
     path = fs::path(WALK_DATA_DIR) / rest.substr(slash + 1);
+    } else {
+      const std::string folder = findRosPackage(package, base_dir);
+      if (folder.empty())
+        throw ModelError("mesh " + quoted(filename) + ": unknown package " + quoted(package) +
+                         " (no folder '" + package + "' with a package.xml in ROS_PACKAGE_PATH or above " + base_dir +
+                         "; package://walk/ is this repository)");
+      path = fs::path(folder) / rest.substr(slash + 1);
+    }
   } else if (filename.rfind(kFile, 0) == 0) {
     path = filename.substr(kFile.size());
   } else {
@@ -237,7 +307,38 @@ Model loadUrdf(const std::string& urdf_path) {
   if (!in) throw ModelError("file " + quoted(urdf_path) + ": cannot be opened");
   std::ostringstream text;
   text << in.rdbuf();
-  return loadUrdfString(text.str(), fs::absolute(urdf_path).parent_path().string());
+  Model model = loadUrdfString(text.str(), fs::absolute(urdf_path).parent_path().string());
+  model.profile = loadRobotProfile(urdf_path);
+  return model;
+}
+
+bool isUrdfPath(const std::string& robot) {
+  return robot.find('/') != std::string::npos || (robot.size() > 5 && robot.compare(robot.size() - 5, 5, ".urdf") == 0);
+}
+
+std::string absoluteRobotPath(const std::string& robot, const std::string& relative_to_dir) {
+  fs::path p(robot);
+  if (p.is_relative() && !relative_to_dir.empty()) p = fs::path(relative_to_dir) / p;
+  return fs::absolute(p).lexically_normal().string();
+}
+
+std::string resolveRobotUrdf(const std::string& robot, const std::string& relative_to_dir) {
+  if (robot.empty()) throw ModelError("robot: empty name (give a shipped robot's name or a path to a URDF)");
+  std::string path;
+  if (isUrdfPath(robot)) {
+    path = absoluteRobotPath(robot, relative_to_dir);
+  } else {
+    path = robotUrdfPath(robot);
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw ModelError("robot " + quoted(robot) + ": no URDF at " + path +
+                     (isUrdfPath(robot) ? "" : " (a shipped robot's name, or a path to a .urdf file)"));
+  return path;
+}
+
+Model loadRobot(const std::string& robot, const std::string& relative_to_dir) {
+  return loadUrdf(resolveRobotUrdf(robot, relative_to_dir));
 }
 
 std::string robotUrdfPath(const std::string& robot_name) {

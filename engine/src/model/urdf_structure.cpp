@@ -105,8 +105,12 @@ void scanRevolute(const TiXmlElement& joint, const std::string& name) {
     if (a.size() != 3 || std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) < 1e-12)
       throw ModelError(who + ": <axis xyz='" + (xyz ? xyz : "") + "'> is not a direction");
   }
-  if (joint.FirstChildElement("mimic") != nullptr)
-    throw ModelError(who + ": <mimic> is not supported (every joint is a degree of freedom)");
+  if (const TiXmlElement* mimic = joint.FirstChildElement("mimic")) {
+    const char* leader = mimic->Attribute("joint");
+    if (leader == nullptr || *leader == '\0') throw ModelError(who + ": <mimic> lacks 'joint' (the leader)");
+    for (const char* a : {"multiplier", "offset"})
+      if (mimic->Attribute(a) != nullptr) parseNumber(mimic->Attribute(a), who + ": <mimic " + a + ">");
+  }
 }
 
 // The links of the loop reached by walking up the parents from `start`.
@@ -193,8 +197,14 @@ UrdfStructure scanUrdf(const std::string& urdf_xml) {
     if (const auto it = parent_joint.find(j.child); it != parent_joint.end())
       throw ModelError("link " + quoted(j.child) + ": has two parents (joints " + quoted(s.joints[it->second].name) +
                        " and " + quoted(j.name) + ")");
+    if (const TiXmlElement* mimic = e->FirstChildElement("mimic")) {
+      const char* leader = mimic->Attribute("joint");
+      j.mimic_leader = leader == nullptr ? "" : leader;
+    }
     if (j.type == "revolute") {
       scanRevolute(*e, j.name);
+    }
+    if (j.type == "revolute" && j.mimic_leader.empty()) {
       const UrdfLinkInfo& child = s.links[link_index[j.child]];
       if (!child.has_inertial)
         throw ModelError("link " + quoted(j.child) + ": has no <inertial>, but it moves with joint " + quoted(j.name) +
@@ -231,8 +241,19 @@ UrdfStructure scanUrdf(const std::string& urdf_xml) {
     if (reached.count(l.name) == 0)
       throw ModelError("link " + quoted(l.name) + ": not reachable from the root " + quoted(s.root_link) +
                        ", the tree has a loop: " + describeLoop(parent_joint, s.joints, l.name));
-  if (!(s.links[link_index[s.root_link]].mass_kg > 0.0))
-    throw ModelError("link " + quoted(s.root_link) + ": mass must be positive (the root link needs an <inertial> with a mass)");
+  for (const UrdfJointInfo& j : s.joints)
+    if (!j.mimic_leader.empty() && !joint_names.count(j.mimic_leader))
+      throw ModelError("joint " + quoted(j.name) + ": <mimic joint=" + quoted(j.mimic_leader) + "> names no joint");
+  if (!(s.links[link_index[s.root_link]].mass_kg > 0.0)) {
+    // A massless root (ROS's base_link) is merged with its child when one fixed joint welds them.
+    const auto it = s.child_joints.find(s.root_link);
+    const bool mergeable = it != s.child_joints.end() && it->second.size() == 1 && s.joints[it->second[0]].type == "fixed";
+    if (!mergeable)
+      throw ModelError("link " + quoted(s.root_link) +
+                       ": mass must be positive (the root link needs an <inertial> with a mass, or exactly one child "
+                       "welded to it by a fixed joint to be merged with)");
+    s.merged_root_joint = it->second[0];
+  }
   return s;
 }
 

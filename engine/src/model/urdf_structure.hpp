@@ -20,6 +20,7 @@ struct UrdfJointInfo {
   std::string name;
   std::string type;            // "revolute" or "fixed"
   std::string parent, child;   // link names
+  std::string mimic_leader;    // the <mimic joint=...> leader, empty for a free joint
   int line = 0;
 };
 
@@ -29,6 +30,7 @@ struct UrdfStructure {
   std::vector<UrdfLinkInfo> links;                         // file order
   std::vector<UrdfJointInfo> joints;                       // file order
   std::map<std::string, std::vector<int>> child_joints;    // link -> its child joints, file order
+  int merged_root_joint = -1;   // a massless root's one fixed child joint (the child becomes the root body)
 };
 
 // Checks the document (XML well-formed, <robot>, names, joint types, <limit>, links referenced,

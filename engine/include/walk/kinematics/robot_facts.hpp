@@ -35,6 +35,28 @@ struct RobotFacts {
   std::vector<std::string> mesh_files;                  // every resolved mesh file, once, sorted
 };
 
+// Walk defaults a user would otherwise guess, from the leg length L (hip-pitch axis to sole at the
+// zero posture) and the pendulum: times scale with sqrt(L / g) (0.5 s step and 0.1 s DSP for
+// L = 0.2 m), lengths with L (step 0.25 L, swing 0.07 L), the nominal COG height is 0.89 of the
+// zero-posture COG height (bent knees). The server's request defaults when the robot profile has
+// none (RobotProfile::request); walk-model reports them.
+struct DerivedWalkDefaults {
+  double cog_height_m = 0.0;
+  double step_time_s = 0.0;
+  double dsp_time_s = 0.0;
+  double step_length_m = 0.0;
+  double swing_height_m = 0.0;
+};
+DerivedWalkDefaults derivedWalkDefaults(double leg_length_m, double zero_posture_cog_height_m);
+
+// Joints whose limits look like an author's placeholder (model.hpp), "joint 'x': effort 1000 N m".
+std::vector<std::string> placeholderLimits(const Model& model);
+
+// Why the robot cannot walk, each naming the element: no legs (Model::legs_note), a sole frame
+// above the lowest point of its foot's geometry (more than 5 mm), placeholder limits on a leg joint.
+// Empty when nothing stands in the way. Loads the feet's meshes.
+std::vector<std::string> walkProblems(const Model& model);
+
 // Loads the model's meshes (to measure the height) and runs forward kinematics at q = 0.
 // Throws ModelError when a mesh cannot be loaded.
 RobotFacts computeRobotFacts(const Model& model);

@@ -1,0 +1,48 @@
+#pragma once
+// A robot profile: what a URDF does not say about how the robot walks, as data (docs/ROBOTS.md).
+// It is the optional YAML file `<urdf stem>.profile.yaml` beside the URDF; everything it leaves out
+// is derived from the model (walk-model reports the derived values). No code compares robot names.
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace walk {
+
+// Defaults of footstep and route requests (the server's walk requests); NaN = derive from the leg.
+struct RobotRequestDefaults {
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  double step_time_s = kUnset;
+  double dsp_time_s = kUnset;
+  double swing_height_m = kUnset;
+  double initial_dsp_s = kUnset;
+  double final_dsp_s = kUnset;
+  double cog_height_m = kUnset;   // constant COG height above the soles
+};
+
+struct RobotProfile {
+  std::string path;                        // the file read; empty when the robot has none
+  // Frames (hands) that follow the COG in the whole-body IK when the controller is not told
+  // otherwise (ControllerOptions::limb_frames_default).
+  std::vector<std::string> hand_frames;
+  // Chan & Dubey's direction switch of the weighted least-norm joint-limit weights (docs/IK.md).
+  bool wln_direction_rule = false;
+  // Landing drift correction of the walking controller when it is left to the default (-1) and
+  // the stabiliser is on.
+  bool landing_drift_correction = false;
+  // Heel lift of the terrain gaits: the trailing heel lifts once the COG is this fraction of the
+  // step behind it (NaN: the gait's default).
+  double heel_lift_min_behind_fraction = std::numeric_limits<double>::quiet_NaN();
+  RobotRequestDefaults request;
+  // Grid of the optimised-COG-height database (walk-plan cz-database): step length [m], step
+  // (swing) height [m], step time [s]; empty: derived from the leg.
+  std::vector<double> cz_grid_step_length_m, cz_grid_step_height_m, cz_grid_step_time_s;
+};
+
+// <folder of the URDF>/<stem of the URDF>.profile.yaml
+std::string robotProfilePath(const std::string& urdf_path);
+
+// Reads the profile beside `urdf_path`; a default profile (path empty) when there is none.
+// Throws ModelError naming the file and the key when the file is not a valid profile.
+RobotProfile loadRobotProfile(const std::string& urdf_path);
+
+}  // namespace walk

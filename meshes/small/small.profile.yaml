@@ -1,0 +1,11 @@
+# Robot profile of the small robot (format: docs/ROBOTS.md).
+# The walk keeps its true ZMP inside only with the hands following the COG (docs/IK.md).
+hand_frames: [l_hand, r_hand]
+# Plans solved with Chan & Dubey's switch of the WLN weights (docs/IK.md).
+wln_direction_rule: true
+# Landing drift correction of the closed loop (with the stabiliser).
+landing_drift_correction: true
+# Defaults of the server's footstep and route requests (as scenarios/small_route.yaml).
+request: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.015, cog_height_m: 0.19}
+# Grid of the optimised-COG-height database (walk-plan cz-database).
+cz_grid: {step_length_m: [0.02, 0.04, 0.06], step_height_m: [0.01, 0.02], step_time_s: [0.6, 0.9, 1.2]}
