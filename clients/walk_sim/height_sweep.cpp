@@ -10,6 +10,7 @@
 
 #include "sim_output.hpp"
 #include "walk/gait/gait_limits.hpp"
+#include "walk/model/urdf_loader.hpp"
 #include "walk/plot/png_plot.hpp"
 #include "walk/scenario/scenario_run.hpp"
 
@@ -416,9 +417,11 @@ nlohmann::json runHeightSweep(const scenario::Scenario& base, const std::string&
                 s["lqsi_over_preview_below_g"].get<double>());
   std::printf("(a point whose gait reaches |c_z''| >= g commands a negative ground force at the top of a swing: the\n"
               " robot hops; 'below g' limits leave those points out)\n");
-  const std::string png = (fs::path(out_dir) / (base.robot + "_height_sweep.png")).string();
+  // A robot given as a URDF path is named by its file's stem.
+  const std::string label = walk::isUrdfPath(base.robot) ? fs::path(base.robot).stem().string() : base.robot;
+  const std::string png = (fs::path(out_dir) / (label + "_height_sweep.png")).string();
   walk::plot::writePng(png, charts);
-  const std::string json_path = (fs::path(out_dir) / (base.robot + "_height_sweep.json")).string();
+  const std::string json_path = (fs::path(out_dir) / (label + "_height_sweep.json")).string();
   writeJson(json_path, j);
   std::printf("report: %s, plot: %s\n", json_path.c_str(), png.c_str());
   return j;

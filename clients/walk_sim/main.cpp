@@ -13,6 +13,7 @@
 #include "height_sweep.hpp"
 #include "sim_output.hpp"
 #include "walk/plot/png_plot.hpp"
+#include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/report.hpp"
 
 namespace fs = std::filesystem;
@@ -88,8 +89,11 @@ int main(int argc, char** argv) {
   walk::sim_tool::SweepSettings sweep_settings;
   std::vector<std::string> variants{"full", "zmp", "open"};
   CLI::App* sweep = app.add_subcommand("height-sweep", "raise the max c_z acceleration until the robot falls (Fig. 4-25), LQSI vs preview");
-  sweep->add_option("--robot", robot, "small or adult")->check(CLI::IsMember({"small", "adult"}));
-  sweep->add_option("--scenario", base_file, "base scenario (default scenarios/<robot>_height_sweep.yaml)");
+  CLI::Option* robot_option =
+      sweep->add_option("--robot", robot, "a shipped robot's name or a URDF path (default small)");
+  sweep->add_option("--scenario", base_file,
+                    "base scenario (default scenarios/<robot>_height_sweep.yaml; with a URDF path for --robot, give one: "
+                    "its robot is replaced by --robot)");
   sweep->add_option("--from", sweep_settings.from_mps2, "first max acceleration [m/s^2]");
   sweep->add_option("--to", sweep_settings.to_mps2, "last max acceleration [m/s^2]");
   sweep->add_option("--step", sweep_settings.step_mps2, "increment [m/s^2]");
@@ -103,9 +107,18 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     if (run->parsed()) return runScenarios(files, all, out_dir, !no_plots);
     if (sweep->parsed()) {
-      if (base_file.empty()) base_file = walk::scenario::scenarioDir() + "/" + robot + "_height_sweep.yaml";
+      if (base_file.empty()) {
+        if (walk::isUrdfPath(robot))
+          throw std::invalid_argument("height-sweep: --robot '" + robot + "' is a URDF path: give the base scenario with --scenario");
+        base_file = walk::scenario::scenarioDir() + "/" + robot + "_height_sweep.yaml";
+      }
       for (const std::string& v : variants) sweep_settings.variants.push_back(walk::sim_tool::feedbackVariant(v));
-      walk::sim_tool::runHeightSweep(walk::scenario::loadScenario(base_file), base_file, sweep_settings, sweep_out);
+      walk::scenario::Scenario base = walk::scenario::loadScenario(base_file);
+      if (robot_option->count() > 0) {
+        walk::resolveRobotUrdf(robot);   // a clear error for an unknown robot
+        base.robot = walk::isUrdfPath(robot) ? walk::absoluteRobotPath(robot, "") : robot;
+      }
+      walk::sim_tool::runHeightSweep(base, base_file, sweep_settings, sweep_out);
       return 0;
     }
   } catch (const CLI::ParseError& e) {

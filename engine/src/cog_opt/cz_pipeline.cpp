@@ -190,7 +190,10 @@ const CzEvaluation& CzPipeline::evaluate(std::span<const double> cz) {
       for (Side leg : {Side::Left, Side::Right}) {
         if (s.phase == gait::SupportPhase::ssp && leg != s.stance) continue;
         const int b = model_->legs[static_cast<std::size_t>(index(leg))].body[static_cast<int>(LegJoint::KneePitch)];
-        const double knee = q(Model::qIndex(b)), lo = model_->bodies[static_cast<std::size_t>(b)].limits.q_min_rad;
+        // In the bend's sense (+y): a mirrored knee bends towards its lower limit.
+        const double sk = model_->legs[static_cast<std::size_t>(index(leg))].sign(LegJoint::KneePitch);
+        const JointLimits& kl = model_->bodies[static_cast<std::size_t>(b)].limits;
+        const double knee = sk * q(Model::qIndex(b)), lo = sk > 0.0 ? kl.q_min_rad : -kl.q_max_rad;
         if (knee < lo + options_.knee_margin_rad) {
           char buf[160];
           std::snprintf(buf, sizeof buf, "the %s knee is at %.4f rad, inside the knee margin of %.4f rad above its limit %.4f rad",

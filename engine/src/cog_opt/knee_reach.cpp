@@ -29,9 +29,11 @@ double hipToSoleAtKnee(const Model& model, Side leg, double knee_rad) {
                                 std::string(sideName(leg)) + " knee's limits [" + std::to_string(lim.q_min_rad) + ", " +
                                 std::to_string(lim.q_max_rad) + "] rad");
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
-  q(Model::qIndex(L.body[static_cast<int>(LegJoint::HipPitch)])) = -0.5 * knee_rad;
+  // The bend about +y, then each pitch joint in its own sense (axis_sign).
+  const double bend_rad = knee_rad * L.sign(LegJoint::KneePitch);
+  q(L.q(LegJoint::HipPitch)) = -0.5 * bend_rad * L.sign(LegJoint::HipPitch);
   q(knee) = knee_rad;
-  q(Model::qIndex(L.body[static_cast<int>(LegJoint::AnklePitch)])) = -0.5 * knee_rad;
+  q(L.q(LegJoint::AnklePitch)) = -0.5 * bend_rad * L.sign(LegJoint::AnklePitch);
   KinematicsData kin(model);
   forwardKinematics(model, q, Pose::Identity(), kin);
   return hipToSole(model, kin, leg);
@@ -48,7 +50,9 @@ gait::GaitLimitFactors kneeMarginLimitFactors(const Model& model, double margin,
   for (Side leg : {Side::Left, Side::Right}) {
     const Leg& L = model.legs[static_cast<std::size_t>(index(leg))];
     const JointLimits& lim = model.bodies[static_cast<std::size_t>(L.body[static_cast<int>(LegJoint::KneePitch)])].limits;
-    const double d = hipToSoleAtKnee(model, leg, lim.q_min_rad + margin);
+    // The straight knee is on the limit the bend moves away from: q_min for a +y axis, q_max for -y.
+    const bool plus = L.sign(LegJoint::KneePitch) > 0.0;
+    const double d = hipToSoleAtKnee(model, leg, plus ? lim.q_min_rad + margin : lim.q_max_rad - margin);
     reach = first ? d : std::min(reach, d);
     first = false;
   }

@@ -29,17 +29,17 @@ namespace {
 
 std::vector<std::string> limbFramesFor(const Model& model, const ControllerOptions& o) {
   if (!o.limb_frames_default) return o.limb_frames;
-  // The small robot's walk keeps its true ZMP inside only with the hands following the COG (docs/IK.md).
-  if (model.name == "small") return {"l_hand", "r_hand"};
-  return {};
+  // The robot profile's hand frames (the small robot's walk keeps its true ZMP inside only with the
+  // hands following the COG, docs/IK.md; meshes/small/small.profile.yaml).
+  return model.profile.hand_frames;
 }
 
 gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerOptions& o) {
   gait::WalkPlannerOptions p;
   p.limb_frames = limbFramesFor(model, o);
-  // The adult's walk needs WLN weights without Chan & Dubey's switch (docs/IK.md); the small
-  // robot's plans are solved with the switch.
-  if (model.name != "small") p.ik.wln_direction_rule = false;
+  // Chan & Dubey's switch of the WLN weights only where the robot profile asks for it: the adult's
+  // walk needs the weights without it (docs/IK.md); the small robot's plans are solved with it.
+  if (!model.profile.wln_direction_rule) p.ik.wln_direction_rule = false;
   // The plan is only the feed-forward torques: a sample whose momentum row stays off its target
   // by a little (small_turn_90 at 1.765 s: 0.005 kg m^2/s) is good enough.
   p.ik.momentum_tolerance = 2e-2;  // the L_z row's tolerance in the planned motion
@@ -325,7 +325,7 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
     m.pz[k] = s.p_WZmpRef.z();
   }
   // Swing progress of every SSP sample, and the odometry sample of every DSP between two steps.
-  m.drift_correction = options_.landing_drift_correction < 0 ? model_.name == "small" && options_.stabiliser
+  m.drift_correction = options_.landing_drift_correction < 0 ? model_.profile.landing_drift_correction && options_.stabiliser
                                                            : options_.landing_drift_correction > 0;
   m.swing_progress.assign(static_cast<std::size_t>(n), 1.0);
   m.odometry_sample.assign(static_cast<std::size_t>(n), 0);

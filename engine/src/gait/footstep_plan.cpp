@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "walk/terrain/terrain_yaml.hpp"
+#include "walk/model/urdf_loader.hpp"
 #include "walk/terrain/yaml_fields.hpp"
 
 namespace walk::gait {
@@ -148,6 +149,8 @@ FootstepPlan parseDocument(const YAML::Node& doc, const std::string& base_dir) {
       "plan");
   FootstepPlan plan;
   plan.robot = yf::requireString<PlanFieldError>(doc, "robot", "plan");
+  // A path to a URDF is relative to the plan's folder: keep it absolute.
+  if (isUrdfPath(plan.robot)) plan.robot = absoluteRobotPath(plan.robot, base_dir);
 
   const YAML::Node d = yf::requireField<PlanFieldError>(doc, "defaults", "plan");
   yf::rejectUnknownKeys<PlanFieldError>(

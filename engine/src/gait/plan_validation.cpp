@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "walk/gait/foot_pose.hpp"
+#include "walk/model/urdf_loader.hpp"
 
 namespace walk::gait {
 
@@ -137,7 +138,8 @@ bool feetOverlap(const GaitLimits& L, Side side_a, const FootPlacement& a, Side 
 }
 
 void validatePlan(const FootstepPlan& plan, const GaitLimits& L) {
-  if (!L.robot.empty() && !plan.robot.empty() && plan.robot != L.robot) {
+  // A robot given as a URDF path is named by its file, the limits by the URDF's <robot name>.
+  if (!L.robot.empty() && !plan.robot.empty() && !isUrdfPath(plan.robot) && plan.robot != L.robot) {
     throw PlanError(-1, "plan: robot '" + plan.robot + "' but the limits are those of robot '" + L.robot + "'");
   }
   checkCogHeight(plan, L);

@@ -1,8 +1,12 @@
 #include "walk/gait/terrain_gait_options.hpp"
 
+#include <cmath>
 #include <utility>
 
 #include <Eigen/Core>
+
+#include "walk/model/robot_profile.hpp"
+#include "walk/model/urdf_loader.hpp"
 
 namespace walk::gait {
 namespace {
@@ -13,12 +17,23 @@ void setPostureWeight(const Model& model, const std::string& joint, double weigh
     if (model.bodies[Model::bodyOfQ(i)].joint_name == joint) weights(i) = weight;
 }
 
+// The heel-lift fraction of the robot's profile; NaN when the robot has none or is unknown here.
+double robotHeelLiftBehindFraction(const std::string& robot) {
+  try {
+    return loadRobotProfile(resolveRobotUrdf(robot)).heel_lift_min_behind_fraction;
+  } catch (const ModelError&) {
+    return std::nan("");
+  }
+}
+
 }  // namespace
 
 GaitOptions terrainGaitOptions(const std::string& robot_name) {
   GaitOptions o;
   o.heel_lift.enabled = true;
-  if (robot_name == "adult") o.heel_lift.min_behind_fraction = 0.5;
+  // The robot profile's heel lift (meshes/adult/adult.profile.yaml: 0.5), else the gait's default.
+  const double behind = robotHeelLiftBehindFraction(robot_name);
+  if (std::isfinite(behind)) o.heel_lift.min_behind_fraction = behind;
   o.swing.follow_slope = true;
   return o;
 }
@@ -57,8 +72,9 @@ WalkPlannerOptions noMomentumRowPlannerOptions(const Model& model, WalkPlannerOp
   o.ik.posture_gain = 0.08;
   o.ik.posture_weights = Eigen::VectorXd::Constant(model.nq(), 0.05);
   setPostureWeight(model, "waist_pitch", 0.5, o.ik.posture_weights);
-  setPostureWeight(model, "l_ankle_pitch", 0.4, o.ik.posture_weights);
-  setPostureWeight(model, "r_ankle_pitch", 0.4, o.ik.posture_weights);
+  // The ankle pitch joints by their leg role (any joint names).
+  if (model.hasLegs())
+    for (const Leg& leg : model.legs) o.ik.posture_weights(leg.q(LegJoint::AnklePitch)) = 0.4;
   return o;
 }
 

@@ -22,9 +22,10 @@ Eigen::VectorXd crouchGuess(const Model& model, double knee_bend_rad) {
   }
   if (model.hasLegs()) {
     for (const Leg& leg : model.legs) {
-      q(Model::qIndex(leg.body[static_cast<int>(LegJoint::HipPitch)])) = -0.5 * knee_bend_rad;
-      q(Model::qIndex(leg.body[static_cast<int>(LegJoint::KneePitch)])) = knee_bend_rad;
-      q(Model::qIndex(leg.body[static_cast<int>(LegJoint::AnklePitch)])) = -0.5 * knee_bend_rad;
+      // Written for +y pitch axes; axis_sign turns it into each joint's own sense.
+      q(leg.q(LegJoint::HipPitch)) = -0.5 * knee_bend_rad * leg.sign(LegJoint::HipPitch);
+      q(leg.q(LegJoint::KneePitch)) = knee_bend_rad * leg.sign(LegJoint::KneePitch);
+      q(leg.q(LegJoint::AnklePitch)) = -0.5 * knee_bend_rad * leg.sign(LegJoint::AnklePitch);
     }
   }
   return q;
@@ -58,7 +59,7 @@ InitialPosture solveCrouchedPosture(const Model& model, double cog_drop_m, IkOpt
                                out.zero_posture_cog_height_m - cog_drop_m);
   targets[2].p_W = out.p_WCog;
   // A deeper guess for a deeper crouch: knee bend from the leg length (hip to sole at q = 0).
-  const double leg_m = (kin.X_WB[model.legs[0].body[0]].p - X_RL0.p).norm();
+  const double leg_m = (kin.X_WB[model.legs[0].body[static_cast<int>(LegJoint::HipPitch)]].p - X_RL0.p).norm();
   const double ratio = std::clamp(1.0 - cog_drop_m / leg_m, 0.3, 0.999);
   out.q = crouchGuess(model, 2.0 * std::acos(ratio));
   IkRequest req;

@@ -132,7 +132,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
     : scenario_(scenario), options_(options) {
   const std::string& where = scenario_.source.empty() ? scenario_.name : scenario_.source;
   try {
-    true_model_ = std::make_unique<Model>(loadUrdf(robotUrdfPath(scenario_.robot)));
+    true_model_ = std::make_unique<Model>(loadRobot(scenario_.robot));
   } catch (const std::exception& e) {
     throw ScenarioError(where + ": robot '" + scenario_.robot + "': " + e.what());
   }

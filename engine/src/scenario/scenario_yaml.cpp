@@ -10,6 +10,7 @@
 
 #include "walk/scenario/scenario.hpp"
 #include "walk/terrain/terrain_yaml.hpp"
+#include "walk/model/urdf_loader.hpp"
 #include "walk/terrain/yaml_fields.hpp"
 
 namespace walk::scenario {
@@ -339,6 +340,8 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
   if (has(doc, "description")) s.description = yf::requireString<ScenarioError>(doc, "description", where);
   s.robot = yf::requireString<ScenarioError>(doc, "robot", where);
   if (s.robot.empty()) throw ScenarioError(where + ": field 'robot' is empty");
+  // A path to a URDF is relative to the scenario's folder: keep it absolute.
+  if (isUrdfPath(s.robot)) s.robot = absoluteRobotPath(s.robot, base_dir);
 
   const bool has_terrain = has(doc, "terrain"), has_terrain_file = has(doc, "terrain_file");
   if (has_terrain && has_terrain_file) throw ScenarioError(where + ": give either 'terrain' or 'terrain_file', not both");

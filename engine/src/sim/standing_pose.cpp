@@ -33,9 +33,10 @@ Eigen::VectorXd crouchedPosture(const Model& model, double crouch_rad) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
   if (model.hasLegs()) {
     for (const Leg& leg : model.legs) {
-      q[Model::qIndex(leg.body[static_cast<int>(LegJoint::HipPitch)])] = -crouch_rad;
-      q[Model::qIndex(leg.body[static_cast<int>(LegJoint::KneePitch)])] = 2.0 * crouch_rad;
-      q[Model::qIndex(leg.body[static_cast<int>(LegJoint::AnklePitch)])] = -crouch_rad;
+      // Written for +y pitch axes; axis_sign turns it into each joint's own sense.
+      q[leg.q(LegJoint::HipPitch)] = -crouch_rad * leg.sign(LegJoint::HipPitch);
+      q[leg.q(LegJoint::KneePitch)] = 2.0 * crouch_rad * leg.sign(LegJoint::KneePitch);
+      q[leg.q(LegJoint::AnklePitch)] = -crouch_rad * leg.sign(LegJoint::AnklePitch);
     }
   }
   constexpr double kMargin_rad = 0.05;

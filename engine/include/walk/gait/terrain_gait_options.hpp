@@ -15,7 +15,8 @@ namespace walk::gait {
 
 // Slopes: the trailing foot's heel lift (toe-off) and, on ramps, the slope-following swing. The
 // adult's slope steps (0.2-0.25 m, under 0.9 foot lengths) lift the heel from half a foot length
-// behind.
+// behind: the robot profile's heel_lift.min_behind_fraction (robot = a shipped robot's name or a
+// URDF path, whose profile is read; any other robot keeps the gait's default).
 GaitOptions terrainGaitOptions(const std::string& robot_name);
 
 // Stairs and blocks (and what the closed loop walks everywhere): terrainGaitOptions with the
