@@ -244,7 +244,13 @@ TEST(Jvrc1, LoadsUneditedWithLegsFromTheTree) {
   EXPECT_EQ(f.dof_per_group[static_cast<int>(JointGroup::Legs)], 12);
   EXPECT_NEAR(f.standing_height_m, 1.6, 0.15);     // JVRC-1 is about 1.6 m tall
   EXPECT_GT(m.leg_length_m, 0.5);
-  EXPECT_TRUE(placeholderLimits(m).empty());
+  // Every joint, fingers to knees, has the effort limit 100 N m: reported, the servos use the weight.
+  const std::vector<std::string> limits = placeholderLimits(m);
+  ASSERT_EQ(limits.size(), 1u);
+  EXPECT_NE(limits[0].find("every joint has the effort limit 100 N m"), std::string::npos) << limits[0];
+  EXPECT_TRUE(effortLimitsAreUniform(m));
+  EXPECT_NEAR(servoEffortNm(m, m.jointIndex("L_KNEE")), m.total_mass_kg * 9.81 * 0.5 * m.leg_length_m, 1e-9);
+  EXPECT_FALSE(effortLimitsAreUniform(loadRobot("small")));
   EXPECT_TRUE(walkProblems(m).empty()) << walkProblems(m).front();
 }
 

@@ -44,9 +44,28 @@ DerivedWalkDefaults derivedWalkDefaults(double leg_length_m, double zero_posture
   return d;
 }
 
+bool effortLimitsAreUniform(const Model& model) {
+  if (model.nq() < 12) return false;
+  for (std::size_t b = 2; b < model.bodies.size(); ++b)
+    if (model.bodies[b].limits.effort_max_Nm != model.bodies[1].limits.effort_max_Nm) return false;
+  return true;
+}
+
+double servoEffortNm(const Model& model, int body) {
+  if (!effortLimitsAreUniform(model)) return model.servoEffortNm(body);
+  return model.total_mass_kg * 9.81 * 0.5 * (model.leg_length_m > 0.0 ? model.leg_length_m : 0.2);
+}
+
 std::vector<std::string> placeholderLimits(const Model& model) {
   std::vector<std::string> out;
   char buf[200];
+  if (effortLimitsAreUniform(model)) {
+    std::snprintf(buf, sizeof buf,
+                  "every joint has the effort limit %g N m, which looks like a placeholder (servo gains use the "
+                  "robot's weight on half a leg length, %.0f N m, instead)",
+                  model.bodies[1].limits.effort_max_Nm, servoEffortNm(model, 1));
+    out.push_back(buf);
+  }
   for (std::size_t b = 1; b < model.bodies.size(); ++b) {
     const JointLimits& l = model.bodies[b].limits;
     if (effortLooksLikePlaceholder(l.effort_max_Nm)) {
@@ -101,6 +120,27 @@ std::vector<std::string> walkProblems(const Model& model) {
       }
   }
   return out;
+}
+
+std::string jointVelocityViolation(const Model& model, const std::vector<Eigen::VectorXd>& q,
+                                   const std::vector<double>& t_s) {
+  const std::size_t n = std::min(q.size(), t_s.size());
+  for (std::size_t k = 1; k < n; ++k) {
+    const double dt = t_s[k] - t_s[k - 1];
+    if (!(dt > 0.0)) continue;
+    for (int j = 0; j < model.nq() && j < q[k].size(); ++j) {
+      const double v = std::abs(q[k](j) - q[k - 1](j)) / dt;
+      const JointLimits& l = model.bodies[static_cast<std::size_t>(Model::bodyOfQ(j))].limits;
+      if (v > l.velocity_max_rad_s) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "joint '%s' at sample %zu (t = %.3f s): %.2f rad/s, above its limit %.2f rad/s",
+                      model.bodies[static_cast<std::size_t>(Model::bodyOfQ(j))].joint_name.c_str(), k, t_s[k], v,
+                      l.velocity_max_rad_s);
+        return buf;
+      }
+    }
+  }
+  return {};
 }
 
 RobotFacts computeRobotFacts(const Model& model) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "walk/kinematics/robot_facts.hpp"
 #include "walk/sim/world.hpp"
 
 namespace walk::sim {
@@ -23,7 +24,8 @@ JointGains servoGains(const Model& model, const GainParams& params) {
   g.kp.resize(model.nq());
   g.kd.resize(model.nq());
   for (int j = 0; j < model.nq(); ++j) {
-    g.kp[j] = model.bodies[Model::bodyOfQ(j)].limits.effort_max_Nm / params.saturation_error_rad;
+    // Placeholder effort limits do not set the gains (robot_facts.hpp).
+    g.kp[j] = servoEffortNm(model, Model::bodyOfQ(j)) / params.saturation_error_rad;
     g.kd[j] = g.kp[j] * params.damping_time_s;
   }
   return g;

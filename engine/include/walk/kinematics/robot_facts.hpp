@@ -52,10 +52,25 @@ DerivedWalkDefaults derivedWalkDefaults(double leg_length_m, double zero_posture
 // Joints whose limits look like an author's placeholder (model.hpp), "joint 'x': effort 1000 N m".
 std::vector<std::string> placeholderLimits(const Model& model);
 
+// True when every joint of a robot with 12 or more joints has the same effort limit: one number
+// from the fingers to the knees is no motor rating but an author's placeholder (JVRC-1: 100 N m).
+bool effortLimitsAreUniform(const Model& model);
+
+// The effort that scales body b's joint servo (sim::servoGains): Model::servoEffortNm, and the
+// robot's weight on half a leg length for every joint when the effort limits are uniform.
+double servoEffortNm(const Model& model, int body);
+
 // Why the robot cannot walk, each naming the element: no legs (Model::legs_note), a sole frame
 // above the lowest point of its foot's geometry (more than 5 mm), placeholder limits on a leg joint.
 // Empty when nothing stands in the way. Loads the feet's meshes.
 std::vector<std::string> walkProblems(const Model& model);
+
+// The first sample of a joint trajectory at which a joint moves faster than its velocity limit,
+// (q_k - q_{k-1}) / (t_k - t_{k-1}): "joint 'l_knee_pitch' at sample 12 (t = 0.060 s): 8.10 rad/s,
+// above its limit 7.00 rad/s"; empty when every sample keeps every limit. q and t_s have one
+// entry per sample.
+std::string jointVelocityViolation(const Model& model, const std::vector<Eigen::VectorXd>& q,
+                                   const std::vector<double>& t_s);
 
 // Loads the model's meshes (to measure the height) and runs forward kinematics at q = 0.
 // Throws ModelError when a mesh cannot be loaded.
