@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       return ok ? 0 : 1;
     }
     walk::can::checkBusLoads(config);
-    const walk::Model model = walk::loadUrdf(walk::robotUrdfPath(config.robot));
+    const walk::Model model = walk::loadRobot(config.robot);
     walk::can::resolveJoints(config, model);
     std::vector<FaultPlan> plans;
     for (const std::string& f : faults) plans.push_back(parseFault(f));

@@ -13,18 +13,26 @@
 
 #include "command_registry.hpp"
 #include "walk/cog_opt/cz_database_build.hpp"
+#include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/urdf_loader.hpp"
 
 namespace {
 
-// Grid per robot: step length [m], step (swing) height [m], step time [s]. The adult's contains
-// Table 5-1's walk (0.1 m, 0.03 m, 2.0 s).
-const std::map<std::string, std::array<std::vector<double>, walk::cog_opt::kCzAxes>>& grids() {
-  static const std::map<std::string, std::array<std::vector<double>, walk::cog_opt::kCzAxes>> g{
-      {"adult", {{{0.05, 0.10, 0.15}, {0.02, 0.04}, {1.5, 2.0, 2.5}}}},
-      {"small", {{{0.02, 0.04, 0.06}, {0.01, 0.02}, {0.6, 0.9, 1.2}}}},
-  };
-  return g;
+// Grid of a robot: step length [m], step (swing) height [m], step time [s], from its profile
+// (cz_grid; the adult's contains Table 5-1's walk, 0.1 m, 0.03 m, 2.0 s), else around the walk
+// defaults derived from the leg (0.5, 1, 1.5 x step length; 0.5, 1 x swing height; 1.2, 1.8,
+// 2.4 x step time).
+std::array<std::vector<double>, walk::cog_opt::kCzAxes> gridOf(const walk::Model& model) {
+  const walk::RobotProfile& p = model.profile;
+  if (!p.cz_grid_step_length_m.empty()) return {p.cz_grid_step_length_m, p.cz_grid_step_height_m, p.cz_grid_step_time_s};
+  walk::KinematicsData kin(model);
+  walk::forwardKinematics(model, Eigen::VectorXd::Zero(model.nq()), walk::Pose::Identity(), kin);
+  const double cog_m = kin.p_WCog.z() - kin.X_WF[static_cast<std::size_t>(model.legs[0].sole_frame)].p.z();
+  const walk::DerivedWalkDefaults d = walk::derivedWalkDefaults(model.leg_length_m, cog_m);
+  return {std::vector<double>{0.5 * d.step_length_m, d.step_length_m, 1.5 * d.step_length_m},
+          std::vector<double>{0.5 * d.swing_height_m, d.swing_height_m},
+          std::vector<double>{1.2 * d.step_time_s, 1.8 * d.step_time_s, 2.4 * d.step_time_s}};
 }
 
 void setup(CLI::App& app) {
@@ -32,16 +40,17 @@ void setup(CLI::App& app) {
   static std::string out_dir;
   static std::vector<std::string> robots;
   sub->add_option("--out", out_dir, "output directory (cz_database.json is written there)")->required();
-  sub->add_option("--robot", robots, "robots to build (default: small and adult)");
+  sub->add_option("--robot", robots, "robots to build: shipped names or URDF paths (default: small and adult)");
   sub->callback([] {
     std::vector<std::string> names = robots.empty() ? std::vector<std::string>{"small", "adult"} : robots;
     walk::cog_opt::CzDatabase db;
-    for (const std::string& name : names) {
-      const auto it = grids().find(name);
-      if (it == grids().end()) throw std::invalid_argument("--robot: no grid for robot '" + name + "' (known: small, adult)");
-      const walk::Model model = walk::loadUrdf(walk::robotUrdfPath(name));
+    for (const std::string& robot : names) {
+      const walk::Model model = walk::loadRobot(robot);
+      if (!model.hasLegs()) throw std::invalid_argument("--robot '" + robot + "': no legs found: " + model.legs_note);
+      // Plans name the robot by the URDF's <robot name> (the limits' robot).
+      const std::string name = walk::isUrdfPath(robot) ? model.name : robot;
       const auto t0 = std::chrono::steady_clock::now();
-      db.robots.push_back(walk::cog_opt::buildCzDatabaseRobot(model, name, it->second, 0.2, [](int i, int n, const std::string& msg) {
+      db.robots.push_back(walk::cog_opt::buildCzDatabaseRobot(model, name, gridOf(model), 0.2, [](int i, int n, const std::string& msg) {
         std::printf("[%d/%d] %s\n", i, n, msg.c_str());
         std::fflush(stdout);
       }));

@@ -59,7 +59,7 @@ void run(const IterOptions& o) {
   if (!(o.tolerance_mm > 0.0) || !std::isfinite(o.tolerance_mm))
     throw std::invalid_argument("--tolerance-mm must be finite and > 0, got " + std::to_string(o.tolerance_mm));
   const FootstepPlan fp = loadFootstepPlan(o.plan);
-  const Model model = loadUrdf(robotUrdfPath(fp.robot));
+  const Model model = loadRobot(fp.robot);
   const GaitLimits limits = gaitLimitsFromModel(model);
   try {
     validatePlan(fp, limits);

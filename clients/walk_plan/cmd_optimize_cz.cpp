@@ -77,7 +77,7 @@ void setup(CLI::App& app) {
   sub->add_option("--plan-out", plan_out, "write the plan with the optimised profile (YAML)");
   sub->callback([] {
     const walk::gait::FootstepPlan plan = walk::gait::loadFootstepPlan(plan_path);
-    const walk::Model model = walk::loadUrdf(walk::robotUrdfPath(plan.robot));
+    const walk::Model model = walk::loadRobot(plan.robot);
     walk::cog_opt::CzPipelineOptions po;
     po.knee_margin_rad = knee_margin;
     if (no_reach) po.reach_margin_m = -1.0;

@@ -48,6 +48,7 @@
 #include "walk/gait/zmp_dynamics_filter.hpp"
 #include "walk/gait/walk_planner.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/plot/png_plot.hpp"
 
@@ -138,7 +139,7 @@ void writePlot(const std::string& path, const GaitTrajectory& gait, const WalkPl
 void run(const StepsOptions& o) {
   const FootstepPlan plan = loadFootstepPlan(o.plan);
   if (plan.robot.empty()) throw std::runtime_error(o.plan + ": the plan names no robot");
-  const Model model = loadUrdf(robotUrdfPath(plan.robot));
+  const Model model = loadRobot(plan.robot);
   const GaitLimits limits = gaitLimitsFromModel(model);
   try {
     validatePlan(plan, limits);
@@ -187,6 +188,14 @@ void run(const StepsOptions& o) {
   const double cpu_s = cpuSeconds() - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!walk.success) throw std::runtime_error(o.plan + ": IK failed at " + walk.message);
+  {
+    // Joint speeds against the URDF velocity limits: reported (the shipped small robot's flat
+    // walk exceeds its 7 rad/s knee limit by 4 %, so refusing would drop a result it has).
+    std::vector<double> t_s;
+    for (std::size_t k = 0; k < walk.size() && k < gait.samples.size(); ++k) t_s.push_back(gait.samples[k].t_s);
+    const std::string too_fast = jointVelocityViolation(model, walk.q, t_s);
+    if (!too_fast.empty()) std::printf("joint velocity limit exceeded: %s\n", too_fast.c_str());
+  }
 
   writeTrajectoryCsv(o.out, model, gait, walk);
   if (!o.png.empty()) writePlot(o.png, gait, walk);

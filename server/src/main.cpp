@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", dds_config_file, "Cyclone DDS XML configuration file (default: embedded loopback)")
       ->check(CLI::ExistingFile);
-  app.add_option("--model", o.session.model, "robot description (meshes/<model>/<model>.urdf)")->capture_default_str();
+  app.add_option("--model", o.session.model, "robot: a shipped name (meshes/<model>/<model>.urdf) or a path to a URDF")->capture_default_str();
   app.add_option("--scenario", o.session.scenario, "initial scenario name (scenarios/<name>.yaml); default flat ground");
   app.add_option("--scenarios-dir", o.session.scenarios_dir, "directory of scenario files");
   app.add_option("--clock", clock, "realtime (wall clock) or lockstep (as fast as possible)")

@@ -11,6 +11,7 @@
 #include "walk/control/planned_torques.hpp"
 #include "walk/gait/terrain_gait_options.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
+#include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/scenario_run.hpp"
 #include "walk/scenario/mass_error.hpp"
@@ -74,7 +75,7 @@ struct Session::Walk {
 };
 
 Session::Session(const SessionOptions& options, EventQueue& events)
-    : options_(options), events_(events), model_(loadUrdf(robotUrdfPath(options.model))) {
+    : options_(options), events_(events), model_(loadRobot(options.model)) {
   if (options_.scenarios_dir.empty()) options_.scenarios_dir = std::string(WALK_DATA_DIR) + "/scenarios";
   scenario::Scenario s = options_.scenario.empty() ? defaultScenario(model_.name)
                                                    : loadNamedScenario(options_.scenarios_dir, options_.scenario, model_.name);
@@ -121,23 +122,22 @@ void Session::build(const scenario::Scenario& s) {
   active_ = 0;
   controller_started_ = false;
 
-  // Defaults of footstep and route requests: the scenario's timing and COG height, else those of
-  // the robot's shipped route scenario, else scaled from the robot's leg.
-  const double L = limits_.leg_length_m;
+  // Defaults of footstep and route requests: the scenario's timing and COG height, else the robot
+  // profile's request defaults, else derived from the robot's leg (derivedWalkDefaults).
+  const DerivedWalkDefaults derived = derivedWalkDefaults(limits_.leg_length_m, limits_.zero_posture_cog_height_m);
+  const RobotRequestDefaults& profile = model_.profile.request;
+  auto pick = [](double from_profile, double derived_value) {
+    return std::isfinite(from_profile) ? from_profile : derived_value;
+  };
   request_defaults_ = gait::PlanDefaults{};
-  request_defaults_.step_time_s = 0.5 * std::sqrt(L / 0.2);
-  request_defaults_.dsp_time_s = 0.1 * std::sqrt(L / 0.2);
-  request_defaults_.swing_height_m = 0.07 * L;
+  request_defaults_.step_time_s = pick(profile.step_time_s, derived.step_time_s);
+  request_defaults_.dsp_time_s = pick(profile.dsp_time_s, derived.dsp_time_s);
+  request_defaults_.swing_height_m = pick(profile.swing_height_m, derived.swing_height_m);
+  request_defaults_.initial_dsp_s = pick(profile.initial_dsp_s, request_defaults_.initial_dsp_s);
+  request_defaults_.final_dsp_s = pick(profile.final_dsp_s, request_defaults_.final_dsp_s);
   request_cog_height_ = gait::CogHeightSpec{};
   request_cog_height_.mode = gait::CogHeightMode::terrain;
-  request_cog_height_.height_m = 0.89 * limits_.zero_posture_cog_height_m;
-  try {
-    const scenario::Scenario r = scenario::loadScenario(options_.scenarios_dir + "/" + model_.name + "_route.yaml");
-    if (r.timing) request_defaults_ = *r.timing;
-    if (r.cog_height) request_cog_height_.height_m = r.cog_height->height_m;
-  } catch (const std::exception&) {
-    // No shipped route scenario for this robot: the scaled defaults stay.
-  }
+  request_cog_height_.height_m = pick(profile.cog_height_m, derived.cog_height_m);
   if (s.timing) request_defaults_ = *s.timing;
   if (s.plan) request_defaults_ = s.plan->defaults;
   if (s.cog_height && s.cog_height->mode != gait::CogHeightMode::profile) request_cog_height_.height_m = s.cog_height->height_m;

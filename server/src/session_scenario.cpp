@@ -38,6 +38,8 @@ scenario::Scenario parse(const std::string& name, const std::string& text, const
     s = scenario::parseScenario(text, where, base_dir);
   }
   if (s.name.empty()) s.name = name;
+  // A robot given as a URDF path is this server's when that URDF's <robot name> is the model's.
+  if (s.robot != model_name && isUrdfPath(s.robot) && loadRobot(s.robot).name == model_name) s.robot = model_name;
   if (s.robot != model_name)
     throw std::runtime_error(where + ": robot is '" + s.robot + "' but this server holds the '" + model_name + "' robot");
   // A plan asking for optimised COG height gets its profile from the database now (as
@@ -45,7 +47,7 @@ scenario::Scenario parse(const std::string& name, const std::string& text, const
   if (s.plan && s.plan->cog_height.mode == gait::CogHeightMode::optimised) {
     try {
       if (s.plan->robot.empty()) s.plan->robot = s.robot;
-      s.plan = cog_opt::resolveOptimisedHeight(*s.plan, gait::gaitLimitsFromModel(loadUrdf(robotUrdfPath(s.robot))));
+      s.plan = cog_opt::resolveOptimisedHeight(*s.plan, gait::gaitLimitsFromModel(loadRobot(s.robot)));
     } catch (const gait::PlanError& e) {
       throw std::runtime_error(where + ": " + e.what());
     }

@@ -48,7 +48,7 @@ namespace walk::server {
 using EventQueue = SpscQueue<Event>;
 
 struct SessionOptions {
-  std::string model = "small";   // robot description: meshes/<model>/<model>.urdf
+  std::string model = "small";   // robot: a shipped name (meshes/<model>/<model>.urdf) or a URDF path
   std::string scenarios_dir;     // empty: <source>/scenarios
   std::string scenario;          // initial scenario name; empty: flat ground
   double control_period_s = 0.005;
