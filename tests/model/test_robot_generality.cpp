@@ -211,6 +211,41 @@ TEST_F(RobotFiles, ProfileErrorsNameTheFileAndTheKey) {
   EXPECT_NE(err.find("hands: unknown key"), std::string::npos) << err;
 }
 
+TEST_F(RobotFiles, MimicJointsAreHeldAndABadLeaderIsNamed) {
+  // The small robot's left elbow pitch mimicking its left shoulder pitch: held, one DOF fewer.
+  std::string u = test::editJoint(test::smallUrdfText(), "l_elbow_pitch", [](std::string e) {
+    return e + "<mimic joint=\"l_shoulder_pitch\" multiplier=\"1\" offset=\"-0.2\"/>";
+  });
+  const Model ref = loadRobot("small");
+  const Model m = loadUrdf(test::writeRobot(dir_, "mimic", u, false));
+  EXPECT_EQ(m.nq(), ref.nq() - 1);
+  EXPECT_EQ(m.jointIndex("l_elbow_pitch"), -1);
+  ASSERT_EQ(m.held_mimic_joints.size(), 1u);
+  EXPECT_EQ(m.held_mimic_joints[0], "l_elbow_pitch (mimics l_shoulder_pitch)");
+  EXPECT_TRUE(m.hasLegs());
+  u = test::editJoint(test::smallUrdfText(), "l_elbow_pitch", [](std::string e) { return e + "<mimic joint=\"ghost\"/>"; });
+  const std::string err = expectThrows([&] { loadUrdf(test::writeRobot(dir_, "mimic_bad", u, false)); });
+  EXPECT_NE(err.find("joint 'l_elbow_pitch'"), std::string::npos) << err;
+  EXPECT_NE(err.find("'ghost'"), std::string::npos) << err;
+}
+
+TEST_F(RobotFiles, MasslessRootIsMergedWithItsWeldedChild) {
+  // A ROS-style base_link without inertial, welded to the pelvis 0.1 m above it.
+  std::string u = test::smallUrdfText();
+  const std::size_t first_link = u.find("<link ");
+  u.insert(first_link, "<link name=\"base_link\"/>\n  <joint name=\"base_joint\" type=\"fixed\"><parent link=\"base_link\"/>"
+                       "<child link=\"pelvis\"/><origin xyz=\"0 0 -0.1\"/></joint>\n  ");
+  const Model ref = loadRobot("small");
+  const Model m = loadUrdf(test::writeRobot(dir_, "base_link", u));
+  EXPECT_EQ(m.bodies[0].name, "pelvis");
+  EXPECT_EQ(m.nq(), ref.nq());
+  EXPECT_DOUBLE_EQ(m.total_mass_kg, ref.total_mass_kg);
+  const int f = m.frameIndex("base_link");
+  ASSERT_GE(f, 0);
+  EXPECT_NEAR(m.frames[f].X_BF.p.z(), 0.1, 1e-12);
+  EXPECT_TRUE(m.hasLegs());
+}
+
 TEST(ShippedProfiles, KeepTheRulesTheCodeHadByName) {
   const Model small = loadRobot("small"), adult = loadRobot("adult");
   EXPECT_EQ(small.profile.hand_frames, (std::vector<std::string>{"l_hand", "r_hand"}));
