@@ -55,7 +55,7 @@ endforeach()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/model/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS
   "WALK_SOURCE_DATA_DIR=\"${WALK_DATA_DIR}\";WALK_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/humanoid_walk\"")
 # File loading is private to the model area.
-target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp)
+target_link_libraries(walk_model PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp)
 
 # Install (the package humanoid_walk, top-level CMakeLists.txt): each area library as
 # humanoid_walk::<area> under lib/humanoid_walk/, walk_engine as humanoid_walk::engine.
