@@ -619,6 +619,40 @@ bool Session::touchesPath(const terrain::Terrain& before, const terrain::Terrain
       if (changed(p) || changed(p + ahead) || changed(p - ahead)) return true;
     }
   }
+  // The swept volume of the robot (overhead and sideways): an added, removed or changed object
+  // whose footprint comes within the body's reach of a remaining foothold or of the feet's middle,
+  // between the soles and the top of the robot.
+  std::vector<const terrain::TerrainObject*> edited;
+  for (const auto& o : after.objects()) {
+    const terrain::TerrainObject* b = before.find(o.id);
+    if (!b || b->center_xy_m != o.center_xy_m || b->half_size_m != o.half_size_m || b->yaw_rad != o.yaw_rad ||
+        b->bottom_z_m != o.bottom_z_m || b->top_z_m != o.top_z_m || b->top_slope != o.top_slope || b->type != o.type)
+      edited.push_back(&o);
+  }
+  for (const auto& o : before.objects()) {
+    const terrain::TerrainObject* a = after.find(o.id);
+    if (!a || a->center_xy_m != o.center_xy_m || a->half_size_m != o.half_size_m || a->yaw_rad != o.yaw_rad ||
+        a->bottom_z_m != o.bottom_z_m || a->top_z_m != o.top_z_m || a->top_slope != o.top_slope)
+      edited.push_back(&o);
+  }
+  if (edited.empty()) return false;
+  const double reach = 0.5 * std::abs(limits_.p_PelvisLeftSole_xy.y() - limits_.p_PelvisRightSole_xy.y()) +
+                       limits_.footLength() + 0.05;
+  const double robot_top = limits_.max_cog_height_m + limits_.top_above_cog_m + 0.05;
+  auto near = [&](const terrain::TerrainObject& o, const Eigen::Vector3d& p) {
+    if (o.bottom_z_m > p.z() + robot_top || o.top_z_m + std::abs(o.top_slope) * o.half_size_m.x() < p.z() - 0.01)
+      return false;
+    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+    const double dx = p.x() - o.center_xy_m.x(), dy = p.y() - o.center_xy_m.y();
+    const double u = std::abs(c * dx + s * dy) - o.half_size_m.x(), v = std::abs(-s * dx + c * dy) - o.half_size_m.y();
+    return std::hypot(std::max(u, 0.0), std::max(v, 0.0)) <= reach;
+  };
+  for (int j = first; j < static_cast<int>(g.footholds.size()); ++j) {
+    const Eigen::Vector3d mid = 0.5 * (g.footholds[j][0].p + g.footholds[j][1].p);
+    for (const terrain::TerrainObject* o : edited) {
+      if (near(*o, g.footholds[j][0].p) || near(*o, g.footholds[j][1].p) || near(*o, mid)) return true;
+    }
+  }
   return false;
 }
 
@@ -636,10 +670,19 @@ HandlerResult Session::terrainEdit(const TerrainEditRequest& r, double arrival_s
                                         r.object_type == terrain_type::kOverhead ? terrain::ObjectType::overhead
                                                                                  : terrain::ObjectType::box);
       }
-      rig_->world.addTerrainObject(o);
+      rig_->world.addTerrainObject(terrain().rested(o));  // on the ground or an object unless it floats
     } else if (r.action == terrain_action::kMove) {
       if (!terrain().find(r.object_id)) return HandlerResult::rejected("object_id '" + r.object_id + "' is not a terrain object");
-      rig_->world.moveTerrainObject(r.object_id, r.delta_m, r.delta_yaw_rad);
+      // As a user means it: a resting box raised by dz gets its top dz higher, its bottom stays.
+      const terrain::TerrainObject old = *terrain().find(r.object_id);
+      const terrain::TerrainObject moved = terrain().moved(r.object_id, r.delta_m, r.delta_yaw_rad);
+      rig_->world.removeTerrainObject(r.object_id);
+      try {
+        rig_->world.addTerrainObject(moved);
+      } catch (...) {
+        rig_->world.addTerrainObject(old);
+        throw;
+      }
     } else {
       if (!terrain().find(r.object_id)) return HandlerResult::rejected("object_id '" + r.object_id + "' is not a terrain object");
       rig_->world.removeTerrainObject(r.object_id);

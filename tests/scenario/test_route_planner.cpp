@@ -195,8 +195,10 @@ TEST(RoutePlanner, SlopeFootholdsFollowTheRamp) {
 }
 
 TEST(RoutePlanner, UnreachableRouteIsRejectedWithTheReason) {
+  // A 0.2 m wall wider than the searched region (a 1 m wide one is walked around:
+  // test_footstep_search.cpp).
   terrain::Terrain wall;
-  wall.add(terrain::TerrainObject::box("wall", {0.4, 0.0, 0.1}, {0.3, 1.0, 0.2}));
+  wall.add(terrain::TerrainObject::box("wall", {0.4, 0.0, 0.1}, {0.3, 4.0, 0.2}));
   const RoutePlanner planner(smallLimits());
   Route route;
   route.waypoints = {{0.15, 0.0, 0.0}, {0.8, 0.0, 0.0}};
@@ -207,7 +209,7 @@ TEST(RoutePlanner, UnreachableRouteIsRejectedWithTheReason) {
   } catch (const RouteError& e) {
     const std::string m = e.what();
     EXPECT_EQ(e.waypoint, 1) << m;
-    EXPECT_NE(m.find("route: waypoint 1 (x 0.800, y 0.000, yaw 0.000): no foothold for the"), std::string::npos) << m;
+    EXPECT_NE(m.find("route: waypoint 1 (x 0.800, y 0.000, yaw 0.000): unreachable: 'wall', "), std::string::npos) << m;
     EXPECT_NE(m.find("step-height limit"), std::string::npos) << m;
   }
   Route nan_route;

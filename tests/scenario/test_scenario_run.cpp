@@ -44,7 +44,7 @@ TEST(ScenarioRun, MassErrorScalesThePlannersModelOnly) {
 TEST(ScenarioRun, RejectedRouteNamesTheScenario) {
   Scenario s = parseScenario(R"(
 robot: small
-terrain: [{id: wall, type: box, center: [0.4, 0.0, 0.1], size: [0.3, 1.0, 0.2]}]
+terrain: [{id: wall, type: box, center: [0.4, 0.0, 0.1], size: [0.3, 4.0, 0.2]}]
 route: {waypoints: [{x: 0.15, y: 0, yaw: 0}, {x: 0.8, y: 0, yaw: 0}]}
 timing: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.02}
 cog_height: {mode: terrain, height_m: 0.19}

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "walk/gait/leg_reach.hpp"
-#include "walk/gait/plan_validation.hpp"
+#include "footstep_search.hpp"
+#include "step_check.hpp"
 #include "walk/scenario/foothold.hpp"
 
 namespace walk::scenario {
@@ -17,141 +17,23 @@ RouteError::RouteError(int waypoint_index, const std::string& message)
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-double wrapAngle(double a) { return std::remainder(a, kTwoPi); }
+using detail::Check;
+using detail::describe;
+using detail::fmt;
+using detail::Reason;
+using detail::sideSign;
+using detail::Stepper;
+using detail::wrapAngle;
 
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;
 };
-
-double sideSign(Side s) { return s == Side::Left ? 1.0 : -1.0; }
 
 // The nominal sole place of `side` for the feet's middle at b.
 Eigen::Vector2d nominalFoot(const Pose2& b, Side side, double separation_m) {
   const double h = 0.5 * separation_m * sideSign(side);
   return {b.x - std::sin(b.yaw) * h, b.y + std::cos(b.yaw) * h};
 }
-
-enum class Reason { none, off_terrain, step_height, yaw, crossing, overlap, distance, leg_reach };
-
-struct Check {
-  Reason reason = Reason::none;
-  double value = 0.0, limit = 0.0;
-  FootholdFit fit;
-  Side leg = Side::Left;  // leg_reach: the leg that does not reach
-  gait::FootPlacement placement;
-};
-
-std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, format, a, b, c);
-  return buf;
-}
-
-std::string objectName(const terrain::Terrain& t, int object) {
-  return object < 0 ? std::string("the ground") : "'" + t.objects()[static_cast<std::size_t>(object)].id + "'";
-}
-
-std::string describe(const Check& c, const terrain::Terrain& t) {
-  switch (c.reason) {
-    case Reason::none: return "ok";
-    case Reason::off_terrain:
-      return "the foot's " + std::string(footSampleName(c.fit.bad_sample)) + " would be on " +
-             objectName(t, c.fit.bad_object) + fmt(" %.3f m off the sole's plane (the foot straddles an edge)",
-                                                   c.fit.height_mismatch_m);
-    case Reason::step_height:
-      return fmt("the step changes height by %.3f m, beyond the robot's step-height limit of %.3f m", c.value, c.limit);
-    case Reason::yaw:
-      return fmt("turned %.3f rad from the stance foot, beyond the limit of %.3f rad", c.value, c.limit);
-    case Reason::crossing:
-      return fmt("the feet would be %.3f m apart across the stance heading, less than the minimum lateral "
-                 "separation of %.3f m (the legs would cross)",
-                 c.value, c.limit);
-    case Reason::overlap: return "the feet would overlap";
-    case Reason::distance:
-      return fmt("%.3f m from the stance foot, beyond the route's reach of %.3f m", c.value, c.limit);
-    case Reason::leg_reach:
-      return std::string("the ") + sideName(c.leg) +
-             fmt(" leg would not reach its sole with the COG midway between the feet at the robot's minimum "
-                 "height (highest reachable COG %.3f m, needed %.3f m)",
-                 c.value, c.limit);
-  }
-  return "?";
-}
-
-class Stepper {
- public:
-  Stepper(const gait::GaitLimits& L, const RoutePlannerOptions& o, const StepLimits& lim,
-          const terrain::Terrain& t)
-      : L_(L), o_(o), lim_(lim), t_(t) {}
-
-  Check check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G) const {
-    Check c;
-    c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
-    c.placement = {x, y, c.fit.z_m, yaw};
-    const gait::FootPlacement& F = c.placement;
-    if (!c.fit.ok) {
-      c.reason = Reason::off_terrain;
-      return c;
-    }
-    const double dz = F.z_m - G.z_m;
-    if (std::abs(dz) > L_.max_step_up_m) {
-      c.reason = Reason::step_height;
-      c.value = dz;
-      c.limit = L_.max_step_up_m;
-      return c;
-    }
-    const double dyaw = wrapAngle(F.yaw_rad - G.yaw_rad);
-    if (std::abs(dyaw) > L_.max_relative_yaw_rad) {
-      c.reason = Reason::yaw;
-      c.value = dyaw;
-      c.limit = L_.max_relative_yaw_rad;
-      return c;
-    }
-    const double ly = -std::sin(G.yaw_rad) * (F.x_m - G.x_m) + std::cos(G.yaw_rad) * (F.y_m - G.y_m);
-    if (sideSign(swing) * ly < L_.min_lateral_separation_m) {
-      c.reason = Reason::crossing;
-      c.value = sideSign(swing) * ly;
-      c.limit = L_.min_lateral_separation_m;
-      return c;
-    }
-    if (gait::feetOverlap(L_, swing, F, otherSide(swing), G)) {
-      c.reason = Reason::overlap;
-      return c;
-    }
-    const Eigen::Vector3d pF(F.x_m, F.y_m, F.z_m), pG(G.x_m, G.y_m, G.z_m);
-    const double dist = (pF - pG).norm();
-    if (dist > lim_.max_distance_m) {
-      c.reason = Reason::distance;
-      c.value = dist;
-      c.limit = lim_.max_distance_m;
-      return c;
-    }
-    if (L_.max_hip_to_sole_m > 0.0) {
-      const Eigen::Vector2d mid = 0.5 * (pF.head<2>() + pG.head<2>());
-      const double yaw_mid = G.yaw_rad + 0.5 * dyaw;
-      const double need = std::max(F.z_m, G.z_m) + L_.min_cog_height_m;
-      for (Side leg : {Side::Left, Side::Right}) {
-        const Eigen::Vector3d& sole = leg == swing ? pF : pG;
-        const double cap = gait::maxCogHeightForReach(L_, leg, sole, mid, yaw_mid);
-        if (cap < need) {
-          c.reason = Reason::leg_reach;
-          c.leg = leg;
-          c.value = cap;
-          c.limit = need;
-          return c;
-        }
-      }
-    }
-    return c;
-  }
-
- private:
-  const gait::GaitLimits& L_;
-  const RoutePlannerOptions& o_;
-  const StepLimits& lim_;
-  const terrain::Terrain& t_;
-};
 
 struct Feet {
   std::array<gait::FootPlacement, 2> place;
@@ -255,7 +137,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
         const double lam = len > 1e-12 ? target + o / len : target;
         if (j > 0 && !closing && lam < lam_stance + options_.min_progress_fraction * inc) continue;
         const Eigen::Vector2d p = nominal + o * u;
-        const Check c = stepper.check(swing, p.x(), p.y(), bt.yaw, G);
+        const Check c = stepper.check(swing, p.x(), p.y(), bt.yaw, G, &cur);
         if (j == 0) first = c;
         if (!have_on_terrain && c.reason != Reason::off_terrain && c.reason != Reason::none) {
           first_on_terrain = c;
@@ -305,42 +187,111 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
     return static_cast<int>(std::ceil(n - 1e-9));
   };
 
-  auto primitive = [&](const Pose2& S, Pose2 E, int waypoint) {
+  // One primitive; false (and `fail`) when it has no footholds even with 16x the increments.
+  auto primitive = [&](const Pose2& S, Pose2& E, Failure& fail) -> bool {
     E.yaw = S.yaw + wrapAngle(E.yaw - S.yaw);
-    if (std::hypot(E.x - S.x, E.y - S.y) < 1e-6 && std::abs(E.yaw - S.yaw) < 1e-6) return E;
+    if (std::hypot(E.x - S.x, E.y - S.y) < 1e-6 && std::abs(E.yaw - S.yaw) < 1e-6) return true;
     const int n0 = increments(S, E);
     const std::size_t steps_before = steps.size();
     const Feet feet_before = feet;
-    Failure fail;
     for (int factor = 1; factor <= 16; factor *= 2) {
       steps.resize(steps_before);
       feet = feet_before;
       fail = Failure{};
-      if (runPrimitive(S, E, n0 * factor, fail)) return E;
+      if (runPrimitive(S, E, n0 * factor, fail)) return true;
     }
-    const Waypoint& w = req.waypoints[static_cast<std::size_t>(waypoint)];
-    throw RouteError(waypoint, "route: waypoint " + std::to_string(waypoint) +
-                                   fmt(" (x %.3f, y %.3f, yaw %.3f)", w.x_m, w.y_m, w.yaw_rad) + ": no foothold for the " +
-                                   sideName(fail.side) + " foot near " +
-                                   fmt("(%.3f, %.3f): ", fail.where.x(), fail.where.y()) +
-                                   (fail.too_many_steps
-                                        ? "the route needs more than " + std::to_string(options_.max_steps) + " steps"
-                                        : describe(fail.check, terrain)));
+    return false;
   };
 
+  auto where = [&](int wi) {
+    const Waypoint& w = req.waypoints[static_cast<std::size_t>(wi)];
+    return "route: waypoint " + std::to_string(wi) + fmt(" (x %.3f, y %.3f, yaw %.3f): ", w.x_m, w.y_m, w.yaw_rad);
+  };
+  auto primitiveError = [&](int wi, const Failure& fail) {
+    return RouteError(wi, where(wi) + "no foothold for the " + sideName(fail.side) + " foot near " +
+                              fmt("(%.3f, %.3f): ", fail.where.x(), fail.where.y()) +
+                              (fail.too_many_steps
+                                   ? "the route needs more than " + std::to_string(options_.max_steps) + " steps"
+                                   : describe(fail.check, terrain)));
+  };
+
+  std::vector<detail::PlacedStep> searched;
   for (std::size_t i = 0; i < req.waypoints.size(); ++i) {
     const Waypoint& w = req.waypoints[i];
     const int wi = static_cast<int>(i);
     const double dx = w.x_m - body.x, dy = w.y_m - body.y;
     const double dist = std::hypot(dx, dy);
+    const std::size_t steps_before = steps.size();
+    const Feet feet_before = feet;
+    const Pose2 body_before = body;
+    Failure fail;
+    bool ok = true;
+    // Motion primitives first (the plan of a clear route), the footstep search when they fail.
     if (dist > req.face_travel_min_m) {
       const double dir = std::atan2(dy, dx);
-      body = primitive(body, Pose2{body.x, body.y, dir}, wi);
-      body = primitive(body, Pose2{w.x_m, w.y_m, body.yaw}, wi);
-      body = primitive(body, Pose2{w.x_m, w.y_m, w.yaw_rad}, wi);
+      Pose2 e1{body.x, body.y, dir};
+      ok = primitive(body, e1, fail);
+      if (ok) body = e1;
+      Pose2 e2{w.x_m, w.y_m, body.yaw};
+      ok = ok && primitive(body, e2, fail);
+      if (ok) body = e2;
+      Pose2 e3{w.x_m, w.y_m, w.yaw_rad};
+      ok = ok && primitive(body, e3, fail);
+      if (ok) body = e3;
     } else {
-      body = primitive(body, Pose2{w.x_m, w.y_m, w.yaw_rad}, wi);
+      Pose2 e{w.x_m, w.y_m, w.yaw_rad};
+      ok = primitive(body, e, fail);
+      if (ok) body = e;
     }
+    if (ok) continue;
+    steps.resize(steps_before);
+    feet = feet_before;
+    body = body_before;
+    if (!options_.search || fail.too_many_steps) throw primitiveError(wi, fail);
+    searched.clear();
+    const int next_swing = feet.last_moved >= 0 ? index(otherSide(static_cast<Side>(feet.last_moved))) : -1;
+    const detail::SearchOutcome out = detail::searchFootsteps(stepper, limits_, options_, lim, terrain, feet.place,
+                                                              next_swing, {w.x_m, w.y_m, w.yaw_rad}, searched);
+    if (!out.found) {
+      const std::string obstacle = detail::objectName(terrain, out.blocking_object);
+      std::string why;
+      if (out.goal_blocked) {
+        why = std::string("the goal stance does not fit (the ") + sideName(out.goal_side) + " foot): " +
+              describe(out.blocking, terrain);
+      } else if (out.timed_out) {
+        why = "no path found within the search budget" +
+              fmt(" (%.3f s, %.0f footholds expanded, nearest %.3f m from the goal); ", out.time_s,
+                  double(out.expansions), out.closest_m) +
+              "the nearest steps have no foothold: " + describe(out.blocking, terrain);
+      } else {
+        why = "no foothold within the robot's step limits leads there" +
+              fmt(" (searched %.3f m around the route, nearest %.3f m from the goal): ", options_.search_margin_m,
+                  out.closest_m) +
+              describe(out.blocking, terrain);
+      }
+      RouteError e(wi, where(wi) + "unreachable: " + obstacle + ", " + why);
+      e.obstacle = out.blocking_object >= 0 ? terrain.objects()[static_cast<std::size_t>(out.blocking_object)].id : "";
+      e.search_time_s = out.time_s;
+      e.search_timed_out = out.timed_out;
+      throw e;
+    }
+    for (const detail::PlacedStep& ps : searched) {
+      const gait::FootPlacement& G = feet.place[static_cast<std::size_t>(index(otherSide(ps.side)))];
+      gait::FootstepPlanStep st;
+      st.side = ps.side;
+      st.placement = ps.placement;
+      if (req.timing && ps.placement.z_m < G.z_m - options_.step_down_min_m && options_.step_down_dsp_extension_s > 0) {
+        st.step_time_s = req.timing->step_time_s + options_.step_down_dsp_extension_s;
+        st.dsp_time_s = req.timing->dsp_time_s + options_.step_down_dsp_extension_s;
+      }
+      if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
+        throw RouteError(wi, where(wi) + "the route needs more than " + std::to_string(options_.max_steps) + " steps");
+      }
+      steps.push_back(st);
+      feet.place[static_cast<std::size_t>(index(ps.side))] = ps.placement;
+      feet.last_moved = index(ps.side);
+    }
+    body = Pose2{w.x_m, w.y_m, w.yaw_rad};
   }
 }
 

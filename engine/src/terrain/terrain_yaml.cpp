@@ -12,21 +12,33 @@ namespace yf = walk::yaml_fields;
 
 namespace {
 
+// Optional 'floating: true|false' (false: the object rests on what is under it).
+bool floatingOf(const YAML::Node& n, const std::string& where) {
+  const YAML::Node f = n["floating"];
+  if (!f.IsDefined()) return false;
+  const std::string v = f.IsScalar() ? f.Scalar() : std::string("?");
+  if (v == "true") return true;
+  if (v == "false") return false;
+  throw TerrainError(where + ": field 'floating' = '" + v + "' is not true or false");
+}
+
 TerrainObject parseObject(const YAML::Node& n, const std::string& where) {
   const std::string id = yf::requireString<TerrainError>(n, "id", where);
   const std::string w = where + " ('" + id + "')";
   const std::string type = yf::requireString<TerrainError>(n, "type", w);
   if (type == "box" || type == "overhead") {
-    yf::rejectUnknownKeys<TerrainError>(n, {"id", "type", "center", "size", "yaw"}, w);
+    yf::rejectUnknownKeys<TerrainError>(n, {"id", "type", "center", "size", "yaw", "floating"}, w);
     const auto c = yf::requireVector<TerrainError, Eigen::Vector3d>(n, "center", w);
     const auto s = yf::requireVector<TerrainError, Eigen::Vector3d>(n, "size", w);
     if (!(s.minCoeff() > 0.0)) throw TerrainError(w + ": every size must be > 0");
     const double yaw = yf::optionalNumber<TerrainError>(n, "yaw", 0.0, w);
-    return TerrainObject::box(id, c, s, yaw, type == "box" ? ObjectType::box : ObjectType::overhead);
+    TerrainObject o = TerrainObject::box(id, c, s, yaw, type == "box" ? ObjectType::box : ObjectType::overhead);
+    o.floating = floatingOf(n, w);
+    return o;
   }
   if (type == "slope") {
     yf::rejectUnknownKeys<TerrainError>(n, {"id", "type", "center", "length", "width", "height_start",
-                                            "height_end", "angle_deg", "yaw", "bottom"}, w);
+                                            "height_end", "angle_deg", "yaw", "bottom", "floating"}, w);
     const auto c = yf::requireVector<TerrainError, Eigen::Vector2d>(n, "center", w);
     const double length = yf::requireNumber<TerrainError>(n, "length", w);
     const double width = yf::requireNumber<TerrainError>(n, "width", w);
@@ -46,7 +58,9 @@ TerrainObject parseObject(const YAML::Node& n, const std::string& where) {
     }
     const double yaw = yf::optionalNumber<TerrainError>(n, "yaw", 0.0, w);
     const double bottom = yf::optionalNumber<TerrainError>(n, "bottom", 0.0, w);
-    return TerrainObject::ramp(id, c, length, width, h0, h1, yaw, bottom);
+    TerrainObject o = TerrainObject::ramp(id, c, length, width, h0, h1, yaw, bottom);
+    o.floating = floatingOf(n, w);
+    return o;
   }
   throw TerrainError(w + ": unknown type '" + type + "' (expected box, slope or overhead)");
 }
@@ -59,7 +73,7 @@ void addTerrainObjects(const YAML::Node& list, Terrain& terrain) {
     const std::string where = "terrain object " + std::to_string(i);
     const TerrainObject o = parseObject(list[i], where);
     try {
-      terrain.add(o);
+      terrain.add(terrain.rested(o));  // a box rests on what is under it unless it floats
     } catch (const TerrainError& e) {
       throw TerrainError(where + ": " + e.what());
     }

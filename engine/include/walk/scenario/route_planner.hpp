@@ -41,6 +41,10 @@ namespace walk::scenario {
 struct RouteError : std::runtime_error {
   RouteError(int waypoint_index, const std::string& message);
   int waypoint = -1;  // -1: the route as a whole
+  // Set when the footstep search declared the waypoint unreachable.
+  std::string obstacle;        // id of the terrain object that blocked it ("" for the ground / a limit)
+  double search_time_s = 0.0;  // time the search took
+  bool search_timed_out = false;
 };
 
 // Default step limits as fractions of the robot's geometry (GaitLimits), used where the route's
@@ -68,6 +72,27 @@ struct RoutePlannerOptions {
   // plan: DSP 0.15 -> 0.40 s at each leading step down). Only when RouteRequest::timing is given.
   double step_down_min_m = 0.01;
   double step_down_dsp_extension_s = 0.25;
+  // Room for the body (step_check.hpp): the robot passes under an overhead underside at least
+  // min COG height + top above COG + head_margin_m above the feet; nothing taller than a step
+  // within half the foot separation + half the foot width + body_margin_m of the feet's middle.
+  bool check_body_room = true;
+  double head_margin_m = 0.01;  // as gait::CogHeightOptions::head_margin_m
+  double body_margin_m = 0.02;
+  // Footstep search (footstep_search.hpp), used for a waypoint the motion primitives cannot reach.
+  bool search = true;
+  double search_time_budget_s = 0.5;   // hard stop: then "unreachable ... within the time budget"
+  double search_margin_m = 1.0;        // the searched region: start and goal box grown by this
+  double search_cell_fraction = 0.2;   // lattice cell x step length (at least 5 mm)
+  double search_step_cost = 0.5;       // cost of a step x step length, on top of the distance
+  double search_yaw_weight = 0.5;      // cost of a turn: x step length per turn step
+  double search_height_weight = 10.0;  // cost x step length x (swing dz / step-height limit)^2: one tread a step
+  double search_initial_weight = 3.0;  // weighted A*: heuristic weight of the first pass
+  double search_weight_decrease = 0.5; // x per later pass, down to 1
+  int search_max_passes = 3;
+  int search_wiggle_steps = 4;         // a candidate over an edge moved up to this x half a cell
+  double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
+  int search_max_expansions = 60000;   // per pass
+  int search_expansion_budget = 4000;  // no later (lower-weight) pass once this many were expanded
 };
 
 struct RouteRequest {

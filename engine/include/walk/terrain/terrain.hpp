@@ -35,6 +35,9 @@ struct TerrainObject {
   double bottom_z_m = 0.0;                                 // underside height
   double top_z_m = 0.0;                                    // top height at the footprint centre
   double top_slope = 0.0;                                  // dz/du of the top along local x
+  // A box or slope rests on what is under it (Terrain::rested) unless it floats; an overhead
+  // object always floats.
+  bool floating = false;
 
   // Axis-aligned-in-yaw box from its centre and full size (x, y, z), like a Bullet box.
   static TerrainObject box(std::string id, const Eigen::Vector3d& center_m,
@@ -75,6 +78,28 @@ class Terrain {
   void remove(std::string_view id);
   // nullptr when absent.
   const TerrainObject* find(std::string_view id) const;
+  // Replaces the object with the same id (validated as add()).
+  void replace(const TerrainObject& object);
+
+  // Edits as a user means them (they return the edited object; apply it with replace(), or
+  // remove + add in a sim::World). Every one throws TerrainError naming the object.
+  //
+  // The object resting on what is under its footprint: a box or slope that does not float gets
+  // its bottom on the highest support under it (the ground or another object's top, below its
+  // own bottom), its top where it was; an object whose top is at or below the ground plane is
+  // refused (it would be hidden). The object `id` itself is not a support.
+  TerrainObject rested(const TerrainObject& object) const;
+  // Moved by delta_W and turned about its centre: x, y and yaw move it; dz moves its top. A
+  // resting object keeps resting (at its new place: a stair raised 1 cm gets a top 1 cm higher,
+  // its bottom still on the ground); a floating or overhead object moves rigidly.
+  TerrainObject moved(std::string_view id, const Eigen::Vector3d& delta_W, double delta_yaw_rad = 0.0) const;
+  // Its top at top_z_m (at the footprint centre), the same way.
+  TerrainObject withTopAt(std::string_view id, double top_z_m) const;
+  // New size (footprint x, y and height) about the centre (anchor centre: the footprint centre
+  // and the middle height stay) or keeping the top's height (anchor top: a resting box grows
+  // or shrinks below its top down to its support, a floating one hangs from its top).
+  enum class Anchor { centre, top };
+  TerrainObject resized(std::string_view id, const Eigen::Vector3d& size_m, Anchor anchor = Anchor::centre) const;
 
   // The support surface under (x, y) below height z_max_m: the highest top of the ground plane
   // and of every non-overhead object containing (x, y) whose top there is <= z_max_m (+1 um).

@@ -1,0 +1,458 @@
+// Footstep search: weighted A* over a foothold lattice (footstep_search.hpp).
+#include "footstep_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <unordered_map>
+
+namespace walk::scenario::detail {
+
+namespace {
+
+struct Node {
+  gait::FootPlacement foot;
+  Side side = Side::Left;
+  int parent = -1;  // the other foot's last place (a node); -1 for the pre-root feet
+  double g = 0.0;
+  bool closed = false;
+  bool root = false;  // one of the feet where the search starts
+};
+
+struct Offset {
+  double dx = 0, dy = 0, dyaw = 0;  // in the stance frame; dy toward the swing side
+};
+
+struct Open {
+  double f;
+  int node;
+  bool operator>(const Open& o) const { return f > o.f; }
+};
+
+// Middle of the feet when the other foot stands at its nominal place beside `foot`.
+Eigen::Vector2d nominalMiddle(const gait::FootPlacement& foot, Side side, double separation_m) {
+  const double h = 0.5 * separation_m * sideSign(side);
+  return {foot.x_m + std::sin(foot.yaw_rad) * h, foot.y_m - std::cos(foot.yaw_rad) * h};
+}
+
+Eigen::Vector2d nominalFootAt(const SearchGoal& g, Side side, double separation_m) {
+  const double h = 0.5 * separation_m * sideSign(side);
+  return {g.x_m - std::sin(g.yaw_rad) * h, g.y_m + std::cos(g.yaw_rad) * h};
+}
+
+}  // namespace
+
+SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L, const RoutePlannerOptions& o,
+                              const StepLimits& lim, const terrain::Terrain& t,
+                              const std::array<gait::FootPlacement, 2>& feet, int next_swing, const SearchGoal& goal,
+                              std::vector<PlacedStep>& out) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  SearchOutcome res;
+  const double sep = lim.foot_separation_m;
+  const double Ls = lim.step_length_m, Bs = lim.back_step_m, Ss = lim.side_step_m, Ts = lim.turn_step_rad;
+
+  // The goal stance itself: both footholds on the terrain with room for the body.
+  std::array<gait::FootPlacement, 2> goal_feet;
+  for (Side s : {Side::Left, Side::Right}) {
+    const Eigen::Vector2d p = nominalFootAt(goal, s, sep);
+    const FootholdFit fit = fitFoothold(t, L, s, p.x(), p.y(), goal.yaw_rad, o.height_tolerance_m, lim.edge_margin_m);
+    goal_feet[static_cast<std::size_t>(index(s))] = {p.x(), p.y(), fit.z_m, goal.yaw_rad};
+    if (!fit.ok) {
+      res.goal_blocked = true;
+      res.goal_side = s;
+      res.blocking.reason = Reason::off_terrain;
+      res.blocking.fit = fit;
+      res.blocking_object = blockingObject(res.blocking);
+      res.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      return res;
+    }
+  }
+  {
+    const Check room = stepper.bodyRoom(goal_feet[0], goal_feet[1]);
+    const double dz = std::abs(goal_feet[0].z_m - goal_feet[1].z_m);
+    if (room.reason != Reason::none || dz > L.max_step_up_m) {
+      res.goal_blocked = true;
+      res.blocking = room;
+      if (room.reason == Reason::none) {
+        res.blocking.reason = Reason::step_height;
+        res.blocking.value = dz;
+        res.blocking.limit = L.max_step_up_m;
+        res.blocking.object = goal_feet[0].z_m > goal_feet[1].z_m
+                                  ? fitFoothold(t, L, Side::Left, goal_feet[0].x_m, goal_feet[0].y_m, goal.yaw_rad).object
+                                  : fitFoothold(t, L, Side::Right, goal_feet[1].x_m, goal_feet[1].y_m, goal.yaw_rad).object;
+      }
+      res.blocking_object = blockingObject(res.blocking);
+      res.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      return res;
+    }
+  }
+
+  // Lattice and step set.
+  const double cell = std::max(0.005, o.search_cell_fraction * Ls);
+  const int n_yaw = std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi / (0.5 * Ts))));
+  const double yaw_bin = 2.0 * std::numbers::pi / n_yaw;
+  std::vector<Offset> offsets;
+  {
+    const double dxs[] = {-Bs, 0.0, 0.25 * Ls, 0.5 * Ls, 0.75 * Ls, Ls};
+    const double dys[] = {sep - 0.5 * Ss, sep, sep + 0.5 * Ss, sep + Ss};
+    const double dyaws[] = {-Ts, -0.5 * Ts, 0.0, 0.5 * Ts, Ts};
+    for (double dx : dxs)
+      for (double dy : dys)
+        for (double dyaw : dyaws) offsets.push_back({dx, dy, dyaw});
+    // Long steps (onto or off a block, over a gap): beyond the step length in quarters of a foot
+    // length up to the reach, far enough to put a whole sole past an edge.
+    const double far = std::min(0.95 * lim.max_distance_m, Ls + L.footLength() + 2.0 * lim.edge_margin_m + 2.0 * cell);
+    for (double dx = Ls + 0.25 * L.footLength(); dx <= far + 1e-9; dx += 0.25 * L.footLength())
+      for (double dyaw : {-0.5 * Ts, 0.0, 0.5 * Ts}) offsets.push_back({dx, sep, dyaw});
+  }
+
+  // Region: the box around the start and the goal, grown by the search margin.
+  const Eigen::Vector2d m0(0.5 * (feet[0].x_m + feet[1].x_m), 0.5 * (feet[0].y_m + feet[1].y_m));
+  const Eigen::Vector2d gxy(goal.x_m, goal.y_m);
+  const Eigen::Vector2d lo = m0.cwiseMin(gxy).array() - o.search_margin_m;
+  const Eigen::Vector2d hi = m0.cwiseMax(gxy).array() + o.search_margin_m;
+  // Body-path distance to the goal (IHMC's body path, here as the heuristic): Dijkstra from the
+  // goal over a grid of the region, a move into a cell costing its length, x (1 + penalty) where
+  // the height changes by more than a step or the head room is too low. Not a pruning: the
+  // footstep checks decide what is feasible.
+  const double hc = std::max(0.02, 0.5 * Ls);
+  const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / hc)) + 1;
+  const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / hc)) + 1;
+  std::vector<double> dmap(static_cast<std::size_t>(nx * ny), std::numeric_limits<double>::infinity());
+  {
+    std::vector<double> height(dmap.size());
+    std::vector<char> low_roof(dmap.size());
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) {
+        const double x = lo.x() + ix * hc, y = lo.y() + iy * hc;
+        const auto k = static_cast<std::size_t>(iy * nx + ix);
+        height[k] = t.groundHeight(x, y);
+        low_roof[k] = t.overheadClearance(x, y, height[k] + 1e-3) - height[k] < stepper.headRoomNeeded();
+      }
+    auto cellOf = [&](const Eigen::Vector2d& p) {
+      const int ix = std::clamp(static_cast<int>(std::lround((p.x() - lo.x()) / hc)), 0, nx - 1);
+      const int iy = std::clamp(static_cast<int>(std::lround((p.y() - lo.y()) / hc)), 0, ny - 1);
+      return iy * nx + ix;
+    };
+    using QE = std::pair<double, int>;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+    const int g0 = cellOf(gxy);
+    dmap[static_cast<std::size_t>(g0)] = 0.0;
+    q.push({0.0, g0});
+    while (!q.empty()) {
+      const auto [d, k] = q.top();
+      q.pop();
+      if (d > dmap[static_cast<std::size_t>(k)]) continue;
+      const int ix = k % nx, iy = k / nx;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const int jx = ix + dx, jy = iy + dy;
+          if (jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
+          const int j = jy * nx + jx;
+          const bool bad = std::abs(height[static_cast<std::size_t>(j)] - height[static_cast<std::size_t>(k)]) >
+                               L.max_step_up_m ||
+                           low_roof[static_cast<std::size_t>(j)];
+          const double nd = d + hc * std::hypot(dx, dy) * (bad ? 1.0 + o.search_obstacle_penalty : 1.0);
+          if (nd < dmap[static_cast<std::size_t>(j)]) {
+            dmap[static_cast<std::size_t>(j)] = nd;
+            q.push({nd, j});
+          }
+        }
+    }
+  }
+  auto mapDistance = [&](const Eigen::Vector2d& p, double& dir) {
+    const int ix = std::clamp(static_cast<int>(std::lround((p.x() - lo.x()) / hc)), 0, nx - 1);
+    const int iy = std::clamp(static_cast<int>(std::lround((p.y() - lo.y()) / hc)), 0, ny - 1);
+    const double here = dmap[static_cast<std::size_t>(iy * nx + ix)];
+    double best_d = here;
+    dir = std::atan2(gxy.y() - p.y(), gxy.x() - p.x());
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int jx = ix + dx, jy = iy + dy;
+        if ((dx == 0 && dy == 0) || jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
+        const double dj = dmap[static_cast<std::size_t>(jy * nx + jx)];
+        if (dj < best_d) {
+          best_d = dj;
+          dir = std::atan2(double(dy), double(dx));
+        }
+      }
+    return here;
+  };
+  const double goal_yaw = goal.yaw_rad;
+  const double yaw_w = o.search_yaw_weight * Ls / std::max(Ts, 1e-3);  // metres per rad of turn
+  const double step_cost = o.search_step_cost * Ls;
+  const double near_goal = lim.max_distance_m + sep;
+
+  auto heuristic = [&](const Eigen::Vector2d& mid, double yaw) {
+    const double straight = (gxy - mid).norm();
+    double dir = 0.0;
+    const double dist = std::max(straight, mapDistance(mid, dir));
+    double h = 2.0 * dist + (dist / std::max(Ls, 1e-3)) * step_cost;
+    const double turn_goal = std::abs(wrapAngle(goal_yaw - yaw));
+    if (straight > 2.0 * Ls) {
+      h += yaw_w * (std::abs(wrapAngle(dir - yaw)) + 0.25 * turn_goal);
+    } else {
+      h += yaw_w * turn_goal;
+    }
+    return h;
+  };
+  auto keyOf = [&](Side s, double x, double y, double yaw) {
+    const auto ix = static_cast<std::int64_t>(std::llround(x / cell)) + (1 << 20);
+    const auto iy = static_cast<std::int64_t>(std::llround(y / cell)) + (1 << 20);
+    std::int64_t iyaw = std::llround(yaw / yaw_bin) % n_yaw;
+    if (iyaw < 0) iyaw += n_yaw;
+    return (static_cast<std::uint64_t>(ix) << 34) | (static_cast<std::uint64_t>(iy) << 12) |
+           (static_cast<std::uint64_t>(iyaw) << 1) | static_cast<std::uint64_t>(index(s));
+  };
+  auto stepCost = [&](const gait::FootPlacement& from, const gait::FootPlacement& to) {
+    return step_cost + std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) +
+           yaw_w * std::abs(wrapAngle(to.yaw_rad - from.yaw_rad)) +
+           o.search_height_weight * Ls * std::pow((to.z_m - from.z_m) / std::max(L.max_step_up_m, 1e-3), 2);
+  };
+
+  // Rejections: per object, a weight (more near the goal) and the reason at the nearest place.
+  std::vector<double> block_weight(t.objects().size() + 1, 0.0);
+  std::vector<double> block_dist(t.objects().size() + 1, std::numeric_limits<double>::infinity());
+  std::vector<Check> block_check(t.objects().size() + 1);
+  auto reject = [&](const Check& c, double dist_to_goal) {
+    const int ob = blockingObject(c);
+    const auto slot = static_cast<std::size_t>(ob + 1);
+    block_weight[slot] += 1.0 / (1.0 + dist_to_goal / std::max(Ls, 1e-3));
+    // The reason: the nearest rejection, one where the sole fits (a robot limit: "the step
+    // changes height by ...") before one where it straddles an edge.
+    const bool fits = c.reason != Reason::off_terrain;
+    const bool had_fit = block_check[slot].reason != Reason::off_terrain && block_check[slot].reason != Reason::none;
+    if ((fits && !had_fit) || (fits == had_fit && dist_to_goal < block_dist[slot])) {
+      block_dist[slot] = dist_to_goal;
+      block_check[slot] = c;
+    }
+  };
+
+  std::vector<PlacedStep> best;
+  bool have_best = false;
+  double best_cost = std::numeric_limits<double>::infinity();
+  double closest = (gxy - m0).norm();
+  std::vector<Node> nodes;
+  std::unordered_map<std::uint64_t, int> index_of;
+  std::vector<PlacedStep> path;
+  int total_expansions = 0;
+  bool out_of_time = false;
+  bool capped = false;
+  double weight = o.search_initial_weight;
+
+  for (int pass = 0; pass < o.search_max_passes && !out_of_time; ++pass) {
+    nodes.clear();
+    index_of.clear();
+    std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+    // Roots: the last-placed foot of either side (next swing the other), unless the first swing is given.
+    for (Side s : {Side::Left, Side::Right}) {
+      if (next_swing >= 0 && index(otherSide(s)) != next_swing) continue;
+      Node pre;
+      pre.foot = feet[static_cast<std::size_t>(index(otherSide(s)))];
+      pre.side = otherSide(s);
+      nodes.push_back(pre);
+      Node root;
+      root.foot = feet[static_cast<std::size_t>(index(s))];
+      root.side = s;
+      root.parent = static_cast<int>(nodes.size()) - 1;
+      root.root = true;
+      nodes.push_back(root);
+      open.push({weight * heuristic(nominalMiddle(root.foot, s, sep), root.foot.yaw_rad),
+                 static_cast<int>(nodes.size()) - 1});
+    }
+    int expansions = 0;
+    int found_node = -1;
+    std::array<PlacedStep, 2> finish{};
+    int n_finish = 0;
+    double found_cost = 0.0;
+    while (!open.empty()) {
+      const Open top = open.top();
+      open.pop();
+      Node& n = nodes[static_cast<std::size_t>(top.node)];
+      if (n.closed) continue;
+      n.closed = true;
+      if (n.g >= best_cost) continue;  // cannot improve on the plan already found
+      ++expansions;
+      ++total_expansions;
+      if ((total_expansions & 7) == 0 &&
+          std::chrono::duration<double>(Clock::now() - t0).count() > o.search_time_budget_s) {
+        out_of_time = true;
+        break;
+      }
+      if (expansions > o.search_max_expansions) {
+        capped = true;
+        break;
+      }
+      const Node stance = n;  // copy: nodes may grow below
+      const gait::FootPlacement swing_from = nodes[static_cast<std::size_t>(stance.parent)].foot;
+      const Side swing = otherSide(stance.side);
+      const Eigen::Vector2d mid = nominalMiddle(stance.foot, stance.side, sep);
+      const double dgoal = (gxy - mid).norm();
+      closest = std::min(closest, (gxy - Eigen::Vector2d(0.5 * (stance.foot.x_m + swing_from.x_m),
+                                                         0.5 * (stance.foot.y_m + swing_from.y_m)))
+                                      .norm());
+
+      // Goal: the swing foot to its goal place, then the stance foot to its own.
+      if (dgoal <= near_goal) {
+        const gait::FootPlacement& A = goal_feet[static_cast<std::size_t>(index(swing))];
+        const gait::FootPlacement& B = goal_feet[static_cast<std::size_t>(index(stance.side))];
+        auto yawFail = [&](double dyaw) {
+          Check y;
+          y.reason = Reason::yaw;
+          y.value = dyaw;
+          y.limit = Ts;
+          return y;
+        };
+        auto at = [](const gait::FootPlacement& p, const gait::FootPlacement& q) {
+          return std::hypot(p.x_m - q.x_m, p.y_m - q.y_m) < 1e-4 && std::abs(wrapAngle(p.yaw_rad - q.yaw_rad)) < 1e-4;
+        };
+        bool ok = true;
+        double c_add = 0.0;
+        int nf = 0;
+        std::array<PlacedStep, 2> fin{};
+        gait::FootPlacement a_place = swing_from;
+        if (!at(swing_from, A)) {
+          const Check ca = std::abs(wrapAngle(A.yaw_rad - stance.foot.yaw_rad)) > Ts + 1e-9
+                               ? yawFail(wrapAngle(A.yaw_rad - stance.foot.yaw_rad))
+                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from);
+          ok = ca.reason == Reason::none;
+          if (ok) {
+            a_place = ca.placement;
+            fin[static_cast<std::size_t>(nf++)] = {swing, a_place};
+            c_add += stepCost(swing_from, a_place);
+          } else {
+            reject(ca, 0.0);
+          }
+        }
+        if (ok && !at(stance.foot, B)) {
+          const Check cb = std::abs(wrapAngle(B.yaw_rad - a_place.yaw_rad)) > Ts + 1e-9
+                               ? yawFail(wrapAngle(B.yaw_rad - a_place.yaw_rad))
+                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot);
+          ok = cb.reason == Reason::none;
+          if (ok) {
+            fin[static_cast<std::size_t>(nf++)] = {stance.side, cb.placement};
+            c_add += stepCost(stance.foot, cb.placement);
+          } else {
+            reject(cb, 0.0);
+          }
+        }
+        if (ok) {
+          found_node = top.node;
+          finish = fin;
+          n_finish = nf;
+          found_cost = stance.g + c_add;
+          break;
+        }
+      }
+
+      const double c = std::cos(stance.foot.yaw_rad), s = std::sin(stance.foot.yaw_rad);
+      const double sg = sideSign(swing);
+      for (const Offset& off : offsets) {
+        const double lat = sg * off.dy;
+        double px = stance.foot.x_m + c * off.dx - s * lat;
+        double py = stance.foot.y_m + s * off.dx + c * lat;
+        double yaw = stance.foot.yaw_rad + off.dyaw;
+        px = std::round(px / cell) * cell;
+        py = std::round(py / cell) * cell;
+        yaw = wrapAngle(std::round(yaw / yaw_bin) * yaw_bin);
+        if (std::abs(wrapAngle(yaw - stance.foot.yaw_rad)) > Ts + 1e-9) continue;
+        if (std::hypot(px - swing_from.x_m, py - swing_from.y_m) < 1e-4 &&
+            std::abs(wrapAngle(yaw - swing_from.yaw_rad)) < 1e-4)
+          continue;  // no step
+        const std::uint64_t key = keyOf(swing, px, py, yaw);
+        const auto it = index_of.find(key);
+        if (it != index_of.end() && nodes[static_cast<std::size_t>(it->second)].closed) continue;
+        gait::FootPlacement probe{px, py, 0.0, yaw};
+        const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
+        if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
+        Check ch = stepper.check(swing, px, py, yaw, stance.foot, &swing_from);
+        // Wiggle (IHMC's snap and wiggle): a sole over an edge moves away from the sample that is
+        // off its plane, in steps of half a cell, keeping its lattice node.
+        double wx = px, wy = py;
+        for (int w = 0; w < o.search_wiggle_steps && ch.reason == Reason::off_terrain; ++w) {
+          const int k = ch.fit.bad_sample >= 9 ? ch.fit.bad_sample - 9 : ch.fit.bad_sample;
+          double ux = 0.0, uy = 0.0;  // away from the bad sample, sole frame
+          if (k == 0 || k == 3 || k == 7) ux = 1.0;
+          if (k == 1 || k == 2 || k == 5) ux = -1.0;
+          if (k == 0 || k == 1 || k == 4) uy = 1.0;
+          if (k == 2 || k == 3 || k == 6) uy = -1.0;
+          if (ux == 0.0 && uy == 0.0) break;
+          const double cy = std::cos(yaw), sy = std::sin(yaw), step = 0.5 * cell;
+          wx += step * (cy * ux - sy * uy);
+          wy += step * (sy * ux + cy * uy);
+          ch = stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from);
+        }
+        if (ch.reason != Reason::none) {
+          reject(ch, (gxy - cmid).norm());
+          continue;
+        }
+        const double g = stance.g + stepCost(swing_from, ch.placement);
+        if (it != index_of.end()) {
+          Node& old = nodes[static_cast<std::size_t>(it->second)];
+          if (g >= old.g) continue;
+          old.g = g;
+          old.foot = ch.placement;
+          old.parent = top.node;
+          open.push({g + weight * heuristic(cmid, yaw), it->second});
+          continue;
+        }
+        Node child;
+        child.foot = ch.placement;
+        child.side = swing;
+        child.parent = top.node;
+        child.g = g;
+        nodes.push_back(child);
+        const int id = static_cast<int>(nodes.size()) - 1;
+        index_of.emplace(key, id);
+        open.push({g + weight * heuristic(cmid, yaw), id});
+      }
+    }
+    ++res.passes;
+    if (found_node >= 0 && found_cost < best_cost) {
+      best_cost = found_cost;
+      path.clear();
+      for (int k = found_node; !nodes[static_cast<std::size_t>(k)].root; k = nodes[static_cast<std::size_t>(k)].parent) {
+        const Node& nk = nodes[static_cast<std::size_t>(k)];
+        path.push_back({nk.side, nk.foot});
+      }
+      std::reverse(path.begin(), path.end());
+      for (int k = 0; k < n_finish; ++k) path.push_back(finish[static_cast<std::size_t>(k)]);
+      best = path;
+      have_best = true;
+    }
+    if (found_node < 0 && !have_best) break;  // nothing at this weight: a lower one will not find more
+    if (weight <= 1.0 + 1e-9 || total_expansions >= o.search_expansion_budget) break;
+    weight = std::max(1.0, weight * o.search_weight_decrease);
+  }
+
+  res.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  res.expansions = total_expansions;
+  res.closest_m = closest;
+  if (have_best) {
+    res.found = true;
+    out.insert(out.end(), best.begin(), best.end());
+    return res;
+  }
+  res.timed_out = out_of_time || capped;
+  // The object that blocked most (ground-plane rejections only when nothing else blocked).
+  std::size_t pick = 0;
+  double w_best = -1.0;
+  for (std::size_t i = 1; i < block_weight.size(); ++i) {
+    if (block_weight[i] > w_best && block_weight[i] > 0.0) {
+      w_best = block_weight[i];
+      pick = i;
+    }
+  }
+  if (w_best < 0.0) pick = 0;
+  res.blocking = block_check[pick];
+  res.blocking_object = static_cast<int>(pick) - 1;
+  return res;
+}
+
+}  // namespace walk::scenario::detail

@@ -1,0 +1,51 @@
+// Footstep search (internal to the route planner; docs/FOOTSTEP_PLAN.md "Route planner: footstep
+// search"): a bounded-time weighted A* over a lattice of foothold poses (x, y on a grid, yaw in
+// bins) in the style of the IHMC / ARA* footstep planners. A node is one placed foot (side and
+// pose) with its parent, the other foot's last place; its children are the steps of the other
+// foot from a fixed set of offsets in the stance foot's frame (forward / back, across, turned)
+// built from the route's step limits, snapped to the lattice and checked by Stepper (terrain,
+// robot, head room, body, swing path). The heuristic is the distance and the turn to the goal
+// stance; the search runs with a decreasing weight (first pass greedy, later passes closer to
+// A*) while the expansion budget lasts, keeps the cheapest plan, and stops at a time budget.
+// When no plan is found, the outcome names the terrain object that blocked the most steps near
+// the goal and why.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "step_check.hpp"
+
+namespace walk::scenario::detail {
+
+struct SearchGoal {
+  double x_m = 0, y_m = 0, yaw_rad = 0;
+};
+
+struct PlacedStep {
+  Side side = Side::Left;
+  gait::FootPlacement placement;
+};
+
+struct SearchOutcome {
+  bool found = false;
+  bool timed_out = false;     // stopped by the time budget before the region was searched
+  bool goal_blocked = false;  // the goal's own footholds do not fit (blocking says why)
+  Side goal_side = Side::Left;
+  double time_s = 0.0;
+  int expansions = 0;
+  int passes = 0;
+  double closest_m = 0.0;     // nearest approach of the feet's middle to the goal
+  Check blocking;             // the most frequent rejection near the goal
+  int blocking_object = -1;
+};
+
+// Steps from `feet` to the goal stance (both feet at their nominal places about the goal) appended
+// to `out` when found. next_swing: index(Side) of the foot that must move first, -1: either.
+SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L, const RoutePlannerOptions& o,
+                              const StepLimits& lim, const terrain::Terrain& t,
+                              const std::array<gait::FootPlacement, 2>& feet, int next_swing, const SearchGoal& goal,
+                              std::vector<PlacedStep>& out);
+
+}  // namespace walk::scenario::detail

@@ -1,0 +1,250 @@
+// One footstep against the terrain and the robot (step_check.hpp).
+#include "step_check.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "walk/gait/leg_reach.hpp"
+#include "walk/gait/plan_validation.hpp"
+
+namespace walk::scenario::detail {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kTol_m = 1e-6;
+
+// Whether the object's footprint (a turned rectangle) overlaps the axis-aligned box [lo, hi]
+// (separating axes: world x and y, the footprint's own axes).
+bool footprintOverlaps(const terrain::TerrainObject& o, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+  const Eigen::Vector2d ax(c, s), ay(-s, c);
+  const Eigen::Vector2d hx = o.half_size_m.x() * ax, hy = o.half_size_m.y() * ay;
+  // World axes: the footprint's extent.
+  const double ex = std::abs(hx.x()) + std::abs(hy.x()), ey = std::abs(hx.y()) + std::abs(hy.y());
+  if (o.center_xy_m.x() + ex < lo.x() || o.center_xy_m.x() - ex > hi.x()) return false;
+  if (o.center_xy_m.y() + ey < lo.y() || o.center_xy_m.y() - ey > hi.y()) return false;
+  // The footprint's axes: the box's extent.
+  const Eigen::Vector2d bc = 0.5 * (lo + hi), bh = 0.5 * (hi - lo);
+  const Eigen::Vector2d d = bc - o.center_xy_m;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d& a = k == 0 ? ax : ay;
+    const double r = bh.x() * std::abs(a.x()) + bh.y() * std::abs(a.y());
+    if (std::abs(d.dot(a)) > r + o.half_size_m[k]) return false;
+  }
+  return true;
+}
+}  // namespace
+
+double wrapAngle(double a) { return std::remainder(a, kTwoPi); }
+double sideSign(Side s) { return s == Side::Left ? 1.0 : -1.0; }
+
+std::string fmt(const char* format, double a, double b, double c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, a, b, c);
+  return buf;
+}
+
+std::string objectName(const terrain::Terrain& t, int object) {
+  return object < 0 ? std::string("the ground") : "'" + t.objects()[static_cast<std::size_t>(object)].id + "'";
+}
+
+int blockingObject(const Check& c) {
+  switch (c.reason) {
+    case Reason::off_terrain: return c.fit.bad_object >= 0 ? c.fit.bad_object : c.fit.object;
+    case Reason::step_height:
+    case Reason::head_room:
+    case Reason::body:
+    case Reason::swing: return c.object;
+    default: return -1;
+  }
+}
+
+std::string describe(const Check& c, const terrain::Terrain& t) {
+  switch (c.reason) {
+    case Reason::none: return "ok";
+    case Reason::off_terrain:
+      return "the foot's " + std::string(footSampleName(c.fit.bad_sample)) + " would be on " +
+             objectName(t, c.fit.bad_object) + fmt(" %.3f m off the sole's plane (the foot straddles an edge)",
+                                                   c.fit.height_mismatch_m);
+    case Reason::step_height:
+      return fmt("the step changes height by %.3f m, beyond the robot's step-height limit of %.3f m", c.value, c.limit);
+    case Reason::yaw:
+      return fmt("turned %.3f rad from the stance foot, beyond the limit of %.3f rad", c.value, c.limit);
+    case Reason::crossing:
+      return fmt("the feet would be %.3f m apart across the stance heading, less than the minimum lateral "
+                 "separation of %.3f m (the legs would cross)",
+                 c.value, c.limit);
+    case Reason::overlap: return "the feet would overlap";
+    case Reason::distance:
+      return fmt("%.3f m from the stance foot, beyond the route's reach of %.3f m", c.value, c.limit);
+    case Reason::leg_reach:
+      return std::string("the ") + sideName(c.leg) +
+             fmt(" leg would not reach its sole with the COG midway between the feet at the robot's minimum "
+                 "height (highest reachable COG %.3f m, needed %.3f m)",
+                 c.value, c.limit);
+    case Reason::head_room:
+      return fmt("its underside is %.3f m above the feet, less than the %.3f m the robot needs to pass under it "
+                 "(minimum COG height + head room)",
+                 c.value, c.limit);
+    case Reason::body:
+      return fmt("it rises %.3f m above the feet beside the body, more than the robot steps onto (%.3f m): the "
+                 "body would hit it",
+                 c.value, c.limit);
+    case Reason::swing:
+      return fmt("the swing foot would pass over it %.3f m above the higher foothold, beyond the robot's "
+                 "step-height limit of %.3f m",
+                 c.value, c.limit);
+  }
+  return "?";
+}
+
+Stepper::Stepper(const gait::GaitLimits& L, const RoutePlannerOptions& o, const StepLimits& lim,
+                 const terrain::Terrain& t)
+    : L_(L), o_(o), lim_(lim), t_(t) {
+  head_room_m_ = L.min_cog_height_m + L.top_above_cog_m + o.head_margin_m;
+  body_radius_m_ = 0.5 * lim.foot_separation_m + 0.5 * L.footWidth() + o.body_margin_m;
+}
+
+Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const {
+  Check c;
+  if (!o_.check_body_room) return c;
+  const double z_ref = std::max(a.z_m, b.z_m);
+  const double mx = 0.5 * (a.x_m + b.x_m), my = 0.5 * (a.y_m + b.y_m);
+  const double r = body_radius_m_;
+  // The middle, 8 points on the circle of radius r around it and the two sole frames.
+  std::array<Eigen::Vector2d, 11> pts;
+  pts[0] = {mx, my};
+  for (int k = 0; k < 8; ++k) {
+    const double ang = k * (std::numbers::pi / 4.0);
+    pts[static_cast<std::size_t>(k + 1)] = {mx + r * std::cos(ang), my + r * std::sin(ang)};
+  }
+  pts[9] = {a.x_m, a.y_m};
+  pts[10] = {b.x_m, b.y_m};
+  // Head room where the gait looks for overhead objects (gait::CogHeightOptions::body_radius_m's
+  // default: the hip width around the ZMP in x and y): the box around both soles grown by it.
+  const Eigen::Vector2d head_lo(std::min(a.x_m, b.x_m) - L_.hip_width_m, std::min(a.y_m, b.y_m) - L_.hip_width_m);
+  const Eigen::Vector2d head_hi(std::max(a.x_m, b.x_m) + L_.hip_width_m, std::max(a.y_m, b.y_m) + L_.hip_width_m);
+  const auto& objs = t_.objects();
+  for (std::size_t i = 0; i < objs.size(); ++i) {
+    const terrain::TerrainObject& o = objs[i];
+    if (o.bottom_z_m - z_ref >= head_room_m_) continue;  // high enough overhead everywhere
+    if (o.bottom_z_m > z_ref + 1e-3 && footprintOverlaps(o, head_lo, head_hi)) {
+      c.object = static_cast<int>(i);
+      c.reason = Reason::head_room;
+      c.value = o.bottom_z_m - z_ref;
+      c.limit = head_room_m_;
+      return c;
+    }
+    for (const Eigen::Vector2d& p : pts) {
+      if (!o.contains(p.x(), p.y())) continue;
+      const double top = o.topAt(p.x(), p.y());
+      const bool support = o.type != terrain::ObjectType::overhead;
+      if (support && top - z_ref <= L_.max_step_up_m + kTol_m) continue;  // low enough to stand or step on
+      c.object = static_cast<int>(i);
+      if (o.bottom_z_m > z_ref + 1e-3) {
+        // Over the feet (an overhead object or a floating box) and too low to pass under.
+        c.reason = Reason::head_room;
+        c.value = o.bottom_z_m - z_ref;
+        c.limit = head_room_m_;
+      } else {
+        c.reason = Reason::body;
+        c.value = top - z_ref;
+        c.limit = L_.max_step_up_m;
+      }
+      return c;
+    }
+  }
+  return c;
+}
+
+Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
+                     const gait::FootPlacement* from) const {
+  Check c;
+  c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
+  c.placement = {x, y, c.fit.z_m, yaw};
+  const gait::FootPlacement& F = c.placement;
+  if (!c.fit.ok) {
+    c.reason = Reason::off_terrain;
+    return c;
+  }
+  const double dz = F.z_m - G.z_m;
+  if (std::abs(dz) > L_.max_step_up_m) {
+    c.reason = Reason::step_height;
+    c.value = dz;
+    c.limit = L_.max_step_up_m;
+    c.object = dz > 0 ? c.fit.object : t_.supportUnder(G.x_m, G.y_m, G.z_m + 1e-3).object;
+    return c;
+  }
+  const double dyaw = wrapAngle(F.yaw_rad - G.yaw_rad);
+  if (std::abs(dyaw) > L_.max_relative_yaw_rad) {
+    c.reason = Reason::yaw;
+    c.value = dyaw;
+    c.limit = L_.max_relative_yaw_rad;
+    return c;
+  }
+  const double ly = -std::sin(G.yaw_rad) * (F.x_m - G.x_m) + std::cos(G.yaw_rad) * (F.y_m - G.y_m);
+  if (sideSign(swing) * ly < L_.min_lateral_separation_m) {
+    c.reason = Reason::crossing;
+    c.value = sideSign(swing) * ly;
+    c.limit = L_.min_lateral_separation_m;
+    return c;
+  }
+  if (gait::feetOverlap(L_, swing, F, otherSide(swing), G)) {
+    c.reason = Reason::overlap;
+    return c;
+  }
+  const Eigen::Vector3d pF(F.x_m, F.y_m, F.z_m), pG(G.x_m, G.y_m, G.z_m);
+  const double dist = (pF - pG).norm();
+  if (dist > lim_.max_distance_m) {
+    c.reason = Reason::distance;
+    c.value = dist;
+    c.limit = lim_.max_distance_m;
+    return c;
+  }
+  if (L_.max_hip_to_sole_m > 0.0) {
+    const Eigen::Vector2d mid = 0.5 * (pF.head<2>() + pG.head<2>());
+    const double yaw_mid = G.yaw_rad + 0.5 * dyaw;
+    const double need = std::max(F.z_m, G.z_m) + L_.min_cog_height_m;
+    for (Side leg : {Side::Left, Side::Right}) {
+      const Eigen::Vector3d& sole = leg == swing ? pF : pG;
+      const double cap = gait::maxCogHeightForReach(L_, leg, sole, mid, yaw_mid);
+      if (cap < need) {
+        c.reason = Reason::leg_reach;
+        c.leg = leg;
+        c.value = cap;
+        c.limit = need;
+        return c;
+      }
+    }
+  }
+  if (from != nullptr && o_.check_body_room) {
+    // The swing foot's centre line from lift-off to touch-down: nothing under it higher than a
+    // step above the higher of the two footholds (the swing rises over what it passes).
+    const double z_hi = std::max(from->z_m, F.z_m);
+    for (int k = 1; k < 8; ++k) {
+      const double s = k / 8.0;
+      const double px = from->x_m + s * (F.x_m - from->x_m), py = from->y_m + s * (F.y_m - from->y_m);
+      const terrain::Terrain::Support sup = t_.supportUnder(px, py);
+      if (sup.z_m - z_hi > L_.max_step_up_m) {
+        c.reason = Reason::swing;
+        c.value = sup.z_m - z_hi;
+        c.limit = L_.max_step_up_m;
+        c.object = sup.object;
+        return c;
+      }
+    }
+  }
+  const Check room = bodyRoom(F, G);
+  if (room.reason != Reason::none) {
+    Check r = room;
+    r.fit = c.fit;
+    r.placement = c.placement;
+    return r;
+  }
+  return c;
+}
+
+}  // namespace walk::scenario::detail

@@ -1,0 +1,62 @@
+// One footstep against the terrain and the robot (internal to the route planner and the footstep
+// search): the sole on one support plane (foothold.hpp), step height, relative yaw, legs not
+// crossing, feet not overlapping, 3D reach, both legs reaching at the minimum COG height, head
+// room under overhead objects at the feet and the body, nothing taller than a step beside the
+// body, and the swing path not over anything taller than a step. No allocation.
+#pragma once
+
+#include <string>
+
+#include "walk/gait/footstep_plan.hpp"
+#include "walk/gait/gait_limits.hpp"
+#include "walk/scenario/foothold.hpp"
+#include "walk/scenario/route_planner.hpp"
+#include "walk/terrain/terrain.hpp"
+
+namespace walk::scenario::detail {
+
+enum class Reason { none, off_terrain, step_height, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing };
+
+struct Check {
+  Reason reason = Reason::none;
+  double value = 0.0, limit = 0.0;
+  FootholdFit fit;
+  Side leg = Side::Left;  // leg_reach: the leg that does not reach
+  int object = -1;        // head_room / body / swing / step_height: the terrain object in the way
+  gait::FootPlacement placement;
+};
+
+double wrapAngle(double a);
+double sideSign(Side s);
+
+// The terrain object a failed check is about (-1: none or the ground plane).
+int blockingObject(const Check& c);
+std::string objectName(const terrain::Terrain& t, int object);
+std::string describe(const Check& c, const terrain::Terrain& t);
+std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0);
+
+class Stepper {
+ public:
+  Stepper(const gait::GaitLimits& L, const RoutePlannerOptions& o, const StepLimits& lim, const terrain::Terrain& t);
+
+  // The swing foot to (x, y, yaw) with G the stance foot. from: where the swing foot lifts off
+  // (for the swing-path check; nullptr: not checked).
+  Check check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
+              const gait::FootPlacement* from = nullptr) const;
+
+  // Head room and sideways room of the body standing with the feet at a and b.
+  Check bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const;
+
+  double headRoomNeeded() const { return head_room_m_; }
+  double bodyRadius() const { return body_radius_m_; }
+
+ private:
+  const gait::GaitLimits& L_;
+  const RoutePlannerOptions& o_;
+  const StepLimits& lim_;
+  const terrain::Terrain& t_;
+  double head_room_m_ = 0.0;    // lowest overhead underside above the feet the robot fits under
+  double body_radius_m_ = 0.0;  // around the feet's middle: nothing taller than a step within it
+};
+
+}  // namespace walk::scenario::detail

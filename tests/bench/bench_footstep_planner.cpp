@@ -1,0 +1,114 @@
+// Footstep planning (issue 17): a 5 m route over 20 random obstacles (seeded), planned by the
+// route planner (motion primitives, the footstep search where they fail).
+//   FootstepPlan5mRandom20/<robot>  each iteration plans one of 32 seeded layouts in turn: blocks
+//                                   and mats the robot can step onto (up to 0.8 x its step-height
+//                                   limit), walls it must go around (0.5 m high), rotated, in a
+//                                   corridor 1.2 m wide along the route. Counters: p50_ms / p99_ms
+//                                   over the iterations, unreachable (layouts the search refused),
+//                                   searched (layouts the primitives could not do alone),
+//                                   footsteps (mean).
+// Run: walk-bench --benchmark_filter=FootstepPlan5m --benchmark_repetitions=5
+//        --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "walk/gait/gait_limits.hpp"
+#include "walk/model/urdf_loader.hpp"
+#include "walk/scenario/route_planner.hpp"
+
+namespace {
+
+using walk::scenario::RoutePlanner;
+using walk::scenario::RouteRequest;
+using walk::scenario::Waypoint;
+
+const walk::gait::GaitLimits& limitsOf(const std::string& robot) {
+  static const walk::gait::GaitLimits small = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("small")));
+  static const walk::gait::GaitLimits adult = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("adult")));
+  return robot == "small" ? small : adult;
+}
+
+// 20 obstacles in the corridor x 0.4..4.6 m, |y| <= 0.6 m (scaled by the leg length for the
+// small robot), none within 0.35 x scale of the start or the goal.
+walk::terrain::Terrain randomLayout(unsigned seed, const walk::gait::GaitLimits& L, double scale) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0.4, 4.6), uy(-0.6, 0.6), uyaw(-1.5, 1.5), usize(0.15, 0.5), u01(0, 1);
+  walk::terrain::Terrain t;
+  int n = 0;
+  while (n < 20) {
+    const double x = ux(rng) * scale, y = uy(rng) * scale;
+    const double sx = usize(rng) * scale, sy = usize(rng) * scale;
+    const double r = 0.5 * std::hypot(sx, sy) + 0.35 * scale;
+    if (std::hypot(x, y) < r || std::hypot(x - 5.0 * scale, y) < r) continue;
+    const double kind = u01(rng);
+    double h;
+    if (kind < 0.15) h = 0.5 * scale * 1.0;                      // a wall: around it
+    else if (kind < 0.5) h = 0.2 * L.max_step_up_m;              // a mat
+    else h = (0.3 + 0.5 * u01(rng)) * L.max_step_up_m;           // a block to step onto
+    const double yaw = uyaw(rng);
+    t.add(walk::terrain::TerrainObject::box("ob" + std::to_string(n), {x, y, 0.5 * h}, {sx, sy, h}, yaw));
+    ++n;
+  }
+  return t;
+}
+
+void BM_FootstepPlan5mRandom20(benchmark::State& state, const std::string& robot) {
+  const walk::gait::GaitLimits& L = limitsOf(robot);
+  const double scale = robot == "small" ? L.leg_length_m / 0.72 : 1.0;  // the corridor for the leg length
+  const RoutePlanner planner(L);
+  const double sep = planner.resolveLimits({}).foot_separation_m;
+  std::vector<walk::terrain::Terrain> layouts;
+  for (unsigned s = 0; s < 32; ++s) layouts.push_back(randomLayout(1000 + s, L, scale));
+  const std::vector<Waypoint> wps = {{5.0 * scale, 0.0, 0.0}};
+  RouteRequest req;
+  req.feet = {walk::gait::FootPlacement{0.0, sep / 2, 0.0, 0.0}, walk::gait::FootPlacement{0.0, -sep / 2, 0.0, 0.0}};
+  req.waypoints = wps;
+  std::vector<walk::gait::FootstepPlanStep> steps;
+  steps.reserve(4096);
+  // Which layouts the motion primitives alone cannot do.
+  walk::scenario::RoutePlannerOptions no_search = planner.options();
+  no_search.search = false;
+  const RoutePlanner primitives_only(L, no_search);
+  int searched = 0;
+  for (const auto& t : layouts) {
+    try {
+      primitives_only.plan(req, t, steps);
+    } catch (const walk::scenario::RouteError&) {
+      ++searched;
+    }
+  }
+  std::vector<double> ms;
+  int unreachable = 0;
+  double footsteps = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& t = layouts[i++ % layouts.size()];
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      planner.plan(req, t, steps);
+      footsteps += static_cast<double>(steps.size());
+    } catch (const walk::scenario::RouteError&) {
+      ++unreachable;
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    benchmark::DoNotOptimize(steps.data());
+  }
+  std::sort(ms.begin(), ms.end());
+  auto pct = [&](double p) { return ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, static_cast<std::size_t>(p * ms.size()))]; };
+  state.counters["p50_ms"] = pct(0.5);
+  state.counters["p99_ms"] = pct(0.99);
+  state.counters["max_ms"] = ms.empty() ? 0.0 : ms.back();
+  state.counters["unreachable"] = unreachable;
+  state.counters["searched"] = searched;
+  state.counters["footsteps"] = ms.empty() ? 0.0 : footsteps / std::max<double>(1.0, double(ms.size() - unreachable));
+}
+BENCHMARK_CAPTURE(BM_FootstepPlan5mRandom20, adult, std::string("adult"))->Unit(benchmark::kMillisecond)->Iterations(64);
+BENCHMARK_CAPTURE(BM_FootstepPlan5mRandom20, small, std::string("small"))->Unit(benchmark::kMillisecond)->Iterations(64);
+
+}  // namespace

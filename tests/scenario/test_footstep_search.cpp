@@ -1,0 +1,342 @@
+// Route planner with the footstep search (issue 17): routes at 0, 30, 45 and 90 degrees onto and
+// over blocks, mats, stairs and platforms are planned (every step checked by the gait's plan
+// validation and the foothold fit); a representative subset and a dog-leg between blocks are
+// walked in Bullet; goals behind or inside a wall, or past a bar too low to pass under, are
+// "unreachable" naming the object.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "robots.hpp"
+#include "walk/gait/gait_generator.hpp"
+#include "walk/gait/plan_validation.hpp"
+#include "walk/scenario/foothold.hpp"
+#include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/scenario_run.hpp"
+
+namespace walk::scenario {
+namespace {
+
+const gait::GaitLimits& smallLimits() {
+  static const gait::GaitLimits L = gait::gaitLimitsFromModel(walk::test::smallRobot());
+  return L;
+}
+
+std::array<gait::FootPlacement, 2> feetAt(double x, double y, double yaw, double separation, double z = 0.0) {
+  std::array<gait::FootPlacement, 2> f;
+  f[0] = {x - std::sin(yaw) * separation / 2, y + std::cos(yaw) * separation / 2, z, yaw};
+  f[1] = {x + std::sin(yaw) * separation / 2, y - std::cos(yaw) * separation / 2, z, yaw};
+  return f;
+}
+
+gait::PlanDefaults smallTiming() {
+  gait::PlanDefaults t;
+  t.step_time_s = 0.6;
+  t.dsp_time_s = 0.15;
+  t.swing_height_m = 0.02;
+  return t;
+}
+
+gait::CogHeightSpec terrainCog() {
+  gait::CogHeightSpec c;
+  c.mode = gait::CogHeightMode::terrain;
+  c.height_m = 0.19;
+  return c;
+}
+
+Eigen::Vector2d finalMiddle(const gait::FootstepPlan& plan) {
+  gait::FootPlacement l = *plan.initial_left, r = *plan.initial_right;
+  for (const auto& s : plan.steps) (s.side == Side::Left ? l : r) = s.placement;
+  return {0.5 * (l.x_m + r.x_m), 0.5 * (l.y_m + r.y_m)};
+}
+
+// Every step: the sole on one support plane, z on the terrain, within the planner's limits, and
+// the whole plan accepted by the gait's validation and generated.
+void expectValidPlan(const gait::FootstepPlan& plan, const gait::GaitLimits& L, const RoutePlanner& planner) {
+  const StepLimits lim = planner.resolveLimits({});
+  ASSERT_NO_THROW(gait::validatePlan(plan, L));
+  gait::FootPlacement feet[2] = {*plan.initial_left, *plan.initial_right};
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    SCOPED_TRACE("step " + std::to_string(i));
+    const auto& s = plan.steps[i];
+    const gait::FootPlacement& stance = feet[index(otherSide(s.side))];
+    const FootholdFit fit = fitFoothold(plan.terrain, L, s.side, s.placement.x_m, s.placement.y_m, s.placement.yaw_rad,
+                                        1e-3, lim.edge_margin_m - 1e-9);
+    EXPECT_TRUE(fit.ok) << footSampleName(fit.bad_sample);
+    EXPECT_NEAR(s.placement.z_m, plan.terrain.groundHeight(s.placement.x_m, s.placement.y_m), 1e-9);
+    const double d = std::hypot(s.placement.x_m - stance.x_m, s.placement.y_m - stance.y_m);
+    EXPECT_LE(d, lim.max_distance_m + 1e-9);
+    EXPECT_LE(std::abs(std::remainder(s.placement.yaw_rad - stance.yaw_rad, 2 * std::numbers::pi)),
+              lim.turn_step_rad + 1e-9);
+    EXPECT_LE(std::abs(s.placement.z_m - stance.z_m), L.max_step_up_m + 1e-9);
+    feet[index(s.side)] = s.placement;
+  }
+  try {
+    (void)gait::GaitGenerator(L).generate(plan);
+  } catch (const std::exception& e) {
+    std::string steps;
+    for (const auto& st : plan.steps)
+      steps += std::string(st.side == Side::Left ? "L" : "R") + "(" + std::to_string(st.placement.x_m) + "," +
+               std::to_string(st.placement.y_m) + "," + std::to_string(st.placement.z_m) + "," +
+               std::to_string(st.placement.yaw_rad) + ") ";
+    ADD_FAILURE() << e.what() << "\n" << steps;
+  }
+}
+
+// A scene in its own frame (the object rises along +x, its front edge at x = 0, 0.5 m wide),
+// turned by scene_yaw about the origin into the world.
+struct Scene {
+  std::string name;
+  std::vector<terrain::TerrainObject> objects;  // object frame
+  double onto_x = 0.0;                          // a goal on top
+  double over_x = 0.0;                          // a goal past it
+  double top_z = 0.0;
+};
+
+terrain::TerrainObject block(const std::string& id, double x0, double x1, double top, double width = 0.5) {
+  return terrain::TerrainObject::box(id, {0.5 * (x0 + x1), 0.0, 0.5 * top}, {x1 - x0, width, top});
+}
+
+std::vector<Scene> scenes() {
+  std::vector<Scene> s;
+  s.push_back({"block", {block("block", 0.0, 0.30, 0.02)}, 0.15, 0.50, 0.02});
+  s.push_back({"mat", {block("mat", 0.0, 0.40, 0.01)}, 0.20, 0.60, 0.01});
+  s.push_back({"stairs",
+               {block("stair_1", 0.0, 0.12, 0.03), block("stair_2", 0.12, 0.24, 0.06), block("landing", 0.24, 0.48, 0.09),
+                block("stair_down_2", 0.48, 0.60, 0.06), block("stair_down_1", 0.60, 0.72, 0.03)},
+               0.36, 0.92, 0.09});
+  s.push_back({"platform", {block("platform", 0.0, 0.60, 0.04, 0.6)}, 0.30, 0.80, 0.04});
+  return s;
+}
+
+Eigen::Vector2d rot(double yaw, const Eigen::Vector2d& p) {
+  return {std::cos(yaw) * p.x() - std::sin(yaw) * p.y(), std::sin(yaw) * p.x() + std::cos(yaw) * p.y()};
+}
+
+terrain::Terrain sceneTerrain(const Scene& sc, double scene_yaw) {
+  terrain::Terrain t;
+  for (terrain::TerrainObject o : sc.objects) {
+    o.center_xy_m = rot(scene_yaw, o.center_xy_m);
+    o.yaw_rad += scene_yaw;
+    t.add(o);
+  }
+  return t;
+}
+
+// The start 0.45 m from the middle of the front edge, approaching at `approach_deg` to the
+// scene's axis, facing the edge.
+struct Trip {
+  Eigen::Vector2d start;
+  double start_yaw;
+  Eigen::Vector2d goal;
+  double goal_yaw;
+};
+
+Trip trip(const Scene& sc, double scene_yaw, double approach_deg, bool over) {
+  const double a = approach_deg * std::numbers::pi / 180.0;
+  Trip t;
+  t.start = rot(scene_yaw, Eigen::Vector2d(-0.45 * std::cos(a), -0.45 * std::sin(a)));
+  t.start_yaw = scene_yaw + a;
+  t.goal = rot(scene_yaw, Eigen::Vector2d(over ? sc.over_x : sc.onto_x, 0.0));
+  t.goal_yaw = scene_yaw;
+  return t;
+}
+
+TEST(FootstepSearch, RoutesAtAnyAngleOntoAndOverBlocksMatsStairsAndPlatforms) {
+  const RoutePlanner planner(smallLimits());
+  const double sep = planner.resolveLimits({}).foot_separation_m;
+  for (const Scene& sc : scenes()) {
+    for (double scene_yaw : {0.0, 0.4}) {
+      const terrain::Terrain t = sceneTerrain(sc, scene_yaw);
+      for (double deg : {0.0, 30.0, 45.0, 90.0}) {
+        for (bool over : {false, true}) {
+          SCOPED_TRACE(sc.name + (over ? " over" : " onto") + " at " + std::to_string(int(deg)) + " deg, scene yaw " +
+                       std::to_string(scene_yaw));
+          const Trip tr = trip(sc, scene_yaw, deg, over);
+          Route route;
+          route.waypoints = {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}};
+          gait::FootstepPlan plan;
+          try {
+            plan = planner.planFootsteps(route, feetAt(tr.start.x(), tr.start.y(), tr.start_yaw, sep), t, smallTiming(),
+                                         terrainCog());
+          } catch (const RouteError& e) {
+            ADD_FAILURE() << e.what();
+            continue;
+          }
+          expectValidPlan(plan, smallLimits(), planner);
+          EXPECT_LT((finalMiddle(plan) - tr.goal).norm(), 1e-6);
+          if (!over) {
+            EXPECT_NEAR(plan.steps.back().placement.z_m, sc.top_z, 1e-9);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(FootstepSearch, ScatteredBlocksUnderOneFootArePlanned) {
+  // Blocks of 1 and 2 cm scattered across the path: footholds go on them wholly or beside them.
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::box("low_left", {0.25, 0.05, 0.005}, {0.12, 0.10, 0.01}));
+  t.add(terrain::TerrainObject::box("low_right", {0.40, -0.06, 0.01}, {0.10, 0.09, 0.02}, 0.5));
+  t.add(terrain::TerrainObject::box("chip", {0.55, 0.02, 0.0075}, {0.07, 0.07, 0.015}, 0.8));
+  const RoutePlanner planner(smallLimits());
+  const double sep = planner.resolveLimits({}).foot_separation_m;
+  Route route;
+  route.waypoints = {{0.8, 0.0, 0.0}};
+  const gait::FootstepPlan plan = planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
+  expectValidPlan(plan, smallLimits(), planner);
+  EXPECT_LT((finalMiddle(plan) - Eigen::Vector2d(0.8, 0.0)).norm(), 1e-6);
+}
+
+TEST(FootstepSearch, GoalBehindAWallIsUnreachableNamingTheWall) {
+  // A 0.5 m wall across the whole searched region.
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::box("wall", {0.4, 0.0, 0.25}, {0.1, 4.0, 0.5}));
+  const RoutePlanner planner(smallLimits());
+  const double sep = planner.resolveLimits({}).foot_separation_m;
+  Route route;
+  route.waypoints = {{0.7, 0.0, 0.0}};
+  try {
+    planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
+    FAIL() << "a goal behind a 0.5 m wall was planned";
+  } catch (const RouteError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("route: waypoint 0 (x 0.700, y 0.000, yaw 0.000): unreachable: 'wall', "), std::string::npos) << m;
+    EXPECT_EQ(e.obstacle, "wall");
+    // Stopped by the search's own budget (checked every 8 expansions; the slack is for a loaded machine).
+    EXPECT_LE(e.search_time_s, planner.options().search_time_budget_s + 0.25) << m;
+  }
+}
+
+TEST(FootstepSearch, GoalOnTopOfAWallIsUnreachableNamingTheWall) {
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::box("wall", {0.6, 0.0, 0.25}, {0.4, 0.4, 0.5}));
+  const RoutePlanner planner(smallLimits());
+  Route route;
+  route.waypoints = {{0.6, 0.0, 0.0}};
+  try {
+    planner.planFootsteps(route, feetAt(0, 0, 0, planner.resolveLimits({}).foot_separation_m), t, smallTiming(),
+                          terrainCog());
+    FAIL();
+  } catch (const RouteError& e) {
+    const std::string m = e.what();
+    // On top of a 0.5 m block: no step leads up there.
+    EXPECT_NE(m.find("unreachable: 'wall', "), std::string::npos) << m;
+    EXPECT_NE(m.find("step-height limit"), std::string::npos) << m;
+    EXPECT_EQ(e.obstacle, "wall");
+  }
+}
+
+TEST(FootstepSearch, ShortWallIsWalkedAround) {
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::box("wall", {0.4, 0.0, 0.25}, {0.1, 0.4, 0.5}));
+  const RoutePlanner planner(smallLimits());
+  Route route;
+  route.waypoints = {{0.8, 0.0, 0.0}};
+  const gait::FootstepPlan plan = planner.planFootsteps(
+      route, feetAt(0, 0, 0, planner.resolveLimits({}).foot_separation_m), t, smallTiming(), terrainCog());
+  expectValidPlan(plan, smallLimits(), planner);
+  for (const auto& s : plan.steps) EXPECT_NEAR(s.placement.z_m, 0.0, 1e-12);
+  EXPECT_LT((finalMiddle(plan) - Eigen::Vector2d(0.8, 0.0)).norm(), 1e-6);
+}
+
+TEST(FootstepSearch, BarTooLowToPassUnderIsAvoidedOrUnreachable) {
+  const gait::GaitLimits& L = smallLimits();
+  const RoutePlanner planner(L);
+  const double sep = planner.resolveLimits({}).foot_separation_m;
+  // Underside 5 cm below what the robot needs (minimum COG height + head room).
+  const double underside = L.min_cog_height_m + L.top_above_cog_m - 0.05;
+  Route route;
+  route.waypoints = {{0.7, 0.0, 0.0}};
+  {
+    terrain::Terrain t;  // spans the searched region
+    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.05}, {0.05, 4.0, 0.1}, 0.0,
+                                      terrain::ObjectType::overhead));
+    try {
+      planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
+      FAIL();
+    } catch (const RouteError& e) {
+      EXPECT_EQ(e.obstacle, "bar") << e.what();
+      EXPECT_NE(std::string(e.what()).find("pass under it"), std::string::npos) << e.what();
+    }
+  }
+  {
+    terrain::Terrain t;  // a short bar: walked around, the body never under it
+    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.05}, {0.05, 0.3, 0.1}, 0.0,
+                                      terrain::ObjectType::overhead));
+    const gait::FootstepPlan plan = planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
+    expectValidPlan(plan, L, planner);
+    for (const auto& s : plan.steps) EXPECT_FALSE(t.objects()[0].contains(s.placement.x_m, s.placement.y_m));
+  }
+  {
+    terrain::Terrain t;  // high enough: passed under on the straight line
+    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.12}, {0.05, 4.0, 0.1}, 0.0,
+                                      terrain::ObjectType::overhead));
+    const gait::FootstepPlan plan = planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
+    expectValidPlan(plan, L, planner);
+    for (const auto& s : plan.steps) EXPECT_NEAR(s.placement.y_m, s.side == Side::Left ? sep / 2 : -sep / 2, 1e-9);
+  }
+}
+
+// ---- walked in Bullet ------------------------------------------------------------------------
+
+std::string yamlOf(const terrain::Terrain& t) {
+  std::ostringstream y;
+  y.precision(6);
+  y << "terrain:\n";
+  for (const auto& o : t.objects()) {
+    y << "  - {id: " << o.id << ", type: box, center: [" << o.center_xy_m.x() << ", " << o.center_xy_m.y() << ", "
+      << 0.5 * (o.top_z_m + o.bottom_z_m) << "], size: [" << 2 * o.half_size_m.x() << ", " << 2 * o.half_size_m.y()
+      << ", " << o.top_z_m - o.bottom_z_m << "], yaw: " << o.yaw_rad << "}\n";
+  }
+  return y.str();
+}
+
+void expectWalks(const std::string& name, const terrain::Terrain& t, const Eigen::Vector2d& start, double start_yaw,
+                 const std::vector<Waypoint>& waypoints) {
+  std::ostringstream y;
+  y.precision(6);
+  y << "robot: small\n" << yamlOf(t) << "start: {x: " << start.x() << ", y: " << start.y() << ", yaw: " << start_yaw
+    << "}\nroute:\n  waypoints:\n";
+  for (const Waypoint& w : waypoints) y << "    - {x: " << w.x_m << ", y: " << w.y_m << ", yaw: " << w.yaw_rad << "}\n";
+  y << "  edge_margin_m: 0.01\n"
+       "timing: {step_time_s: 0.6, dsp_time_s: 0.15, swing_height_m: 0.02}\n"
+       "cog_height: {mode: terrain, height_m: 0.19, smoothing_s: 0.4}\n"
+       "expect: {goal_tolerance_m: 0.05, no_fall: true, max_mean_zmp_error_m: 0.02}\n"
+       "controller: {angular_momentum_task: false}\n";
+  SCOPED_TRACE(name + "\n" + y.str());
+  const Scenario s = parseScenario(y.str(), name + ".yaml");
+  ScenarioRun run(s);
+  run.runToEnd();
+  const Verdict v = run.verdict();
+  EXPECT_TRUE(v.passed) << v.summary();
+}
+
+TEST(FootstepSearchBullet, RepresentativeAnglesWalk) {
+  const std::vector<Scene> sc = scenes();
+  struct Case {
+    int scene;
+    double deg;
+    bool over;
+  };
+  for (const Case c : {Case{0, 45.0, true}, Case{1, 30.0, true}, Case{3, 90.0, false}}) {
+    const Trip tr = trip(sc[static_cast<std::size_t>(c.scene)], 0.0, c.deg, c.over);
+    expectWalks(sc[static_cast<std::size_t>(c.scene)].name + "_" + std::to_string(int(c.deg)),
+                sceneTerrain(sc[static_cast<std::size_t>(c.scene)], 0.0), tr.start, tr.start_yaw,
+                {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
+  }
+}
+
+TEST(FootstepSearchBullet, DogLegBetweenBlocksWalks) {
+  // Past a 1 cm and a 2 cm block: ahead, then left between them, then ahead again.
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::box("low_left", {0.35, 0.20, 0.005}, {0.30, 0.20, 0.01}));
+  t.add(terrain::TerrainObject::box("low_right", {0.35, -0.12, 0.01}, {0.30, 0.16, 0.02}));
+  expectWalks("dog_leg", t, {0.0, 0.0}, 0.0, {{0.25, 0.0, 0.0}, {0.40, 0.06, 0.6}, {0.65, 0.06, 0.0}});
+}
+
+}  // namespace
+}  // namespace walk::scenario
