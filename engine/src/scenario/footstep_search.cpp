@@ -188,6 +188,9 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   const double yaw_w = o.search_yaw_weight * Ls / std::max(Ts, 1e-3);  // metres per rad of turn
   const double step_cost = o.search_step_cost * Ls;
   const double near_goal = lim.max_distance_m + sep;
+  // Searched steps keep the legs' reach with the COG a margin above its minimum (the gait's COG
+  // profile smooths height changes and may dip below the midway point).
+  const double cog_margin = o.search_cog_margin_fraction * std::max(0.0, L.max_cog_height_m - L.min_cog_height_m);
 
   auto heuristic = [&](const Eigen::Vector2d& mid, double yaw) {
     const double straight = (gxy - mid).norm();
@@ -320,7 +323,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (!at(swing_from, A)) {
           const Check ca = std::abs(wrapAngle(A.yaw_rad - stance.foot.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(A.yaw_rad - stance.foot.yaw_rad))
-                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from);
+                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from, cog_margin);
           ok = ca.reason == Reason::none;
           if (ok) {
             a_place = ca.placement;
@@ -333,7 +336,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (ok && !at(stance.foot, B)) {
           const Check cb = std::abs(wrapAngle(B.yaw_rad - a_place.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(B.yaw_rad - a_place.yaw_rad))
-                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot);
+                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot, cog_margin);
           ok = cb.reason == Reason::none;
           if (ok) {
             fin[static_cast<std::size_t>(nf++)] = {stance.side, cb.placement};
@@ -371,7 +374,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
-        Check ch = stepper.check(swing, px, py, yaw, stance.foot, &swing_from);
+        Check ch = stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
         // Wiggle (IHMC's snap and wiggle): a sole over an edge moves away from the sample that is
         // off its plane, in steps of half a cell, keeping its lattice node.
         double wx = px, wy = py;
@@ -386,7 +389,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           const double cy = std::cos(yaw), sy = std::sin(yaw), step = 0.5 * cell;
           wx += step * (cy * ux - sy * uy);
           wy += step * (sy * ux + cy * uy);
-          ch = stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from);
+          ch = stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
         }
         if (ch.reason != Reason::none) {
           reject(ch, (gxy - cmid).norm());

@@ -161,7 +161,7 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
 }
 
 Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
-                     const gait::FootPlacement* from) const {
+                     const gait::FootPlacement* from, double cog_margin_m) const {
   Check c;
   c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
   c.placement = {x, y, c.fit.z_m, yaw};
@@ -207,7 +207,7 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
   if (L_.max_hip_to_sole_m > 0.0) {
     const Eigen::Vector2d mid = 0.5 * (pF.head<2>() + pG.head<2>());
     const double yaw_mid = G.yaw_rad + 0.5 * dyaw;
-    const double need = std::max(F.z_m, G.z_m) + L_.min_cog_height_m;
+    const double need = std::max(F.z_m, G.z_m) + L_.min_cog_height_m + cog_margin_m;
     for (Side leg : {Side::Left, Side::Right}) {
       const Eigen::Vector3d& sole = leg == swing ? pF : pG;
       const double cap = gait::maxCogHeightForReach(L_, leg, sole, mid, yaw_mid);

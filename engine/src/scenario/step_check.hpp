@@ -41,8 +41,9 @@ class Stepper {
 
   // The swing foot to (x, y, yaw) with G the stance foot. from: where the swing foot lifts off
   // (for the swing-path check; nullptr: not checked).
+  // cog_margin_m: both legs must reach with the COG this much above the robot's minimum height.
   Check check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
-              const gait::FootPlacement* from = nullptr) const;
+              const gait::FootPlacement* from = nullptr, double cog_margin_m = 0.0) const;
 
   // Head room and sideways room of the body standing with the feet at a and b.
   Check bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const;

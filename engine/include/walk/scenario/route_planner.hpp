@@ -90,6 +90,7 @@ struct RoutePlannerOptions {
   double search_weight_decrease = 0.5; // x per later pass, down to 1
   int search_max_passes = 3;
   int search_wiggle_steps = 4;         // a candidate over an edge moved up to this x half a cell
+  double search_cog_margin_fraction = 0.0;  // leg reach with the COG this x its height range above the minimum
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
   int search_max_expansions = 60000;   // per pass
   int search_expansion_budget = 4000;  // no later (lower-weight) pass once this many were expanded
