@@ -371,6 +371,8 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         const std::uint64_t key = keyOf(swing, px, py, yaw);
         const auto it = index_of.find(key);
         if (it != index_of.end() && nodes[static_cast<std::size_t>(it->second)].closed) continue;
+        if (std::hypot(px - stance.foot.x_m, py - stance.foot.y_m) > o.search_max_distance_fraction * lim.max_distance_m)
+          continue;  // the gait's reach is tight at the planner's longest steps
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;

@@ -91,6 +91,7 @@ struct RoutePlannerOptions {
   int search_max_passes = 3;
   int search_wiggle_steps = 4;         // a candidate over an edge moved up to this x half a cell
   double search_cog_margin_fraction = 0.0;  // leg reach with the COG this x its height range above the minimum
+  double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
   int search_max_expansions = 60000;   // per pass
   int search_expansion_budget = 4000;  // no later (lower-weight) pass once this many were expanded
