@@ -123,10 +123,12 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
   }
   pts[9] = {a.x_m, a.y_m};
   pts[10] = {b.x_m, b.y_m};
-  // Head room where the gait looks for overhead objects (gait::CogHeightOptions::body_radius_m's
-  // default: the hip width around the ZMP in x and y): the box around both soles grown by it.
-  const Eigen::Vector2d head_lo(std::min(a.x_m, b.x_m) - L_.hip_width_m, std::min(a.y_m, b.y_m) - L_.hip_width_m);
-  const Eigen::Vector2d head_hi(std::max(a.x_m, b.x_m) + L_.hip_width_m, std::max(a.y_m, b.y_m) + L_.hip_width_m);
+  // Head room around the soles: the box around both grown by head_room_reach_hip_widths x the hip
+  // width (the gait looks one hip width around the ZMP, gait::CogHeightOptions::body_radius_m; the
+  // arms reach further: at one hip width the small robot's upper arm touched a bar it walked past).
+  const double grow = o_.head_room_reach_hip_widths * L_.hip_width_m;
+  const Eigen::Vector2d head_lo(std::min(a.x_m, b.x_m) - grow, std::min(a.y_m, b.y_m) - grow);
+  const Eigen::Vector2d head_hi(std::max(a.x_m, b.x_m) + grow, std::max(a.y_m, b.y_m) + grow);
   const auto& objs = t_.objects();
   for (std::size_t i = 0; i < objs.size(); ++i) {
     const terrain::TerrainObject& o = objs[i];

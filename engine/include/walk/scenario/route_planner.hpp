@@ -78,6 +78,7 @@ struct RoutePlannerOptions {
   bool check_body_room = true;
   double head_margin_m = 0.01;  // as gait::CogHeightOptions::head_margin_m
   double body_margin_m = 0.02;
+  double head_room_reach_hip_widths = 2.0;  // overhead objects within this x hip width of the soles
   // Footstep search (footstep_search.hpp), used for a waypoint the motion primitives cannot reach.
   bool search = true;
   double search_time_budget_s = 0.5;   // hard stop: then "unreachable ... within the time budget"
