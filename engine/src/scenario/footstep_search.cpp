@@ -292,6 +292,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         capped = true;
         break;
       }
+      if (have_best && total_expansions > o.search_expansion_budget) break;  // a later pass: its budget is spent
       const Node stance = n;  // copy: nodes may grow below
       const gait::FootPlacement swing_from = nodes[static_cast<std::size_t>(stance.parent)].foot;
       const Side swing = otherSide(stance.side);
