@@ -269,7 +269,7 @@ TEST(FootstepSearch, BarTooLowToPassUnderIsAvoidedOrUnreachable) {
   }
   {
     terrain::Terrain t;  // a short bar: walked around, the body never under it
-    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.05}, {0.05, 0.3, 0.1}, 0.0,
+    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.05}, {0.05, 0.16, 0.1}, 0.0,
                                       terrain::ObjectType::overhead));
     const gait::FootstepPlan plan = planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
     expectValidPlan(plan, L, planner);
