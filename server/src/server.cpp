@@ -93,6 +93,8 @@ Server::Server(const ServerOptions& options) : options_(options) {
   dds_ = std::make_unique<Dds>(options_.request_queue_capacity);
   SessionOptions so = options_.session;
   so.async_planning = options_.clock == ClockMode::realtime;  // never stall the real-time loop
+  so.world_bound_m = options_.limits.world_bound_m;
+  so.world_bound_z_m = options_.limits.world_bound_z_m;
   session_ = std::make_unique<Session>(so, dds_->events);
   limits_ = robotValidationLimits(gait::gaitLimitsFromModel(session_->model()), options_.limits);
   installDdsLogLimiter();

@@ -17,6 +17,7 @@
 #include "walk/scenario/scenario_run.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/server/session_scenario.hpp"
+#include "walk/server/validation.hpp"
 #include "walk/sim/fall_detector.hpp"
 #include "walk/sim/sensors.hpp"
 #include "walk/sim/sim_runner.hpp"
@@ -706,6 +707,8 @@ HandlerResult Session::terrainEdit(const TerrainEditRequest& r, double arrival_s
       // As a user means it: a resting box raised by dz gets its top dz higher, its bottom stays.
       const terrain::TerrainObject old = *terrain().find(r.object_id);
       const terrain::TerrainObject moved = terrain().moved(r.object_id, r.delta_m, r.delta_yaw_rad);
+      if (auto e = checkObjectInWorld(moved, options_.world_bound_m, options_.world_bound_z_m))
+        return HandlerResult::rejected("move: " + *e);
       rig_->world.removeTerrainObject(r.object_id);
       try {
         rig_->world.addTerrainObject(moved);

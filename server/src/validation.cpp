@@ -186,6 +186,20 @@ Reason validate(const CommandRequest& r, const ValidationLimits& limits) {
   return std::nullopt;
 }
 
+Reason checkObjectInWorld(const terrain::TerrainObject& o, double B, double Bz) {
+  const double reach = o.half_size_m.norm();
+  for (int i = 0; i < 2; ++i) {
+    const double c = o.center_xy_m[i];
+    if (std::abs(c) + reach > B)
+      return "object '" + o.id + "' would reach " + (i == 0 ? "x" : "y") + " = " + num(c + (c < 0 ? -reach : reach)) +
+             " m, outside the world bound of +-" + num(B) + " m";
+  }
+  const double rise = std::abs(o.top_slope) * o.half_size_m.x();
+  const double z = std::max({std::abs(o.top_z_m) + rise, std::abs(o.bottom_z_m)});
+  if (z > Bz) return "object '" + o.id + "' would reach |z| = " + num(z) + " m, outside the world bound of +-" + num(Bz) + " m";
+  return std::nullopt;
+}
+
 ValidationLimits robotValidationLimits(const gait::GaitLimits& robot, ValidationLimits base) {
   const scenario::StepLimits steps = scenario::RoutePlanner(robot).resolveLimits({});
   base.default_step_length_m = steps.step_length_m;

@@ -148,6 +148,21 @@ TEST(ServerHostile, RobotDerivedLimitsNameTheLimit) {
   r = client->request(box, 5.0);
   ASSERT_TRUE(r);
   EXPECT_TRUE(r->accepted) << r->reason;
+  // Moves add up: each delta is in range, the object they lead to must stay inside the bound.
+  TerrainEditRequest move;
+  move.object_id = "huge";
+  move.action = terrain_action::kMove;
+  move.delta_m = {99.5, 0.0, 0.0};
+  r = client->request(move, 5.0);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->accepted);
+  EXPECT_THAT(r->reason, HasSubstr("object 'huge' would reach x = "));
+  EXPECT_THAT(r->reason, HasSubstr("outside the world bound of +-100 m"));
+  std::printf("[ limits ] %s\n", r->reason.c_str());
+  move.delta_m = {0.1, 0.0, 0.0};
+  r = client->request(move, 5.0);
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->accepted) << r->reason;
   auto state = client->latestState(5.0);
   ASSERT_TRUE(state);
   EXPECT_GT(state->X_WPelvis.p.z(), 0.1);
@@ -487,7 +502,9 @@ TEST(ServerHostile, PausedStatusCarriesTheWalksProgressAndResumeItsPlanId) {
   ASSERT_TRUE(res->accepted) << res->reason;
   ASSERT_TRUE(watch.until(*client, [&] { return watch.saw(walking_status::kResumed); }, 10.0)) << watch.describe();
   for (const auto& w : watch.walking)
-    if (w.status == walking_status::kResumed) EXPECT_EQ(w.plan_id, plan) << w.detail;
+    if (w.status == walking_status::kResumed) {
+      EXPECT_EQ(w.plan_id, plan) << w.detail;
+    }
   std::printf("[ pause ] plan %llu paused at %d/%d steps\n", static_cast<unsigned long long>(plan), done_at_pause, total);
   server.stop();
 }

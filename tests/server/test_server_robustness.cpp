@@ -225,7 +225,9 @@ TEST(ServerRobustness, GarbageAndForeignSamplesOnRequestTopics) {
     junk.bytes._buffer = bytes.data();
     junk.bytes._release = false;
     EXPECT_GE(dds_write(writers[static_cast<std::size_t>(i % 5)], &junk), 0);
-    if (i % 10 == 0) EXPECT_GE(dds_write(w_other, &junk), 0);
+    if (i % 10 == 0) {
+      EXPECT_GE(dds_write(w_other, &junk), 0);
+    }
     if (i % 10 == 5) {
       text.assign(static_cast<std::size_t>(length(rng) % 80), 'x');
       for (auto& c : text) c = static_cast<char>(1 + byte(rng) % 126);

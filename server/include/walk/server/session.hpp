@@ -56,6 +56,8 @@ struct SessionOptions {
   bool async_planning = false;   // plan on the planner thread (real-time clock)
   double replan_lead_s = 0.05;   // async: take-over this long after the request is dispatched
   MotorBackendOptions motor_backend;  // sim | can (motor_backend.hpp)
+  double world_bound_m = 100.0;       // a terrain move keeps the object inside (ValidationLimits)
+  double world_bound_z_m = 10.0;
 };
 
 // Where a deferred reply goes.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "walk/gait/gait_limits.hpp"
+#include "walk/terrain/terrain.hpp"
 #include "walk/server/requests.hpp"
 
 namespace walk::server {
@@ -37,6 +38,12 @@ struct ValidationLimits {
   double world_bound_m = 100.0;           // terrain objects and waypoints lie within |x|, |y| <= this
   double world_bound_z_m = 10.0;          // terrain objects lie within |z| <= this
 };
+
+// Whether a terrain object (as the session holds it, after an edit) lies inside the world bound:
+// its footprint's bounding circle within |x|, |y| <= world_bound_m, its top and bottom within
+// |z| <= world_bound_z_m. The reason names the object and the bound.
+std::optional<std::string> checkObjectInWorld(const terrain::TerrainObject& object, double world_bound_m,
+                                              double world_bound_z_m);
 
 // The limits of `base` with the robot-derived ones filled from the robot's gait limits: smallest
 // step 0.1 x the route planner's default step (0.25 x leg length), the largest terrain object
