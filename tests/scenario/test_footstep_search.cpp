@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "robots.hpp"
+#include "route_test_helpers.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/scenario/foothold.hpp"
@@ -19,17 +20,9 @@
 namespace walk::scenario {
 namespace {
 
-const gait::GaitLimits& smallLimits() {
-  static const gait::GaitLimits L = gait::gaitLimitsFromModel(walk::test::smallRobot());
-  return L;
-}
+using test::feetAt;
+using test::smallLimits;
 
-std::array<gait::FootPlacement, 2> feetAt(double x, double y, double yaw, double separation, double z = 0.0) {
-  std::array<gait::FootPlacement, 2> f;
-  f[0] = {x - std::sin(yaw) * separation / 2, y + std::cos(yaw) * separation / 2, z, yaw};
-  f[1] = {x + std::sin(yaw) * separation / 2, y - std::cos(yaw) * separation / 2, z, yaw};
-  return f;
-}
 
 gait::PlanDefaults smallTiming() {
   gait::PlanDefaults t;

@@ -7,6 +7,7 @@
 
 #include "allocation_counter.hpp"
 #include "robots.hpp"
+#include "route_test_helpers.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/plan_validation.hpp"
 #include "walk/scenario/foothold.hpp"
@@ -18,22 +19,14 @@ using walk::test::shippedAndOpenScenarioFiles;
 namespace walk::scenario {
 namespace {
 
+using test::feetAt;
+using test::smallLimits;
+
 const std::string kPlans = std::string(WALK_SOURCE_DIR) + "/scenarios/plans/";
 
-const gait::GaitLimits& smallLimits() {
-  static const gait::GaitLimits L = gait::gaitLimitsFromModel(walk::test::smallRobot());
-  return L;
-}
 const gait::GaitLimits& adultLimits() {
   static const gait::GaitLimits L = gait::gaitLimitsFromModel(walk::test::adultRobot());
   return L;
-}
-
-std::array<gait::FootPlacement, 2> feetAt(double x, double y, double yaw, double separation, double z = 0.0) {
-  std::array<gait::FootPlacement, 2> f;
-  f[0] = {x - std::sin(yaw) * separation / 2, y + std::cos(yaw) * separation / 2, z, yaw};
-  f[1] = {x + std::sin(yaw) * separation / 2, y - std::cos(yaw) * separation / 2, z, yaw};
-  return f;
 }
 
 gait::PlanDefaults smallTiming() {

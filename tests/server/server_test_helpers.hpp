@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "walk/server/client.hpp"
@@ -39,6 +40,40 @@ inline CommandRequest commandRequest(std::uint8_t cmd) {
   c.command = cmd;
   return c;
 }
+
+// The middle of the two soles in x, y.
+inline Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
+
+// A lockstep server per test (robot namespace from `prefix`) and one client for it: the fixture of
+// the DDS, walk and terrain re-plan tests.
+class ServerTest : public ::testing::Test {
+ protected:
+  ServerTest(std::string prefix, std::string client_id, double reply_timeout_s)
+      : prefix_(std::move(prefix)), client_id_(std::move(client_id)), reply_timeout_s_(reply_timeout_s) {}
+  void SetUp() override {
+    options = testServerOptions(prefix_);
+    server = std::make_unique<Server>(options);
+    server->start();
+    client = connect(options, client_id_);
+  }
+  void TearDown() override {
+    client.reset();
+    server->stop();
+  }
+  Reply mustReply(Request r) {
+    auto reply = client->request(std::move(r), reply_timeout_s_);
+    EXPECT_TRUE(reply) << "no reply within " << reply_timeout_s_ << " s";
+    return reply.value_or(Reply{});
+  }
+  ServerOptions options;
+  std::unique_ptr<Server> server;
+  std::unique_ptr<Client> client;
+
+ private:
+  std::string prefix_;
+  std::string client_id_;
+  double reply_timeout_s_;
+};
 
 // A short straight walk for the small robot from its standing feet: n steps of step_m.
 inline FootstepRequest straightSteps(const Eigen::Vector2d& left_xy, const Eigen::Vector2d& right_xy, int n, double step_m) {

@@ -33,8 +33,6 @@ ServerOptions canServerOptions(const std::string& prefix, const std::vector<std:
   return o;
 }
 
-Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
-
 struct TrackingRow {
   std::string joint;
   double mean_deg = 0, max_deg = 0;

@@ -16,26 +16,9 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-class ServerDds : public ::testing::Test {
+class ServerDds : public ServerTest {
  protected:
-  void SetUp() override {
-    options = testServerOptions("rt");
-    server = std::make_unique<Server>(options);
-    server->start();
-    client = connect(options, "alice");
-  }
-  void TearDown() override {
-    client.reset();
-    server->stop();
-  }
-  Reply mustReply(Request r) {
-    auto reply = client->request(std::move(r), 5.0);
-    EXPECT_TRUE(reply) << "no reply within 5 s";
-    return reply.value_or(Reply{});
-  }
-  ServerOptions options;
-  std::unique_ptr<Server> server;
-  std::unique_ptr<Client> client;
+  ServerDds() : ServerTest("rt", "alice", 5.0) {}
 };
 
 TEST_F(ServerDds, PingRoundTripRepliesWithTheSequenceNumber) {

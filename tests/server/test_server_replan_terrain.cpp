@@ -15,25 +15,9 @@
 namespace walk::server::test {
 namespace {
 
-Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
-
-class ServerReplanTerrain : public ::testing::Test {
+class ServerReplanTerrain : public ServerTest {
  protected:
-  void SetUp() override {
-    options = testServerOptions("replan_terrain");
-    server = std::make_unique<Server>(options);
-    server->start();
-    client = connect(options, "replan_terrain_test");
-  }
-  void TearDown() override {
-    client.reset();
-    server->stop();
-  }
-  Reply mustReply(Request r) {
-    auto reply = client->request(std::move(r), 10.0);
-    EXPECT_TRUE(reply) << "no reply within 10 s";
-    return reply.value_or(Reply{});
-  }
+  ServerReplanTerrain() : ServerTest("replan_terrain", "replan_terrain_test", 10.0) {}
   bool ended() const {
     return watch.saw(walking_status::kCompleted) || watch.saw(walking_status::kFell) || watch.saw(walking_status::kAborted);
   }
@@ -45,9 +29,6 @@ class ServerReplanTerrain : public ::testing::Test {
     } while (s && s->mode == robot_mode::kWalking);
     return s;
   }
-  ServerOptions options;
-  std::unique_ptr<Server> server;
-  std::unique_ptr<Client> client;
   WalkWatch watch;
 };
 

@@ -18,28 +18,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Eigen::Vector2d feetMiddle(const StateMsg& s) { return 0.5 * (s.X_WSole[0].p + s.X_WSole[1].p).head<2>(); }
-
-class ServerWalk : public ::testing::Test {
+class ServerWalk : public ServerTest {
  protected:
-  void SetUp() override {
-    options = testServerOptions("walk");
-    server = std::make_unique<Server>(options);
-    server->start();
-    client = connect(options, "walker_test");
-  }
-  void TearDown() override {
-    client.reset();
-    server->stop();
-  }
-  Reply mustReply(Request r) {
-    auto reply = client->request(std::move(r), 10.0);
-    EXPECT_TRUE(reply) << "no reply within 10 s";
-    return reply.value_or(Reply{});
-  }
-  ServerOptions options;
-  std::unique_ptr<Server> server;
-  std::unique_ptr<Client> client;
+  ServerWalk() : ServerTest("walk", "walker_test", 10.0) {}
   WalkWatch watch;
 };
 
