@@ -88,7 +88,9 @@ TEST(TerrainWorld, BoxRestingOnATenDegreeSlopeGetsTheSlopeNormal) {
   runFor(world, 1.0);
   const BodyContact& c = world.freeBodyContact(box);
   ASSERT_GT(c.points, 0);
-  const double normal_angle = std::acos(c.normal_force_W.normalized().dot(n));
+  // atan2 of |a x b| and a . b: the angle without acos's NaN when rounding puts the dot above 1.
+  const Eigen::Vector3d f = c.normal_force_W.normalized();
+  const double normal_angle = std::atan2(f.cross(n).norm(), f.dot(n));
   EXPECT_LT(normal_angle, 0.5 * M_PI / 180.0);
   EXPECT_NEAR(c.normal_force_W.norm(), m * kG * std::cos(angle), 0.01 * m * kG);
   // Friction (mu = 0.8 > tan 10 deg) holds it: the whole contact force carries the weight.
