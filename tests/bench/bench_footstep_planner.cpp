@@ -22,17 +22,15 @@
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/route_planner.hpp"
 
+#include "bench_gait_limits.hpp"
+
 namespace {
 
 using walk::scenario::RoutePlanner;
 using walk::scenario::RouteRequest;
 using walk::scenario::Waypoint;
 
-const walk::gait::GaitLimits& limitsOf(const std::string& robot) {
-  static const walk::gait::GaitLimits small = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("small")));
-  static const walk::gait::GaitLimits adult = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("adult")));
-  return robot == "small" ? small : adult;
-}
+using walk::bench::limitsOf;
 
 // 20 obstacles in the corridor x 0.4..4.6 m, |y| <= 0.6 m (scaled by the leg length for the
 // small robot), none within 0.35 x scale of the start or the goal.

@@ -10,17 +10,15 @@
 #include "walk/scenario/route_planner.hpp"
 #include "walk/scenario/scenario_run.hpp"
 
+#include "bench_gait_limits.hpp"
+
 namespace {
 
 using walk::scenario::RoutePlanner;
 using walk::scenario::RouteRequest;
 using walk::scenario::Waypoint;
 
-const walk::gait::GaitLimits& limitsOf(const std::string& robot) {
-  static const walk::gait::GaitLimits small = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("small")));
-  static const walk::gait::GaitLimits adult = walk::gait::gaitLimitsFromModel(walk::loadUrdf(walk::robotUrdfPath("adult")));
-  return robot == "small" ? small : adult;
-}
+using walk::bench::limitsOf;
 
 std::array<walk::gait::FootPlacement, 2> feetAt(double x, double separation) {
   return {walk::gait::FootPlacement{x, separation / 2, 0.0, 0.0}, walk::gait::FootPlacement{x, -separation / 2, 0.0, 0.0}};
