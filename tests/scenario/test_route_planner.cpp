@@ -52,22 +52,8 @@ Eigen::Vector2d finalMiddle(const gait::FootstepPlan& plan) {
 
 // Every step against the planner's limits and the plan validation of the gait.
 void expectValidPlan(const gait::FootstepPlan& plan, const gait::GaitLimits& L, const RoutePlanner& planner) {
-  const StepLimits lim = planner.resolveLimits({});
   ASSERT_NO_THROW(gait::validatePlan(plan, L));
-  gait::FootPlacement feet[2] = {*plan.initial_left, *plan.initial_right};
-  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    SCOPED_TRACE("step " + std::to_string(i));
-    const auto& s = plan.steps[i];
-    const gait::FootPlacement& stance = feet[index(otherSide(s.side))];
-    const FootholdFit fit = fitFoothold(plan.terrain, L, s.side, s.placement.x_m, s.placement.y_m, s.placement.yaw_rad);
-    EXPECT_TRUE(fit.ok) << footSampleName(fit.bad_sample);
-    EXPECT_NEAR(s.placement.z_m, plan.terrain.groundHeight(s.placement.x_m, s.placement.y_m), 1e-9);
-    const double d = std::hypot(s.placement.x_m - stance.x_m, s.placement.y_m - stance.y_m);
-    EXPECT_LE(d, lim.max_distance_m + 1e-9);
-    EXPECT_LE(std::abs(std::remainder(s.placement.yaw_rad - stance.yaw_rad, 2 * std::numbers::pi)),
-              lim.turn_step_rad + 1e-9);
-    feet[index(s.side)] = s.placement;
-  }
+  test::expectStepsWithinLimits(plan, L, planner.resolveLimits({}));
 }
 
 TEST(RoutePlanner, FlatStraightAlternatesWithinTheStepLength) {
