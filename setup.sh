@@ -14,7 +14,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   libbullet-dev libbullet-extras-dev libeigen3-dev libassimp-dev
   cyclonedds-dev cyclonedds-tools liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache libssl-dev openssl
   libcairo2-dev
   pybind11-dev python3-numpy python3-pytest
 )

@@ -174,8 +174,10 @@ PYBIND11_MODULE(humanoid_walk, m) {
   using release = py::call_guard<py::gil_scoped_release>;
   py::class_<wc::Client>(m, "Client", "A client of one walk-server (robot namespace); connecting waits for the server.")
       .def(py::init([](const std::string& robot, std::uint32_t domain_id, const std::string& dds_config,
-                       const std::string& client_id, double connect_timeout_s, double reply_timeout_s) {
+                       const std::string& client_id, double connect_timeout_s, double reply_timeout_s,
+                       const std::string& security_dir) {
              wc::Options o;
+             o.security_dir = security_dir;
              o.robot = robot;
              o.domain_id = domain_id;
              o.dds_config = dds_config;
@@ -186,7 +188,9 @@ PYBIND11_MODULE(humanoid_walk, m) {
              return std::make_unique<wc::Client>(o);
            }),
            py::kw_only(), py::arg("robot") = "walker", py::arg("domain_id") = 0, py::arg("dds_config") = "",
-           py::arg("client_id") = "", py::arg("connect_timeout_s") = 10.0, py::arg("reply_timeout_s") = 30.0)
+           py::arg("client_id") = "", py::arg("connect_timeout_s") = 10.0, py::arg("reply_timeout_s") = 30.0,
+           py::arg("security_dir") = "")
+      .def_property_readonly("control_holder", &wc::Client::controlHolder)
       .def_property_readonly("robot", [](const wc::Client& c) { return c.options().robot; })
       .def("load_scenario", &wc::Client::loadScenario, py::arg("name"), release())
       .def("load_scenario_yaml", &wc::Client::loadScenarioYaml, py::arg("yaml"), release())

@@ -89,9 +89,11 @@ int sendAndReport(Client& client, Request request, double timeout_s) {
   }
   if (!reply->accepted) {
     std::fprintf(stderr, "walk-cli: rejected: %s\n", reply->reason.c_str());
+    if (!reply->control_holder.empty()) std::fprintf(stderr, "walk-cli: control held by %s\n", reply->control_holder.c_str());
     return kExitRejected;
   }
-  std::printf("accepted (%s, seq %llu)\n", requestKindName(reply->kind), static_cast<unsigned long long>(reply->seq));
+  std::printf("accepted (%s, seq %llu)%s%s\n", requestKindName(reply->kind), static_cast<unsigned long long>(reply->seq),
+              reply->control_holder.empty() ? "" : ", control held by ", reply->control_holder.c_str());
   return 0;
 }
 
@@ -142,6 +144,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain", options.domain_id, "DDS domain id")->capture_default_str();
   app.add_option("--dds-config", dds_config_file, "Cyclone DDS XML file (default: embedded loopback)")->check(CLI::ExistingFile);
   app.add_option("--client-id", options.client_id, "client id (default client-<pid>-0)");
+  app.add_option("--security", options.security_dir,
+                 "DDS Security: an identity folder (commander or observer) made by walk-security (docs/SECURITY.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--timeout", timeout_s, "seconds to wait for the server")->capture_default_str();
 
   auto* load = app.add_subcommand("load", "load a scenario by name, from a file, or reset the current one");

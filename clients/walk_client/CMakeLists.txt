@@ -5,10 +5,18 @@
 # shared library and the Python module (python/) can hold it; the server itself stays static.
 find_package(CycloneDDS REQUIRED)
 idlc_generate(TARGET walk_client_dds_idl FILES ${PROJECT_SOURCE_DIR}/server/idl/walk_msgs.idl DEFAULT_EXTENSIBILITY final)
-set(WALK_CLIENT_SERVER_SOURCES client.cpp dds_convert.cpp dds_domain.cpp topics.cpp requests.cpp events.cpp)
+set(WALK_CLIENT_SERVER_SOURCES client.cpp dds_convert.cpp dds_domain.cpp dds_security.cpp topics.cpp requests.cpp events.cpp)
 list(TRANSFORM WALK_CLIENT_SERVER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/server/src/)
 add_library(walk_client_objects OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_client.cpp ${WALK_CLIENT_SERVER_SOURCES})
 set_target_properties(walk_client_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Cyclone's DDS Security plugins (docs/SECURITY.md), where Debian's libddsc0debian puts them.
+find_path(WALK_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib
+  NO_DEFAULT_PATH)
+if(NOT WALK_DDS_SECURITY_PLUGIN_DIR)
+  set(WALK_DDS_SECURITY_PLUGIN_DIR "")
+endif()
+target_compile_definitions(walk_client_objects PRIVATE WALK_DDS_SECURITY_PLUGIN_DIR="${WALK_DDS_SECURITY_PLUGIN_DIR}")
 target_include_directories(walk_client_objects
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/server/include ${PROJECT_SOURCE_DIR}/engine/include)

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/dds_security.hpp"
 #include "walk/server/dds_take.hpp"
 #include "walk/server/topics.hpp"
 
@@ -40,17 +41,37 @@ Client::Client(const ClientOptions& options) : options_(options) {
     std::random_device rd;
     next_seq_ = ((std::uint64_t{rd()} << 32 | rd()) & ((std::uint64_t{1} << 62) - 1)) + 1;
   }
-  ensureDomain(options_.domain_id, options_.dds_config);
+  std::string certificate;
+  if (!options_.security_dir.empty()) {
+    const SecurityIdentity id = loadSecurityIdentity(options_.security_dir);
+    if (id.role == "server")
+      throw std::runtime_error("security identity '" + id.dir + "' has role server: a client needs a commander or observer identity");
+    role_ = id.role;
+    certificate = id.certificate_pem;
+    ensureDomain(options_.domain_id, composeDdsConfig(options_.dds_config, &id));
+  } else {
+    ensureDomain(options_.domain_id, options_.dds_config);
+  }
   participant_ = dds_create_participant(options_.domain_id, nullptr, nullptr);
-  check(participant_, "create participant");
+  check(participant_, options_.security_dir.empty()
+                          ? std::string("create participant")
+                          : "create participant with DDS Security identity " + options_.security_dir +
+                                " (refused: Cyclone's log says which file: expired or revoked certificate, another CA, a "
+                                "permissions or governance file that fails its signature)");
   const std::string& robot = options_.robot;
   auto topic = [&](const dds_topic_descriptor_t* desc, const char* name) {
     const dds_entity_t t = dds_create_topic(participant_, desc, topics::name(robot, name).c_str(), nullptr, nullptr);
     check(t, std::string("create topic ") + name);
     return t;
   };
-  {
+  if (role_ != "observer") {
     dds_qos_t* q = topics::requestQos();
+    // Secured: the certificate this participant authenticated with, so that the server can name
+    // the identity (identity_check.hpp; only accepted when it gives this participant's GUID).
+    if (!certificate.empty()) {
+      const std::string ud = kIdentityUserDataPrefix + certificate;
+      dds_qset_userdata(q, ud.data(), ud.size());
+    }
     const std::pair<const dds_topic_descriptor_t*, const char*> req[5] = {
         {&walk_msg_dds__LoadScenario__desc, topics::kScenarioRequest},
         {&walk_msg_dds__Route__desc, topics::kRouteRequest},
@@ -69,7 +90,7 @@ Client::Client(const ClientOptions& options) : options_(options) {
     check(r, std::string("create reader ") + name);
     return r;
   };
-  r_reply_ = reader(&walk_msg_dds__Reply__desc, topics::kReply, topics::replyQos());
+  if (role_ != "observer") r_reply_ = reader(&walk_msg_dds__Reply__desc, topics::kReply, topics::replyQos());
   r_footstep_ = reader(&walk_msg_dds__FootstepStatus__desc, topics::kFootstepStatus, topics::statusQos());
   r_walking_ = reader(&walk_msg_dds__WalkingStatus__desc, topics::kWalkingStatus, topics::statusQos());
   r_state_ = reader(&walk_msg_dds__RobotState__desc, topics::kState, topics::stateQos());
@@ -77,9 +98,11 @@ Client::Client(const ClientOptions& options) : options_(options) {
   r_alarm_ = reader(&walk_msg_dds__Alarm__desc, topics::kAlarm, topics::alarmQos());
   reply_ws_ = dds_create_waitset(participant_);
   check(reply_ws_, "create waitset");
-  const dds_entity_t rc = dds_create_readcondition(r_reply_, DDS_ANY_STATE);
-  check(rc, "create read condition");
-  check(dds_waitset_attach(reply_ws_, rc, 0), "attach read condition");
+  if (r_reply_ != 0) {
+    const dds_entity_t rc = dds_create_readcondition(r_reply_, DDS_ANY_STATE);
+    check(rc, "create read condition");
+    check(dds_waitset_attach(reply_ws_, rc, 0), "attach read condition");
+  }
 }
 
 Client::~Client() {
@@ -88,6 +111,28 @@ Client::~Client() {
 
 bool Client::waitForServer(double timeout_s) {
   const double end = now_s() + timeout_s;
+  if (!canSend()) {
+    // An observer: the server is the participant writing the state (under security only the server
+    // identity may write it).
+    for (;;) {
+      dds_instance_handle_t pubs[16];
+      const dds_return_t np = dds_get_matched_publications(r_state_, pubs, 16);
+      if (server_participant_ != 0) {
+        bool pinned = false;
+        for (dds_return_t j = 0; j < std::min<dds_return_t>(np, 16); ++j)
+          pinned = pinned || participantOf(r_state_, pubs[j]) == server_participant_;
+        if (pinned) return true;
+        server_participant_ = 0;
+      }
+      if (np > 0) {
+        server_participant_ = participantOf(r_state_, pubs[0]);
+        server_alive_ = server_seen_alive_ = false;
+        if (server_participant_ != 0) return true;
+      }
+      if (now_s() > end) return false;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
   for (;;) {
     bool all = true;
     for (dds_entity_t w : w_) {
@@ -176,6 +221,9 @@ bool Client::serverAlive() {
 }
 
 std::uint64_t Client::send(Request& request) {
+  if (!canSend())
+    throw std::runtime_error("this client's security identity (" + options_.security_dir + ", role " + role_ +
+                             ") may not send requests: its permissions allow no request topic");
   const std::uint64_t seq = next_seq_++;
   return std::visit(
       [&](auto& r) -> std::uint64_t {
@@ -189,6 +237,7 @@ std::uint64_t Client::send(Request& request) {
 
 std::size_t Client::pollReplies() {
   std::size_t n = 0;
+  if (r_reply_ == 0) return 0;
   takeAll<walk_msg_dds__Reply_>(r_reply_, [&](const walk_msg_dds__Reply_& m, const dds_sample_info_t& info) {
     if (m.client_id == nullptr || options_.client_id != m.client_id) return;
     if (!fromServer(r_reply_, info.publication_handle)) return;

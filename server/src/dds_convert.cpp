@@ -159,12 +159,13 @@ dds_return_t writeRequest(dds_entity_t writer, const CommandRequest& r) {
 }
 
 Reply fromDds(const walk_msg_dds__Reply_& m) {
-  return {str(m.client_id), m.seq, static_cast<RequestKind>(m.request_kind), m.accepted, str(m.reason), m.server_time};
+  return {str(m.client_id), m.seq, static_cast<RequestKind>(m.request_kind), m.accepted, str(m.reason), m.server_time,
+          str(m.control_holder)};
 }
 
-dds_return_t writeReply(dds_entity_t writer, const Event& e) {
+dds_return_t writeReply(dds_entity_t writer, const Event& e, const char* control_holder) {
   walk_msg_dds__Reply_ m{const_cast<char*>(e.client_id.c_str()), e.seq, e.request_kind, e.accepted,
-                         const_cast<char*>(e.text.c_str()), e.t_s};
+                         const_cast<char*>(e.text.c_str()), e.t_s, const_cast<char*>(control_holder)};
   return dds_write(writer, &m);
 }
 

@@ -15,6 +15,17 @@
 
 namespace walk::server {
 
+// The server's internal settings (a fragment of its own, so that a user's configuration can follow it).
+// Room for the reply writer's keep-last history (topics::kReplyWriterDepth) of unacknowledged
+// replies to a dead reader without throttling the writer (docs/DDS.md, "Replies never wait").
+// The heartbeat interval capped at 100 ms: a reader that never acknowledges (killed) would
+// otherwise back the writer's heartbeats off (up to 8 s) and with them the repair of a live
+// reader's lost samples.
+#define WALK_DDS_INTERNAL_SETTINGS \
+    "<Internal><Watermarks><WhcHigh>32MB</WhcHigh><WhcHighInit>32MB</WhcHighInit>" \
+    "<WhcAdaptive>false</WhcAdaptive></Watermarks>" \
+    "<HeartbeatInterval min=\"5ms\" minsched=\"20ms\" max=\"100ms\">50ms</HeartbeatInterval></Internal>"
+
 const char* const kLoopbackDdsConfig =
     "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\">"
     "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
@@ -22,14 +33,12 @@ const char* const kLoopbackDdsConfig =
     "<Discovery><ParticipantIndex>auto</ParticipantIndex>"
     "<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>"
     "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
-    // Room for the reply writer's keep-last history (topics::kReplyWriterDepth) of unacknowledged
-    // replies to a dead reader without throttling the writer (docs/DDS.md, "Replies never wait").
-    // The heartbeat interval capped at 100 ms: a reader that never acknowledges (killed) would
-    // otherwise back the writer's heartbeats off (up to 8 s) and with them the repair of a live
-    // reader's lost samples.
-    "<Internal><Watermarks><WhcHigh>32MB</WhcHigh><WhcHighInit>32MB</WhcHighInit>"
-    "<WhcAdaptive>false</WhcAdaptive></Watermarks>"
-    "<HeartbeatInterval min=\"5ms\" minsched=\"20ms\" max=\"100ms\">50ms</HeartbeatInterval></Internal>"
+    WALK_DDS_INTERNAL_SETTINGS
+    "</Domain></CycloneDDS>";
+
+const char* const kInternalDdsConfig =
+    "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\">"
+    WALK_DDS_INTERNAL_SETTINGS
     "</Domain></CycloneDDS>";
 
 void ensureDomain(std::uint32_t domain_id, const std::string& config) {

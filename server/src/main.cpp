@@ -1,6 +1,7 @@
 // walk-server: holds one robot and its world in Bullet and serves it over DDS (docs/DDS.md).
 //   walk-server --robot walker --model small --scenario plans/small_flat_10 --clock realtime
-// All DDS traffic stays on loopback unless --dds-config names another configuration.
+// All DDS traffic stays on loopback unless --dds-config or CYCLONEDDS_URI names another configuration.
+//   walk-server --security DIR/server   DDS Security with an identity made by walk-security (docs/SECURITY.md)
 //   walk-server --clock lockstep --motors can [--can-config clients/can_tools/config/small.yaml]
 //               [--can-fault l_knee_pitch=silence@2.0:2.5] [--can-log /tmp/bus.log] [--can-report /tmp/tracking.csv]
 // --motors can: the controller drives CanMotors over the user-space CAN bus to the in-process
@@ -16,6 +17,7 @@
 
 #include "walk/model/data_dir.hpp"
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/dds_security.hpp"
 #include "walk/server/server.hpp"
 
 namespace {
@@ -25,15 +27,19 @@ void onSignal(int) { g_stop = true; }
 
 int main(int argc, char** argv) {
   walk::server::ServerOptions o;
-  std::string clock = "realtime", dds_config_file;
+  std::string clock = "realtime", dds_config_file, security_dir;
   double duration_s = 0.0;
   std::string motors = "sim";
   std::vector<std::string> can_faults;
   CLI::App app{"walk-server: one simulated robot behind the DDS interface (rt/<robot>/...)"};
   app.add_option("--robot", o.robot, "robot namespace of the DDS topics")->capture_default_str();
   app.add_option("--domain", o.domain_id, "DDS domain id")->capture_default_str();
-  app.add_option("--dds-config", dds_config_file, "Cyclone DDS XML configuration file (default: embedded loopback)")
+  app.add_option("--dds-config", dds_config_file,
+                 "Cyclone DDS XML configuration file (default: $CYCLONEDDS_URI when set, else the embedded loopback one)")
       ->check(CLI::ExistingFile);
+  app.add_option("--security", security_dir,
+                 "DDS Security: an identity folder of role server made by walk-security (docs/SECURITY.md)")
+      ->check(CLI::ExistingDirectory);
   app.add_option("--model", o.session.model, "robot: a shipped name (meshes/<model>/<model>.urdf) or a path to a URDF")->capture_default_str();
   app.add_option("--scenario", o.session.scenario, "initial scenario name (scenarios/<name>.yaml); default flat ground");
   app.add_option("--scenarios-dir", o.session.scenarios_dir, "directory of scenario files");
@@ -55,6 +61,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   o.clock = clock == "lockstep" ? walk::server::ClockMode::lockstep : walk::server::ClockMode::realtime;
   if (!dds_config_file.empty()) o.dds_config = "file://" + dds_config_file;
+  else o.dds_config = walk::server::ddsConfigFromEnvironment();
+  o.security_dir = security_dir;
   try {
     o.session.motor_backend.kind = walk::server::parseMotorBackend(motors);
     for (const std::string& f : can_faults) o.session.motor_backend.can_faults.push_back(walk::server::parseCanFault(f));
@@ -68,8 +76,10 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
     server.start();
+    const std::string dds_text = (o.dds_config.empty() ? std::string("loopback") : o.dds_config) +
+                                 (security_dir.empty() ? ", no DDS Security" : ", DDS Security identity " + security_dir);
     std::printf("walk-server: robot '%s' (model %s) on DDS domain %u (%s), %s clock, period %.4f s, motors %s, data %s\n",
-                o.robot.c_str(), o.session.model.c_str(), o.domain_id, o.dds_config.empty() ? "loopback" : o.dds_config.c_str(),
+                o.robot.c_str(), o.session.model.c_str(), o.domain_id, dds_text.c_str(),
                 clock.c_str(), o.session.control_period_s, motors.c_str(), walk::dataDir().c_str());
     std::fflush(stdout);
     const auto t0 = std::chrono::steady_clock::now();

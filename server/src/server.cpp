@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <condition_variable>
 #include <mutex>
 #include <stdexcept>
@@ -15,6 +17,8 @@
 #include "walk/server/control_authority.hpp"
 #include "walk/server/dds_convert.hpp"
 #include "walk/server/dds_domain.hpp"
+#include "walk/server/dds_security.hpp"
+#include "walk/server/identity_check.hpp"
 #include "walk/server/dds_take.hpp"
 #include "walk/server/topics.hpp"
 
@@ -73,6 +77,9 @@ struct Server::Dds {
   // Request thread only: writer -> participant, and the per-participant rate limit.
   std::unordered_map<std::uint64_t, std::uint64_t> participant_of;
   std::unordered_map<std::string, std::uint64_t> participant_ids;  // participant GUID -> local id (1, 2, ...)
+  std::unordered_map<std::uint64_t, std::string> identity_of;      // local id -> authenticated identity (security)
+  bool secured = false;
+  std::string identity_ca_pem;  // security: the CA a declared certificate must chain to
   std::unordered_map<std::uint64_t, RateBucket> buckets;
   walk_msg_dds__RobotState_ state_scratch{};
 
@@ -89,8 +96,23 @@ Server::Server(const ServerOptions& options) : options_(options) {
                              "' is not a ROS 2 name token (letters, digits, '_', starting with a letter)");
   if (!(options_.state_rate_hz > 0.0) || !std::isfinite(options_.state_rate_hz))
     throw std::runtime_error("state_rate_hz must be positive");
-  ensureDomain(options_.domain_id, options_.dds_config);
+  std::string identity_ca_pem;
+  if (!options_.security_dir.empty()) {
+    const SecurityIdentity id = loadSecurityIdentity(options_.security_dir);
+    if (id.role != "server")
+      throw std::runtime_error("security identity '" + id.dir + "' has role '" + id.role +
+                               "': walk-server needs an identity of role server (walk-security issue DIR server NAME)");
+    ensureDomain(options_.domain_id, composeDdsConfig(options_.dds_config, &id));
+    std::ifstream ca(id.dir + "/identity_ca.pem");
+    std::ostringstream text;
+    text << ca.rdbuf();
+    identity_ca_pem = text.str();
+  } else {
+    ensureDomain(options_.domain_id, options_.dds_config);
+  }
   dds_ = std::make_unique<Dds>(options_.request_queue_capacity);
+  dds_->secured = !options_.security_dir.empty();
+  dds_->identity_ca_pem = std::move(identity_ca_pem);
   SessionOptions so = options_.session;
   so.async_planning = options_.clock == ClockMode::realtime;  // never stall the real-time loop
   so.world_bound_m = options_.limits.world_bound_m;
@@ -103,7 +125,10 @@ Server::Server(const ServerOptions& options) : options_(options) {
 
   Dds& d = *dds_;
   d.participant = dds_create_participant(options_.domain_id, nullptr, nullptr);
-  check(d.participant, "create participant on domain " + std::to_string(options_.domain_id));
+  check(d.participant, "create participant on domain " + std::to_string(options_.domain_id) +
+                           (d.secured ? " with DDS Security (identity " + options_.security_dir +
+                                            "; Cyclone's log above says which file it refused)"
+                                      : std::string()));
   const std::string& robot = options_.robot;
   auto topic = [&](const dds_topic_descriptor_t* desc, const char* name) {
     const dds_entity_t t = dds_create_topic(d.participant, desc, topics::name(robot, name).c_str(), nullptr, nullptr);
@@ -111,7 +136,7 @@ Server::Server(const ServerOptions& options) : options_(options) {
     return t;
   };
   {
-    QosPtr q(topics::requestQos());
+    QosPtr q(topics::requestReaderQos());
     auto reader = [&](const dds_topic_descriptor_t* desc, const char* name) {
       const dds_entity_t r = dds_create_reader(d.participant, topic(desc, name), q.q, nullptr);
       check(r, std::string("create reader ") + name);
@@ -206,7 +231,19 @@ void Server::handle(ReceivedRequest& r) {
   to.kind = static_cast<std::uint8_t>(kindOf(r.request));
   to.valid = true;
   HandlerResult result;
-  const WriterIdentity writer{r.participant_handle, r.publication_handle};
+  const WriterIdentity writer{r.participant_handle, r.publication_handle, r.identity};
+  const std::string holder_before = d.authority.holderIdentity();
+  // A change of the identity in control goes to the writer thread before the reply (replies name it).
+  auto holderChanged = [&] {
+    if (d.authority.holderIdentity() == holder_before) return;
+    Event c;
+    c.type = Event::Type::control;
+    c.text.set(d.authority.holderIdentity());
+    if (Event* slot = d.events.beginPush()) {
+      *slot = c;
+      d.events.commitPush();
+    }
+  };
   if (const auto* c = std::get_if<CommandRequest>(&r.request)) {
     switch (c->command) {
       case command::kPing: break;
@@ -230,6 +267,7 @@ void Server::handle(ReceivedRequest& r) {
       else if (const auto* t = std::get_if<TerrainEditRequest>(&r.request)) result = session_->terrainEdit(*t, r.arrival_s);
     }
   }
+  holderChanged();
   if (result.deferred) return;  // the session replies when the plan is ready or rejected
   const std::optional<std::string>& reason = result.reason;
   Event e;
@@ -257,7 +295,15 @@ void Server::controlLoop() {
   while (!stop_.load(std::memory_order_relaxed)) {
     // Between cycles: requests, control authority, queued plans, the scenario topic.
     while (d.lost_participants.pop(lost))
-      if (d.authority.participantLost(lost)) counters_.writers_lost++;
+      if (d.authority.participantLost(lost)) {
+        counters_.writers_lost++;
+        Event c;
+        c.type = Event::Type::control;  // control is free
+        if (Event* slot = d.events.beginPush()) {
+          *slot = c;
+          d.events.commitPush();
+        }
+      }
     // A request is taken only while its reply (and the session's events of a cycle) fit in the
     // event queue: the rest wait in the request queue, and when that is full the request thread
     // refuses new ones as busy. No reply is ever dropped for a full event queue.
@@ -312,6 +358,17 @@ void Server::ddsLoop() {
       // The participant's GUID (16 bytes) numbered in the order the server met it.
       const std::string guid(reinterpret_cast<const char*>(ep->participant_key.v), sizeof ep->participant_key.v);
       p = d.participant_ids.try_emplace(guid, d.participant_ids.size() + 1).first->second;
+      if (d.secured && !d.identity_of.count(p)) {
+        // The authenticated identity: the certificate the writer declares, accepted only when its
+        // subject gives the participant's GUID (identity_check.hpp).
+        void* ud = nullptr;
+        size_t ud_size = 0;
+        std::optional<std::string> subject;
+        if (ep->qos && dds_qget_userdata(ep->qos, &ud, &ud_size))
+          subject = verifiedSubject(ep->participant_key.v, ud, ud_size, d.identity_ca_pem);
+        dds_free(ud);
+        d.identity_of.emplace(p, subject ? *subject : unnamedIdentity(ep->participant_key.v));
+      }
       dds_builtintopic_free_endpoint(ep);
     }
     if (p != 0) d.participant_of.emplace(publication, p);
@@ -356,7 +413,9 @@ void Server::ddsLoop() {
       reject(headerOf(req), kindOf(req), std::move(*reason));
       return;
     }
-    ReceivedRequest rr{std::move(req), info.publication_handle, participant, now_s};
+    ReceivedRequest rr{std::move(req), info.publication_handle, participant, {}, now_s};
+    if (d.secured)
+      if (auto it = d.identity_of.find(participant); it != d.identity_of.end()) rr.identity = it->second;
     if (!d.requests.push(std::move(rr))) {
       counters_.rejected_busy++;
       reject(headerOf(rr.request), kindOf(rr.request), "server busy: the request queue is full, send it again");
@@ -447,13 +506,16 @@ void Server::writerLoop() {
     if (rc != DDS_RETCODE_OK) counters_.replies_failed++;
   };
   std::uint32_t seen = d.out_seq.load(std::memory_order_acquire);
+  FixedText<512> holder;  // the identity in control as of the last event (security; "" otherwise)
+  holder.set("");
   for (;;) {
     while (Event* e = d.events.front()) {
       switch (e->type) {
         case Event::Type::reply:
           (e->accepted ? counters_.accepted : counters_.rejected_state)++;
-          written(writeReply(d.w_reply, *e));
+          written(writeReply(d.w_reply, *e, holder.c_str()));
           break;
+        case Event::Type::control: holder = e->text; break;
         case Event::Type::footstep: written(writeFootstepStatus(d.w_footstep, *e)); break;
         case Event::Type::walking: written(writeWalkingStatus(d.w_walking, *e)); break;
         case Event::Type::alarm: written(writeAlarm(d.w_alarm, *e)); break;
@@ -462,7 +524,7 @@ void Server::writerLoop() {
     }
     OutReply o;
     while (d.rejects.pop(o)) {
-      walk_msg_dds__Reply_ m{o.client_id.data(), o.seq, o.kind, false, o.reason.data(), o.t_s};
+      walk_msg_dds__Reply_ m{o.client_id.data(), o.seq, o.kind, false, o.reason.data(), o.t_s, const_cast<char*>(holder.c_str())};
       written(dds_write(d.w_reply, &m));
     }
     ScenarioInfo info;

@@ -33,6 +33,9 @@ ServerProcess::ServerProcess(const std::string& executable, const std::vector<st
         close(fd);
       }
     }
+    // walk-server honours CYCLONEDDS_URI; a child started here talks to its parent, whose domain is
+    // the embedded loopback one unless --dds-config names another (passed on in `args`).
+    unsetenv("CYCLONEDDS_URI");
     execv(executable.c_str(), argv.data());
     _exit(127);
   }

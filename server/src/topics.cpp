@@ -35,6 +35,8 @@ dds_qos_t* requestQos() {
   return q;
 }
 
+dds_qos_t* requestReaderQos() { return makeQos(true, DDS_HISTORY_KEEP_ALL, 0, DDS_DURABILITY_VOLATILE); }
+
 dds_qos_t* replyQos() { return makeQos(true, DDS_HISTORY_KEEP_ALL, 0, DDS_DURABILITY_VOLATILE); }
 dds_qos_t* statusQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 64, DDS_DURABILITY_VOLATILE); }
 dds_qos_t* stateQos() { return makeQos(false, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_VOLATILE); }

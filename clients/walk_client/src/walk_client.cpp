@@ -98,6 +98,7 @@ struct Client::Impl {
     c.robot = o.robot;
     c.domain_id = o.domain_id;
     c.dds_config = o.dds_config;
+    c.security_dir = o.security_dir;
     c.client_id = o.client_id;
     return c;
   }
@@ -109,6 +110,7 @@ struct Client::Impl {
   std::function<void(const WalkEvent&)> on_walk;
   std::function<void(const StepEvent&)> on_step;
   std::vector<Alarm> alarms;
+  std::string control_holder;
   // The walk followed by waitForWalk: the first plan id it may carry (plan ids only grow), and
   // how it ended once it did.
   std::uint64_t max_plan_id_seen = 0;
@@ -117,10 +119,14 @@ struct Client::Impl {
 
   void send(ws::Request request) {
     const std::string what = requestName(request);
+    if (!client.canSend())
+      throw Error("the " + what + " request cannot be sent: security identity " + options.security_dir +
+                  " has role observer (its permissions allow no request topic)");
     const auto reply = client.request(std::move(request), options.reply_timeout_s);
     if (!reply)
       throw Timeout("no reply to the " + what + " request from robot '" + options.robot + "' within " +
                     std::to_string(options.reply_timeout_s) + " s");
+    control_holder = reply->control_holder;
     if (!reply->accepted) throw RequestRejected(what, reply->reason);
     // The state samples delivered before the reply may predate the request (a reset, a load):
     // state() and the state callback see only samples that arrive after it.
@@ -312,5 +318,6 @@ void Client::spinFor(double seconds) {
 }
 
 const std::vector<Alarm>& Client::alarms() const { return impl_->alarms; }
+const std::string& Client::controlHolder() const { return impl_->control_holder; }
 
 }  // namespace walk::client

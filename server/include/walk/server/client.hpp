@@ -21,6 +21,10 @@ struct ClientOptions {
   std::string robot = "walker";
   std::uint32_t domain_id = 0;
   std::string dds_config;  // empty: the embedded loopback configuration
+  // DDS Security (docs/SECURITY.md): an identity folder made by walk-security (role commander or
+  // observer); empty: no security. An observer reads status, state, alarms and the scenario and
+  // has no request writers (send() throws).
+  std::string security_dir;
   std::string client_id;   // empty: "client-<pid>-<n>"
   // The first request's sequence number; 0: a random one below 2^62, so that another process
   // sending under the same client id cannot predict (and collide with) this client's replies.
@@ -72,6 +76,9 @@ class Client {
   Client& operator=(const Client&) = delete;
 
   const std::string& clientId() const { return options_.client_id; }
+  // The role of the security identity ("" without security).
+  const std::string& securityRole() const { return role_; }
+  bool canSend() const { return w_[0] != 0; }
   // True once the server's request readers and reply writer are matched. Pins the server: the
   // participant that has the request readers and writes the replies (docs/DDS.md, "Who is the
   // server"); samples on the reply, status, state, scenario and alarm topics from any other
@@ -108,6 +115,7 @@ class Client {
 
  private:
   ClientOptions options_;
+  std::string role_;
   dds_entity_t participant_ = 0;
   dds_entity_t w_[5] = {};  // by RequestKind
   dds_entity_t r_reply_ = 0, r_footstep_ = 0, r_walking_ = 0, r_state_ = 0, r_scenario_ = 0, r_alarm_ = 0;

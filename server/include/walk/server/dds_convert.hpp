@@ -32,11 +32,12 @@ struct Reply {
   bool accepted = false;
   std::string reason;
   double server_time_s = 0.0;
+  std::string control_holder;  // DDS Security: the identity holding control ("" when free / without security)
 };
 Reply fromDds(const walk_msg_dds__Reply_& m);
 
 // Server side: an event (reply, footstep, walking, alarm) on its writer.
-dds_return_t writeReply(dds_entity_t writer, const Event& e);
+dds_return_t writeReply(dds_entity_t writer, const Event& e, const char* control_holder = "");
 dds_return_t writeFootstepStatus(dds_entity_t writer, const Event& e);
 dds_return_t writeWalkingStatus(dds_entity_t writer, const Event& e);
 dds_return_t writeAlarm(dds_entity_t writer, const Event& e);

@@ -9,6 +9,9 @@
 namespace walk::server {
 
 extern const char* const kLoopbackDdsConfig;
+// The internal settings of kLoopbackDdsConfig alone (write-history watermarks, heartbeat interval):
+// put before a user's configuration (composeDdsConfig, dds_security.hpp).
+extern const char* const kInternalDdsConfig;
 
 // Creates domain `domain_id` in this process with `config` (XML text, or "file://path"; empty: the
 // loopback configuration) unless it exists already. Thread safe. Throws std::runtime_error with

@@ -43,7 +43,8 @@ struct FixedText {
 };
 
 struct Event {
-  enum class Type : std::uint8_t { reply, footstep, walking, alarm };
+  // control: the identity holding control changed (text: the new one, "" when free).
+  enum class Type : std::uint8_t { reply, footstep, walking, alarm, control };
   Type type = Type::reply;
   double t_s = 0.0;
   // reply

@@ -103,6 +103,7 @@ struct ReceivedRequest {
   Request request;
   std::uint64_t publication_handle = 0;  // DDS instance handle of the writer that sent it
   std::uint64_t participant_handle = 0;  // ... and of that writer's participant (0: not known)
+  std::string identity;                  // DDS Security: its authenticated identity ("" without security)
   double arrival_s = 0.0;                // steady clock (monotonicSeconds()) when taken from DDS
 };
 

@@ -32,6 +32,9 @@ struct ServerOptions {
   std::string robot = "walker";  // DDS namespace: topics rt/<robot>/...
   std::uint32_t domain_id = 0;
   std::string dds_config;        // empty: the embedded loopback configuration
+  // DDS Security (docs/SECURITY.md): an identity folder of role server made by walk-security;
+  // empty: no security. Control authority is then bound to the authenticated identity.
+  std::string security_dir;
   SessionOptions session;
   ClockMode clock = ClockMode::realtime;
   double state_rate_hz = 200.0;  // at most one sample per control cycle

@@ -33,6 +33,11 @@ inline constexpr int kReplyWriterDepth = 32768;
 // (keep last instead of keep all for replies) plus automatic liveliness with kServerLease_s and
 // a max blocking time of 10 ms.
 dds_qos_t* requestQos();  // reliable, keep all, volatile; writers: automatic liveliness, 1 s lease
+// The server's request readers: reliable, keep all, volatile and no liveliness requirement, so that
+// a writer with ROS 2's default QoS (reliable, keep last 10, volatile, automatic liveliness with an
+// infinite lease) matches. The server still sees a writer's liveliness lapse after the lease the
+// writer offers (1 s for this project's clients: requestQos) and releases its control then.
+dds_qos_t* requestReaderQos();
 dds_qos_t* replyQos();    // reliable, keep all, volatile
 dds_qos_t* statusQos();   // reliable, keep last 64, volatile
 dds_qos_t* stateQos();    // best effort, keep last 1, volatile

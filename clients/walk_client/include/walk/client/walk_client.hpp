@@ -55,6 +55,7 @@ struct Options {
   std::string robot = "walker";     // the server's robot namespace (walk-server --robot)
   std::uint32_t domain_id = 0;      // DDS domain (walk-server --domain)
   std::string dds_config;           // empty: loopback only; else Cyclone XML text or file://path
+  std::string security_dir;         // DDS Security identity folder (walk-security; docs/SECURITY.md); empty: none
   std::string client_id;            // empty: client-<pid>-<n>
   double connect_timeout_s = 10.0;  // the constructor waits this long for the server
   double reply_timeout_s = 30.0;    // per request (a route's reply follows its plan)
@@ -231,6 +232,9 @@ class Client {
 
   // Alarms received so far (also those that arrived before a callback was set).
   const std::vector<Alarm>& alarms() const;
+  // DDS Security: the identity (certificate subject) holding control as of the last reply ("" when
+  // free or without security).
+  const std::string& controlHolder() const;
 
  private:
   struct Impl;
