@@ -9,6 +9,7 @@ set(WALK_TEST_LIBS_dynamics walk_sim)
 set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
+set(WALK_TEST_LIBS_security walk_server)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})
@@ -60,4 +61,9 @@ endif()
 if(TARGET test_can AND TARGET walk-can-emulator)
   add_dependencies(test_can walk-can-emulator)
   target_compile_definitions(test_can PRIVATE WALK_CAN_EMULATOR="$<TARGET_FILE:walk-can-emulator>")
+endif()
+
+# test_security starts walk-server with DDS Security (tests/security, docs/SECURITY.md).
+if(TARGET test_security AND TARGET walk-server)
+  add_dependencies(test_security walk-server)
 endif()
