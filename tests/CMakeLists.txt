@@ -10,6 +10,7 @@ set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
 set(WALK_TEST_LIBS_security walk_server)
+set(WALK_TEST_LIBS_ros walk_server)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})
@@ -49,7 +50,8 @@ if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
   target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_plot benchmark::benchmark_main)
   if(TARGET walk_server)
-    target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp
+    target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp, bench_security.cpp
+    add_dependencies(walk-bench walk-server)
   endif()
   # Smoke run: every benchmark once, so a crash in a benchmark fails CI (timings come from
   # running walk-bench by hand, see docs/PERFORMANCE.md).
@@ -66,4 +68,15 @@ endif()
 # test_security starts walk-server with DDS Security (tests/security, docs/SECURITY.md).
 if(TARGET test_security AND TARGET walk-server)
   add_dependencies(test_security walk-server)
+endif()
+
+# tests/ros: the C client written from docs/DDS.md (ROS 2 default QoS and naming), its own copy of
+# the generated C types, and the walk-server it walks.
+if(TARGET test_ros AND TARGET walk-server)
+  find_package(CycloneDDS REQUIRED)
+  idlc_generate(TARGET walk_route_c_idl FILES ${PROJECT_SOURCE_DIR}/server/idl/walk_msgs.idl DEFAULT_EXTENSIBILITY final)
+  add_executable(walk-route-c ${CMAKE_CURRENT_SOURCE_DIR}/ros/c_client/walk_route_c.c)
+  target_link_libraries(walk-route-c PRIVATE walk_route_c_idl CycloneDDS::ddsc m)
+  add_dependencies(test_ros walk-server walk-route-c)
+  target_compile_definitions(test_ros PRIVATE WALK_ROUTE_C="$<TARGET_FILE:walk-route-c>")
 endif()

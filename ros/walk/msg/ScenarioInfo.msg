@@ -1,0 +1,5 @@
+# walk/msg/ScenarioInfo: the DDS type walk::msg::dds_::ScenarioInfo_ of server/idl/walk_msgs.idl (docs/DDS.md, "ROS 2").
+string name
+string model
+string yaml
+uint64 revision  # +1 per load, reset or terrain edit
