@@ -10,7 +10,7 @@ namespace walk::server {
 namespace {
 
 // Identities: the participant of the sending writer and the writer.
-const WriterIdentity kAlice{100, 11}, kAliceRoute{100, 12}, kBob{200, 22}, kMallory{300, 33};
+const WriterIdentity kAlice{100, 11, ""}, kAliceRoute{100, 12, ""}, kBob{200, 22, ""}, kMallory{300, 33, ""};
 
 TEST(ControlAuthority, FirstCommanderHoldsControlUntilRelease) {
   ControlAuthority a;

@@ -377,7 +377,8 @@ TEST(ServerHostile, ClientIgnoresStatusFromAParticipantThatIsNotTheServer) {
   fell.detail = fell_text;
   ASSERT_EQ(dds_write(w_walk, &fell), DDS_RETCODE_OK);
   char id[] = "victim", reason[] = "forged refusal";
-  walk_msg_dds__Reply_ forged{id, 1, 4, false, reason, 0.0};
+  char no_holder[] = "";
+  walk_msg_dds__Reply_ forged{id, 1, 4, false, reason, 0.0, no_holder};
   ASSERT_EQ(dds_write(w_reply, &forged), DDS_RETCODE_OK);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   for (const auto& w : client->takeWalkingStatus()) EXPECT_NE(w.status, walking_status::kFell) << w.detail;
