@@ -2,8 +2,10 @@
 //   SecurityReplan/0 (off) and /1 (on): a walk-server child process on the wall clock (real time,
 //   planner thread), on loopback, without or with `--security` (an identity folder made by
 //   walk-security in a temporary folder); a client in this process (the commander identity when
-//   on) starts a long route and then, every 0.3 s while the robot walks, sends a new route that
-//   re-plans the walk. Counters: rtt_p50_ms / rtt_p99_ms from sending the route to its reply (the
+//   on) sends 50 pings (ping_p50_ms / ping_p99_ms: the DDS round trip through the control loop,
+//   standing), starts a long route and then, every 0.3 s while the robot walks, sends a new route that
+//   re-plans the walk. In real time a re-plan waits for the take-over at the landing of the step in
+//   progress (docs/SERVER.md), so its latency is mostly the gait's timing. Counters: rtt_p50_ms / rtt_p99_ms from sending the route to its reply (the
 //   reply follows the plan: DDS both ways + re-plan), replan_p50_ms / replan_p99_ms the server's
 //   own re-plan latency (request arrival to plan ready, from the `replanned` statuses),
 //   state_hz the state samples the client received per second of wall time (the server publishes
@@ -95,7 +97,20 @@ void BM_SecurityReplan(benchmark::State& state) {
   };
   std::vector<double> rtt_ms, replan_ms;
   double wall_s = 0.0;
+  std::vector<double> ping_ms;
   for (auto _ : state) {
+    // The DDS round trip alone: 50 pings (request -> control loop -> reply), robot standing.
+    for (int i = 0; i < 50; ++i) {
+      CommandRequest ping;
+      ping.command = command::kPing;
+      const auto s = std::chrono::steady_clock::now();
+      auto r = client.request(ping, 10.0);
+      if (!r) {
+        state.SkipWithError("a ping was unanswered");
+        return;
+      }
+      ping_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s).count());
+    }
     RouteRequest start;
     start.waypoints.push_back({1.5, 0.0, 0.0});
     auto r0 = client.request(start, 30.0);
@@ -129,6 +144,8 @@ void BM_SecurityReplan(benchmark::State& state) {
     abort.command = command::kAbort;
     client.request(abort, 10.0);
   }
+  state.counters["ping_p50_ms"] = percentile(ping_ms, 0.5);
+  state.counters["ping_p99_ms"] = percentile(ping_ms, 0.99);
   state.counters["rtt_p50_ms"] = percentile(rtt_ms, 0.5);
   state.counters["rtt_p99_ms"] = percentile(rtt_ms, 0.99);
   state.counters["replan_p50_ms"] = percentile(replan_ms, 0.5);
