@@ -3,6 +3,7 @@
 #   bash setup.sh          # set up and build only
 #   bash setup.sh demo     # set up, build, run the demo (the main job)
 #   bash setup.sh test     # set up, build, run every test
+#   bash setup.sh viewer   # set up, build, run walk-server + walk-viewer (the browser view) until Enter
 # Idempotent: packages already present are not reinstalled; the build is incremental.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -17,6 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache
   libcairo2-dev
   pybind11-dev python3-numpy python3-pytest
+  libboost-dev nodejs chromium
 )
 
 install_packages() {
@@ -33,6 +35,26 @@ install_packages() {
   [ "$(id -u)" -eq 0 ] || SUDO=sudo
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# The page of walk-viewer (web/, docs/VIEWER.md): its npm packages (three, urdf-loader, uPlot;
+# esbuild, puppeteer-core and pngjs for the bundle and the browser test) exactly as
+# package-lock.json pins them, then the bundle web/dist/. npm comes with Node.js where Node.js is
+# NodeSource's; Debian's own nodejs needs its npm package. No browser is downloaded: the test
+# drives Debian's chromium.
+build_web() {
+  if ! command -v npm >/dev/null 2>&1; then
+    local SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends npm
+  fi
+  (
+    cd "$ROOT/web"
+    if [ ! -d node_modules ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then
+      PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund
+    fi
+    npm run --silent build
+  )
 }
 
 build() {
@@ -68,16 +90,46 @@ run_demo() {
   "$BUILD_DIR/clients/walk_plan/walk-plan" steps --plan "$ROOT/scenarios/plans/small_flat_10.yaml" \
     --out "$out/small_flat_10.csv" --png "$out/small_flat_10.png" --limbs l_hand,r_hand
   echo "demo: the scenario report and plots are in $out/sim, the offline plots and CSV files in $out"
+  run_viewer "${WALK_VIEWER_SECONDS:-}"
+}
+
+# The live view (docs/VIEWER.md): walk-server (small robot, real-time clock) and walk-viewer on
+# 127.0.0.1:${WALK_VIEWER_PORT:-8080}; prints the page's address with the command token. Runs until
+# Enter or Ctrl-C on a terminal; without a terminal for $1 seconds (default 3).
+run_viewer() {
+  local port=${WALK_VIEWER_PORT:-8080} robot="viewer_demo" url_file
+  url_file=$(mktemp)
+  "$BUILD_DIR/server/walk-server" --robot "$robot" --model small --clock realtime >"$BUILD_DIR/viewer-server.log" 2>&1 &
+  local server_pid=$!
+  "$BUILD_DIR/clients/walk_viewer/walk-viewer" --robot "$robot" --model small --listen "127.0.0.1:$port" \
+    --url-file "$url_file" >"$BUILD_DIR/viewer.log" 2>&1 &
+  local viewer_pid=$!
+  for _ in $(seq 100); do [ -s "$url_file" ] && break; sleep 0.1; done
+  if [ -s "$url_file" ]; then
+    echo "viewer: open $(cat "$url_file") in a browser (without ?token=... the page only watches; docs/VIEWER.md)"
+  else
+    echo "viewer: walk-viewer did not start, see $BUILD_DIR/viewer.log" >&2
+  fi
+  if [ -t 0 ] && [ -z "${1:-}" ]; then
+    read -r -p "viewer: press Enter to stop the server and the viewer " _ || true
+  else
+    sleep "${1:-3}"
+  fi
+  kill "$viewer_pid" "$server_pid" 2>/dev/null || true
+  wait "$viewer_pid" "$server_pid" 2>/dev/null || true
+  rm -f "$url_file"
 }
 
 # All DDS traffic stays on loopback (see docs/ARCHITECTURE.md).
 export CYCLONEDDS_URI="file://$ROOT/server/config/cyclonedds-loopback.xml"
 
 install_packages
+build_web
 build
 case "${1:-}" in
   "") ;;
   demo) run_demo ;;
+  viewer) run_viewer "${2:-}" ;;
   test)
     (cd "$BUILD_DIR" && ctest --no-tests=error --output-on-failure -j "$JOBS")
     # The Python client (python/tests): pytest starts its own lockstep walk-server.
@@ -93,5 +145,5 @@ case "${1:-}" in
     # The scenario suite over DDS: a lockstep walk-server per robot, every scenarios/*.yaml, its
     # expectations checked (scenarios/open/ holds the ones that do not pass yet, see its README).
     "$BUILD_DIR/clients/walk_scenarios/walk-scenarios" --out "$BUILD_DIR/scenario-report" ;;
-  *) echo "usage: bash setup.sh [demo|test]" >&2; exit 2 ;;
+  *) echo "usage: bash setup.sh [demo|test|viewer [SECONDS]]" >&2; exit 2 ;;
 esac

@@ -50,6 +50,10 @@ if(WALK_BENCH_SOURCES)
   if(TARGET walk_server)
     target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp
   endif()
+  if(TARGET walk_viewer)
+    target_link_libraries(walk-bench PRIVATE walk_viewer)  # bench_viewer.cpp
+    target_compile_definitions(walk-bench PRIVATE WALK_HAVE_VIEWER=1)
+  endif()
   # Smoke run: every benchmark once, so a crash in a benchmark fails CI (timings come from
   # running walk-bench by hand, see docs/PERFORMANCE.md).
   add_test(NAME bench_smoke COMMAND walk-bench --benchmark_min_time=0.001 --benchmark_repetitions=1)

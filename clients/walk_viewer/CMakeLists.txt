@@ -24,3 +24,8 @@ if(WALK_BUILD_TESTS)
       ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/server/config/cyclonedds-loopback.xml")
   endif()
 endif()
+
+# The bundled page beside the other data (walk::dataDir() + "/web"); dist/ exists once bundled.
+install(FILES ${PROJECT_SOURCE_DIR}/web/index.html DESTINATION ${CMAKE_INSTALL_DATADIR}/humanoid_walk/web)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/web/dist DESTINATION ${CMAKE_INSTALL_DATADIR}/humanoid_walk/web
+        OPTIONAL FILES_MATCHING PATTERN "*.js" PATTERN "*.css")

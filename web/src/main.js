@@ -304,9 +304,12 @@ let dirty = true;
 function redraw() { dirty = true; }
 controls.addEventListener('change', redraw);
 window.addEventListener('resize', redraw);
+// ?fps=N caps the drawing rate (a software-rendered page on a slow machine keeps its input fast).
+const maxFps = Number(new URLSearchParams(location.search).get('fps')) || 60;
+let lastRender = 0;
 function frame(now) {
   replayTick(now);
-  if (dirty) { dirty = false; renderer.render(scene, camera); }
+  if (dirty && now - lastRender >= 1000 / maxFps - 1) { dirty = false; lastRender = now; renderer.render(scene, camera); }
   requestAnimationFrame(frame);
 }
 window.viewer = {

@@ -91,7 +91,9 @@ async function openPage(browser, url) {
   await page.setViewport({ width: 1000, height: 640 });
   page.on('pageerror', (e) => console.log(`page error: ${e.message}`));
   page.on('error', (e) => console.log(`page crashed: ${e.message}`));
-  await page.goto(url, { waitUntil: 'load' });
+  // fps=5: the software-rendered page draws 5 times a second, so its input stays responsive on a
+  // loaded machine (the state still arrives at every message).
+  await page.goto(url + (url.includes('?') ? '&' : '?') + 'fps=5', { waitUntil: 'load' });
   return page;
 }
 const stats = (page) => page.evaluate(() => ({
@@ -170,7 +172,7 @@ try {
   await page.screenshot({ path: path.join(out, 'walked.png') });
 
   // 3. A block added beside the path and dragged onto it while walking: the server re-plans.
-  await page.evaluate(() => window.viewer.lookAt([0.9, 0.15, 0.0], [0.6, -1.5, 1.3]));
+  await page.evaluate(() => window.viewer.lookAt([1.2, 0.15, 0.0], [0.9, -2.0, 1.7]));
   await page.click('[data-tool="add"]');
   from = (await stats(page)).replies.length;
   const blockAt = [0.55, 0.45];
@@ -181,7 +183,7 @@ try {
   await waitFor('the block in the page', async () => (await stats(page)).terrain.length === 1, 10000);
   const block = (await stats(page)).terrain[0];
   await page.click('[data-tool="walk"]');
-  const goal2 = [1.6, 0.1];
+  const goal2 = [2.2, 0.1];
   const walksBefore = (await stats(page)).walking.length;
   from = (await stats(page)).replies.length;
   p = await screen(page, [goal2[0], goal2[1], 0]);
@@ -197,7 +199,7 @@ try {
   from = (await stats(page)).replies.length;
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
-  for (let k = 1; k <= 4; ++k) await page.mouse.move(a.x + ((b.x - a.x) * k) / 4, a.y + ((b.y - a.y) * k) / 4);
+  for (let k = 1; k <= 2; ++k) await page.mouse.move(a.x + ((b.x - a.x) * k) / 2, a.y + ((b.y - a.y) * k) / 2);
   await page.mouse.up();
   const moveReply = await replyTo(page, 'move', from);
   check(moveReply.accepted, `the dragged block is moved on the server: ${moveReply.accepted ? 'accepted' : moveReply.reason}`);

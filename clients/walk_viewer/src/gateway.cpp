@@ -7,6 +7,9 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 
+#include <pthread.h>
+#include <time.h>
+
 #include <deque>
 #include <filesystem>
 #include <mutex>
@@ -367,6 +370,15 @@ void Gateway::sendTo(std::uint64_t session, std::string text) {
     if (it != impl_->sessions.end())
       if (auto s = it->second.lock()) s->send(f);
   });
+}
+
+double Gateway::ioThreadCpuSeconds() const {
+  if (!io_thread_.joinable()) return 0.0;
+  clockid_t id;
+  if (pthread_getcpuclockid(const_cast<std::thread&>(io_thread_).native_handle(), &id) != 0) return 0.0;
+  timespec ts{};
+  clock_gettime(id, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 GatewayCounters Gateway::counters() const {

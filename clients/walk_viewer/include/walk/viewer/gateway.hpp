@@ -66,6 +66,8 @@ class Gateway {
   void sendTo(std::uint64_t session, std::string text);
 
   std::size_t clients() const { return clients_.load(); }
+  // CPU time the io thread (HTTP, WebSocket framing and writes to every page) has used [s].
+  double ioThreadCpuSeconds() const;
   GatewayCounters counters() const;
 
   struct Impl;
