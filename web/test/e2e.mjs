@@ -19,6 +19,14 @@ const arg = (name, fallback) => {
 const serverBin = arg('server'), viewerBin = arg('viewer'), cliBin = arg('cli');
 const out = arg('out', 'viewer-e2e');
 const chromium = arg('chromium', '/usr/bin/chromium');
+// --model URDF --draw-only: another robot (JVRC-1), only loaded and drawn (step 1); exit 77
+// (skipped) when its URDF is absent.
+const model = arg('model', 'small');
+const drawOnly = process.argv.includes('--draw-only');
+if (model !== 'small' && !fs.existsSync(model)) {
+  console.log(`e2e: skipped: no robot at ${model} (tests read the shared robots from <repo root>/../shared/robots)`);
+  process.exit(77);
+}
 fs.mkdirSync(out, { recursive: true });
 if (!fs.existsSync(chromium)) {
   console.error(`e2e: no Chromium at ${chromium} (Debian's package 'chromium'; bash setup.sh installs it)`);
@@ -121,10 +129,10 @@ async function replyTo(page, op, from) {
 
 let browser;
 try {
-  start(serverBin, ['--robot', robotNs, '--domain', domain, '--model', 'small', '--clock', 'realtime'], 'walk-server');
+  start(serverBin, ['--robot', robotNs, '--domain', domain, '--model', model, '--clock', 'realtime'], 'walk-server');
   // 20 states/s to the page: a software-rendered (swiftshader) page on a loaded machine keeps up;
   // the 60 Hz stream is measured by the gateway benchmark (docs/PERFORMANCE.md).
-  const viewer = await startViewer(['--model', 'small', '--state-hz', '20', '--record', path.join(out, 'walk.jsonl')], 'walk-viewer');
+  const viewer = await startViewer(['--model', model, '--state-hz', '20', '--record', path.join(out, 'walk.jsonl')], 'walk-viewer');
   const tokenUrl = viewer.url;
   const plainUrl = tokenUrl.replace(/\?token=.*$/, '');
   browser = await puppeteer.launch({
@@ -136,7 +144,9 @@ try {
   const page = await openPage(browser, tokenUrl);
   await waitFor('the robot and the state in the page', async () => { const s = await stats(page); return s.robotLoaded && s.states > 10; }, 60000);
   check(true, 'the page loads, the URDF and meshes load, the state streams');
-  await page.evaluate(() => window.viewer.lookAt([0.35, 0.05, 0.15], [-0.35, -0.9, 0.55]));
+  // The camera scaled to the robot's leg (the small robot's is 0.205 m).
+  const k = await page.evaluate(() => window.viewer.hello().leg_length_m / 0.205);
+  await page.evaluate((k) => window.viewer.lookAt([0.35 * k, 0.05 * k, 0.15 * k], [-0.35 * k, -0.9 * k, 0.55 * k]), k);
   await sleep(300);
   const pelvis = await page.evaluate(() => window.viewer.state().pelvis.p);
   const shown = path.join(out, 'robot.png'), hidden = path.join(out, 'robot_hidden.png');
@@ -153,6 +163,7 @@ try {
     `the robot's pixels (${box.n}, box x ${box.x0}..${box.x1}, y ${box.y0}..${box.y1}) are where its pelvis ` +
     `(${pelvis.map((v) => v.toFixed(3))}) projects (${pp.x.toFixed(0)}, ${pp.y.toFixed(0)}; ${near} robot pixels within 6 px)`);
 
+  if (drawOnly) throw new Error('draw only');
   // 2. A click on the ground sends a route; the robot walks there (the state over DDS confirms).
   const goal = [0.3, 0.1];
   let from = (await stats(page)).replies.length;
@@ -193,7 +204,7 @@ try {
   await page.click('[data-tool="move"]');
   // Onto the path ahead of the robot (the remaining path: the server re-plans around it).
   const now = await page.evaluate(() => window.viewer.state().pelvis.p);
-  const target = [Math.round((now[0] + 0.3) * 100) / 100, 0.1];
+  const target = [Math.round((now[0] + 0.6) * 100) / 100, 0.1];
   const a = await screen(page, [block.center[0], block.center[1], block.top]);
   const b = await screen(page, [target[0], target[1], block.top]);
   from = (await stats(page)).replies.length;
@@ -260,8 +271,10 @@ try {
   await rp.screenshot({ path: path.join(out, 'replay.png') });
   check(nFrames > 100 && xm > x0 + 0.1, `the recording replays: ${nFrames} frames, pelvis x ${x0.toFixed(3)} at the start, ${xm.toFixed(3)} halfway`);
 } catch (e) {
-  failed++;
-  console.log(`FAIL ${e.stack}`);
+  if (e.message !== 'draw only') {
+    failed++;
+    console.log(`FAIL ${e.stack}`);
+  }
 } finally {
   if (browser) await browser.close();
   for (const c of children) if (c.exitCode === null) c.kill('SIGTERM');
