@@ -228,6 +228,11 @@ try {
   console.log(`info the re-planned walk ended: ${end2.status}`);
   await page.screenshot({ path: path.join(out, 'after_replan.png') });
 
+  // Reset from the page (the robot back at its start, standing), so that step 4 sees a robot at rest.
+  from = (await stats(page)).replies.length;
+  await page.click('[data-op="reset"]');
+  const resetReply = await replyTo(page, 'reset', from);
+  check(resetReply.accepted, `reset (button): ${resetReply.accepted ? 'accepted' : resetReply.reason}`);
   await page.close();
   // 4. A page without the token (and one with a wrong token) cannot command.
   let before = ddsStatus();
