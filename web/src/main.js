@@ -3,6 +3,7 @@
 // WebSocket of walk-viewer (a page opened without ?token= only watches).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
 import URDFLoader from 'urdf-loader';
 import { makeCharts } from './charts.js';
 import { TerrainView } from './terrain.js';
@@ -59,6 +60,15 @@ function loadRobot(h) {
   // robotLoaded once the URDF and every mesh it names have loaded.
   const manager = new THREE.LoadingManager(() => { dirty = true; window.viewer.robotLoaded = !!robot; });
   const loader = new URDFLoader(manager);
+  // A COLLADA mesh is in its link's frame as the URDF gives it: three's ColladaLoader turns a Z_UP
+  // file to Y up, which the URDF's z-up frames must not get.
+  loader.loadMeshCb = (path, mgr, done) => {
+    if (/\.dae$/i.test(path)) {
+      new ColladaLoader(mgr).load(path, (dae) => { dae.scene.rotation.set(0, 0, 0); done(dae.scene); }, undefined, (err) => done(null, err));
+    } else {
+      loader.defaultMeshLoader(path, mgr, done);
+    }
+  };
   loader.packages = h.packages || {};
   loader.load(h.urdf, (r) => {
     robot = r;

@@ -146,7 +146,8 @@ try {
   check(true, 'the page loads, the URDF and meshes load, the state streams');
   // The camera scaled to the robot's leg (the small robot's is 0.205 m).
   const k = await page.evaluate(() => window.viewer.hello().leg_length_m / 0.205);
-  await page.evaluate((k) => window.viewer.lookAt([0.35 * k, 0.05 * k, 0.15 * k], [-0.35 * k, -0.9 * k, 0.55 * k]), k);
+  const p0 = await page.evaluate(() => window.viewer.state().pelvis.p);
+  await page.evaluate((k, c) => window.viewer.lookAt([c[0] + 0.35 * k, c[1] + 0.05 * k, 0.15 * k], [c[0] - 0.35 * k, c[1] - 0.9 * k, 0.55 * k]), k, p0);
   await sleep(300);
   const pelvis = await page.evaluate(() => window.viewer.state().pelvis.p);
   const shown = path.join(out, 'robot.png'), hidden = path.join(out, 'robot_hidden.png');
