@@ -64,7 +64,17 @@ function loadRobot(h) {
   // file to Y up, which the URDF's z-up frames must not get.
   loader.loadMeshCb = (path, mgr, done) => {
     if (/\.dae$/i.test(path)) {
-      new ColladaLoader(mgr).load(path, (dae) => { dae.scene.rotation.set(0, 0, 0); done(dae.scene); }, undefined, (err) => done(null, err));
+      new ColladaLoader(mgr).load(path, (dae) => {
+        dae.scene.rotation.set(0, 0, 0);
+        // <transparent opaque="A_ONE"> with alpha 0 (as some exporters write for opaque surfaces)
+        // reads as fully transparent; a robot part is drawn opaque, as RViz (assimp) draws it.
+        dae.scene.traverse((o) => {
+          for (const m of o.material ? [].concat(o.material) : []) {
+            if (m.opacity === 0) { m.opacity = 1; m.transparent = false; }
+          }
+        });
+        done(dae.scene);
+      }, undefined, (err) => done(null, err));
     } else {
       loader.defaultMeshLoader(path, mgr, done);
     }

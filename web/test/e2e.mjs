@@ -147,7 +147,7 @@ try {
   // The camera scaled to the robot's leg (the small robot's is 0.205 m).
   const k = await page.evaluate(() => window.viewer.hello().leg_length_m / 0.205);
   const p0 = await page.evaluate(() => window.viewer.state().pelvis.p);
-  await page.evaluate((k, c) => window.viewer.lookAt([c[0] + 0.35 * k, c[1] + 0.05 * k, 0.15 * k], [c[0] - 0.35 * k, c[1] - 0.9 * k, 0.55 * k]), k, p0);
+  await page.evaluate((k, c) => window.viewer.lookAt([c[0] + 0.1 * k, c[1], 0.5 * c[2]], [c[0] - 0.6 * k, c[1] - 1.0 * k, 0.6 * k]), k, p0);
   await sleep(300);
   const pelvis = await page.evaluate(() => window.viewer.state().pelvis.p);
   const shown = path.join(out, 'robot.png'), hidden = path.join(out, 'robot_hidden.png');
