@@ -10,9 +10,10 @@
 #   terrain     -                          terrain objects, ground height and clearance queries
 #   ik          kinematics                 whole-body IK (RDLS, WLN, RWLN) on the global Jacobian
 #   gait        lqsi, ik, dynamics, terrain  footstep plans, SSP/DSP schedule, references, walk planner
-#   sim         dynamics, terrain (+ Bullet f64)  Bullet world, multibody from a Model, simulated motors and sensors
-#   control     gait, sim                  closed-loop walking: ZMP feedback on the LQSI, stabiliser, per-cycle IK
-#   scenario    control, gait, terrain, cog_opt  scenario files (YAML), route -> footsteps, headless scenario runs
+#   hw          kinematics                 the seam to the robot: RobotInterface, joint state / command, sensor readings, servo gains
+#   sim         hw, dynamics, terrain (+ Bullet f64)  Bullet world, multibody from a Model, simulated motors and sensors, SimulatedRobot
+#   control     gait, hw                   closed-loop walking: ZMP feedback on the LQSI, stabiliser, per-cycle IK (no sim, no Bullet)
+#   scenario    control, sim, gait, terrain, cog_opt  scenario files (YAML), route -> footsteps, headless scenario runs
 #   can         model, sim                 CAN transports (SocketCAN, user-space bus), CANopen master, motor backend, Bullet plant
 #   cog_opt     gait, dynamics             optimised COG height (chapter 5): cost, derivative, optimiser, database
 set(WALK_AREA_DEPS_model "")
@@ -22,14 +23,15 @@ set(WALK_AREA_DEPS_lqsi "")
 set(WALK_AREA_DEPS_terrain yaml-cpp)
 set(WALK_AREA_DEPS_ik walk_kinematics)
 set(WALK_AREA_DEPS_gait walk_lqsi walk_ik walk_dynamics walk_terrain yaml-cpp)
-set(WALK_AREA_DEPS_sim walk_dynamics walk_terrain PkgConfig::BULLET)
-set(WALK_AREA_DEPS_control walk_gait walk_sim)
-set(WALK_AREA_DEPS_scenario walk_control walk_gait walk_terrain walk_cog_opt yaml-cpp nlohmann_json::nlohmann_json)
+set(WALK_AREA_DEPS_hw walk_kinematics)
+set(WALK_AREA_DEPS_sim walk_hw walk_dynamics walk_terrain PkgConfig::BULLET)
+set(WALK_AREA_DEPS_control walk_gait walk_hw)
+set(WALK_AREA_DEPS_scenario walk_control walk_sim walk_gait walk_terrain walk_cog_opt yaml-cpp nlohmann_json::nlohmann_json)
 set(WALK_AREA_DEPS_can walk_model walk_sim yaml-cpp)
 set(WALK_AREA_DEPS_cog_opt walk_gait walk_dynamics)
 
 add_library(walk_engine INTERFACE)
-set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait sim control scenario can cog_opt)
+set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait hw sim control scenario can cog_opt)
 foreach(area ${WALK_AREAS})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
   if(sources)
@@ -50,6 +52,18 @@ foreach(area ${WALK_AREAS})
     endforeach()
   endif()
 endforeach()
+# The controller reaches the robot through hw/ only: its link closure holds neither the simulator
+# nor Bullet (cmake/link_closure.cmake; the ctest control_links_no_bullet checks it again, with
+# the includes of engine/src/control and engine/include/walk/control).
+include(${PROJECT_SOURCE_DIR}/cmake/link_closure.cmake)
+walk_link_closure(walk_control WALK_CONTROL_LINK_CLOSURE)
+foreach(forbidden walk_sim PkgConfig::BULLET)
+  if(forbidden IN_LIST WALK_CONTROL_LINK_CLOSURE)
+    message(FATAL_ERROR "walk_control links ${forbidden} (closure: ${WALK_CONTROL_LINK_CLOSURE}): the controller must reach the robot through hw/ only")
+  endif()
+endforeach()
+file(WRITE ${PROJECT_BINARY_DIR}/walk_control_link_closure.txt "${WALK_CONTROL_LINK_CLOSURE}\n")
+
 # Where the data is at run time (walk::dataDir(), data_dir.hpp): the source tree and the install
 # prefix are compiled into this one file only.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/model/data_dir.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -6,6 +6,7 @@
 include(GoogleTest)
 set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
+set(WALK_TEST_LIBS_control walk_sim)  # the tests stand the controller in the simulated world
 set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
@@ -37,6 +38,12 @@ foreach(area_dir ${WALK_TEST_AREAS})
   gtest_discover_tests(test_${area} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS ${area})
 endforeach()
+
+# The controller reaches the robot through hw/ only: no simulator, no Bullet in its link closure or
+# its includes (cmake/check_control_seam.cmake; engine/CMakeLists.txt checks the closure at configure time).
+add_test(NAME control_links_no_bullet COMMAND ${CMAKE_COMMAND} -DCLOSURE=${CMAKE_BINARY_DIR}/walk_control_link_closure.txt
+  -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_control_seam.cmake)
+set_tests_properties(control_links_no_bullet PROPERTIES LABELS control)
 
 # test_model runs the walk-model tool: build it along with the tests.
 if(TARGET test_model AND TARGET walk-model)

@@ -100,9 +100,9 @@ SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::Pattern
   const Model& model = run->trueModel();
   const control::ControllerOptions& copt = run->controller().options();
   const gait::GaitLimits limits = gait::gaitLimitsFromModel(run->plannerModel());
-  const double zmp_cap = copt.max_zmp_offset_m >= 0.0 ? copt.max_zmp_offset_m : 0.25 * limits.footLength();
-  const double height_cap =
-      copt.max_foot_height_correction_m >= 0.0 ? copt.max_foot_height_correction_m : 0.02 * limits.leg_length_m;
+  const control::StabiliserParams stab = control::resolvedStabiliserParams(copt.stabiliser_params, limits);
+  const double zmp_cap = stab.max_zmp_offset_m;
+  const double height_cap = stab.max_foot_height_correction_m;
   const double weight_N = model.total_mass_kg * 9.81;
   std::vector<int> leg_q;
   for (int side = 0; side < 2; ++side)
@@ -136,7 +136,7 @@ SweepPointResult runSweepPoint(const scenario::Scenario& base, scenario::Pattern
     y.fz_ratio = w.totalRobotContactForce_W().z() / weight_N;
     y.zmp_clamped = (r.p_WZmpDesired - r.p_WZmpModel).head<2>().norm() >= 0.999 * zmp_cap;
     for (int side = 0; side < 2; ++side) {
-      if (r.ankle_correction_rad[side].cwiseAbs().maxCoeff() >= 0.999 * copt.max_ankle_correction_rad)
+      if (r.ankle_correction_rad[side].cwiseAbs().maxCoeff() >= 0.999 * stab.max_ankle_correction_rad)
         y.ankle_clamped = true;
       if (std::abs(r.foot_height_correction_m[side]) >= 0.999 * height_cap) y.height_clamped = true;
     }

@@ -90,8 +90,8 @@ INSTANTIATE_TEST_SUITE_P(Robots, AtRest, ::testing::Values("small", "adult"));
 TEST(AtRestOldGain, TheOldForceDifferenceGainMakesTheAdultHop) {
   ControllerOptions o;
   o.force_difference_stiffness_N_m = 0.0;  // weight / (0.05 leg length)
-  o.force_difference_time_s = 0.1;         // the committed T_f
-  o.force_filter_cutoff_hz = 0.0;          // and no filter of its own (the 20 Hz filter alone stops the hopping)
+  o.stabiliser_params.force_difference_time_s = 0.1;         // the committed T_f
+  o.stabiliser_params.force_filter_cutoff_hz = 0.0;          // and no filter of its own (the 20 Hz filter alone stops the hopping)
   const RestStats st = standStill("adult", o, false);
   std::printf("adult, old force difference gain: |ZMP - COG| %.2f mm, unloaded steps %d/%d\n", st.zmp_cog_mean_m * 1e3,
               st.unloaded_steps, st.steps);

@@ -9,6 +9,22 @@
 
 namespace walk::control {
 
+StabiliserParams closedLoopStabiliserParams() {
+  StabiliserParams p;
+  p.max_zmp_offset_m = -1.0;
+  p.support_margin_m = -1.0;
+  p.force_difference_time_s = 0.015;
+  p.max_foot_height_correction_m = -1.0;
+  return p;
+}
+
+StabiliserParams resolvedStabiliserParams(StabiliserParams p, const gait::GaitLimits& limits) {
+  if (p.max_zmp_offset_m < 0.0) p.max_zmp_offset_m = 0.25 * limits.footLength();
+  if (p.support_margin_m < 0.0) p.support_margin_m = 0.1 * limits.footWidth();
+  if (p.max_foot_height_correction_m < 0.0) p.max_foot_height_correction_m = 0.02 * limits.leg_length_m;
+  return p;
+}
+
 Stabiliser::Stabiliser(const gait::GaitLimits& limits, const StabiliserParams& params, double period_s,
                        double weight_N, double leg_length_m, double kp_ankle_pitch, double kp_ankle_roll)
     : limits_(limits), params_(params), T_(period_s), weight_N_(weight_N), kp_pitch_(kp_ankle_pitch),
@@ -61,7 +77,7 @@ Eigen::Vector3d Stabiliser::clampIntoFoot(int i, const Pose& X_WS, const Eigen::
 }
 
 void Stabiliser::ankleStep(int i, const Pose& X_WS, const Eigen::Vector3d& cop_desired_W,
-                           const sim::SensorReadings& r) {
+                           const hw::SensorReadings& r) {
   Eigen::Vector2d rate = -phi_[i] / params_.ankle_return_time_s;
   if (params_.ankle_control && r.in_contact[i]) {
     const double f_z = r.cop[i].normal_force_N;
@@ -74,13 +90,13 @@ void Stabiliser::ankleStep(int i, const Pose& X_WS, const Eigen::Vector3d& cop_d
   phi_[i] = phi_[i].cwiseMax(-m).cwiseMin(m);
 }
 
-void Stabiliser::update(const gait::GaitSample& s, const Eigen::Vector3d& p_WZmpDesired, const sim::SensorReadings& r) {
+void Stabiliser::update(const gait::GaitSample& s, const Eigen::Vector3d& p_WZmpDesired, const hw::SensorReadings& r) {
   const Eigen::Vector3d off = p_WZmpDesired - s.p_WZmpRef;
   double alpha_d = 0.0;
   if (s.phase == gait::SupportPhase::ssp) {
     const int st = index(s.stance), sw = 1 - st;
     ankleStep(st, s.sole(s.stance), clampIntoFoot(st, s.sole(s.stance), p_WZmpDesired), r);
-    ankleStep(sw, s.sole(otherSide(s.stance)), s.sole(otherSide(s.stance)).p, sim::SensorReadings{} /*no contact*/);
+    ankleStep(sw, s.sole(otherSide(s.stance)), s.sole(otherSide(s.stance)).p, hw::SensorReadings{} /*no contact*/);
     alpha_d = s.stance == Side::Left ? 1.0 : 0.0;
   } else {
     for (int i = 0; i < 2; ++i) {

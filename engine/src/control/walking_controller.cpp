@@ -20,7 +20,7 @@
 #include "walk/lqsi/lqsi_controller.hpp"
 #include "walk/lqsi/zmp_reference.hpp"
 #include "walk/lqsi/preview_control.hpp"
-#include "walk/sim/joint_gains.hpp"
+#include "walk/hw/servo_gains.hpp"
 
 namespace walk::control {
 
@@ -201,10 +201,10 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
   if (options_.pattern != PatternGenerator::lqsi && options_.pattern != PatternGenerator::preview)
     throw std::invalid_argument(std::string("WalkingController: pattern '") + lqsi::patternGeneratorName(options_.pattern) +
                                 "' is an offline baseline; the closed loop runs lqsi or preview");
-  sim::GainParams gp;
+  hw::GainParams gp;
   gp.saturation_error_rad = options_.saturation_error_rad;
   gp.damping_time_s = options_.damping_time_s;
-  const sim::JointGains g = sim::servoGains(model, gp);
+  const hw::JointGains g = hw::servoGains(model, gp);
   kp_ = g.kp;
   kd_ = g.kd;
   impl_ = new Impl(model, options_);
@@ -212,18 +212,7 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
     impl_->ankle_pitch_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnklePitch)]);
     impl_->ankle_roll_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnkleRoll)]);
   }
-  StabiliserParams sp;
-  sp.dcm_gain = options_.dcm_gain;
-  sp.max_zmp_offset_m = options_.max_zmp_offset_m >= 0.0 ? options_.max_zmp_offset_m : 0.25 * impl_->limits.footLength();
-  sp.support_margin_m = options_.support_margin_m >= 0.0 ? options_.support_margin_m : 0.1 * impl_->limits.footWidth();
-  sp.ankle_damping_time_s = options_.ankle_damping_time_s;
-  sp.ankle_return_time_s = options_.ankle_return_time_s;
-  sp.max_ankle_correction_rad = options_.max_ankle_correction_rad;
-  sp.force_difference_time_s = options_.force_difference_time_s;
-  sp.force_return_time_s = options_.force_return_time_s;
-  sp.force_filter_cutoff_hz = options_.force_filter_cutoff_hz;
-  sp.max_foot_height_correction_m = options_.max_foot_height_correction_m >= 0.0 ? options_.max_foot_height_correction_m
-                                                                                 : 0.02 * impl_->limits.leg_length_m;
+  const StabiliserParams sp = resolvedStabiliserParams(options_.stabiliser_params, impl_->limits);
   impl_->stabiliser = std::make_unique<Stabiliser>(
       impl_->limits, sp, options_.control_period_s, model.total_mass_kg * 9.81, impl_->limits.leg_length_m,
       kp_(impl_->ankle_pitch_q[0]), kp_(impl_->ankle_roll_q[0]));
@@ -377,7 +366,7 @@ void WalkingController::fail(const char* what) {
   error_ = what;
 }
 
-void WalkingController::update(const hw::JointState& joints, const sim::SensorReadings& sensors,
+void WalkingController::update(const hw::JointState& joints, const hw::SensorReadings& sensors,
                                hw::JointCommand& command) {
   Impl& m = *impl_;
   const int nq = model_.nq();

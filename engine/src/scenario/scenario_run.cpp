@@ -117,6 +117,18 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
   return w;
 }
 
+sim::SimulatedRobotParams simulatedRobotParams(const Scenario& scenario, int solver_iterations) {
+  sim::SimulatedRobotParams p;
+  p.world.physics_dt_s = scenario.sim.physics_dt_s;
+  if (solver_iterations > 0) p.world.solver_iterations = solver_iterations;
+  p.sensors.force_noise_N = scenario.sim.force_noise_N;
+  p.sensors.torque_noise_Nm = scenario.sim.torque_noise_Nm;
+  p.sensors.ft_cutoff_hz = scenario.sim.ft_cutoff_hz;
+  p.sensors.seed = scenario.sim.sensor_seed;
+  p.control_period_s = scenario.sim.control_period_s;
+  return p;
+}
+
 Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait) {
   KinematicsData kin(model);
   const gait::GaitSample& s0 = gait.samples.front();
@@ -152,23 +164,8 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(where + ": " + e.what());
   }
-  sim::WorldParams wp;
-  wp.physics_dt_s = scenario_.sim.physics_dt_s;
-  world_ = std::make_unique<sim::World>(*true_model_, plan_.terrain, wp);
-  placeRobot(q0);
-  motors_ = std::make_unique<sim::SimulatedMotors>(*world_);
-  sim::SensorParams sp;
-  sp.force_noise_N = scenario_.sim.force_noise_N;
-  sp.torque_noise_Nm = scenario_.sim.torque_noise_Nm;
-  sp.ft_cutoff_hz = scenario_.sim.ft_cutoff_hz;
-  sp.seed = scenario_.sim.sensor_seed;
-  sensors_ = std::make_unique<sim::Sensors>(*world_, sp);
-  {
-    const Pose X_WP = world_->pelvisPose();
-    const double pelvis_height = X_WP.p.z() - world_->terrain().groundHeight(X_WP.p.x(), X_WP.p.y(), X_WP.p.z());
-    fall_ = std::make_unique<sim::FallDetector>(*world_, pelvis_height);
-  }
-  runner_ = std::make_unique<sim::SimRunner>(*world_, *motors_, *sensors_, fall_.get(), scenario_.sim.control_period_s);
+  robot_ = std::make_unique<sim::SimulatedRobot>(*true_model_, plan_.terrain, simulatedRobotParams(scenario_), q0,
+                                                 startPelvisPose(*true_model_, q0, gait_));
   controller_ = std::make_unique<control::WalkingController>(*planner_model_, copts);
   try {
     controller_->start(gait_, q0);
@@ -204,22 +201,18 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
 
 ScenarioRun::~ScenarioRun() = default;
 
-void ScenarioRun::placeRobot(const Eigen::VectorXd& q) {
-  world_->setRobotState(q, Eigen::VectorXd::Zero(true_model_->nq()), startPelvisPose(*true_model_, q, gait_));
-}
-
-double ScenarioRun::time() const { return world_->time(); }
+double ScenarioRun::time() const { return robot_->time(); }
 
 bool ScenarioRun::step() {
   if (done_) return false;
-  motors_->read(state_);
+  robot_->read(state_, sensors_);
   if (have_command_ && !completed_) {
     for (std::size_t i = 0; i < leg_q_.size(); ++i) {
       tracking_sum_[i] += std::abs(command_.q_target[leg_q_[i]] - state_.q[leg_q_[i]]);
     }
     ++tracking_.samples;
     // Knee torque (Table 7-5) of the cycle whose command was applied, by its gait sample.
-    const double t = world_->time();
+    const double t = robot_->time();
     if (t <= t_end_s_ + 1e-9 && !gait_.samples.empty()) {
       const auto k = std::min(gait_.samples.size() - 1, static_cast<std::size_t>(std::lround(std::max(0.0, t) / gait_.dt_s)));
       const gait::GaitSample& g = gait_.samples[k];
@@ -242,7 +235,7 @@ bool ScenarioRun::step() {
     }
   }
   if (!completed_) {
-    controller_->update(state_, sensors_->readings(), command_);
+    controller_->update(state_, sensors_, command_);
     if (controller_->failed()) {
       done_ = true;
       return false;
@@ -256,7 +249,7 @@ bool ScenarioRun::step() {
       c.p_WCogPlanned = r.p_WCogPlanned;
       c.p_WCogCommanded = r.p_WCogCommanded;
       c.p_WCogEstimated = r.p_WCogEstimated;
-      c.p_WCogBullet = world_->cog_W();
+      c.p_WCogBullet = robot_->world().cog_W();
       c.p_WZmpRef = r.p_WZmpRef;
       c.p_WZmpModel = r.p_WZmpModel;
       c.p_WZmpMeasured = r.p_WZmpMeasured;
@@ -265,15 +258,14 @@ bool ScenarioRun::step() {
     }
     if (controller_->finished()) {
       completed_ = true;
-      t_finished_s_ = world_->time();
+      t_finished_s_ = robot_->time();
     }
   }
-  motors_->write(command_);
+  robot_->write(command_);  // one control period of physics
   have_command_ = true;
-  runner_->runCycle();
-  if (fall_->fallen()) done_ = true;
-  if (completed_ && world_->time() >= t_finished_s_ + scenario_.sim.settle_s - 1e-9) done_ = true;
-  if (world_->time() >= t_timeout_s_) done_ = true;
+  if (robot_->fallen()) done_ = true;
+  if (completed_ && robot_->time() >= t_finished_s_ + scenario_.sim.settle_s - 1e-9) done_ = true;
+  if (robot_->time() >= t_timeout_s_) done_ = true;
   return !done_;
 }
 
@@ -288,7 +280,7 @@ Eigen::Vector2d ScenarioRun::feetMiddle(double* heading_rad) const {
   for (Side s : {Side::Left, Side::Right}) {
     const Leg& leg = true_model_->legs[static_cast<std::size_t>(index(s))];
     const Frame& f = true_model_->frames[static_cast<std::size_t>(leg.sole_frame)];
-    const Pose X_WS = world_->bodyPose(f.body) * f.X_BF;
+    const Pose X_WS = robot_->world().bodyPose(f.body) * f.X_BF;
     sum += X_WS.p.head<2>();
     sx += X_WS.R(0, 0);
     sy += X_WS.R(1, 0);
@@ -299,8 +291,8 @@ Eigen::Vector2d ScenarioRun::feetMiddle(double* heading_rad) const {
 
 RunOutcome ScenarioRun::outcome() const {
   RunOutcome o;
-  if (fall_->fallen()) {
-    const sim::FallReport& f = *fall_->report();
+  if (robot_->fallen()) {
+    const sim::FallReport& f = *robot_->fallDetector().report();
     o.fell = true;
     char buf[256];
     if (f.reason == sim::FallReport::Reason::LinkContact) {
@@ -318,7 +310,7 @@ RunOutcome ScenarioRun::outcome() const {
   o.goal = goal_;
   o.final_feet_middle = feetMiddle(&o.final_heading_rad);
   o.zmp_error = zmp_error_;
-  o.sim_time_s = world_->time();
+  o.sim_time_s = robot_->time();
   return o;
 }
 

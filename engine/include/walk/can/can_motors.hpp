@@ -31,6 +31,7 @@
 #include "walk/can/candump_log.hpp"
 #include "walk/can/canopen_master.hpp"
 #include "walk/hw/motor_interface.hpp"
+#include "walk/hw/robot_interface.hpp"
 
 namespace walk::can {
 
@@ -45,9 +46,8 @@ struct CanMotorsOptions {
   bool safe_stop_follows_commands = false;
 };
 
-// What holdSafeStop() holds: the positions read when the alarm came (feed-forward torque 0), or
-// the last command written (its targets and feed-forward torques).
-enum class SafeStopHold { measured, last_command };
+// What holdSafeStop() holds (hw::SafeStopHold, robot_interface.hpp).
+using hw::SafeStopHold;
 
 class CanMotors final : public hw::MotorInterface {
  public:

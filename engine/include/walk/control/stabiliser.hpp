@@ -25,7 +25,7 @@
 
 #include "walk/gait/gait_generator.hpp"
 #include "walk/gait/gait_limits.hpp"
-#include "walk/sim/sensors.hpp"
+#include "walk/hw/sensor_readings.hpp"
 
 namespace walk::control {
 
@@ -46,6 +46,13 @@ struct StabiliserParams {
   bool force_difference_control = true;
 };
 
+// The closed loop's stabiliser (ControllerOptions::stabiliser_params): T_f = 15 ms and the caps
+// by robot (the fields below 0, resolved by resolvedStabiliserParams).
+StabiliserParams closedLoopStabiliserParams();
+// The fields below 0 replaced by the robot's: max_zmp_offset_m 25 % of the foot length,
+// support_margin_m 10 % of its width, max_foot_height_correction_m 2 % of the leg length.
+StabiliserParams resolvedStabiliserParams(StabiliserParams params, const gait::GaitLimits& limits);
+
 class Stabiliser {
  public:
   // kp_ankle_pitch / kp_ankle_roll: the servo gains of the ankle joints [N m/rad] (per side equal).
@@ -60,7 +67,7 @@ class Stabiliser {
   Eigen::Vector3d desiredZmp(const Eigen::Vector3d& p_WZmpModel, const Eigen::Vector2d& dcm_est,
                              const Eigen::Vector2d& dcm_model, double omega) const;
   // One cycle at gait sample s (the sample being commanded) with the measured foot wrenches.
-  void update(const gait::GaitSample& s, const Eigen::Vector3d& p_WZmpDesired, const sim::SensorReadings& r);
+  void update(const gait::GaitSample& s, const Eigen::Vector3d& p_WZmpDesired, const hw::SensorReadings& r);
 
   // Foot rotation about its sole (x, y) axes [rad], per side.
   const Eigen::Vector2d& ankleCorrection(Side side) const { return phi_[index(side)]; }
@@ -69,7 +76,7 @@ class Stabiliser {
   const StabiliserParams& params() const { return params_; }
 
  private:
-  void ankleStep(int i, const Pose& X_WS, const Eigen::Vector3d& cop_desired_W, const sim::SensorReadings& r);
+  void ankleStep(int i, const Pose& X_WS, const Eigen::Vector3d& cop_desired_W, const hw::SensorReadings& r);
   Eigen::Vector3d clampIntoFoot(int i, const Pose& X_WS, const Eigen::Vector3d& p_W) const;
 
   gait::GaitLimits limits_;

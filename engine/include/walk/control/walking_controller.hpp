@@ -1,9 +1,11 @@
 #pragma once
-// The closed-loop walking controller (issue 5, Fig. 4-5): once per control cycle it reads the
-// joints (hw::MotorInterface::read) and the sensors, corrects the LQSI state from the measured
+// The closed-loop walking controller (issue 5, Fig. 4-5): once per control cycle it takes the
+// joints and the sensors (what hw::RobotInterface::read gave), corrects the LQSI state from the measured
 // ZMP, re-plans the horizontal COG in receding horizon over the gait's ZMP reference, stabilises
 // (ZMP / COG feedback, landing control), solves the whole-body IK for the corrected targets and
-// writes joint targets with feed-forward torques (hw::MotorInterface::write).
+// writes joint targets with feed-forward torques (for hw::RobotInterface::write). It depends on
+// hw/ (joint state, sensor readings, joint command, servo gains), the model and the planners, never
+// on the simulator (a configure-time check and the ctest control_links_no_bullet hold this).
 //
 // Contract used by the scenario runner (walk/scenario) and the server (server/): the members
 // below keep their meaning; the implementation may add options and accessors.
@@ -32,7 +34,7 @@
 //     tau_ff = Newton-Euler of the planned motion at k + 1 (planned_motion.hpp: the walk
 //     planner's IK of the gait's samples, solved a window ahead inside update(), a bounded
 //     number of samples per cycle; its multibody ZMP moves the reference of step 2),
-//     gains kp = effort_max / saturation_error_rad, kd = kp damping_time_s (sim::servoGains).
+//     gains kp = effort_max / saturation_error_rad, kd = kp damping_time_s (hw::servoGains).
 // A cycle whose IK misses a task by more than 10 mm keeps the IK's best posture (inside the
 // joint limits), is counted (ikFailures(), CycleRecord::ik_failed) and described
 // (ikFailureText()); only max_ik_failure_cycles such cycles in a row stop the walk (failed()).
@@ -41,11 +43,12 @@
 
 #include <Eigen/Core>
 
+#include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_generator.hpp"
 #include "walk/hw/motor_interface.hpp"
 #include "walk/lqsi/pattern_generator.hpp"
 #include "walk/model/model.hpp"
-#include "walk/sim/sensors.hpp"
+#include "walk/hw/sensor_readings.hpp"
 
 namespace walk::ik {
 class WholeBodyIk;
@@ -79,19 +82,15 @@ struct ControllerOptions {
   double multibody_zmp_correction_gain = 1.0;
 
   // --- stabiliser ----------------------------------------------------------------------------
-  double dcm_gain = 1.0;             // desired ZMP = model + (1 + dcm_gain / w) (DCM_est - DCM_model), capped
-  double max_zmp_offset_m = -1.0;    // cap of that offset; < 0: 25 % of the foot length
-  double support_margin_m = -1.0;    // desired COP kept this far inside the foot; < 0: 10 % of its width
-  double ankle_damping_time_s = 0.08;  // foot damping: ankle rate = (tau_d - tau_m) / (kp_ankle T)
-  double ankle_return_time_s = 0.5;    // leak of the ankle correction back to 0
-  double max_ankle_correction_rad = 0.08;
-  double force_difference_time_s = 0.015; // foot force difference control: dz' = df_err / (K T) (K below)
-  double force_return_time_s = 0.3;
-  double force_filter_cutoff_hz = 20.0;  // low-pass of the foot forces that loop reads; <= 0: none
-  // Plant gain of that loop, d(f_L - f_R)/dz [N/m]; < 0: the legs' vertical servo stiffness at
-  // the gait's first posture (leg_stiffness.hpp), 0: weight / (0.05 leg length).
+  // DCM feedback (desired ZMP = model + (1 + dcm_gain / w) (DCM_est - DCM_model), capped at
+  // max_zmp_offset_m), the desired COP support_margin_m inside the foot, foot damping (ankle rate =
+  // (tau_d - tau_m) / (kp_ankle T_d), leak T_r, cap), foot force difference control (dz' =
+  // df_err / (K T_f), leak T_rf, cap max_foot_height_correction_m, forces filtered at
+  // force_filter_cutoff_hz); stabiliser.hpp. Caps below 0: by robot (resolvedStabiliserParams).
+  StabiliserParams stabiliser_params = closedLoopStabiliserParams();
+  // Plant gain K of the force difference control, d(f_L - f_R)/dz [N/m]; < 0: the legs' vertical
+  // servo stiffness at the gait's first posture (leg_stiffness.hpp), 0: weight / (0.05 leg length).
   double force_difference_stiffness_N_m = -1.0;
-  double max_foot_height_correction_m = -1.0;  // < 0: 2 % of the leg length
   double dcm_filter_cutoff_hz = 15.0;  // first-order filter of the estimated COG velocity
 
   // --- IK and servo --------------------------------------------------------------------------
@@ -137,7 +136,7 @@ struct ControllerOptions {
   bool landing_yaw_correction = true;
   double max_yaw_drift_rad = 0.1;
   int max_ik_failure_cycles = 40;    // consecutive cycles with a task > 10 mm off that stop the walk
-  double saturation_error_rad = 0.1; // kp = effort_max / this (sim::servoGains)
+  double saturation_error_rad = 0.1; // kp = effort_max / this (hw::servoGains)
   double damping_time_s = 0.05;      // kd = kp * this
 };
 
@@ -185,7 +184,7 @@ class WalkingController {
   // 3 samples or q_now has the wrong size.
   void start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now);
   // One control cycle.
-  void update(const hw::JointState& joints, const sim::SensorReadings& sensors, hw::JointCommand& command);
+  void update(const hw::JointState& joints, const hw::SensorReadings& sensors, hw::JointCommand& command);
 
   bool running() const;        // started and not finished / failed
   bool finished() const;       // the gait's last sample has been executed

@@ -1,14 +1,14 @@
 // One scenario run in Bullet, stepped control cycle by control cycle (the headless runner and the
-// server both drive it): the robot's true model in the World, the planner's model (optionally
-// with mass error) in the gait and the WalkingController, simulated motors, sensors, fall
-// detection and SimRunner.
+// server both drive it): the robot's true model in the simulated robot (sim::SimulatedRobot:
+// world, simulated motors, sensors, fall detection, SimRunner; the same rig as the server's
+// session), the planner's model (optionally with mass error) in the gait and the WalkingController.
 //
 // Construction: resolves the footsteps (the scenario's plan, or the RoutePlanner over the
 // terrain from the start pose), applies a height sweep (4-59), generates the gait
 // (GaitGenerator), solves the posture of the gait's first sample (WalkingController::
 // initialPosture) and places the robot there with its soles on the gait's initial footholds,
-// then starts the controller. step() runs one cycle: motors.read -> controller.update ->
-// motors.write -> SimRunner::runCycle; after the gait the last command is held for
+// then starts the controller. step() runs one cycle through hw::RobotInterface: robot.read (joints,
+// sensors) -> controller.update -> robot.write (one control period of physics); after the gait the last command is held for
 // SimSettings::settle_s. The run ends at a fall, a controller failure, or the end of settling.
 // step() does not allocate (the log is reserved for the whole run).
 #pragma once
@@ -23,7 +23,7 @@
 #include "walk/gait/gait_generator.hpp"
 #include "walk/scenario/expectations.hpp"
 #include "walk/scenario/scenario.hpp"
-#include "walk/sim/sim_runner.hpp"
+#include "walk/sim/simulated_robot.hpp"
 
 namespace walk::scenario {
 
@@ -54,6 +54,9 @@ gait::GaitOptions scenarioGaitOptions(const Scenario& scenario);
 // The controller options from the scenario's `controller:` and `sim:` keys (pattern overridable).
 control::ControllerOptions scenarioControllerOptions(const Scenario& scenario,
                                                      std::optional<PatternGenerator> pattern_override = std::nullopt);
+// The simulated robot of a scenario (its `sim:` keys: physics step, sensor noise and filter, the
+// control period); solver_iterations > 0 replaces the world's default (the server's CAN backend).
+sim::SimulatedRobotParams simulatedRobotParams(const Scenario& scenario, int solver_iterations = 0);
 // The pelvis pose that puts the stance sole of the gait's first sample on its foothold with the
 // joints at q (forwardKinematicsFixedFoot): where the robot is placed at the start.
 Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait);
@@ -118,7 +121,8 @@ class ScenarioRun {
   JointTracking jointTracking() const;
   KneeTorque kneeTorque() const;
   const control::WalkingController& controller() const { return *controller_; }
-  sim::World& world() { return *world_; }
+  sim::World& world() { return robot_->world(); }
+  const sim::SimulatedRobot& robot() const { return *robot_; }
   const Model& trueModel() const { return *true_model_; }
   const Model& plannerModel() const { return *planner_model_; }
   Waypoint goal() const { return goal_; }
@@ -129,7 +133,6 @@ class ScenarioRun {
   double plannerMassRatio() const;
 
  private:
-  void placeRobot(const Eigen::VectorXd& q);
   Eigen::Vector2d feetMiddle(double* heading_rad) const;
 
   Scenario scenario_;
@@ -138,13 +141,10 @@ class ScenarioRun {
   gait::FootstepPlan plan_;
   gait::GaitTrajectory gait_;
   Waypoint goal_;
-  std::unique_ptr<sim::World> world_;
-  std::unique_ptr<sim::SimulatedMotors> motors_;
-  std::unique_ptr<sim::Sensors> sensors_;
-  std::unique_ptr<sim::FallDetector> fall_;
-  std::unique_ptr<sim::SimRunner> runner_;
+  std::unique_ptr<sim::SimulatedRobot> robot_;
   std::unique_ptr<control::WalkingController> controller_;
   hw::JointState state_;
+  hw::SensorReadings sensors_;
   hw::JointCommand command_;
   std::vector<CycleLog> log_;
   JointTracking tracking_;  // names and sample count; the sums are in tracking_sum_

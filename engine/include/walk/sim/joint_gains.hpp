@@ -1,13 +1,6 @@
 #pragma once
-// Default servo gains of the simulated motors, scaled to the robot by each joint's effort limit.
-//
-// servoGains (for ServoMode::Implicit, the default):
-//   kp_j = effort_max_j / saturation_error_rad     (the servo saturates at this position error)
-//   kd_j = kp_j * damping_time_s                   (a position error decays over about kd / kp)
-// Defaults 0.1 rad and 0.05 s give, for the small robot, kp = 25 N m/rad in the legs (18 hip yaw),
-// 12 arms, 8 neck, kd = 1.25 / 0.6 / 0.4 N m s/rad; for the adult kp = 3000 / 2500 / 1500 N m/rad
-// in the legs, 1000-600 arms, 200 wrists, 10 fingers; kd = kp / 20. (0.05 s damps the adult's
-// whole-body sway over the ankles within about 2 s; 0.02 s leaves it ringing for many seconds.)
+// Servo gains of the simulated motors: servoGains (ServoMode::Implicit, the default) is
+// hw::servoGains (walk/hw/servo_gains.hpp).
 //
 // explicitServoGains (for ServoMode::Explicit): the same kp, limited so that the PD law evaluated
 // once per physics step stays stable:
@@ -19,28 +12,18 @@
 // These gains damp the swing of a light link but hardly the whole-body sway of a standing robot.
 #include <Eigen/Core>
 
+#include "walk/hw/servo_gains.hpp"
 #include "walk/model/model.hpp"
 
 namespace walk::sim {
 
 class World;
 
-struct GainParams {
-  double saturation_error_rad = 0.1;
-  double damping_time_s = 0.05;
-  // explicitServoGains only:
-  double damping_ratio = 0.7;
-  double max_step_phase = 0.5;  // h_max = w dt
-};
-
-struct JointGains {
-  Eigen::VectorXd kp;                 // [N m/rad], model order
-  Eigen::VectorXd kd;                 // [N m s/rad]
-  Eigen::VectorXd effective_inertia;  // I_j [kg m^2] (explicitServoGains only, else empty)
-};
+using hw::GainParams;
+using hw::JointGains;
+using hw::servoGains;
 
 // Throws std::invalid_argument for non-positive parameters.
-JointGains servoGains(const Model& model, const GainParams& params = {});
 // Reads the robot's current posture from `world` (place it first).
 JointGains explicitServoGains(World& world, const GainParams& params = {});
 

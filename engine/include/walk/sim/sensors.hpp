@@ -1,5 +1,5 @@
 #pragma once
-// The robot's simulated sensors, sampled after every physics step (sample()) and read by the
+// The robot's simulated sensors (they fill hw::SensorReadings), sampled after every physics step (sample()) and read by the
 // controller once per control cycle (readings()):
 //
 //  - a 6-axis force/torque sensor in each ankle (section 7.3.3). Sensor frame A = the foot body's
@@ -19,6 +19,7 @@
 #include <random>
 
 #include "walk/sim/low_pass_filter.hpp"
+#include "walk/hw/sensor_readings.hpp"
 #include "walk/sim/measured_zmp.hpp"
 #include "walk/sim/world.hpp"
 
@@ -34,22 +35,9 @@ struct SensorParams {
   unsigned seed = 7;
 };
 
-struct Wrench {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
-  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
-};
-
-struct SensorReadings {
-  double t_s = 0.0;
-  std::array<Wrench, 2> ft_A;          // filtered F/T readings, sensor axes (index(Side))
-  std::array<Pose, 2> X_WA;            // sensor frames (true pose)
-  std::array<FootCop, 2> cop;          // per foot, from the filtered readings
-  std::array<bool, 2> in_contact{};    // normal force above the threshold
-  MeasuredZmp zmp;                     // both feet
-  Eigen::Matrix3d R_WImu = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d omega_Imu = Eigen::Vector3d::Zero();           // [rad/s]
-  Eigen::Vector3d specific_force_Imu = Eigen::Vector3d::Zero();  // [m/s^2]
-};
+// The readings are the hardware's type (hw::SensorReadings, walk/hw/sensor_readings.hpp).
+using hw::SensorReadings;
+using hw::Wrench;
 
 class Sensors {
  public:

@@ -1,6 +1,6 @@
-#include "walk/sim/measured_zmp.hpp"
+#include "walk/hw/sensor_readings.hpp"
 
-namespace walk::sim {
+namespace walk::hw {
 
 FootCop footCop(const Pose& X_WA, const Pose& X_WS, const Eigen::Vector3d& f_A, const Eigen::Vector3d& tau_A) {
   const Pose X_SA = X_WS.inverse() * X_WA;
@@ -29,4 +29,4 @@ MeasuredZmp measuredZmp(const FootCop cops[2], const bool in_contact[2]) {
   return out;
 }
 
-}  // namespace walk::sim
+}  // namespace walk::hw
