@@ -13,7 +13,7 @@
 #include "walk/can/node_emulator.hpp"
 #include "walk/can/user_space_bus.hpp"
 #include "walk/model/data_dir.hpp"
-#include "walk/sim/world.hpp"
+#include "walk/sim/simulated_robot.hpp"
 
 namespace walk::server {
 
@@ -80,9 +80,18 @@ std::string defaultCanConfig(const std::string& model_name) { return walk::dataD
 
 }  // namespace
 
-CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sensors& sensors, sim::FallDetector* fall, double control_period_s,
-                                 const MotorBackendOptions& options, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd)
-    : model_(model), world_(world), options_(options), state_(model.nq()) {
+std::unique_ptr<hw::RobotInterface> motorBackendRobot(const MotorBackendOptions& options, const Model& model,
+                                                      sim::SimulatedRobot& plant, double control_period_s,
+                                                      const hw::JointCommand& hold) {
+  if (options.kind == MotorBackendKind::sim) return nullptr;
+  return std::make_unique<CanRobot>(model, plant, control_period_s, options, hold);
+}
+
+CanRobot::CanRobot(const Model& model, sim::SimulatedRobot& plant, double control_period_s, const MotorBackendOptions& options,
+                   const hw::JointCommand& hold)
+    : model_(model), plant_robot_(plant), options_(options), state_(model.nq()) {
+  const Eigen::VectorXd& kp = hold.kp;
+  const Eigen::VectorXd& kd = hold.kd;
   const std::string path = options_.can_config.empty() ? defaultCanConfig(model.name) : options_.can_config;
   try {
     config_ = can::loadCanConfig(path);
@@ -94,7 +103,7 @@ CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sen
     throw std::runtime_error("CAN configuration '" + path + "': control_period_s " + std::to_string(config_.control_period_s) +
                              " s differs from the server's control period " + std::to_string(control_period_s) + " s");
   const int nq = model.nq();
-  if (kp.size() != nq || kd.size() != nq) throw std::runtime_error("CanMotorBackend: servo gains for " + std::to_string(kp.size()) + " joints, model has " + std::to_string(nq));
+  if (kp.size() != nq || kd.size() != nq) throw std::runtime_error("CanRobot: servo gains for " + std::to_string(kp.size()) + " joints, model has " + std::to_string(nq));
   // The controller's kp / kd replace the configuration's gains (SDO 0x2100 at start). An integral
   // gain tuned for the configuration's stiffer kp can make the node's loop with the reflected rotor
   // inertia J_a unstable: J_a s^3 + kd s^2 + kp s + ki is stable only if kd kp > J_a ki (Routh);
@@ -119,7 +128,7 @@ CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sen
   }
   fault_state_.assign(options_.can_faults.size(), 0);
 
-  plant_ = std::make_unique<can::BulletJointPlant>(world, config_, &sensors, fall);
+  plant_ = std::make_unique<can::BulletJointPlant>(plant.world(), config_, &plant.sensors(), &plant.fallDetector());
   emulator_ = std::make_unique<can::NodeEmulator>(config_, can::EmulatorOptions{});
   emulator_->attachPlant(*plant_);
   // One hub (one thread) for every bus; the master and the emulator each reach all buses over one
@@ -144,9 +153,10 @@ CanMotorBackend::CanMotorBackend(const Model& model, sim::World& world, sim::Sen
   for (auto& h : hubs_) threads_.emplace_back([hub = h.get()](std::stop_token st) { hub->run(st); });
   threads_.emplace_back([em = emulator_.get()](std::stop_token st) { em->run(st); });
   emulator_->powerOn();
+  start(hold);
 }
 
-CanMotorBackend::~CanMotorBackend() {
+CanRobot::~CanRobot() {
   for (auto& t : threads_) t.request_stop();
   threads_.clear();  // joins: the emulator stops touching the world before it goes
   if (!options_.can_report.empty()) {
@@ -158,7 +168,7 @@ CanMotorBackend::~CanMotorBackend() {
   }
 }
 
-void CanMotorBackend::start(const hw::JointCommand& hold) {
+void CanRobot::start(const hw::JointCommand& hold) {
   if (!motors_->start(2000)) {
     std::string missing;
     for (int b = 0; b < motors_->numBuses(); ++b)
@@ -176,15 +186,19 @@ void CanMotorBackend::start(const hw::JointCommand& hold) {
   have_prev_ = false;
 }
 
-void CanMotorBackend::read(hw::JointState& state) const {
+void CanRobot::read(hw::JointState& state, hw::SensorReadings& sensors) {
+  if (state.size() != state_.size() || state.fault.size() != state_.fault.size())
+    throw std::invalid_argument("CanRobot::read: a joint state of " + std::to_string(state.size()) + " joints, the robot has " +
+                                std::to_string(state_.size()));
   state.t_s = state_.t_s;
   state.q = state_.q;
   state.q_dot = state_.q_dot;
   state.tau = state_.tau;
   state.fault = state_.fault;
+  sensors = plant_robot_.sensors().readings();
 }
 
-void CanMotorBackend::waitForPlant(std::uint64_t cycles_before) {
+void CanRobot::waitForPlant(std::uint64_t cycles_before) {
   // plantCycles() takes the emulator's lock, which the physics period ran under: after this the
   // control thread sees the world as the emulator left it.
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(2);
@@ -197,7 +211,7 @@ void CanMotorBackend::waitForPlant(std::uint64_t cycles_before) {
   }
 }
 
-void CanMotorBackend::applyFaultSchedule(double t_now_s) {
+void CanRobot::applyFaultSchedule(double t_now_s) {
   if (walk_t0_s_ < 0.0) return;
   const double t_s = t_now_s - walk_t0_s_;
   for (std::size_t i = 0; i < fault_state_.size(); ++i) {
@@ -212,8 +226,8 @@ void CanMotorBackend::applyFaultSchedule(double t_now_s) {
   }
 }
 
-CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) {
-  applyFaultSchedule(world_.time());
+void CanRobot::write(const hw::JointCommand& command) {
+  applyFaultSchedule(plant_robot_.time());
   const bool was_stopped = motors_->safeStopped();
   const std::uint64_t c0 = emulator_->plantCycles();
   motors_->write(command);  // RPDO1s + SYNC on every bus
@@ -221,7 +235,7 @@ CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) 
   waitForPlant(c0);
   // Table 7-4: the encoder after the SYNC against the set-point sent with it, while the set-points move.
   const bool moving = have_prev_ && (command.q_target - q_target_prev_).cwiseAbs().maxCoeff() > 1e-9;
-  if (moving && walk_t0_s_ < 0.0) walk_t0_s_ = world_.time();
+  if (moving && walk_t0_s_ < 0.0) walk_t0_s_ = plant_robot_.time();
   if (!motors_->safeStopped() && moving) {
     err_rad_ = (state_.q - command.q_target).cwiseAbs();
     tracking_.sum_rad += err_rad_;
@@ -230,38 +244,41 @@ CanMotorBackend::Change CanMotorBackend::cycle(const hw::JointCommand& command) 
   }
   q_target_prev_ = command.q_target;
   have_prev_ = true;
-  if (!was_stopped && motors_->safeStopped()) return Change::safe_stop;
+  last_change_ = !was_stopped && motors_->safeStopped() ? hw::SafeStopChange::raised : supervise();
+}
+
+hw::SafeStopChange CanRobot::supervise() {
   if (motors_->safeStopFollowing()) {
     // Released only once held: the stop under way finishes first. A faulted drive is sent the
     // fault reset meanwhile (refused while its cause is present).
-    const double t = world_.time();
+    const double t = plant_robot_.time();
     if (t - last_ack_s_ >= 0.1) {
       last_ack_s_ = t;
       motors_->acknowledgeFaults();
     }
   } else if (motors_->safeStopped() && !motors_->anyAlarm()) {
     // A faulted drive needs a fault reset (refused while its cause is present): one try per 0.1 s.
-    const double t = world_.time();
+    const double t = plant_robot_.time();
     if (t - last_ack_s_ >= 0.1 || motors_->allReady()) {
       last_ack_s_ = t;
-      if (motors_->acknowledgeFaults()) return Change::recovered;
+      if (motors_->acknowledgeFaults()) return hw::SafeStopChange::recovered;
     }
   } else if (motors_->safeStopped()) {
-    const double t = world_.time();
+    const double t = plant_robot_.time();
     if (t - last_ack_s_ >= 0.1) {
       last_ack_s_ = t;
       motors_->acknowledgeFaults();  // sends the fault reset to a drive whose EMCY has gone
     }
   }
-  return Change::none;
+  return hw::SafeStopChange::none;
 }
 
-bool CanMotorBackend::safeStopped() const { return motors_->safeStopped(); }
-bool CanMotorBackend::safeStopFollowing() const { return motors_->safeStopFollowing(); }
-void CanMotorBackend::holdSafeStop(can::SafeStopHold at) { motors_->holdSafeStop(at); }
-const std::string& CanMotorBackend::alarmText() const { return motors_->alarmText(); }
+bool CanRobot::safeStopped() const { return motors_->safeStopped(); }
+bool CanRobot::safeStopFollowing() const { return motors_->safeStopFollowing(); }
+void CanRobot::holdSafeStop(hw::SafeStopHold at) { motors_->holdSafeStop(at); }
+const std::string& CanRobot::alarmText() const { return motors_->alarmText(); }
 
-std::string CanMotorBackend::alarmJoint() const {
+std::string CanRobot::alarmJoint() const {
   const std::string& t = motors_->alarmText();
   const auto a = t.find("(joint ");
   if (a == std::string::npos) return "";

@@ -1,7 +1,9 @@
 #pragma once
-// The server's motor backends (SessionOptions::motor_backend, walk-server --motors sim|can):
-//   sim  walk::sim::SimulatedMotors + SimRunner (session.cpp): the joint servo inside Bullet.
-//   can  CanMotorBackend: the controller's hw::MotorInterface is walk::can::CanMotors, i.e. RPDO1 +
+// The server's motor backends (SessionOptions::motor_backend, walk-server --motors sim|can): the
+// hw::RobotInterface the session's control loop drives (robot_interface.hpp).
+//   sim  the simulated robot itself (walk::sim::SimulatedRobot: SimulatedMotors + SimRunner, the
+//        joint servo inside Bullet).
+//   can  CanRobot: the joints are walk::can::CanMotors, i.e. RPDO1 +
 //        SYNC per control period over the user-space CAN bus (one BusHub per bus of the robot's CAN
 //        configuration) to the motor-node emulator (Fig. 7-4 nodes, PID at 5 kHz), whose nodes
 //        drive the Bullet robot (walk::can::BulletJointPlant); the encoders come back in TPDO1 and
@@ -13,8 +15,8 @@
 // thread touches the world only between the TPDO1s of one SYNC and the next SYNC.
 //
 // Faults (docs/CAN.md): any alarm of CanMotors (heartbeat lost, EMCY, drive fault) latches a
-// following safe stop (can_motors.hpp): the commands keep going to the drives. cycle() reports the
-// change (Change::safe_stop with the alarm text naming bus, node, joint and cause); the session
+// following safe stop (can_motors.hpp): the commands keep going to the drives. write() records the
+// change (lastChange() == raised, the alarm text naming bus, node, joint and cause); the session
 // raises an alarm and decides: walking, the controller is told to stop (abort: the step in
 // progress finishes, double support, queue cleared) and the healthy joints follow it until it has
 // finished, then holdSafeStop(last_command) holds every joint at the controller's final standing
@@ -23,7 +25,7 @@
 // The faulted joint itself is limp whatever is sent (a lost node's motor is unpowered, a drive in
 // Fault has its H-bridge off). When nothing is left to report (a lost node has booted and is
 // enabled again, a silent one speaks again, an EMCY cause has gone and the fault reset was
-// accepted) and the safe stop holds, the backend releases it by itself (Change::recovered).
+// accepted) and the safe stop holds, the backend releases it by itself (recovered).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -37,12 +39,11 @@
 #include "walk/can/can_motors.hpp"
 #include "walk/can/motor_node.hpp"
 #include "walk/hw/motor_interface.hpp"
+#include "walk/hw/robot_interface.hpp"
 #include "walk/model/model.hpp"
 
 namespace walk::sim {
-class World;
-class Sensors;
-class FallDetector;
+class SimulatedRobot;
 }  // namespace walk::sim
 
 namespace walk::can {
@@ -95,42 +96,37 @@ struct TrackingStats {
 // Writes "joint,mean_abs_error_deg,max_abs_error_deg,samples" lines; throws std::runtime_error naming the path.
 void writeTrackingCsv(const std::string& path, const TrackingStats& stats);
 
-class CanMotorBackend {
+class CanRobot final : public hw::RobotInterface {
  public:
-  // safe_stop / recovered: what cycle() reports; held: never returned by cycle(), the session's
-  // own name for the moment it calls holdSafeStop().
-  enum class Change { none, safe_stop, held, recovered };
-
   // Loads and resolves the CAN configuration against `model` (its control period must equal
   // control_period_s and the physics step must divide it), checks the bus loads (refused above
-  // the limit with the numbers), starts one hub per bus and the emulator with the Bullet plant.
-  // kp / kd: the controller's servo gains, which replace the configuration's at start().
-  // Throws std::runtime_error naming the file, field or joint.
-  CanMotorBackend(const Model& model, sim::World& world, sim::Sensors& sensors, sim::FallDetector* fall, double control_period_s,
-                  const MotorBackendOptions& options, const Eigen::VectorXd& kp, const Eigen::VectorXd& kd);
-  ~CanMotorBackend();
-  CanMotorBackend(const CanMotorBackend&) = delete;
-  CanMotorBackend& operator=(const CanMotorBackend&) = delete;
+  // the limit with the numbers), starts one hub per bus and the emulator, whose nodes drive the
+  // world of `plant` (its sensors and fall detector sampled per physics step). hold.kp / hold.kd:
+  // the controller's servo gains, which replace the configuration's.
+  // Then the bring-up with the robot held (physics not stepped): NMT, SDO configuration, CiA 402
+  // enabling, hold cycles of `hold` until the gains have reached every node by SDO; then the
+  // physics runs. Throws std::runtime_error naming the file, field, joint or the nodes that did
+  // not come up.
+  CanRobot(const Model& model, sim::SimulatedRobot& plant, double control_period_s, const MotorBackendOptions& options,
+           const hw::JointCommand& hold);
+  ~CanRobot() override;
+  CanRobot(const CanRobot&) = delete;
+  CanRobot& operator=(const CanRobot&) = delete;
 
-  // Bring-up with the robot held (physics not stepped): NMT, SDO configuration, CiA 402 enabling,
-  // then hold cycles until the controller's gains have reached every node by SDO; then the physics
-  // runs. Throws std::runtime_error naming the nodes that did not come up.
-  void start(const hw::JointCommand& hold);
-  // The encoder state of the last cycle (does not wait).
-  void read(hw::JointState& state) const;
+  int numJoints() const override { return model_.nq(); }
+  // The encoder state of the last cycle (does not wait) and the plant's sensors.
+  void read(hw::JointState& joints, hw::SensorReadings& sensors) override;
   // One control period: the command out (RPDO1s + SYNC), the emulator's period of physics, the
-  // TPDO1s in; faults of the schedule injected / cleared; the safe stop supervised. Returns the
-  // change of the safe stop in this cycle.
-  Change cycle(const hw::JointCommand& command);
+  // TPDO1s in; faults of the schedule injected / cleared; the safe stop supervised (lastChange()).
+  void write(const hw::JointCommand& command) override;
 
-  bool safeStopped() const;
-  // The safe stop is latched but the commands still go out (the session's stop is under way).
-  bool safeStopFollowing() const;
-  // Ends the following: from the next cycle every drive holds `at` (can_motors.hpp).
-  void holdSafeStop(can::SafeStopHold at);
-  const std::string& alarmText() const;
-  // The joint named first in the alarm text ("" when none).
-  std::string alarmJoint() const;
+  hw::SafeStopChange lastChange() const override { return last_change_; }
+  bool safeStopped() const override;
+  bool safeStopFollowing() const override;
+  void holdSafeStop(hw::SafeStopHold at) override;
+  const std::string& alarmText() const override;
+  std::string alarmJoint() const override;
+
   const TrackingStats& tracking() const { return tracking_; }
   const can::CanConfig& config() const { return config_; }
   can::CanMotors& motors() { return *motors_; }
@@ -139,11 +135,13 @@ class CanMotorBackend {
   long long plantTimeouts() const { return plant_timeouts_; }
 
  private:
+  void start(const hw::JointCommand& hold);
   void applyFaultSchedule(double t_s);
   void waitForPlant(std::uint64_t cycles_before);
+  hw::SafeStopChange supervise();
 
   const Model& model_;
-  sim::World& world_;
+  sim::SimulatedRobot& plant_robot_;
   MotorBackendOptions options_;
   can::CanConfig config_;
   std::vector<std::string> addresses_;
@@ -153,7 +151,7 @@ class CanMotorBackend {
   std::unique_ptr<can::CanMotors> motors_;
   std::vector<std::jthread> threads_;
   hw::JointState state_;
-  Eigen::VectorXd q_target_prev_, err_rad_;  // sized once: cycle() does not allocate
+  Eigen::VectorXd q_target_prev_, err_rad_;  // sized once: write() does not allocate
   bool have_prev_ = false;
   TrackingStats tracking_;
   std::vector<int> fault_q_;
@@ -161,6 +159,13 @@ class CanMotorBackend {
   double last_ack_s_ = -1e9;
   double walk_t0_s_ = -1.0;  // simulated time of the first cycle whose set-points moved
   long long plant_timeouts_ = 0;
+  hw::SafeStopChange last_change_ = hw::SafeStopChange::none;
 };
+
+// The robot the session drives for `options`: null for sim (the simulated robot `plant` is the
+// robot), a CanRobot over `plant` for can (brought up holding `hold`). Throws as CanRobot.
+std::unique_ptr<hw::RobotInterface> motorBackendRobot(const MotorBackendOptions& options, const Model& model,
+                                                      sim::SimulatedRobot& plant, double control_period_s,
+                                                      const hw::JointCommand& hold);
 
 }  // namespace walk::server

@@ -7,8 +7,9 @@
 //     the planner thread, the reply is sent when the plan is ready or rejected (deferred), and
 //     the control loop keeps running the current walk meanwhile;
 //   - beginCycle() takes finished jobs and hands a ready plan over at its take-over sample;
-//   - step() is one control cycle (motors read -> controller update -> motors write -> physics,
-//     sensors, fall detection, events) and does not allocate;
+//   - step() is one control cycle through hw::RobotInterface (robot read: joints + sensors ->
+//     controller update -> robot write: one period of physics or of the CAN nodes -> fall
+//     detection, events) and does not allocate;
 //   - fillState() copies the state into a sample sized for the robot.
 //
 // Walking (docs/SERVER.md): footsteps and routes (walk::scenario::RoutePlanner over the current
@@ -109,7 +110,13 @@ class Session {
   double lastGaitLatency_s() const { return last_gait_latency_s_; }
   double lastPlanLatency_s() const { return last_plan_latency_s_; }
   int replans() const { return replans_; }
-  bool planning() const { return in_flight_ || pending_.has_value() || ready_.has_value(); }
+  // A plan is waiting, planned or ready, or a request waits for one (docs/SERVER.md "Plan states").
+  bool planning() const { return plan_state_ != PlanState::idle || pending_.has_value(); }
+  // The plan's lifecycle: idle (none) -> waiting (real time: for its dispatch cycle, a lead before
+  // the take-over) -> planning (its job runs) -> ready (for its take-over sample) -> idle (walked).
+  enum class PlanState { idle, waiting, planning, ready };
+  PlanState planState() const { return plan_state_; }
+  static const char* planStateName(PlanState state);
   const terrain::Terrain& terrain() const;
   // The joint command of the last cycle (what the motors were sent).
   const hw::JointCommand& lastCommand() const;
@@ -138,9 +145,13 @@ class Session {
   };
 
   void build(const scenario::Scenario& s);
+  // The plan state machine (session_plan.cpp).
   HandlerResult submit(Intent intent);
+  void enter(PlanState to);               // the one place plan_state_ changes (throws std::logic_error off the table)
+  bool inPlanning() const { return plan_state_ == PlanState::waiting || plan_state_ == PlanState::planning; }
+  void planAgain(Intent intent);          // from planning / ready: the same intent again (<= 4 tries)
   HandlerResult submitStop(bool abort, double arrival_s);  // pause (false) or abort (true) of the current walk
-  bool dispatch(Intent& intent);          // builds the job and runs / queues it
+  bool dispatch();                        // plan_'s job made and run / queued (or plan_ waits for its cycle)
   std::optional<std::string> take(PlanResult&& result);  // a finished job; the reason of a rejection
   void handOver();                        // swaps in the ready plan at its take-over sample
   void replyTo(const ReplyTo& to, const std::optional<std::string>& reason);
@@ -151,11 +162,15 @@ class Session {
   bool touchesPath(const terrain::Terrain& before, const terrain::Terrain& after) const;
   gait::FootstepPlanStep stepFromRequest(const Footstep& f, const FootstepRequest& r) const;
   Pose solePose(Side side) const;
+  void reportWalk(const control::WalkingController& controller);  // session_cycle.cpp
+  void reportAlarms();
   void emit(const Event& event);
   void emitWalking(std::uint8_t status, std::uint64_t plan_id, double latency_s, std::string_view detail);
   Intent walkIntent() const;  // the loaded scenario's walk
-  // The `can` backend's safe stop raised / released (session_motor_backend.cpp).
-  void onMotorBackendChange(CanMotorBackend::Change change, const CanMotorBackend& can, hw::JointCommand& command, std::uint64_t plan_id);
+  // The robot's safe stop (hw::RobotInterface; the `can` backend's motor nodes) raised, held by
+  // step(), released (session_safe_stop.cpp).
+  enum class SafeStopEvent { raised, held, recovered };
+  void onSafeStop(SafeStopEvent event);
 
   SessionOptions options_;
   EventQueue& events_;
@@ -176,11 +191,10 @@ class Session {
   std::unique_ptr<PlannerThread> planner_;
 
   std::unique_ptr<Walk> walk_;
-  std::optional<Intent> pending_;                 // waiting for the planner
-  std::optional<Intent> in_flight_intent_;
-  bool in_flight_ = false;
-  std::optional<PlanResult> ready_;              // ready, waiting for its take-over sample
-  std::optional<Intent> ready_intent_;
+  PlanState plan_state_ = PlanState::idle;
+  std::optional<Intent> plan_;        // the intent of the plan while waiting / planning / ready
+  std::optional<PlanResult> ready_;   // the plan while ready
+  std::optional<Intent> pending_;     // real time: the next request, dispatched when the state is idle again
   std::vector<gait::FootstepPlanStep> paused_steps_;  // kept by a pause for resume
   std::optional<scenario::Route> paused_route_;
   bool paused_ = false;
@@ -201,7 +215,7 @@ class Session {
   scenario::ZmpErrorStats zmp_error_;
   std::optional<std::string> sync_error_;
   bool stop_after_failed_replan_ = false;
-  bool waiting_ = false;  // in_flight_intent_ waits for its dispatch cycle
+  bool robot_resettable_ = true;  // the robot is the simulation alone (run() may set the scenario up again)
 };
 
 }  // namespace walk::server

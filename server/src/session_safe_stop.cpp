@@ -1,4 +1,5 @@
-// Session: what the `can` motor backend's safe stop does to the walk (session.hpp, motor_backend.hpp).
+// Session: what the robot's safe stop (hw::RobotInterface; the `can` backend's motor nodes,
+// motor_backend.hpp) does to the walk (session.hpp).
 //   raised while walking: an alarm (kind motor fault, source the joint, the master's text: bus,
 //             node, joint, cause; the faulted joint is reported limp - a lost node's motor is
 //             unpowered, a drive in Fault has its H-bridge off, a silent node cannot be relied on);
@@ -18,23 +19,28 @@
 
 #include "walk/server/session.hpp"
 
+#include "session_internal.hpp"
+
 namespace walk::server {
 
-void Session::onMotorBackendChange(CanMotorBackend::Change change, const CanMotorBackend& can, hw::JointCommand& command, std::uint64_t plan_id) {
+void Session::onSafeStop(SafeStopEvent change) {
+  const hw::RobotInterface& robot = rig_->robot();
+  hw::JointCommand& command = rig_->command;
+  const std::uint64_t plan_id = walk_ ? walk_->id : 0;
   Event e;
   e.type = Event::Type::alarm;
   e.t_s = time();
   e.alarm_kind = alarm_kind::kMotorFault;
-  e.source.set(can.alarmJoint());
+  e.source.set(robot.alarmJoint());
   char msg[480];
   const bool fallen = mode() == robot_mode::kFallen;
-  const std::string joint = can.alarmJoint();
-  if (change == CanMotorBackend::Change::safe_stop) {
+  const std::string joint = robot.alarmJoint();
+  if (change == SafeStopEvent::raised) {
     if (walking() && !fallen) {
       std::snprintf(msg, sizeof msg,
                     "safe stop: %s; %s is limp (unpowered or unheard); the healthy joints follow the controller, which stops: "
                     "the step in progress finishes into double support, then every joint holds",
-                    can.alarmText().c_str(), joint.c_str());
+                    robot.alarmText().c_str(), joint.c_str());
       e.text.set(msg);
       emit(e);
       // The session's own stop path (abort: back to double support, queue cleared); submit()
@@ -47,7 +53,7 @@ void Session::onMotorBackendChange(CanMotorBackend::Change change, const CanMoto
       emitWalking(walking_status::kFailed, plan_id, 0.0, msg);
       return;
     }
-    std::snprintf(msg, sizeof msg, "safe stop: %s; every joint holds its posture, %s is limp", can.alarmText().c_str(), joint.c_str());
+    std::snprintf(msg, sizeof msg, "safe stop: %s; every joint holds its posture, %s is limp", robot.alarmText().c_str(), joint.c_str());
     e.text.set(msg);
     emit(e);
     if (pending_) {
@@ -59,7 +65,7 @@ void Session::onMotorBackendChange(CanMotorBackend::Change change, const CanMoto
     paused_route_.reset();
     return;
   }
-  if (change == CanMotorBackend::Change::held) {
+  if (change == SafeStopEvent::held) {
     // step() has ended the following: the stop has finished, or there was none to follow.
     if (walking()) {
       // The stop was refused or the robot fell: the controller is not run again for this walk.
@@ -73,10 +79,11 @@ void Session::onMotorBackendChange(CanMotorBackend::Change change, const CanMoto
     emit(e);
     return;
   }
-  if (change != CanMotorBackend::Change::recovered) return;
+  if (change != SafeStopEvent::recovered) return;
   // Recovered: stand where the drives held the robot.
   hw::JointState state(command.size());
-  can.read(state);
+  hw::SensorReadings sensors;
+  rig_->robot().read(state, sensors);
   command.q_target = state.q;
   command.q_dot_target.setZero();
   controller_started_ = false;  // the finished stop's controller no longer writes the command
