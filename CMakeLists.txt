@@ -40,6 +40,7 @@ find_package(spdlog REQUIRED)
 set(WALK_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
 add_subdirectory(engine)
+add_subdirectory(drivers)   # hardware I/O and its threads, outside the pure engine (drivers/can)
 add_subdirectory(clients)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/server/CMakeLists.txt)
   add_subdirectory(server)

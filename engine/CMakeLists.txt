@@ -1,4 +1,5 @@
-# The engine: robotics libraries with no threads and no I/O beyond loading files.
+# The engine: robotics libraries with no threads and no I/O beyond loading files (the CAN driver,
+# with its sockets, poll loops, threads and wall clock, is drivers/can/).
 # One library per area, one algorithm per file under src/<area>/ (collected by glob, so adding an
 # algorithm needs no edit here). `walk_engine` links every area.
 #
@@ -14,7 +15,6 @@
 #   sim         hw, dynamics, terrain (+ Bullet f64)  Bullet world, multibody from a Model, simulated motors and sensors, SimulatedRobot
 #   control     gait, hw                   closed-loop walking: ZMP feedback on the LQSI, stabiliser, per-cycle IK (no sim, no Bullet)
 #   scenario    control, sim, gait, terrain, cog_opt  scenario files (YAML), route -> footsteps, headless scenario runs
-#   can         model, sim                 CAN transports (SocketCAN, user-space bus), CANopen master, motor backend, Bullet plant
 #   cog_opt     gait, dynamics             optimised COG height (chapter 5): cost, derivative, optimiser, database
 set(WALK_AREA_DEPS_model "")
 set(WALK_AREA_DEPS_kinematics walk_model)
@@ -27,11 +27,10 @@ set(WALK_AREA_DEPS_hw walk_kinematics)
 set(WALK_AREA_DEPS_sim walk_hw walk_dynamics walk_terrain PkgConfig::BULLET)
 set(WALK_AREA_DEPS_control walk_gait walk_hw)
 set(WALK_AREA_DEPS_scenario walk_control walk_sim walk_gait walk_terrain walk_cog_opt yaml-cpp nlohmann_json::nlohmann_json)
-set(WALK_AREA_DEPS_can walk_model walk_sim yaml-cpp)
 set(WALK_AREA_DEPS_cog_opt walk_gait walk_dynamics)
 
 add_library(walk_engine INTERFACE)
-set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait hw sim control scenario can cog_opt)
+set(WALK_AREAS model kinematics dynamics lqsi terrain ik gait hw sim control scenario cog_opt)
 foreach(area ${WALK_AREAS})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${area}/*.cpp)
   if(sources)

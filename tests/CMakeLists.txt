@@ -53,7 +53,7 @@ endif()
 file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
-  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_plot benchmark::benchmark_main)
+  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_can walk_plot benchmark::benchmark_main)
   if(TARGET walk_server)
     target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp
   endif()

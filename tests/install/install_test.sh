@@ -24,7 +24,8 @@ cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/i
 echo "$(grep -c Installing "$tmp/install.log") files installed"
 for f in bin/walk-server bin/walk-cli share/humanoid_walk/meshes/small/small.urdf share/humanoid_walk/scenarios \
          share/humanoid_walk/server/config/cyclonedds-loopback.xml share/humanoid_walk/clients/can_tools/config/small.yaml \
-         include/walk/client/walk_client.hpp include/walk/model/urdf_loader.hpp; do
+         include/walk/client/walk_client.hpp include/walk/model/urdf_loader.hpp include/walk/hw/robot_interface.hpp \
+         include/walk/can/can_motors.hpp; do
   [ -e "$prefix/$f" ] || fail "$f is not installed"
 done
 libdir=$(dirname "$(find "$prefix" -name 'libhumanoid_walk_client.so' | head -1)")

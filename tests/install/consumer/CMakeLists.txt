@@ -5,5 +5,5 @@ project(humanoid_walk_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(humanoid_walk 0.1 REQUIRED)
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE humanoid_walk::client humanoid_walk::engine)
+target_link_libraries(consumer PRIVATE humanoid_walk::client humanoid_walk::engine humanoid_walk::can)  # can: the exported CAN driver
 target_compile_definitions(consumer PRIVATE HUMANOID_WALK_DATA_DIR="${humanoid_walk_DATA_DIR}")
