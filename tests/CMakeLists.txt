@@ -6,6 +6,7 @@
 include(GoogleTest)
 set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
+set(WALK_TEST_LIBS_control walk_sim)  # the tests stand the controller in the simulated world
 set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
@@ -40,6 +41,12 @@ foreach(area_dir ${WALK_TEST_AREAS})
     WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES LABELS ${area})
 endforeach()
 
+# The controller reaches the robot through hw/ only: no simulator, no Bullet in its link closure or
+# its includes (cmake/check_control_seam.cmake; engine/CMakeLists.txt checks the closure at configure time).
+add_test(NAME control_links_no_bullet COMMAND ${CMAKE_COMMAND} -DCLOSURE=${CMAKE_BINARY_DIR}/walk_control_link_closure.txt
+  -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_control_seam.cmake)
+set_tests_properties(control_links_no_bullet PROPERTIES LABELS control)
+
 # test_model runs the walk-model tool: build it along with the tests.
 if(TARGET test_model AND TARGET walk-model)
   add_dependencies(test_model walk-model)
@@ -48,7 +55,7 @@ endif()
 file(GLOB WALK_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 if(WALK_BENCH_SOURCES)
   add_executable(walk-bench ${WALK_BENCH_SOURCES})
-  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_plot benchmark::benchmark_main)
+  target_link_libraries(walk-bench PRIVATE walk_test_support walk_engine walk_can walk_plot benchmark::benchmark_main)
   if(TARGET walk_server)
     target_link_libraries(walk-bench PRIVATE walk_server)  # bench_server.cpp, bench_security.cpp
     add_dependencies(walk-bench walk-server)
