@@ -111,9 +111,10 @@ TEST_F(UrdfFiles, UnknownMeshNamesTheLinkAndTheResolvedPath) {
   write("broken.stl", "this is not a mesh");
   expectError(replaced(goodUrdf(), "package://walk/meshes/small/pelvis.stl", "broken.stl"),
               {"link 'base': mesh 'broken.stl'", "cannot be used"});
+  // URDF primitives load (tests/model/test_urdf_primitives.cpp); another element is named.
   expectError(replaced(goodUrdf(), "<mesh filename=\"package://walk/meshes/small/pelvis.stl\"/>",
-                       "<box size=\"1 1 1\"/>"),
-              {"link 'base'", "<box>", "only <mesh>"});
+                       "<capsule radius=\"1\" length=\"1\"/>"),
+              {"link 'base'", "<capsule>", "not supported (<mesh>, <box>, <cylinder> or <sphere>)"});
 }
 
 TEST_F(UrdfFiles, NonPositiveMassNamesTheLink) {
@@ -153,7 +154,8 @@ TEST_F(UrdfFiles, GarbageEmptyAndNonUrdfFilesAreRejected) {
   expectError("<robot name=\"t\">\n  <link name=\"a\">\n</robot>", {"not a URDF", "XML error at line"});
   expectError("<html><body/></html>", {"not a URDF", "<html>"});
   expectError("<robot name=\"t\"/>", {"robot 't'", "no <link>"});
-  expectError(replaced(goodUrdf(), "type=\"revolute\"", "type=\"continuous\""), {"joint 'j1'", "continuous"});
+  // Continuous joints load (unbounded, test_urdf_primitives.cpp), prismatic ones do not.
+  expectError(replaced(goodUrdf(), "type=\"revolute\"", "type=\"prismatic\""), {"joint 'j1'", "prismatic", "not supported"});
   expectError(replaced(goodUrdf(), "type=\"revolute\"", "type=\"hinge\""), {"joint 'j1'", "unknown type 'hinge'"});
   expectError(replaced(goodUrdf(), "<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 0 0\"/>"), {"joint 'j1'", "not a direction"});
   // urdfdom's own complaint (a malformed origin) reaches the message, naming the joint.

@@ -3,7 +3,11 @@
 // tests that show a robot is data: the legs found from the tree, any axis sense, any joint names.
 //  - mirrored: the right leg's pitch axes turned to -y (limits negated and swapped), so the same
 //    motion has the opposite joint angles there;
-//  - renamed: every joint renamed (upper case, no role words), so the legs must come from the tree.
+//  - renamed: every joint renamed (upper case, no role words), so the legs must come from the tree;
+//  - continuous: neck_yaw and l_elbow_yaw continuous joints (unbounded revolute) with their effort
+//    and velocity kept (or neck_yaw without <limit>);
+//  - primitives: the feet's collision meshes replaced by <box>es of their bounds, the thighs and
+//    shanks by <cylinder>s, the head by a <sphere> (URDF primitives instead of meshes).
 // The third-party robots are read from <repo root>/../shared/robots (sharedRobotsDir()).
 #include <filesystem>
 #include <fstream>
@@ -11,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "walk/model/data_dir.hpp"
+#include "walk/model/mesh.hpp"
 #include "walk/model/urdf_loader.hpp"
 
 namespace walk::test {
@@ -77,6 +83,58 @@ inline std::string renamedSmallUrdf() {
     rest = m.suffix().str();
   }
   return out + rest;
+}
+
+// A joint made continuous: type="continuous", and its <limit> removed or, with keep_limit, only
+// its effort and velocity kept.
+inline std::string makeContinuous(const std::string& element, bool keep_limit) {
+  std::string e = std::regex_replace(element, std::regex("type=\"revolute\""), "type=\"continuous\"");
+  if (keep_limit) return std::regex_replace(e, std::regex(" lower=\"[^\"]*\" upper=\"[^\"]*\""), "");
+  return std::regex_replace(e, std::regex("<limit[^>]*/>"), "");
+}
+
+// neck_yaw and l_elbow_yaw continuous; neck_yaw's <limit> kept (effort, velocity) or removed.
+inline std::string continuousSmallUrdf(bool neck_limit_kept = true) {
+  std::string u = smallUrdfText();
+  u = editJoint(u, "neck_yaw", [&](const std::string& e) { return makeContinuous(e, neck_limit_kept); });
+  u = editJoint(u, "l_elbow_yaw", [](const std::string& e) { return makeContinuous(e, true); });
+  return u;
+}
+
+inline std::string xyzText(const Eigen::Vector3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g", v.x(), v.y(), v.z());
+  return buf;
+}
+
+// Link `link`'s <collision> (its mesh meshes/small/<link>.stl) replaced by a primitive over the
+// mesh's bounds: "box", "cylinder" (about z, radius the larger half width) or "sphere" (radius
+// the largest half size), centred where the bounds are.
+inline std::string primitiveCollision(std::string u, const std::string& link, const std::string& kind) {
+  const TriangleMesh mesh = loadTriangleMesh(dataDir() + "/meshes/small/" + link + ".stl");
+  const Eigen::Vector3d size = mesh.bounds.sizes();
+  std::string g;
+  if (kind == "box") g = "<box size=\"" + xyzText(size) + "\"/>";
+  if (kind == "cylinder")
+    g = "<cylinder radius=\"" + std::to_string(0.5 * std::max(size.x(), size.y())) + "\" length=\"" +
+        std::to_string(size.z()) + "\"/>";
+  if (kind == "sphere") g = "<sphere radius=\"" + std::to_string(0.5 * size.maxCoeff()) + "\"/>";
+  const std::size_t l = u.find("<link name=\"" + link + "\">");
+  const std::size_t a = u.find("<collision>", l);
+  if (l == std::string::npos || a == std::string::npos) throw std::runtime_error("primitiveCollision: no collision in " + link);
+  const std::size_t b = u.find("</collision>", a) + std::string("</collision>").size();
+  return u.replace(a, b - a, "<collision><origin xyz=\"" + xyzText(mesh.bounds.center()) + "\" rpy=\"0 0 0\"/><geometry>" + g +
+                                 "</geometry></collision>");
+}
+
+inline std::string primitivesSmallUrdf() {
+  std::string u = smallUrdfText();
+  for (const char* side : {"l", "r"}) {
+    u = primitiveCollision(u, std::string(side) + "_foot", "box");
+    u = primitiveCollision(u, std::string(side) + "_shank", "cylinder");
+    u = primitiveCollision(u, std::string(side) + "_thigh", "cylinder");
+  }
+  return primitiveCollision(u, "head", "sphere");
 }
 
 // Writes `urdf` as <dir>/<stem>.urdf with the shipped small robot's profile beside it (a robot is

@@ -170,6 +170,10 @@ void resolveJoints(CanConfig& config, const Model& model, bool require_all) {
       j.q_index = Model::qIndex(body);
       if (owner.count(j.q_index)) throw std::invalid_argument("CAN configuration: joint '" + j.joint + "' on bus " + bus.name + " and on bus " + owner[j.q_index]);
       owner[j.q_index] = bus.name;
+      if (!std::isfinite(model.bodies[static_cast<std::size_t>(body)].limits.q_min_rad) ||
+          !std::isfinite(model.bodies[static_cast<std::size_t>(body)].limits.q_max_rad))
+        throw std::invalid_argument("CAN configuration: joint '" + j.joint +
+                                    "' is continuous (no position limits); the drives' software position limits need them");
       j.q_min_rad = model.bodies[static_cast<std::size_t>(body)].limits.q_min_rad;
       j.q_max_rad = model.bodies[static_cast<std::size_t>(body)].limits.q_max_rad;
     }

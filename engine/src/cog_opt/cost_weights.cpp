@@ -6,12 +6,14 @@
 namespace walk::cog_opt {
 
 double jointLimitCost(double th, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;  // unbounded (continuous) joint
   if (!(th > lo && th < hi)) return std::numeric_limits<double>::infinity();
   const double u = (hi - th) * (th - lo);
   return 1.0 / (u * u);
 }
 
 double jointLimitCostDerivative(double th, double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return 0.0;
   if (!(th > lo && th < hi)) return std::numeric_limits<double>::quiet_NaN();
   const double u = (hi - th) * (th - lo);
   return -2.0 / (u * u * u) * (hi + lo - 2.0 * th);

@@ -10,6 +10,10 @@ double jointLimitCriterion(const Model& model, const Eigen::Ref<const Eigen::Vec
   double H = 0.0;
   for (int i = 0; i < model.nq(); ++i) {
     const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
+    if (!std::isfinite(lim.q_min_rad) || !std::isfinite(lim.q_max_rad)) {
+      H += 1.0;  // an unbounded (continuous) joint: the criterion's limit for an infinite range
+      continue;
+    }
     const double up = lim.q_max_rad - q(i), lo = q(i) - lim.q_min_rad;
     if (!(up > 0.0 && lo > 0.0)) return std::numeric_limits<double>::infinity();
     const double range = lim.q_max_rad - lim.q_min_rad;
@@ -22,6 +26,10 @@ void jointLimitGradientAbs(const Model& model, const Eigen::Ref<const Eigen::Vec
                            Eigen::Ref<Eigen::VectorXd> abs_dH) {
   for (int i = 0; i < model.nq(); ++i) {
     const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
+    if (!std::isfinite(lim.q_min_rad) || !std::isfinite(lim.q_max_rad)) {
+      abs_dH(i) = 0.0;  // unbounded: no limit to keep away from
+      continue;
+    }
     const double up = lim.q_max_rad - q(i), lo = q(i) - lim.q_min_rad;
     if (!(up > 0.0 && lo > 0.0)) {
       abs_dH(i) = max_abs_gradient;

@@ -75,7 +75,8 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
       row_active_(m_, 1) {
   for (int i = 0; i < nq_; ++i) {
     const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
-    q_mid_(i) = 0.5 * (lim.q_min_rad + lim.q_max_rad);
+    const bool bounded = std::isfinite(lim.q_min_rad) && std::isfinite(lim.q_max_rad);
+    q_mid_(i) = bounded ? 0.5 * (lim.q_min_rad + lim.q_max_rad) : 0.0;  // unbounded (continuous): its zero
   }
   if (!model.hasLegs()) throw std::invalid_argument("WholeBodyIk: robot '" + model.name + "' has no legs");
   if (tasks_.tasks.empty()) throw std::invalid_argument("WholeBodyIk: the task set is empty");

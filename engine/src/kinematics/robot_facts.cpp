@@ -177,7 +177,8 @@ RobotFacts computeRobotFacts(const Model& model) {
       }
     }
   }
-  for (const auto& [path, mesh] : meshes) facts.mesh_files.push_back(path);
+  for (const auto& [path, mesh] : meshes)
+    if (!isPrimitiveMeshSource(path)) facts.mesh_files.push_back(path);
 
   // Floor frame: on the lowest sole, midway between the soles.
   Eigen::Vector3d p_RF = Eigen::Vector3d::Zero();

@@ -34,6 +34,7 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
 }  // namespace
 
 TriangleMesh loadTriangleMesh(const std::string& path) {
+  if (isPrimitiveMeshSource(path)) return primitiveTriangleMesh(path);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw ModelError("mesh '" + path + "': file not found");

@@ -3,6 +3,7 @@
 #include "walk/model/data_dir.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
@@ -184,8 +185,16 @@ class Builder {
       body.joint_name = joint->name;
       body.X_PJ = X_BJ;
       body.axis_B = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z).normalized();
-      if (!joint->limits) throw ModelError("joint " + quoted(joint->name) + ": missing <limit>");
-      body.limits = {joint->limits->lower, joint->limits->upper, joint->limits->effort, joint->limits->velocity};
+      if (joint->type == urdf::Joint::CONTINUOUS) {
+        // Unbounded revolute: no position limits; effort and velocity from <limit> (required,
+        // urdf_structure.cpp).
+        const double inf = std::numeric_limits<double>::infinity();
+        if (!joint->limits) throw ModelError("joint " + quoted(joint->name) + ": continuous, but no <limit effort velocity>");
+        body.limits = {-inf, inf, joint->limits->effort, joint->limits->velocity};
+      } else {
+        if (!joint->limits) throw ModelError("joint " + quoted(joint->name) + ": missing <limit>");
+        body.limits = {joint->limits->lower, joint->limits->upper, joint->limits->effort, joint->limits->velocity};
+      }
       const int child_body = static_cast<int>(model_.bodies.size());
       model_.bodies.push_back(std::move(body));
       sums_.emplace_back();
@@ -194,8 +203,23 @@ class Builder {
   }
 
   Geometry geometry(const std::string& link_name, const urdf::GeometrySharedPtr& g, const Pose& X_BG) {
+    // URDF primitives: a primitive mesh source in the geometry frame (walk/model/mesh.hpp).
+    std::string primitive;
+    if (const auto* box = dynamic_cast<const urdf::Box*>(g.get()))
+      primitive = primitiveMeshSource("box", {box->dim.x, box->dim.y, box->dim.z});
+    else if (const auto* cylinder = dynamic_cast<const urdf::Cylinder*>(g.get()))
+      primitive = primitiveMeshSource("cylinder", {cylinder->radius, cylinder->length});
+    else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(g.get()))
+      primitive = primitiveMeshSource("sphere", {sphere->radius});
+    if (!primitive.empty()) {
+      Geometry out;
+      out.mesh_path = primitive;
+      out.X_BG = X_BG;
+      return out;
+    }
     const auto* mesh = dynamic_cast<const urdf::Mesh*>(g.get());
-    if (mesh == nullptr) throw ModelError("link " + quoted(link_name) + ": geometry is not a <mesh>");
+    if (mesh == nullptr)
+      throw ModelError("link " + quoted(link_name) + ": geometry is not a <mesh>, <box>, <cylinder> or <sphere>");
     const std::string who = "link " + quoted(link_name) + ": mesh " + quoted(mesh->filename);
     std::string path;
     try {

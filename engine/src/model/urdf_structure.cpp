@@ -68,9 +68,34 @@ void scanGeometry(const TiXmlElement& link, const std::string& link_name) {
       if (geometry == nullptr) throw ModelError(who + ": <" + tag + "> at " + lineOf(*g) + " lacks <geometry>");
       const TiXmlElement* shape = geometry->FirstChildElement();
       if (shape == nullptr) throw ModelError(who + ": <geometry> at " + lineOf(*geometry) + " is empty");
-      if (shape->ValueStr() != "mesh")
-        throw ModelError(who + ": <" + shape->ValueStr() + "> geometry at " + lineOf(*shape) +
-                         " is not supported, only <mesh>");
+      const std::string kind = shape->ValueStr();
+      const std::string at = "<" + kind + "> at " + lineOf(*shape);
+      auto positive = [&](const char* attribute, std::size_t count) {
+        const char* text = shape->Attribute(attribute);
+        if (text == nullptr) throw ModelError(who + ": " + at + " lacks '" + attribute + "'");
+        const std::vector<double> v = parseNumbers(text, who + ": " + at + " '" + attribute + "'");
+        bool ok = v.size() == count;
+        for (double x : v) ok = ok && x > 0.0;
+        if (!ok)
+          throw ModelError(who + ": " + at + " " + attribute + "='" + text + "' must be " +
+                           (count == 1 ? "a positive number" : "three positive numbers") + " [m]");
+      };
+      if (kind == "box") {
+        positive("size", 3);
+        continue;
+      }
+      if (kind == "cylinder") {
+        positive("radius", 1);
+        positive("length", 1);
+        continue;
+      }
+      if (kind == "sphere") {
+        positive("radius", 1);
+        continue;
+      }
+      if (kind != "mesh")
+        throw ModelError(who + ": <" + kind + "> geometry at " + lineOf(*shape) +
+                         " is not supported (<mesh>, <box>, <cylinder> or <sphere>)");
       const char* filename = shape->Attribute("filename");
       if (filename == nullptr || *filename == '\0')
         throw ModelError(who + ": <mesh> at " + lineOf(*shape) + " lacks 'filename'");
@@ -91,11 +116,19 @@ const char* linkAttribute(const TiXmlElement& joint, const char* tag, const std:
   return link;
 }
 
-void scanRevolute(const TiXmlElement& joint, const std::string& name) {
+// A revolute joint needs <limit lower upper effort velocity>; a continuous one (unbounded) needs
+// <limit effort velocity> (the servo gains and the velocity check use them), its lower / upper are
+// not read.
+void scanRevolute(const TiXmlElement& joint, const std::string& name, bool continuous) {
   const std::string who = "joint " + quoted(name);
   const TiXmlElement* limit = joint.FirstChildElement("limit");
-  if (limit == nullptr) throw ModelError(who + ": missing <limit>");
+  if (limit == nullptr)
+    throw ModelError(who + (continuous ? ": continuous, but no <limit effort=... velocity=...> (lower and upper are not "
+                                         "read; effort and velocity are needed)"
+                                       : ": missing <limit>"));
   for (const char* a : {"lower", "upper", "effort", "velocity"}) {
+    const bool bound = std::string(a) == "lower" || std::string(a) == "upper";
+    if (continuous && bound) continue;
     if (limit->Attribute(a) == nullptr) throw ModelError(who + ": <limit> lacks '" + a + "'");
     parseNumber(limit->Attribute(a), who + ": <limit " + a + ">");
   }
@@ -184,10 +217,10 @@ UrdfStructure scanUrdf(const std::string& urdf_xml) {
     if (!joint_names.insert(j.name).second) throw ModelError(who + ": defined twice (line " + std::to_string(j.line) + ")");
     const char* type = e->Attribute("type");
     j.type = type == nullptr ? "" : type;
-    if (j.type == "continuous" || j.type == "prismatic" || j.type == "floating" || j.type == "planar")
-      throw ModelError(who + ": type '" + j.type + "' is not supported (only revolute and fixed)");
-    if (j.type != "revolute" && j.type != "fixed")
-      throw ModelError(who + ": unknown type '" + j.type + "' (expected revolute or fixed)");
+    if (j.type == "prismatic" || j.type == "floating" || j.type == "planar")
+      throw ModelError(who + ": type '" + j.type + "' is not supported (only revolute, continuous and fixed)");
+    if (j.type != "revolute" && j.type != "continuous" && j.type != "fixed")
+      throw ModelError(who + ": unknown type '" + j.type + "' (expected revolute, continuous or fixed)");
     j.parent = linkAttribute(*e, "parent", j.name);
     j.child = linkAttribute(*e, "child", j.name);
     for (const std::string* l : {&j.parent, &j.child})
@@ -201,10 +234,10 @@ UrdfStructure scanUrdf(const std::string& urdf_xml) {
       const char* leader = mimic->Attribute("joint");
       j.mimic_leader = leader == nullptr ? "" : leader;
     }
-    if (j.type == "revolute") {
-      scanRevolute(*e, j.name);
+    if (j.type == "revolute" || j.type == "continuous") {
+      scanRevolute(*e, j.name, j.type == "continuous");
     }
-    if (j.type == "revolute" && j.mimic_leader.empty()) {
+    if ((j.type == "revolute" || j.type == "continuous") && j.mimic_leader.empty()) {
       const UrdfLinkInfo& child = s.links[link_index[j.child]];
       if (!child.has_inertial)
         throw ModelError("link " + quoted(j.child) + ": has no <inertial>, but it moves with joint " + quoted(j.name) +

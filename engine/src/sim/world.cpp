@@ -120,6 +120,7 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
     limits_.resize(model.nq());
     for (int link = 0; link < m.getNumLinks(); ++link) {
       const btMultibodyLink& l = m.getLink(link);
+      if (!std::isfinite(l.m_jointLowerLimit) || !std::isfinite(l.m_jointUpperLimit)) continue;  // continuous joint
       auto c = std::make_unique<JointLimitConstraint>(&m, link, l.m_jointLowerLimit, l.m_jointUpperLimit,
                                                       servos_[mb_.q_index_of_link[link]].get());
       c->setSharedResponse(response_.get());
@@ -133,7 +134,8 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
 }
 
 World::~World() {
-  for (auto& c : limits_) world_->removeMultiBodyConstraint(c.get());
+  for (auto& c : limits_)
+    if (c) world_->removeMultiBodyConstraint(c.get());
   for (auto& c : servos_) world_->removeMultiBodyConstraint(c.get());
   for (auto& fb : free_bodies_) world_->removeRigidBody(fb->body.get());
   terrain_bodies_.reset();
