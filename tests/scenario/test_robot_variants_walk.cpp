@@ -1,7 +1,8 @@
 // A robot is data (issue 15): variants of the small robot built in the test from its shipped URDF
 // walk the flat 10-step scenario in Bullet, closed loop, the same as the original (final feet
 // middle within 5 mm of the original's): one with the right leg's pitch axes mirrored to -y, one
-// with every joint renamed (legs found from the tree). Each variant has the small robot's profile
+// with every joint renamed (legs found from the tree), one with two continuous (unbounded) joints, one
+// with URDF primitives (<box> feet, <cylinder> legs, <sphere> head) instead of collision meshes. Each variant has the small robot's profile
 // beside it (a robot is its URDF plus its profile).
 #include <gtest/gtest.h>
 
@@ -41,7 +42,11 @@ class Variant : public ::testing::TestWithParam<const char*> {};
 TEST_P(Variant, WalksFlat10LikeTheOriginal) {
   const fs::path dir = fs::temp_directory_path() / ("walk_variant_" + std::string(GetParam()) + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const std::string urdf = std::string(GetParam()) == "mirrored" ? test::mirroredSmallUrdf() : test::renamedSmallUrdf();
+  const std::string v = GetParam();
+  const std::string urdf = v == "mirrored"     ? test::mirroredSmallUrdf()
+                           : v == "renamed"    ? test::renamedSmallUrdf()
+                           : v == "continuous" ? test::continuousSmallUrdf()
+                                               : test::primitivesSmallUrdf();
   const std::string path = test::writeRobot(dir, std::string("small_") + GetParam(), urdf);
   const RunOutcome o = walkFlat10(path);
   const RunOutcome& ref = original();
@@ -56,6 +61,6 @@ TEST_P(Variant, WalksFlat10LikeTheOriginal) {
   EXPECT_LT(std::abs((o.final_feet_middle - goal).norm() - (ref.final_feet_middle - goal).norm()), 0.005);
 }
 
-INSTANTIATE_TEST_SUITE_P(SmallRobot, Variant, ::testing::Values("mirrored", "renamed"));
+INSTANTIATE_TEST_SUITE_P(SmallRobot, Variant, ::testing::Values("mirrored", "renamed", "continuous", "primitives"));
 
 }  // namespace
