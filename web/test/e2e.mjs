@@ -184,7 +184,7 @@ try {
   await page.screenshot({ path: path.join(out, 'walked.png') });
 
   // 3. A block added beside the path and dragged onto it while walking: the server re-plans.
-  await page.evaluate(() => window.viewer.lookAt([1.2, 0.15, 0.0], [0.9, -2.0, 1.7]));
+  await page.evaluate(() => window.viewer.lookAt([1.5, 0.15, 0.0], [1.2, -2.8, 2.3]));
   await page.click('[data-tool="add"]');
   from = (await stats(page)).replies.length;
   const blockAt = [0.55, 0.45];
@@ -195,7 +195,7 @@ try {
   await waitFor('the block in the page', async () => (await stats(page)).terrain.length === 1, 10000);
   const block = (await stats(page)).terrain[0];
   await page.click('[data-tool="walk"]');
-  const goal2 = [2.2, 0.1];
+  const goal2 = [3.0, 0.1];
   const walksBefore = (await stats(page)).walking.length;
   from = (await stats(page)).replies.length;
   p = await screen(page, [goal2[0], goal2[1], 0]);
@@ -205,7 +205,7 @@ try {
   await page.click('[data-tool="move"]');
   // Onto the path ahead of the robot (the remaining path: the server re-plans around it).
   const now = await page.evaluate(() => window.viewer.state().pelvis.p);
-  const target = [Math.round((now[0] + 0.6) * 100) / 100, 0.1];
+  const target = [Math.round((now[0] + 1.0) * 100) / 100, 0.1];
   const a = await screen(page, [block.center[0], block.center[1], block.top]);
   const b = await screen(page, [target[0], target[1], block.top]);
   from = (await stats(page)).replies.length;
