@@ -3,6 +3,7 @@
 #   bash setup.sh          # set up and build only
 #   bash setup.sh demo     # set up, build, run the demo (the main job)
 #   bash setup.sh test     # set up, build, run every test
+#   bash setup.sh slurm-test  # also install munge + slurm-wlm, run a campaign on a single-node Slurm (root)
 # Idempotent: packages already present are not reinstalled; the build is incremental.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -18,6 +19,9 @@ PACKAGES=(
   libcairo2-dev
   pybind11-dev python3-numpy python3-pytest
 )
+# The cluster scheduler of cluster/slurm_test.sh (a single-node Slurm on loopback): `slurm-test` only.
+SLURM_PACKAGES=(munge slurm-wlm)
+[ "${1:-}" = "slurm-test" ] && PACKAGES+=("${SLURM_PACKAGES[@]}")
 
 install_packages() {
   local missing=()
@@ -93,5 +97,6 @@ case "${1:-}" in
     # The scenario suite over DDS: a lockstep walk-server per robot, every scenarios/*.yaml, its
     # expectations checked (scenarios/open/ holds the ones that do not pass yet, see its README).
     "$BUILD_DIR/clients/walk_scenarios/walk-scenarios" --out "$BUILD_DIR/scenario-report" ;;
-  *) echo "usage: bash setup.sh [demo|test]" >&2; exit 2 ;;
+  slurm-test) bash "$ROOT/cluster/slurm_test.sh" "$BUILD_DIR/clients/walk_sim/walk-sim" ;;
+  *) echo "usage: bash setup.sh [demo|test|slurm-test]" >&2; exit 2 ;;
 esac

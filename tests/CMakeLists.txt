@@ -9,6 +9,7 @@ set(WALK_TEST_LIBS_dynamics walk_sim)
 set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
 set(WALK_TEST_LIBS_can walk_gait walk_control)
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
+set(WALK_TEST_LIBS_campaign walk_sim_campaign)
 
 file(GLOB WALK_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(walk_test_support STATIC ${WALK_TEST_SUPPORT_SOURCES})

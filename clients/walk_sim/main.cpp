@@ -2,14 +2,19 @@
 //   walk-sim run SCENARIO.yaml... | --all [--out DIR]     pass/fail table, report.json, <name>.png
 //   walk-sim height-sweep --robot small [--out DIR] [--feedback full,zmp,open]
 //                                                           the experiment of Fig. 4-25 (height_sweep.hpp)
+//   walk-sim campaign FILE.yaml | --robot R --seed S --count N [--shard I/N] [--jobs J] [--out DIR]
+//                                                           generated terrains (campaign.hpp)
+//   walk-sim campaign-merge DIR... [--out DIR]              merge shard reports
 // Exits non-zero when a scenario fails or a file is rejected.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
+#include "campaign.hpp"
 #include "height_sweep.hpp"
 #include "sim_output.hpp"
 #include "walk/plot/png_plot.hpp"
@@ -102,8 +107,77 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   sweep->add_option("--out", sweep_out, "output folder");
 
+  std::string campaign_file, campaign_out = "walk-sim-campaign", shard_text, write_dir;
+  std::vector<std::string> campaign_robots;
+  std::uint64_t campaign_seed = 1;
+  int campaign_count = 0, jobs = 0, only_index = -1;
+  CLI::App* camp = app.add_subcommand("campaign", "walk generated terrains (seeded), report pass rates, failures and charts");
+  camp->add_option("file", campaign_file, "campaign file (YAML, docs/SCENARIOS.md); or --robot/--seed/--count");
+  camp->add_option("--robot", campaign_robots, "robot(s) without a campaign file (repeat for several)");
+  camp->add_option("--seed", campaign_seed, "campaign seed (without a file; default 1)");
+  camp->add_option("--count", campaign_count, "number of runs (without a file)");
+  camp->add_option("--shard", shard_text, "run shard I of N (I/N); default from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX, else all local cores");
+  camp->add_option("--jobs", jobs, "local worker processes without a shard (default: the cores)");
+  camp->add_option("--index", only_index, "run only this index (with its plot)");
+  camp->add_option("--write-scenarios", write_dir, "write every index's scenario YAML into this folder and exit");
+  camp->add_option("--out", campaign_out, "output folder");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge = app.add_subcommand("campaign-merge", "merge campaign shard reports (missing / duplicated indices)");
+  merge->add_option("dirs", merge_dirs, "folders with shard-*.json")->required();
+  merge->add_option("--out", merge_out, "output folder (default: the first folder)");
+
   try {
     app.parse(argc, argv);
+    if (camp->parsed()) {
+      using namespace walk::sim_tool;
+      CampaignSpec spec;
+      if (!campaign_file.empty()) {
+        if (!campaign_robots.empty() || campaign_count > 0)
+          throw std::invalid_argument("campaign: give a campaign file or --robot/--count, not both");
+        spec = loadCampaign(campaign_file);
+      } else {
+        if (campaign_robots.empty() || campaign_count < 1)
+          throw std::invalid_argument("campaign: give a campaign file, or --robot R and --count N (>= 1)");
+        for (const std::string& r : campaign_robots) walk::resolveRobotUrdf(r);  // a clear error for an unknown robot
+        spec.robots = campaign_robots;
+        spec.count = campaign_count;
+        spec.seed = campaign_seed;
+        spec.name = "campaign_s" + std::to_string(campaign_seed);
+      }
+      if (only_index >= spec.count) throw std::invalid_argument("campaign: --index " + std::to_string(only_index) +
+                                                                " is not below the count " + std::to_string(spec.count));
+      if (!write_dir.empty()) {
+        fs::create_directories(write_dir);
+        for (int i = 0; i < spec.count; ++i) {
+          if (only_index >= 0 && i != only_index) continue;
+          const auto g = campaignScenario(spec, i);
+          std::ofstream((fs::path(write_dir) / (g.name + ".yaml")).string()) << g.yaml;
+        }
+        std::printf("wrote %d scenario(s) to %s\n", only_index >= 0 ? 1 : spec.count, write_dir.c_str());
+        return 0;
+      }
+      if (only_index >= 0) {
+        const auto g = campaignScenario(spec, only_index);
+        fs::create_directories(campaign_out);
+        std::ofstream((fs::path(campaign_out) / (g.name + ".yaml")).string()) << g.yaml;
+        const nlohmann::json r = runCampaignIndex(spec, only_index, campaign_out, true);
+        writeJson((fs::path(campaign_out) / ("run-" + std::to_string(only_index) + ".json")).string(), r);
+        std::printf("%s\n", r.dump(2).c_str());
+        return r["passed"].get<bool>() ? 0 : 1;
+      }
+      std::optional<Shard> shard;
+      if (!shard_text.empty()) shard = parseShard(shard_text);
+      else shard = shardFromEnvironment();
+      if (shard) {
+        std::printf("campaign %s: shard %d of %d (%s), %d runs in all\n", spec.name.c_str(), shard->index, shard->count,
+                    shard->source.c_str(), spec.count);
+        runShard(spec, *shard, campaign_out);
+        return 0;  // a shard's failures are results; the merge reports them
+      }
+      return runLocal(spec, jobs, campaign_out);
+    }
+    if (merge->parsed()) return walk::sim_tool::mergeShards(merge_dirs, merge_out.empty() ? merge_dirs.front() : merge_out);
     if (run->parsed()) return runScenarios(files, all, out_dir, !no_plots);
     if (sweep->parsed()) {
       if (base_file.empty()) {

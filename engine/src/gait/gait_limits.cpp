@@ -1,11 +1,13 @@
 // Gait limits from the model's geometry at the zero posture.
 #include "walk/gait/gait_limits.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/mesh.hpp"
+#include "walk/model/robot_envelope.hpp"
 
 namespace walk::gait {
 
@@ -80,6 +82,38 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.max_cog_height_m = g.zero_posture_cog_height_m;
   g.max_hip_to_sole_m = f.max_leg_extension_fraction * L;
   g.reject_hip_to_sole_m = f.reject_leg_extension_fraction * L;
+
+  // Capability envelope: derived, then the profile's measured values.
+  CapabilityEnvelope& e = g.envelope;
+  double ankle_pitch_rad = 0.2618 * 2.0;  // 15 degrees x 2 when the model gives no limit
+  for (const Leg& leg : model.legs) {
+    const Body& b = model.bodies[static_cast<std::size_t>(leg.body[static_cast<std::size_t>(LegJoint::AnklePitch)])];
+    const double lo = std::abs(b.limits.q_min_rad), hi = std::abs(b.limits.q_max_rad);
+    if (std::isfinite(lo) && std::isfinite(hi) && std::min(lo, hi) > 0.0)
+      ankle_pitch_rad = std::min(ankle_pitch_rad, std::min(lo, hi));
+  }
+  e.max_step_up_m = g.max_step_up_m;
+  e.max_step_down_m = g.max_step_up_m;
+  e.max_ramp_rad = std::min(0.2618, 0.5 * ankle_pitch_rad);
+  e.min_tread_m = 1.1 * g.footLength();
+  e.min_overhead_clearance_m = g.min_cog_height_m + g.top_above_cog_m + 0.01;
+  e.max_mean_zmp_error_m = g.footWidth() / 3.0;
+  e.source = "derived from the model";
+  const RobotEnvelopeProfile p = loadRobotEnvelope(model.profile.path);
+  bool any = false;
+  auto take = [&any](double profile_value, double& out, double scale = 1.0) {
+    if (std::isfinite(profile_value)) {
+      out = profile_value * scale;
+      any = true;
+    }
+  };
+  take(p.max_step_up_m, e.max_step_up_m);
+  take(p.max_step_down_m, e.max_step_down_m);
+  take(p.max_ramp_deg, e.max_ramp_rad, M_PI / 180.0);
+  take(p.min_tread_m, e.min_tread_m);
+  take(p.min_overhead_clearance_m, e.min_overhead_clearance_m);
+  take(p.max_mean_zmp_error_m, e.max_mean_zmp_error_m);
+  if (any) e.source = "robot profile " + model.profile.path;
   return g;
 }
 

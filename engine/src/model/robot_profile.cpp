@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "walk/model/model.hpp"
+#include "walk/model/robot_envelope.hpp"
 
 namespace walk {
 
@@ -65,6 +66,31 @@ std::string robotProfilePath(const std::string& urdf_path) {
   return (p.parent_path() / (p.stem().string() + ".profile.yaml")).string();
 }
 
+RobotEnvelopeProfile loadRobotEnvelope(const std::string& file) {
+  RobotEnvelopeProfile e;
+  if (file.empty()) return e;
+  const Reader r{file};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& ex) {
+    throw ModelError("robot profile '" + file + "': not YAML: " + ex.what());
+  }
+  const YAML::Node env = root.IsMap() ? root["envelope"] : YAML::Node();
+  if (!env) return e;
+  r.rejectUnknown(env, "envelope",
+                  {"max_step_up_m", "max_step_down_m", "max_ramp_deg", "min_tread_m", "min_overhead_clearance_m",
+                   "max_mean_zmp_error_m"});
+  e.max_step_up_m = r.positive(env, "max_step_up_m", "envelope", e.max_step_up_m);
+  e.max_step_down_m = r.positive(env, "max_step_down_m", "envelope", e.max_step_down_m);
+  e.max_ramp_deg = r.positive(env, "max_ramp_deg", "envelope", e.max_ramp_deg);
+  if (std::isfinite(e.max_ramp_deg) && !(e.max_ramp_deg < 60.0)) r.fail("envelope.max_ramp_deg", "must be below 60");
+  e.min_tread_m = r.positive(env, "min_tread_m", "envelope", e.min_tread_m);
+  e.min_overhead_clearance_m = r.positive(env, "min_overhead_clearance_m", "envelope", e.min_overhead_clearance_m);
+  e.max_mean_zmp_error_m = r.positive(env, "max_mean_zmp_error_m", "envelope", e.max_mean_zmp_error_m);
+  return e;
+}
+
 RobotProfile loadRobotProfile(const std::string& urdf_path) {
   RobotProfile profile;
   const std::string file = robotProfilePath(urdf_path);
@@ -80,7 +106,8 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
   profile.path = file;
   if (root.IsNull()) return profile;
   r.rejectUnknown(root, "",
-                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "request", "cz_grid"});
+                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "request", "cz_grid",
+                   "envelope"});
   if (const YAML::Node hands = root["hand_frames"]) {
     if (!hands.IsSequence()) r.fail("hand_frames", "must be a list of frame names");
     for (const YAML::Node& h : hands) {
@@ -108,6 +135,7 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
     if (std::isfinite(d.step_time_s) && std::isfinite(d.dsp_time_s) && !(d.dsp_time_s < d.step_time_s))
       r.fail("request.dsp_time_s", "must be shorter than step_time_s");
   }
+  if (root["envelope"]) (void)loadRobotEnvelope(file);  // checked here, read by gaitLimitsFromModel
   if (const YAML::Node grid = root["cz_grid"]) {
     r.rejectUnknown(grid, "cz_grid", {"step_length_m", "step_height_m", "step_time_s"});
     auto list = [&](const char* key, std::vector<double>& out) {

@@ -1,5 +1,6 @@
 // Route planner: waypoints with headings -> footsteps over the terrain (route_planner.hpp).
 #include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/envelope.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -292,6 +293,14 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       feet.last_moved = index(ps.side);
     }
     body = Pose2{w.x_m, w.y_m, w.yaw_rad};
+  }
+  // The robot's capability envelope (envelope.hpp): a route outside it is refused before walking.
+  if (options_.check_envelope) {
+    if (const auto v = envelopeViolation(limits_.envelope, req.feet, steps, terrain)) {
+      RouteError e(-1, "route: outside the robot's capability envelope: " + v->message);
+      e.envelope_limit = v->limit;
+      throw e;
+    }
   }
 }
 

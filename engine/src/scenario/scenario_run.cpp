@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -12,6 +13,7 @@
 #include "walk/gait/support_schedule.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
+#include "walk/scenario/envelope.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
 
@@ -42,7 +44,21 @@ std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gai
 }
 
 gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& planner_model) {
-  return gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
+  gait::GaitLimits g = gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
+  if (scenario.envelope_given) {
+    const EnvelopeOverride& o = scenario.envelope;
+    gait::CapabilityEnvelope& e = g.envelope;
+    for (auto [value, out, scale] : {std::tuple{o.max_step_up_m, &e.max_step_up_m, 1.0},
+                                     {o.max_step_down_m, &e.max_step_down_m, 1.0},
+                                     {o.max_ramp_deg, &e.max_ramp_rad, M_PI / 180.0},
+                                     {o.min_tread_m, &e.min_tread_m, 1.0},
+                                     {o.min_overhead_clearance_m, &e.min_overhead_clearance_m, 1.0},
+                                     {o.max_mean_zmp_error_m, &e.max_mean_zmp_error_m, 1.0}}) {
+      if (std::isfinite(value)) *out = value * scale;
+    }
+    e.source += ", overridden by the scenario's envelope";
+  }
+  return g;
 }
 
 gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
@@ -84,6 +100,10 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
                                                : gait::initialFeet(plan, limits);
         plan.initial_left = feet[0];
         plan.initial_right = feet[1];
+      }
+      if (const auto v = envelopeViolation(limits.envelope, {*plan.initial_left, *plan.initial_right}, plan.steps,
+                                           plan.terrain)) {
+        throw ScenarioError(where + ": the footstep plan is outside the robot's capability envelope: " + v->message);
       }
     }
   } catch (const RouteError& e) {
@@ -154,6 +174,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
   sim::WorldParams wp;
   wp.physics_dt_s = scenario_.sim.physics_dt_s;
+  wp.terrain.friction = scenario_.sim.friction;
   world_ = std::make_unique<sim::World>(*true_model_, plan_.terrain, wp);
   placeRobot(q0);
   motors_ = std::make_unique<sim::SimulatedMotors>(*world_);
@@ -246,6 +267,10 @@ bool ScenarioRun::step() {
     if (controller_->failed()) {
       done_ = true;
       return false;
+    }
+    if (scenario_.sim.motor_gain_scale != 1.0) {  // a servo-gain error of the motors (in place)
+      command_.kp *= scenario_.sim.motor_gain_scale;
+      command_.kd *= scenario_.sim.motor_gain_scale;
     }
     const control::CycleRecord& r = controller_->lastRecord();
     if (r.zmp_measured_valid) zmp_error_.add(r.p_WZmpRef, r.p_WZmpMeasured);

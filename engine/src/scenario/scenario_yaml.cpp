@@ -212,7 +212,7 @@ ControllerSettings parseController(const YAML::Node& n, const std::string& where
 
 SimSettings parseSim(const YAML::Node& n, const std::string& where) {
   yf::rejectUnknownKeys<ScenarioError>(n, {"physics_dt_s", "control_period_s", "force_noise_N", "torque_noise_Nm",
-                                           "ft_cutoff_hz", "sensor_seed", "settle_s"},
+                                           "ft_cutoff_hz", "sensor_seed", "settle_s", "friction", "motor_gain_scale"},
                                        where);
   SimSettings s;
   s.physics_dt_s = yf::optionalNumber<ScenarioError>(n, "physics_dt_s", s.physics_dt_s, where);
@@ -221,6 +221,10 @@ SimSettings parseSim(const YAML::Node& n, const std::string& where) {
   s.torque_noise_Nm = yf::optionalNumber<ScenarioError>(n, "torque_noise_Nm", s.torque_noise_Nm, where);
   s.ft_cutoff_hz = yf::optionalNumber<ScenarioError>(n, "ft_cutoff_hz", s.ft_cutoff_hz, where);
   s.settle_s = yf::optionalNumber<ScenarioError>(n, "settle_s", s.settle_s, where);
+  s.friction = yf::optionalNumber<ScenarioError>(n, "friction", s.friction, where);
+  s.motor_gain_scale = yf::optionalNumber<ScenarioError>(n, "motor_gain_scale", s.motor_gain_scale, where);
+  requirePositive(s.friction, "friction", where);
+  requirePositive(s.motor_gain_scale, "motor_gain_scale", where);
   const double seed = yf::optionalNumber<ScenarioError>(n, "sensor_seed", s.sensor_seed, where);
   requirePositive(s.physics_dt_s, "physics_dt_s", where);
   requirePositive(s.control_period_s, "control_period_s", where);
@@ -250,6 +254,22 @@ gait::GaitLimitFactors parseGaitLimits(const YAML::Node& n, const std::string& w
     if (!(v > 0.5 && v <= 1.0)) throw ScenarioError(where + ": field '" + name + "' = " + num(v) + " must be in (0.5, 1]");
   }
   return f;
+}
+
+EnvelopeOverride parseEnvelope(const YAML::Node& n, const std::string& where) {
+  yf::rejectUnknownKeys<ScenarioError>(n, {"max_step_up_m", "max_step_down_m", "max_ramp_deg", "min_tread_m",
+                                           "min_overhead_clearance_m", "max_mean_zmp_error_m"},
+                                       where);
+  EnvelopeOverride e;
+  for (auto [field, name] : {std::pair{&e.max_step_up_m, "max_step_up_m"}, {&e.max_step_down_m, "max_step_down_m"},
+                             {&e.max_ramp_deg, "max_ramp_deg"}, {&e.min_tread_m, "min_tread_m"},
+                             {&e.min_overhead_clearance_m, "min_overhead_clearance_m"},
+                             {&e.max_mean_zmp_error_m, "max_mean_zmp_error_m"}}) {
+    if (!has(n, name)) continue;
+    *field = yf::requireNumber<ScenarioError>(n, name, where);
+    requirePositive(*field, name, where);
+  }
+  return e;
 }
 
 MassError parseMassError(const YAML::Node& n, const std::string& where) {
@@ -331,7 +351,7 @@ gait::FootstepPlan parsePlan(const YAML::Node& doc, const std::string& robot, co
 Scenario parseDocument(const YAML::Node& doc, const std::string& where, const std::string& base_dir) {
   if (!doc.IsMap()) throw ScenarioError(where + ": expected a scenario (a map of fields)");
   yf::rejectUnknownKeys<ScenarioError>(doc, {"name", "description", "robot", "terrain", "terrain_file", "start",
-                                             "plan", "plan_file", "route", "timing", "cog_height", "height_sweep", "gait_limits",
+                                             "plan", "plan_file", "route", "timing", "cog_height", "height_sweep", "gait_limits", "envelope",
                                              "controller", "sim", "mass_error", "expect"},
                                        where);
   Scenario s;
@@ -397,6 +417,10 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
   if (has(doc, "gait_limits")) {
     s.limit_factors = parseGaitLimits(doc["gait_limits"], where + ": gait_limits");
     s.limit_factors_given = true;
+  }
+  if (has(doc, "envelope")) {
+    s.envelope = parseEnvelope(doc["envelope"], where + ": envelope");
+    s.envelope_given = true;
   }
   if (has(doc, "expect")) s.expect = parseExpect(doc["expect"], where + ": expect");
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "walk/gait/capability_envelope.hpp"
 #include "walk/model/model.hpp"
 
 namespace walk::gait {
@@ -53,6 +54,11 @@ struct GaitLimits {
   double max_cog_height_m = 0.0;           // upper bound of c_z - p_z (zero-posture COG height)
   double max_hip_to_sole_m = 0.0;          // max_leg_extension_fraction x leg length (0: no reach cap)
   double reject_hip_to_sole_m = 0.0;       // reject_leg_extension_fraction x leg length (0: no check)
+  // The terrain the robot is known to walk (capability_envelope.hpp): the profile's `envelope:`,
+  // else derived: steps up and down max_step_up_m, ramps 15 degrees (at most half the smaller
+  // ankle-pitch limit), treads 1.1 foot lengths, overhead clearance min COG height + top above
+  // the COG + 1 cm (the route planner's head room), mean ZMP error a third of the foot width.
+  CapabilityEnvelope envelope;
 
   double footLength() const { return foot_max_S.x() - foot_min_S.x(); }
   double footWidth() const { return foot_max_S.y() - foot_min_S.y(); }

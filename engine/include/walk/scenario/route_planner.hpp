@@ -45,6 +45,9 @@ struct RouteError : std::runtime_error {
   std::string obstacle;        // id of the terrain object that blocked it ("" for the ground / a limit)
   double search_time_s = 0.0;  // time the search took
   bool search_timed_out = false;
+  // Set when the route is outside the robot's capability envelope: the limit's name
+  // (EnvelopeViolation::limit, e.g. "max_step_up_m").
+  std::string envelope_limit;
 };
 
 // Default step limits as fractions of the robot's geometry (GaitLimits), used where the route's
@@ -66,6 +69,8 @@ struct RoutePlannerOptions {
   // the riser's edge at the first step down and the small robot fell (walk-sim).
   double edge_margin_m = 0.005;
   int max_steps = 4000;                 // a route needing more is rejected
+  // Refuse a route with a step outside GaitLimits::envelope (envelope.hpp), naming the limit.
+  bool check_envelope = true;
   // Stairs gait: a step onto a support lower than the stance foot by more than step_down_min_m
   // gets a double support longer by step_down_dsp_extension_s (its step time too), so that the
   // weight moves onto the lower foot while the trailing heel rises (the hand-made small_stairs

@@ -12,6 +12,7 @@
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
 #include "walk/lqsi/pattern_generator.hpp"
+#include "walk/model/robot_envelope.hpp"
 #include "walk/terrain/terrain.hpp"
 
 namespace walk::scenario {
@@ -87,6 +88,11 @@ struct SimSettings {
   double force_noise_N = 0.0, torque_noise_Nm = 0.0, ft_cutoff_hz = 0.0;
   unsigned sensor_seed = 7;
   double settle_s = 1.0;  // simulated after the gait ends before the goal is measured
+  // Perturbations of the simulated robot (campaigns, issue 21): the terrain's friction
+  // coefficient (Bullet multiplies it with the robot's 1.0) and a factor on the servo gains the
+  // motors apply (kp and kd of every joint command).
+  double friction = 0.8;
+  double motor_gain_scale = 1.0;
 };
 
 // The planner's model masses (and inertias) scaled by 1 + u, u uniform in [-fraction, fraction]
@@ -104,6 +110,11 @@ struct Expectations {
   std::optional<double> max_mean_zmp_error_m;  // mean |measured ZMP - reference| (xy)
   std::optional<double> max_zmp_error_m;       // largest |measured ZMP - reference| (xy)
 };
+
+// `envelope:` overrides of the robot's capability envelope (gait::CapabilityEnvelope; NaN keeps the
+// robot's value), for studies of the envelope itself (walk-sim campaign's envelope measurement).
+// ScenarioRun applies them; the server's session uses the robot's envelope.
+using EnvelopeOverride = RobotEnvelopeProfile;
 
 struct Scenario {
   std::string name;          // `name:` or the file's stem
@@ -131,6 +142,8 @@ struct Scenario {
   // server's session uses the defaults.
   gait::GaitLimitFactors limit_factors;
   bool limit_factors_given = false;
+  EnvelopeOverride envelope;
+  bool envelope_given = false;
   Expectations expect;
 };
 

@@ -1,0 +1,9 @@
+# 200 generated terrains for the small robot inside its capability envelope (docs/SCENARIOS.md
+# "Campaigns"): every terrain kind, one feature per terrain, default walk options.
+#   walk-sim campaign scenarios/campaigns/small_200.yaml --out /tmp/campaign-small
+robot: small
+count: 200
+seed: 16
+terrain:
+  kinds: [stairs, ramp, block, block_one_foot, platform, ledge, overhead_bar]
+  features: 1
