@@ -2,7 +2,8 @@
 # A real single-node Slurm on this machine (issue 21): munge and slurmctld + slurmd from Debian's
 # `munge` and `slurm-wlm` (installed by `bash setup.sh slurm-test`), configured in a temporary
 # folder, bound to loopback only (node and controller at localhost / 127.0.0.1,
-# CommunicationParameters=NoInAddrAny). It submits a campaign as a 4-task array job
+# CommunicationParameters=NoInAddrAny,NoCtldInAddrAny; the script checks that no Slurm port listens
+# beyond loopback). It submits a campaign as a 4-task array job
 # (cluster/slurm/campaign.sbatch), merges the shards, runs the same campaign locally, and compares:
 # identical per-index results (cluster/compare_reports.py). Needs root (munged and slurmd).
 # The daemons it starts are stopped by their PIDs at the end.
@@ -40,7 +41,7 @@ mkdir -p "$WORK/state" "$WORK/spool" "$WORK/log" "$WORK/out"
 cat > "$WORK/slurm.conf" <<CONF
 ClusterName=walktest
 SlurmctldHost=localhost(127.0.0.1)
-CommunicationParameters=NoInAddrAny
+CommunicationParameters=NoInAddrAny,NoCtldInAddrAny
 SlurmctldPort=16817
 SlurmdPort=16818
 AuthType=auth/munge
@@ -76,6 +77,13 @@ for _ in $(seq 50); do [ -s "$WORK/slurmd.pid" ] && break; sleep 0.1; done
 PIDS+=("$(cat "$WORK/slurmd.pid")")
 for _ in $(seq 100); do sinfo -h -o %T 2>/dev/null | grep -qE "idle|mixed" && break; sleep 0.2; done
 sinfo
+# Loopback only: every socket the daemons listen on is bound to 127.0.0.1.
+for pid in "${PIDS[@]:1}"; do
+  if ss -ltnpH 2>/dev/null | grep "pid=$pid," | awk '{print $4}' | grep -v '^127\.0\.0\.1:' | grep -q .; then
+    ss -ltnp | grep "pid=$pid,"
+    echo "slurm_test: a Slurm daemon (pid $pid) listens beyond loopback"; exit 1
+  fi
+done
 
 # The array job: 4 shards at low priority (nice), then the merge.
 JOB=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --mem-per-cpu=256M --chdir="$WORK/out" \

@@ -91,6 +91,27 @@ std::uint64_t fnv1a(const std::string& s) {
 
 json rangeJson(const Range& r) { return r.given ? json::array({r.min, r.max}) : json(nullptr); }
 
+json envelopeJson(const scenario::EnvelopeOverride& e, bool given) {
+  if (!given) return nullptr;
+  json j = json::object();
+  for (auto [v, key] : {std::pair{e.max_step_up_m, "max_step_up_m"}, {e.max_step_down_m, "max_step_down_m"},
+                        {e.max_ramp_deg, "max_ramp_deg"}, {e.min_tread_m, "min_tread_m"},
+                        {e.min_overhead_clearance_m, "min_overhead_clearance_m"},
+                        {e.max_mean_zmp_error_m, "max_mean_zmp_error_m"}})
+    if (std::isfinite(v)) j[key] = v;
+  return j;
+}
+
+std::string envelopeYaml(const scenario::EnvelopeOverride& e) {
+  std::string y;
+  for (auto [v, key] : {std::pair{e.max_step_up_m, "max_step_up_m"}, {e.max_step_down_m, "max_step_down_m"},
+                        {e.max_ramp_deg, "max_ramp_deg"}, {e.min_tread_m, "min_tread_m"},
+                        {e.min_overhead_clearance_m, "min_overhead_clearance_m"},
+                        {e.max_mean_zmp_error_m, "max_mean_zmp_error_m"}})
+    if (std::isfinite(v)) y += (y.empty() ? "" : ", ") + std::string(key) + ": " + std::to_string(v);
+  return "envelope: {" + y + "}\n";
+}
+
 // The robot's model and limits, loaded once per process and robot.
 struct RobotData {
   std::unique_ptr<Model> model;
@@ -143,6 +164,7 @@ json CampaignSpec::toJson() const {
             {"tread_fraction", {t.min_tread_fraction, t.max_tread_fraction}},
             {"stairs", {t.min_stairs, t.max_stairs}},
             {"max_clearance_fraction", t.max_clearance_fraction}}},
+          {"envelope", envelopeJson(envelope, envelope_given)},
           {"perturbations",
            {{"mass_error", rangeJson(p.mass_error)},
             {"friction", rangeJson(p.friction)},
@@ -170,7 +192,7 @@ CampaignSpec loadCampaign(const std::string& path) {
   } catch (const YAML::Exception& e) {
     fail(path, std::string("cannot read the campaign: ") + e.what());
   }
-  rejectUnknown(doc, path, {"name", "robot", "robots", "count", "seed", "terrain", "perturbations"});
+  rejectUnknown(doc, path, {"name", "robot", "robots", "count", "seed", "terrain", "perturbations", "envelope"});
   CampaignSpec c;
   c.file = path;
   c.name = fs::path(path).stem().string();
@@ -193,6 +215,19 @@ CampaignSpec loadCampaign(const std::string& path) {
     const double s = number(doc["seed"], path + ": seed");
     if (!(s >= 0 && s == std::floor(s) && s < 9.0e15)) fail(path + ": seed", "must be a whole number >= 0");
     c.seed = static_cast<std::uint64_t>(s);
+  }
+  if (const YAML::Node e = doc["envelope"]) {
+    const std::string w = path + ": envelope";
+    rejectUnknown(e, w, {"max_step_up_m", "max_step_down_m", "max_ramp_deg", "min_tread_m", "min_overhead_clearance_m",
+                         "max_mean_zmp_error_m"});
+    auto& o = c.envelope;
+    for (auto [field, key] : {std::pair{&o.max_step_up_m, "max_step_up_m"}, {&o.max_step_down_m, "max_step_down_m"},
+                              {&o.max_ramp_deg, "max_ramp_deg"}, {&o.min_tread_m, "min_tread_m"},
+                              {&o.min_overhead_clearance_m, "min_overhead_clearance_m"},
+                              {&o.max_mean_zmp_error_m, "max_mean_zmp_error_m"}}) {
+      if (e[key]) *field = range(e[key], w + ": " + key, 1e-4, 60.0).max;
+    }
+    c.envelope_given = true;
   }
   if (const YAML::Node t = doc["terrain"]) {
     const std::string w = path + ": terrain";
@@ -392,8 +427,21 @@ scenario::GeneratedScenario campaignScenario(const CampaignSpec& spec, int index
   const RobotData& rd = robotData(robot);
   const std::uint64_t rs = scenario::runSeed(spec.seed, static_cast<std::uint64_t>(index));
   const DrawnPerturbations d = drawPerturbations(spec.perturbations, rs);
-  return scenario::generateScenario(robot, rd.limits, rd.walk, spec.terrain, spec.seed,
-                                    static_cast<std::uint64_t>(index), spec.name, perturbationYaml(spec.perturbations, d));
+  gait::GaitLimits limits = rd.limits;
+  std::string extra = perturbationYaml(spec.perturbations, d);
+  if (spec.envelope_given) {
+    const scenario::EnvelopeOverride& o = spec.envelope;
+    gait::CapabilityEnvelope& e = limits.envelope;
+    if (std::isfinite(o.max_step_up_m)) e.max_step_up_m = o.max_step_up_m;
+    if (std::isfinite(o.max_step_down_m)) e.max_step_down_m = o.max_step_down_m;
+    if (std::isfinite(o.max_ramp_deg)) e.max_ramp_rad = o.max_ramp_deg * M_PI / 180.0;
+    if (std::isfinite(o.min_tread_m)) e.min_tread_m = o.min_tread_m;
+    if (std::isfinite(o.min_overhead_clearance_m)) e.min_overhead_clearance_m = o.min_overhead_clearance_m;
+    if (std::isfinite(o.max_mean_zmp_error_m)) e.max_mean_zmp_error_m = o.max_mean_zmp_error_m;
+    extra += envelopeYaml(o);
+  }
+  return scenario::generateScenario(robot, limits, rd.walk, spec.terrain, spec.seed,
+                                    static_cast<std::uint64_t>(index), spec.name, extra);
 }
 
 json runCampaignIndex(const CampaignSpec& spec, int index, const std::string& out_dir, bool plots) {

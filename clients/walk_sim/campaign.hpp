@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "walk/scenario/scenario.hpp"
 #include "walk/scenario/terrain_generator.hpp"
 
 namespace walk::sim_tool {
@@ -52,6 +53,11 @@ struct CampaignSpec {
   std::uint64_t seed = 1;
   scenario::TerrainGeneratorSettings terrain;
   Perturbations perturbations;
+  // `envelope:` overrides of the robots' capability envelopes (scenario::EnvelopeOverride; NaN
+  // keeps the robot's): the generator draws within them and each scenario carries them as its
+  // `envelope:` key, so a campaign can measure beyond the robot's stated envelope.
+  scenario::EnvelopeOverride envelope;
+  bool envelope_given = false;
   // The campaign's identity in shard reports (a hash of everything above except `file`).
   std::string digest() const;
   nlohmann::json toJson() const;

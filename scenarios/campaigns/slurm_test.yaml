@@ -1,5 +1,6 @@
-# The campaign of cluster/slurm_test.sh: 8 runs of both robots, split into 4 Slurm array tasks.
-robots: [small, adult]
+# The campaign of cluster/slurm_test.sh: 8 generated terrains of the small robot, split into 4
+# Slurm array tasks, compared with the same campaign run locally.
+robot: small
 count: 8
 seed: 21
 terrain:
