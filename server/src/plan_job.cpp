@@ -7,6 +7,7 @@
 #include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/support_schedule.hpp"
+#include "walk/scenario/envelope.hpp"
 #include "walk/server/gait_splice.hpp"
 #include "walk/server/loop_clock.hpp"
 #include "walk/server/requests.hpp"
@@ -67,6 +68,10 @@ PlanResult runPlanJob(const PlanJob& job) {
         if (plan.steps.size() > 1000)
           throw std::invalid_argument("route needs " + std::to_string(plan.steps.size()) +
                                       " footsteps, more than the limit of 1000");
+      }
+      if (job.kind == PlanKind::steps) {  // the robot's capability envelope (routes: the route planner)
+        if (const auto v = scenario::envelopeViolation(job.generator->limits().envelope, feet, plan.steps, plan.terrain))
+          throw std::invalid_argument("footsteps: outside the robot's capability envelope: " + v->message);
       }
       plan.initial_left = feet[0];
       plan.initial_right = feet[1];
