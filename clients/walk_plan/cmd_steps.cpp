@@ -152,6 +152,8 @@ void run(const StepsOptions& o) {
   options.ik.wln_direction_rule = !o.continuous_wln;
   if (o.lock_fingers) options.ik.locked_joints = fingerJoints(model);
   if (o.hold_posture) options = noMomentumRowPlannerOptions(model, options);
+  // Every sample keeps every joint within its URDF velocity limit (the IK's velocity guard).
+  options.ik.velocity_limit_fraction = 1.0;
   const GaitOptions gait_options = gaitPreset(o.gait, plan.robot);
   const WalkPlanner planner(model, options);  // checks the limb names before the gait is built
 
@@ -189,12 +191,12 @@ void run(const StepsOptions& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!walk.success) throw std::runtime_error(o.plan + ": IK failed at " + walk.message);
   {
-    // Joint speeds against the URDF velocity limits: reported (the shipped small robot's flat
-    // walk exceeds its 7 rad/s knee limit by 4 %, so refusing would drop a result it has).
+    // Joint speeds against the URDF velocity limits: the IK's velocity guard keeps them; a plan
+    // that still moves a joint faster (a sample the guard had to give up) is refused.
     std::vector<double> t_s;
     for (std::size_t k = 0; k < walk.size() && k < gait.samples.size(); ++k) t_s.push_back(gait.samples[k].t_s);
     const std::string too_fast = jointVelocityViolation(model, walk.q, t_s);
-    if (!too_fast.empty()) std::printf("joint velocity limit exceeded: %s\n", too_fast.c_str());
+    if (!too_fast.empty()) throw std::runtime_error(o.plan + ": refused: joint velocity limit exceeded: " + too_fast);
   }
 
   writeTrajectoryCsv(o.out, model, gait, walk);

@@ -9,3 +9,7 @@ request: {step_time_s: 0.9, dsp_time_s: 0.2, swing_height_m: 0.04, initial_dsp_s
 # Grid of the optimised-COG-height database (walk-plan cz-database); contains Table 5-1's walk
 # (0.1 m, 0.03 m, 2.0 s).
 cz_grid: {step_length_m: [0.05, 0.10, 0.15], step_height_m: [0.02, 0.04], step_time_s: [1.5, 2.0, 2.5]}
+# Terrain gait of the closed loop (docs/ROBOTS.md): the trailing foot rolls over its toe line
+# before it lifts off where the ground steps (stairs, blocks), and the IK runs without the L_z row
+# (fingers locked, the posture objective), as the 15 cm stairs are planned offline.
+terrain_gait: {toe_roll: true, angular_momentum_row: false}

@@ -26,6 +26,15 @@ double robotHeelLiftBehindFraction(const std::string& robot) {
   }
 }
 
+// The robot's profile; the default profile when the robot is unknown here.
+RobotProfile robotProfileOf(const std::string& robot) {
+  try {
+    return loadRobotProfile(resolveRobotUrdf(robot));
+  } catch (const ModelError&) {
+    return RobotProfile{};
+  }
+}
+
 }  // namespace
 
 GaitOptions terrainGaitOptions(const std::string& robot_name) {
@@ -108,6 +117,11 @@ GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name) {
   o.swing.edge_lag_s = base.swing.edge_lag_s;
   o.swing.min_descent_fraction = base.swing.min_descent_fraction;
   return o;
+}
+
+GaitOptions closedLoopTerrainGaitOptions(const std::string& robot_name) {
+  return robotProfileOf(robot_name).toe_roll ? closedLoopToeRollStairsGaitOptions(robot_name)
+                                             : closedLoopGaitOptions(robot_name);
 }
 
 }  // namespace walk::gait

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +38,7 @@ void checkOptions(const IkOptions& o) {
   if (!(o.regularisation >= 0.0)) bad("regularisation", o.regularisation);
   if (!(o.max_joint_weight >= 1.0)) bad("max_joint_weight", o.max_joint_weight);
   if (!(o.limit_margin_rad >= 0.0)) bad("limit_margin_rad", o.limit_margin_rad);
+  if (!(o.velocity_limit_fraction >= 0.0)) bad("velocity_limit_fraction", o.velocity_limit_fraction);
   if (!(o.posture_gain >= 0.0 && o.posture_gain <= 1.0)) bad("posture_gain", o.posture_gain);
   if (!(o.wln_direction_blend >= 0.0)) bad("wln_direction_blend", o.wln_direction_blend);
 }
@@ -69,6 +71,7 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
       abs_dH_(nq_),
       abs_dH_prev_(Eigen::VectorXd::Zero(nq_)),
       q_try_(nq_),
+      velocity_box_(Eigen::VectorXd::Constant(nq_, std::numeric_limits<double>::infinity())),
       q_mid_(nq_),
       u_null_(nq_),
       y_null_(m_),
@@ -271,12 +274,21 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
   const bool momentum_on = request.q_prev != nullptr;
   if (momentum_on) dq_sample_ = q - *request.q_prev;
   else dq_sample_.setZero();
+  // Velocity guard: |q - q_prev| <= fraction x velocity limit x dt_s (only with q_prev).
+  const bool velocity_guard = momentum_on && options_.velocity_limit_fraction > 0.0;
+  for (int i = 0; i < nq_; ++i) {
+    const double v = model.bodies[Model::bodyOfQ(i)].limits.velocity_max_rad_s;
+    velocity_box_(i) = velocity_guard && v > 0.0 && !velocityLooksLikePlaceholder(v)
+                           ? options_.velocity_limit_fraction * v * dt_s_
+                           : std::numeric_limits<double>::infinity();
+  }
 
   result_.status = IkStatus::NotConverged;
   result_.iterations = 0;
   result_.failed_task = -1;
   result_.violating_joint = -1;
   result_.frozen_joints = 0;
+  result_.velocity_limited_joint = -1;
   result_.message.clear();
 
   // The start must be inside the limits (on a limit is allowed: the guard keeps it from leaving).
@@ -314,6 +326,12 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
           sqrt_winv_(i) = 0.0;
           ++frozen_now;
         }
+        const double dn = dq_sample_(i) + dq_(i), box = velocity_box_(i);
+        if (sqrt_winv_(i) > 0.0 && ((dn < -box && dq_(i) < 0.0) || (dn > box && dq_(i) > 0.0))) {
+          sqrt_winv_(i) = 0.0;
+          result_.velocity_limited_joint = i;
+          ++frozen_now;
+        }
       }
       result_.frozen_joints += frozen_now;
       if (frozen_now == 0) break;
@@ -324,6 +342,11 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
           const double lo = lim.q_min_rad + options_.limit_margin_rad, hi = lim.q_max_rad - options_.limit_margin_rad;
           if (dq_(i) < 0.0 && q(i) + dq_(i) < lo) alpha = std::min(alpha, std::max(0.0, (lo - q(i)) / dq_(i)));
           if (dq_(i) > 0.0 && q(i) + dq_(i) > hi) alpha = std::min(alpha, std::max(0.0, (hi - q(i)) / dq_(i)));
+          const double box = velocity_box_(i);
+          if (dq_(i) < 0.0 && dq_sample_(i) + dq_(i) < -box)
+            alpha = std::min(alpha, std::max(0.0, (-box - dq_sample_(i)) / dq_(i)));
+          if (dq_(i) > 0.0 && dq_sample_(i) + dq_(i) > box)
+            alpha = std::min(alpha, std::max(0.0, (box - dq_sample_(i)) / dq_(i)));
         }
         break;
       }
@@ -363,8 +386,15 @@ const IkResult& WholeBodyIk::solve(const IkRequest& request, Eigen::Ref<Eigen::V
     std::snprintf(buf, sizeof buf, "%s: %.3g from target after %d iterations (tolerance %.3g, kg m/s or kg m^2/s)",
                   label.c_str(), r.momentum, result_.iterations, options_.momentum_tolerance);
   fail(IkStatus::NotConverged, buf);
-  // Where it is stuck: the stance side and the joints within 0.02 rad of a limit.
+  // Where it is stuck: the stance side, the joint the velocity guard held and the joints within
+  // 0.02 rad of a limit.
   result_.message += std::string("; stance ") + sideName(stance_);
+  if (result_.velocity_limited_joint >= 0) {
+    const Body& b = model.bodies[Model::bodyOfQ(result_.velocity_limited_joint)];
+    std::snprintf(buf, sizeof buf, "; joint %s held at its velocity limit %.2f rad/s", b.joint_name.c_str(),
+                  b.limits.velocity_max_rad_s);
+    result_.message += buf;
+  }
   bool any = false;
   for (int i = 0; i < nq_; ++i) {
     const Body& b = model.bodies[Model::bodyOfQ(i)];

@@ -47,13 +47,13 @@ struct Reader {
     return x;
   }
 
-  bool flag(const YAML::Node& map, const std::string& key, bool fallback) const {
+  bool flag(const YAML::Node& map, const std::string& key, bool fallback, const std::string& where = "") const {
     const YAML::Node v = map[key];
     if (!v) return fallback;
     try {
       return v.as<bool>();
     } catch (const YAML::Exception&) {
-      fail(key, "must be true or false");
+      fail(where.empty() ? key : where + "." + key, "must be true or false");
     }
   }
 };
@@ -80,7 +80,8 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
   profile.path = file;
   if (root.IsNull()) return profile;
   r.rejectUnknown(root, "",
-                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "request", "cz_grid"});
+                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "terrain_gait", "request",
+                   "cz_grid"});
   if (const YAML::Node hands = root["hand_frames"]) {
     if (!hands.IsSequence()) r.fail("hand_frames", "must be a list of frame names");
     for (const YAML::Node& h : hands) {
@@ -94,6 +95,11 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
     r.rejectUnknown(heel, "heel_lift", {"min_behind_fraction"});
     profile.heel_lift_min_behind_fraction =
         r.positive(heel, "min_behind_fraction", "heel_lift", profile.heel_lift_min_behind_fraction);
+  }
+  if (const YAML::Node tg = root["terrain_gait"]) {
+    r.rejectUnknown(tg, "terrain_gait", {"toe_roll", "angular_momentum_row"});
+    profile.toe_roll = r.flag(tg, "toe_roll", profile.toe_roll, "terrain_gait");
+    profile.angular_momentum_row = r.flag(tg, "angular_momentum_row", profile.angular_momentum_row, "terrain_gait");
   }
   if (const YAML::Node req = root["request"]) {
     r.rejectUnknown(req, "request",

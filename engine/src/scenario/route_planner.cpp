@@ -73,6 +73,24 @@ StepLimits RoutePlanner::resolveLimits(const RouteLimits& r) const {
   return s;
 }
 
+void RoutePlanner::stepDownTiming(const RouteRequest& req, const gait::FootPlacement& stance,
+                                  const gait::FootPlacement& from, gait::FootstepPlanStep& st) const {
+  if (!req.timing || !(options_.step_down_dsp_extension_s > 0)) return;
+  const double z = st.placement.z_m;
+  const double high_riser_m = options_.step_up_from_beside_fraction * limits_.max_step_up_m;
+  const double ext_high = std::max(options_.step_down_dsp_extension_s,
+                                   options_.step_down_pendulum_times * std::sqrt(limits_.leg_length_m / 9.81));
+  double ext = 0.0;
+  if (z < stance.z_m - options_.step_down_min_m) {
+    ext = stance.z_m - z > high_riser_m ? ext_high : options_.step_down_dsp_extension_s;
+  } else if (from.z_m - z > high_riser_m) {
+    ext = 0.5 * ext_high;  // the trailing foot down onto the leading foot's tread
+  }
+  if (ext <= 0.0) return;
+  st.step_time_s = req.timing->step_time_s + ext;
+  st.dsp_time_s = req.timing->dsp_time_s + ext;
+}
+
 void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain,
                         std::vector<gait::FootstepPlanStep>& steps) const {
   steps.clear();
@@ -147,10 +165,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
           gait::FootstepPlanStep st;
           st.side = swing;
           st.placement = c.placement;
-          if (req.timing && c.placement.z_m < G.z_m - options_.step_down_min_m && options_.step_down_dsp_extension_s > 0) {
-            st.step_time_s = req.timing->step_time_s + options_.step_down_dsp_extension_s;
-            st.dsp_time_s = req.timing->dsp_time_s + options_.step_down_dsp_extension_s;
-          }
+          stepDownTiming(req, G, cur, st);
           if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
             fail.failed = true;
             fail.too_many_steps = true;
@@ -280,10 +295,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       gait::FootstepPlanStep st;
       st.side = ps.side;
       st.placement = ps.placement;
-      if (req.timing && ps.placement.z_m < G.z_m - options_.step_down_min_m && options_.step_down_dsp_extension_s > 0) {
-        st.step_time_s = req.timing->step_time_s + options_.step_down_dsp_extension_s;
-        st.dsp_time_s = req.timing->dsp_time_s + options_.step_down_dsp_extension_s;
-      }
+      stepDownTiming(req, G, feet.place[static_cast<std::size_t>(index(ps.side))], st);
       if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
         throw RouteError(wi, where(wi) + "the route needs more than " + std::to_string(options_.max_steps) + " steps");
       }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -45,11 +46,29 @@ gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& plann
   return gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
 }
 
+namespace {
+
+// The robot profile of the scenario's robot; the default profile when the robot cannot be resolved
+// here (loading the robot reports that).
+RobotProfile scenarioRobotProfile(const Scenario& scenario) {
+  try {
+    return loadRobotProfile(resolveRobotUrdf(scenario.robot));
+  } catch (const ModelError&) {
+    return RobotProfile{};
+  }
+}
+
+}  // namespace
+
 gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
-  // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
-  gait::GaitOptions o = scenario.controller.gait == ClosedLoopGait::toe_roll_stairs
-                            ? gait::closedLoopToeRollStairsGaitOptions(scenario.robot)
-                            : gait::closedLoopGaitOptions(scenario.robot);
+  // The robot's terrain gait (its profile's terrain_gait, terrain_gait_options.hpp): the same gait
+  // as the defaults on flat ground; `controller: {gait: ...}` overrides it.
+  gait::GaitOptions o;
+  if (scenario.controller.gait)
+    o = *scenario.controller.gait == ClosedLoopGait::toe_roll_stairs ? gait::closedLoopToeRollStairsGaitOptions(scenario.robot)
+                                                                     : gait::closedLoopGaitOptions(scenario.robot);
+  else
+    o = gait::closedLoopTerrainGaitOptions(scenario.robot);
   o.lqsi.dt_s = scenario.sim.control_period_s;
   return o;
 }
@@ -59,8 +78,14 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   o.control_period_s = scenario.sim.control_period_s;
   o.zmp_feedback = scenario.controller.zmp_feedback;
   o.stabiliser = scenario.controller.stabiliser;
-  o.angular_momentum_task = scenario.controller.angular_momentum_task;
-  o.stairs_posture = scenario.controller.stairs_posture;
+  // The L_z row and the stairs posture: the robot profile's terrain gait unless the scenario
+  // overrides them (stairs_posture alone implies the row off).
+  const ControllerSettings& c = scenario.controller;
+  const bool row = c.angular_momentum_task.value_or(c.stairs_posture.value_or(false)
+                                                        ? false
+                                                        : scenarioRobotProfile(scenario).angular_momentum_row);
+  o.angular_momentum_task = row;
+  o.stairs_posture = c.stairs_posture.value_or(!row && !c.angular_momentum_task.has_value());
   o.pattern = pattern_override.value_or(scenario.controller.pattern);
   return o;
 }

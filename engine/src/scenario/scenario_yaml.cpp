@@ -183,9 +183,9 @@ ControllerSettings parseController(const YAML::Node& n, const std::string& where
   ControllerSettings c;
   c.zmp_feedback = optionalBool(n, "zmp_feedback", c.zmp_feedback, where);
   c.stabiliser = optionalBool(n, "stabiliser", c.stabiliser, where);
-  c.angular_momentum_task = optionalBool(n, "angular_momentum_task", c.angular_momentum_task, where);
-  c.stairs_posture = optionalBool(n, "stairs_posture", c.stairs_posture, where);
-  if (c.stairs_posture && c.angular_momentum_task)
+  if (has(n, "angular_momentum_task")) c.angular_momentum_task = optionalBool(n, "angular_momentum_task", true, where);
+  if (has(n, "stairs_posture")) c.stairs_posture = optionalBool(n, "stairs_posture", false, where);
+  if (c.stairs_posture.value_or(false) && c.angular_momentum_task.value_or(false) && has(n, "angular_momentum_task"))
     throw ScenarioError(where + ": 'stairs_posture: true' needs 'angular_momentum_task: false' (the stairs posture plans without the L_z row)");
   if (has(n, "gait")) {
     const std::string g = yf::requireString<ScenarioError>(n, "gait", where);

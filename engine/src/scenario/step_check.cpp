@@ -55,6 +55,8 @@ int blockingObject(const Check& c) {
   switch (c.reason) {
     case Reason::off_terrain: return c.fit.bad_object >= 0 ? c.fit.bad_object : c.fit.object;
     case Reason::step_height:
+    case Reason::swing_rise:
+    case Reason::step_up_from_behind:
     case Reason::head_room:
     case Reason::body:
     case Reason::swing: return c.object;
@@ -71,6 +73,14 @@ std::string describe(const Check& c, const terrain::Terrain& t) {
                                                    c.fit.height_mismatch_m);
     case Reason::step_height:
       return fmt("the step changes height by %.3f m, beyond the robot's step-height limit of %.3f m", c.value, c.limit);
+    case Reason::swing_rise:
+      return fmt("the swing foot would change height by %.3f m from where it lifts off, beyond the robot's "
+                 "step-height limit of %.3f m (one tread per step: the feet meet on each tread)",
+                 c.value, c.limit);
+    case Reason::step_up_from_behind:
+      return fmt("the step up would lift off %.3f m behind the stance foot, more than %.3f m (the feet meet "
+                 "below a high riser first)",
+                 c.value, c.limit);
     case Reason::yaw:
       return fmt("turned %.3f rad from the stance foot, beyond the limit of %.3f rad", c.value, c.limit);
     case Reason::crossing:
@@ -172,6 +182,18 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
     c.reason = Reason::off_terrain;
     return c;
   }
+  // A step down a high riser (route_planner.hpp): the landing keeps a wider margin from the edges.
+  const double high_riser_m = o_.step_up_from_beside_fraction * L_.max_step_up_m;
+  const double drop_m = std::max(G.z_m, from != nullptr ? from->z_m : G.z_m) - F.z_m;
+  if (drop_m > high_riser_m && o_.step_down_edge_margin_foot_lengths > 0.0) {
+    const FootholdFit wide = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m,
+                                         lim_.edge_margin_m + o_.step_down_edge_margin_foot_lengths * L_.footLength());
+    if (!wide.ok) {
+      c.fit = wide;
+      c.reason = Reason::off_terrain;
+      return c;
+    }
+  }
   const double dz = F.z_m - G.z_m;
   if (std::abs(dz) > L_.max_step_up_m) {
     c.reason = Reason::step_height;
@@ -179,6 +201,28 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
     c.limit = L_.max_step_up_m;
     c.object = dz > 0 ? c.fit.object : t_.supportUnder(G.x_m, G.y_m, G.z_m + 1e-3).object;
     return c;
+  }
+  // The swing foot's own height change (lift-off to touch-down) within the step-height limit too:
+  // over stairs whose two risers exceed it, the feet meet on every tread (step-to) instead of
+  // passing (adult, 15 cm stairs: passing, the leading swing rose 0.30 m over 0.6 m and the IK
+  // missed its swing-foot target by 0.18 m at the third step).
+  if (from != nullptr && std::abs(F.z_m - from->z_m) > L_.max_step_up_m) {
+    c.reason = Reason::swing_rise;
+    c.value = F.z_m - from->z_m;
+    c.limit = L_.max_step_up_m;
+    c.object = c.value > 0 ? c.fit.object : t_.supportUnder(from->x_m, from->y_m, from->z_m + 1e-3).object;
+    return c;
+  }
+  if (from != nullptr && dz > o_.step_up_from_beside_fraction * L_.max_step_up_m) {
+    const double behind = std::cos(G.yaw_rad) * (G.x_m - from->x_m) + std::sin(G.yaw_rad) * (G.y_m - from->y_m);
+    const double max_behind = o_.step_up_max_behind_foot_lengths * L_.footLength();
+    if (behind > max_behind) {
+      c.reason = Reason::step_up_from_behind;
+      c.value = behind;
+      c.limit = max_behind;
+      c.object = c.fit.object;
+      return c;
+    }
   }
   const double dyaw = wrapAngle(F.yaw_rad - G.yaw_rad);
   if (std::abs(dyaw) > L_.max_relative_yaw_rad) {

@@ -15,7 +15,7 @@
 
 namespace walk::scenario::detail {
 
-enum class Reason { none, off_terrain, step_height, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing };
+enum class Reason { none, off_terrain, step_height, swing_rise, step_up_from_behind, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing };
 
 struct Check {
   Reason reason = Reason::none;

@@ -83,4 +83,10 @@ GaitOptions closedLoopGaitOptions(const std::string& robot_name);
 // stairs route over DDS falls with this one (7 of 12 steps), so it is a per-scenario choice.
 GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name);
 
+// What the closed loop walks with by default (ScenarioRun, the server's session): the robot
+// profile's terrain gait (RobotProfile::toe_roll, docs/ROBOTS.md): closedLoopToeRollStairsGaitOptions
+// for a robot whose profile asks for the toe roll, closedLoopGaitOptions otherwise. Both change
+// nothing on level ground; the toe roll acts only where the ground steps under a far-trailing foot.
+GaitOptions closedLoopTerrainGaitOptions(const std::string& robot_name);
+
 }  // namespace walk::gait

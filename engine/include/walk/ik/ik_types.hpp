@@ -56,6 +56,15 @@ struct IkOptions {
   // Interior guard: every iterate keeps this distance from both limits (the joint is frozen for
   // an iteration whose step would cross it).
   double limit_margin_rad = 1e-6;
+  // Velocity guard: with IkRequest::q_prev, every iterate keeps each joint within
+  // velocity_limit_fraction x its URDF velocity limit x dt_s of q_prev (the joint is frozen for an
+  // iteration whose step would leave that box, as for the position limits), so a planned or
+  // commanded joint trajectory never moves faster than its limits; the other joints take over the
+  // tasks. Joints with no or a placeholder limit (walk::velocityLooksLikePlaceholder) are not
+  // guarded. 0 (the default) switches the guard off: the offline planner (`walk-plan steps`) sets 1;
+  // the closed loop's IK leaves it off (with it the adult's 15 cm stairs stopped 0.1 s into the
+  // first swing up: its 6 rad/s hip and knee cannot lift the foot over the riser in that time).
+  double velocity_limit_fraction = 0.0;
   // Secondary objective in the null space of the tasks (Liegeois' projected gradient): every
   // iteration also moves q by  dq_N = k W^-1/2 (I - J~^T (J~ J~^T + a I)^-1 J~) W^-1/2 (q_ref - q),
   // the gradient of the posture cost 1/2 |q - q_ref|^2 scaled by the WLN metric and projected on
@@ -124,6 +133,7 @@ struct IkResult {
   double manipulability = 0.0;               // h at the last iteration
   double damping = 0.0;                      // a at the last iteration
   int frozen_joints = 0;                     // joints frozen by the interior guard, summed over iterations
+  int velocity_limited_joint = -1;           // q index of the last joint the velocity guard held, -1: none
   std::string message;                       // empty on success, else what failed and by how much
 };
 

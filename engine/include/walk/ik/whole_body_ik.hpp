@@ -92,6 +92,7 @@ class WholeBodyIk {
   Eigen::MatrixXd J_, J_floating_, Jw_, A_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd row_scale_, e_, y_, dq_, dq_sample_, sqrt_winv_, w_, abs_dH_, abs_dH_prev_, q_try_;
+  Eigen::VectorXd velocity_box_;  // per joint: the largest |q - q_prev| of this solve (velocity guard)
   Eigen::VectorXd q_mid_, u_null_, y_null_;  // null-space objective: range middles, scratch
   const Eigen::VectorXd* q_posture_ = nullptr;
   std::vector<char> row_active_;

@@ -32,6 +32,14 @@ struct RobotProfile {
   // Heel lift of the terrain gaits: the trailing heel lifts once the COG is this fraction of the
   // step behind it (NaN: the gait's default).
   double heel_lift_min_behind_fraction = std::numeric_limits<double>::quiet_NaN();
+  // The closed loop's terrain gait (terrain_gait in the YAML; gait::closedLoopTerrainGaitOptions,
+  // docs/ROBOTS.md). toe_roll: where the ground steps (stairs, blocks) and the trailing foot lifts
+  // off far behind, the reference ZMP first crosses the trailing toe line and the heel lifts after
+  // it (gait::toeRollStairsGaitOptions); elsewhere the gait is unchanged.
+  bool toe_roll = false;
+  // angular_momentum_row false: the controller's IK without the L_z row of (3-39), the finger
+  // joints locked and the null-space posture objective (gait::noMomentumRowPlannerOptions).
+  bool angular_momentum_row = true;
   RobotRequestDefaults request;
   // Grid of the optimised-COG-height database (walk-plan cz-database): step length [m], step
   // (swing) height [m], step time [s]; empty: derived from the leg.

@@ -71,6 +71,22 @@ struct RoutePlannerOptions {
   // weight moves onto the lower foot while the trailing heel rises (the hand-made small_stairs
   // plan: DSP 0.15 -> 0.40 s at each leading step down). Only when RouteRequest::timing is given.
   double step_down_min_m = 0.01;
+  // A step up by more than step_up_from_beside_fraction x the step-height limit lifts off no
+  // farther than step_up_max_behind_foot_lengths x the foot length behind the stance foot (along
+  // its heading): the feet first meet below the riser. Rising 0.19 m from 0.18 m behind the stance
+  // foot, the adult's swing leg could not follow its target over the first 15 cm tread (IK stop).
+  double step_up_from_beside_fraction = 0.6;
+  double step_up_max_behind_foot_lengths = 0.5;
+  // High risers (more than step_up_from_beside_fraction x the step-height limit, both ways):
+  //  - a step down lands with this x the foot length more edge margin (the position-servoed swing
+  //    foot lags its target, the stance foot lands short: with the 5 mm margin the adult's trailing
+  //    heel caught the last tread's edge; the hand-made adult_stairs plan keeps its heels 2.4 cm
+  //    from the treads' edges: 0.08 x 0.24 m + 5 mm);
+  //  - the step-down double support grows by the larger of step_down_dsp_extension_s and
+  //    step_down_pendulum_times x sqrt(leg length / g) (adult: 0.47 s; small: 0.25 s), and the
+  //    trailing foot's step down onto the same tread gets half of that.
+  double step_down_edge_margin_foot_lengths = 0.08;
+  double step_down_pendulum_times = 1.75;
   double step_down_dsp_extension_s = 0.25;
   // Room for the body (step_check.hpp): the robot passes under an overhead underside at least
   // min COG height + top above COG + head_margin_m above the feet; nothing taller than a step
@@ -135,6 +151,11 @@ class RoutePlanner {
   const RoutePlannerOptions& options() const { return options_; }
 
  private:
+  // The longer step and double support of a step down (RoutePlannerOptions::step_down_*): `st`
+  // lands from `from` with the other foot at `stance`.
+  void stepDownTiming(const RouteRequest& req, const gait::FootPlacement& stance, const gait::FootPlacement& from,
+                      gait::FootstepPlanStep& st) const;
+
   gait::GaitLimits limits_;
   RoutePlannerOptions options_;
 };

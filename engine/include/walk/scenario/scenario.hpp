@@ -71,14 +71,16 @@ struct ControllerSettings {
   bool zmp_feedback = true;
   bool stabiliser = true;
   PatternGenerator pattern = PatternGenerator::lqsi;  // preview: the constant-height cart-table servo (section 4.3)
-  // The L_z row of (3-39) in the controller's IK; off for the stairs, where it lets the swing heel
-  // lag its target by about 1.3 cm at the tread edge (docs/CONTROL.md, "Landing drift correction").
-  bool angular_momentum_task = true;
-  // `stairs_posture: true`: fingers locked and the offline stairs plans' posture objective in the
-  // controller's IK (ControllerOptions::stairs_posture; needs angular_momentum_task: false).
-  bool stairs_posture = false;
+  // Overrides of the robot profile's terrain gait (RobotProfile::angular_momentum_row, toe_roll;
+  // docs/SCENARIOS.md "Overrides"); unset: the profile's choice, which no shipped scenario changes.
+  // `angular_momentum_task`: the L_z row of (3-39) in the controller's IK.
+  std::optional<bool> angular_momentum_task;
+  // `stairs_posture`: fingers locked and the offline stairs plans' posture objective in the
+  // controller's IK (ControllerOptions::stairs_posture; needs the L_z row off). Unset: on exactly
+  // when the L_z row is off.
+  std::optional<bool> stairs_posture;
   // `gait: closed_loop | toe_roll_stairs`: the closed-loop gait preset (terrain_gait_options.hpp).
-  ClosedLoopGait gait = ClosedLoopGait::closed_loop;
+  std::optional<ClosedLoopGait> gait;
 };
 
 struct SimSettings {
