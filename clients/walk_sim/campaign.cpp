@@ -566,14 +566,17 @@ int runShard(const CampaignSpec& spec, const Shard& shard, const std::string& ou
     std::fflush(stdout);
     failed += r["passed"].get<bool>() ? 0 : 1;
     runs.push_back(std::move(r));
+    // Rewritten after every run: a shard stopped early leaves the runs it finished (the merge
+    // names the rest as missing).
+    json report = {{"campaign", spec.toJson()},
+                   {"digest", spec.digest()},
+                   {"shard", {{"index", shard.index}, {"count", shard.count}, {"source", shard.source}}},
+                   {"runs", runs},
+                   {"finished", runs.size() == idx.size()},
+                   {"wall_s", secondsSince(t0)},
+                   {"max_rss_kb", maxRssKb()}};
+    writeJsonAtomic(shardFile(out_dir, shard), report);
   }
-  json report = {{"campaign", spec.toJson()},
-                 {"digest", spec.digest()},
-                 {"shard", {{"index", shard.index}, {"count", shard.count}, {"source", shard.source}}},
-                 {"runs", runs},
-                 {"wall_s", secondsSince(t0)},
-                 {"max_rss_kb", maxRssKb()}};
-  writeJsonAtomic(shardFile(out_dir, shard), report);
   return failed;
 }
 
