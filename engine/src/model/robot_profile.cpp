@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "walk/model/model.hpp"
+#include "walk/model/robot_envelope.hpp"
 
 namespace walk {
 
@@ -47,13 +48,13 @@ struct Reader {
     return x;
   }
 
-  bool flag(const YAML::Node& map, const std::string& key, bool fallback) const {
+  bool flag(const YAML::Node& map, const std::string& key, bool fallback, const std::string& where = "") const {
     const YAML::Node v = map[key];
     if (!v) return fallback;
     try {
       return v.as<bool>();
     } catch (const YAML::Exception&) {
-      fail(key, "must be true or false");
+      fail(where.empty() ? key : where + "." + key, "must be true or false");
     }
   }
 };
@@ -63,6 +64,31 @@ struct Reader {
 std::string robotProfilePath(const std::string& urdf_path) {
   const fs::path p(urdf_path);
   return (p.parent_path() / (p.stem().string() + ".profile.yaml")).string();
+}
+
+RobotEnvelopeProfile loadRobotEnvelope(const std::string& file) {
+  RobotEnvelopeProfile e;
+  if (file.empty()) return e;
+  const Reader r{file};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& ex) {
+    throw ModelError("robot profile '" + file + "': not YAML: " + ex.what());
+  }
+  const YAML::Node env = root.IsMap() ? root["envelope"] : YAML::Node();
+  if (!env) return e;
+  r.rejectUnknown(env, "envelope",
+                  {"max_step_up_m", "max_step_down_m", "max_ramp_deg", "min_tread_m", "min_overhead_clearance_m",
+                   "max_mean_zmp_error_m"});
+  e.max_step_up_m = r.positive(env, "max_step_up_m", "envelope", e.max_step_up_m);
+  e.max_step_down_m = r.positive(env, "max_step_down_m", "envelope", e.max_step_down_m);
+  e.max_ramp_deg = r.positive(env, "max_ramp_deg", "envelope", e.max_ramp_deg);
+  if (std::isfinite(e.max_ramp_deg) && !(e.max_ramp_deg < 60.0)) r.fail("envelope.max_ramp_deg", "must be below 60");
+  e.min_tread_m = r.positive(env, "min_tread_m", "envelope", e.min_tread_m);
+  e.min_overhead_clearance_m = r.positive(env, "min_overhead_clearance_m", "envelope", e.min_overhead_clearance_m);
+  e.max_mean_zmp_error_m = r.positive(env, "max_mean_zmp_error_m", "envelope", e.max_mean_zmp_error_m);
+  return e;
 }
 
 RobotProfile loadRobotProfile(const std::string& urdf_path) {
@@ -80,7 +106,8 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
   profile.path = file;
   if (root.IsNull()) return profile;
   r.rejectUnknown(root, "",
-                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "request", "cz_grid"});
+                  {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "terrain_gait", "request",
+                   "cz_grid", "envelope"});
   if (const YAML::Node hands = root["hand_frames"]) {
     if (!hands.IsSequence()) r.fail("hand_frames", "must be a list of frame names");
     for (const YAML::Node& h : hands) {
@@ -95,6 +122,11 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
     profile.heel_lift_min_behind_fraction =
         r.positive(heel, "min_behind_fraction", "heel_lift", profile.heel_lift_min_behind_fraction);
   }
+  if (const YAML::Node tg = root["terrain_gait"]) {
+    r.rejectUnknown(tg, "terrain_gait", {"toe_roll", "angular_momentum_row"});
+    profile.toe_roll = r.flag(tg, "toe_roll", profile.toe_roll, "terrain_gait");
+    profile.angular_momentum_row = r.flag(tg, "angular_momentum_row", profile.angular_momentum_row, "terrain_gait");
+  }
   if (const YAML::Node req = root["request"]) {
     r.rejectUnknown(req, "request",
                     {"step_time_s", "dsp_time_s", "swing_height_m", "initial_dsp_s", "final_dsp_s", "cog_height_m"});
@@ -108,6 +140,7 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
     if (std::isfinite(d.step_time_s) && std::isfinite(d.dsp_time_s) && !(d.dsp_time_s < d.step_time_s))
       r.fail("request.dsp_time_s", "must be shorter than step_time_s");
   }
+  if (root["envelope"]) (void)loadRobotEnvelope(file);  // checked here, read by gaitLimitsFromModel
   if (const YAML::Node grid = root["cz_grid"]) {
     r.rejectUnknown(grid, "cz_grid", {"step_length_m", "step_height_m", "step_time_s"});
     auto list = [&](const char* key, std::vector<double>& out) {

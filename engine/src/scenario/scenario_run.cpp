@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <tuple>
 
 #include "walk/cog_opt/optimised_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -12,6 +14,7 @@
 #include "walk/gait/support_schedule.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/model/urdf_loader.hpp"
+#include "walk/scenario/envelope.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
 
@@ -42,14 +45,46 @@ std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gai
 }
 
 gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& planner_model) {
-  return gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
+  gait::GaitLimits g = gait::gaitLimitsFromModel(planner_model, scenario.limit_factors);
+  if (scenario.envelope_given) {
+    const EnvelopeOverride& o = scenario.envelope;
+    gait::CapabilityEnvelope& e = g.envelope;
+    for (auto [value, out, scale] : {std::tuple{o.max_step_up_m, &e.max_step_up_m, 1.0},
+                                     {o.max_step_down_m, &e.max_step_down_m, 1.0},
+                                     {o.max_ramp_deg, &e.max_ramp_rad, M_PI / 180.0},
+                                     {o.min_tread_m, &e.min_tread_m, 1.0},
+                                     {o.min_overhead_clearance_m, &e.min_overhead_clearance_m, 1.0},
+                                     {o.max_mean_zmp_error_m, &e.max_mean_zmp_error_m, 1.0}}) {
+      if (std::isfinite(value)) *out = value * scale;
+    }
+    e.source += ", overridden by the scenario's envelope";
+  }
+  return g;
 }
 
+namespace {
+
+// The robot profile of the scenario's robot; the default profile when the robot cannot be resolved
+// here (loading the robot reports that).
+RobotProfile scenarioRobotProfile(const Scenario& scenario) {
+  try {
+    return loadRobotProfile(resolveRobotUrdf(scenario.robot));
+  } catch (const ModelError&) {
+    return RobotProfile{};
+  }
+}
+
+}  // namespace
+
 gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
-  // The terrain preset (terrain_gait_options.hpp): the same gait as the defaults on flat ground.
-  gait::GaitOptions o = scenario.controller.gait == ClosedLoopGait::toe_roll_stairs
-                            ? gait::closedLoopToeRollStairsGaitOptions(scenario.robot)
-                            : gait::closedLoopGaitOptions(scenario.robot);
+  // The robot's terrain gait (its profile's terrain_gait, terrain_gait_options.hpp): the same gait
+  // as the defaults on flat ground; `controller: {gait: ...}` overrides it.
+  gait::GaitOptions o;
+  if (scenario.controller.gait)
+    o = *scenario.controller.gait == ClosedLoopGait::toe_roll_stairs ? gait::closedLoopToeRollStairsGaitOptions(scenario.robot)
+                                                                     : gait::closedLoopGaitOptions(scenario.robot);
+  else
+    o = gait::closedLoopTerrainGaitOptions(scenario.robot);
   o.lqsi.dt_s = scenario.sim.control_period_s;
   return o;
 }
@@ -59,8 +94,14 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   o.control_period_s = scenario.sim.control_period_s;
   o.zmp_feedback = scenario.controller.zmp_feedback;
   o.stabiliser = scenario.controller.stabiliser;
-  o.angular_momentum_task = scenario.controller.angular_momentum_task;
-  o.stairs_posture = scenario.controller.stairs_posture;
+  // The L_z row and the stairs posture: the robot profile's terrain gait unless the scenario
+  // overrides them (stairs_posture alone implies the row off).
+  const ControllerSettings& c = scenario.controller;
+  const bool row = c.angular_momentum_task.value_or(c.stairs_posture.value_or(false)
+                                                        ? false
+                                                        : scenarioRobotProfile(scenario).angular_momentum_row);
+  o.angular_momentum_task = row;
+  o.stairs_posture = c.stairs_posture.value_or(!row && !c.angular_momentum_task.has_value());
   o.pattern = pattern_override.value_or(scenario.controller.pattern);
   return o;
 }
@@ -84,6 +125,10 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
                                                : gait::initialFeet(plan, limits);
         plan.initial_left = feet[0];
         plan.initial_right = feet[1];
+      }
+      if (const auto v = envelopeViolation(limits.envelope, {*plan.initial_left, *plan.initial_right}, plan.steps,
+                                           plan.terrain)) {
+        throw ScenarioError(where + ": the footstep plan is outside the robot's capability envelope: " + v->message);
       }
     }
   } catch (const RouteError& e) {
@@ -120,6 +165,7 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
 sim::SimulatedRobotParams simulatedRobotParams(const Scenario& scenario, int solver_iterations) {
   sim::SimulatedRobotParams p;
   p.world.physics_dt_s = scenario.sim.physics_dt_s;
+  p.world.terrain.friction = scenario.sim.friction;
   if (solver_iterations > 0) p.world.solver_iterations = solver_iterations;
   p.sensors.force_noise_N = scenario.sim.force_noise_N;
   p.sensors.torque_noise_Nm = scenario.sim.torque_noise_Nm;
@@ -239,6 +285,10 @@ bool ScenarioRun::step() {
     if (controller_->failed()) {
       done_ = true;
       return false;
+    }
+    if (scenario_.sim.motor_gain_scale != 1.0) {  // a servo-gain error of the motors (in place)
+      command_.kp *= scenario_.sim.motor_gain_scale;
+      command_.kd *= scenario_.sim.motor_gain_scale;
     }
     const control::CycleRecord& r = controller_->lastRecord();
     if (r.zmp_measured_valid) zmp_error_.add(r.p_WZmpRef, r.p_WZmpMeasured);
