@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <memory>
 #include <sstream>
 
 #include "robots.hpp"
@@ -264,11 +265,17 @@ TEST(FootstepSearch, BarTooLowToPassUnderIsAvoidedOrUnreachable) {
 }
 
 // ---- walked in Bullet ------------------------------------------------------------------------
-// Not passing yet (so DISABLED_, run them with --gtest_also_run_disabled_tests): the searched
-// plans are valid for the planner and validatePlan, but in ScenarioRun (terrain gait options)
-// block_45 is refused by the gait's 0.97 leg-reach check (step 9: 0.1990 m > 0.1988 m, a long
-// diagonal step onto the block) and the dog-leg falls at t = 7.09 s (head touched the ground,
-// feet middle 0.25 m short of the goal). The search's step set needs the gait's reach margin.
+// Not passing yet (so DISABLED_, run them with --gtest_also_run_disabled_tests; a failure prints
+// the footsteps, and a plan the gait refuses fails its case without stopping the others). On
+// 2026-12-22 (this branch, main f65f7c8): block_45 and mat_30 stop with "whole-body IK missed a
+// task" at t = 1.7-2.3 s, platform_90 at t = 2.8 s, the dog-leg falls at t = 6.85 s. The
+// searched plans walk diagonally with the feet turned apart by a yaw bin on alternate steps,
+// steps of 2-2.5 x the step length (the long-step offsets) and snapped to the 1 cm lattice; the
+// primitives' plans that walk turn on the spot and walk along their heading. Branch
+// s6-search-experiment (not merged) shapes the steps (long, splayed and off-separation steps
+// cost extra, turned and side steps only in place, exact offsets): there the dog-leg walks, but
+// mat_30 and two stairs plans of the offline test are refused by the gait (reach 0.1990 > 0.1988
+// m, COG 0.124 m under the 0.128 m minimum: its COG-height profile between the capped instants).
 
 std::string yamlOf(const terrain::Terrain& t) {
   std::ostringstream y;
@@ -296,10 +303,22 @@ void expectWalks(const std::string& name, const terrain::Terrain& t, const Eigen
        "controller: {angular_momentum_task: false}\n";
   SCOPED_TRACE(name + "\n" + y.str());
   const Scenario s = parseScenario(y.str(), name + ".yaml");
-  ScenarioRun run(s);
+  std::unique_ptr<ScenarioRun> run_ptr;
+  try {
+    run_ptr = std::make_unique<ScenarioRun>(s);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
+    return;
+  }
+  ScenarioRun& run = *run_ptr;
   run.runToEnd();
   const Verdict v = run.verdict();
-  EXPECT_TRUE(v.passed) << v.summary();
+  std::string steps;
+  for (const auto& st : run.plan().steps)
+    steps += std::string(st.side == Side::Left ? "L" : "R") + "(" + std::to_string(st.placement.x_m) + ", " +
+             std::to_string(st.placement.y_m) + ", " + std::to_string(st.placement.z_m) + ", " +
+             std::to_string(st.placement.yaw_rad) + ")\n";
+  EXPECT_TRUE(v.passed) << v.summary() << "\nthe footsteps:\n" << steps;
 }
 
 TEST(FootstepSearchBullet, DISABLED_RepresentativeAnglesWalk) {
