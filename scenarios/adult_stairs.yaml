@@ -5,10 +5,9 @@
 # short of its foothold and the trailing swing foot ran 2 cm behind its target relative to it, so
 # with the plan's ~3 cm heel margin the trailing heel caught the edge of down1 at 16.9 s and the
 # robot fell (docs/IK.md, "Adult stairs in the closed loop"). In the suite since 2026-12-13 (was scenarios/open/).
-# Without the L_z row (controller: angular_momentum_task: false) the controller locks the fingers
-# and pulls the posture as the offline plan does (stairs_posture: gait::noMomentumRowPlannerOptions),
-# and walks the toe-roll stairs gait (gait: toe_roll_stairs: the ZMP crosses the trailing toe line
-# before the heel lifts, only where the ground steps).
+# The robot profile's terrain gait (meshes/adult/adult.profile.yaml, terrain_gait: the IK without
+# the L_z row, fingers locked with the posture objective, and the toe roll where the ground steps)
+# is what the scenario keys angular_momentum_task / stairs_posture / gait chose here before.
 description: adult robot, 3 stairs of 15 cm up and down (footstep plan)
 robot: adult
 plan:
@@ -45,10 +44,6 @@ plan:
     - {id: top, type: box, center: [1.1500, 0.0, 0.2250], size: [0.3000, 0.7200, 0.4500]}
     - {id: down2, type: box, center: [1.4500, 0.0, 0.1500], size: [0.3000, 0.7200, 0.3000]}
     - {id: down1, type: box, center: [1.7500, 0.0, 0.0750], size: [0.3000, 0.7200, 0.1500]}
-controller:
-  angular_momentum_task: false
-  stairs_posture: true      # fingers locked, the offline plan's posture objective
-  gait: toe_roll_stairs     # gait::closedLoopToeRollStairsGaitOptions
 expect:
   goal_tolerance_m: 0.05
   no_fall: true

@@ -10,6 +10,8 @@ request: {step_time_s: 0.9, dsp_time_s: 0.2, swing_height_m: 0.04, initial_dsp_s
 # (0.1 m, 0.03 m, 2.0 s).
 cz_grid: {step_length_m: [0.05, 0.10, 0.15], step_height_m: [0.02, 0.04], step_time_s: [1.5, 2.0, 2.5]}
 # Terrain gait of the closed loop (docs/ROBOTS.md): the trailing foot rolls over its toe line
-# before it lifts off where the ground steps (stairs, blocks), and the IK runs without the L_z row
-# (fingers locked, the posture objective), as the 15 cm stairs are planned offline.
-terrain_gait: {toe_roll: true, angular_momentum_row: false}
+# before it lifts off where the ground steps (stairs, blocks), and a walk over stairs (a step of
+# more than 0.6 x the step-height limit, 0.13 m) runs the IK without the L_z row (fingers locked,
+# the posture objective), as the 15 cm stairs are planned offline. Elsewhere the row stays: without
+# it adult_second_sim (8-degree ramp, blocks up to 7 cm) fell at 17.1 s.
+terrain_gait: {toe_roll: true, angular_momentum_row_on_stairs: false}

@@ -127,8 +127,6 @@ void Session::build(const scenario::Scenario& s) {
   limits_ = scenario::scenarioGaitLimits(s, *planner_model_);
   generator_ = std::make_unique<gait::GaitGenerator>(limits_, scenario::scenarioGaitOptions(s));
   route_planner_ = std::make_unique<scenario::RoutePlanner>(limits_);
-  const control::ControllerOptions copts = scenario::scenarioControllerOptions(s);
-  for (auto& c : controllers_) c = std::make_unique<control::WalkingController>(*planner_model_, copts);
   active_ = 0;
   controller_started_ = false;
 
@@ -169,6 +167,17 @@ void Session::build(const scenario::Scenario& s) {
       scenario_walk_error_ = e.what();  // "run" reports it; the robot stands at the start pose
     }
   }
+  // The controllers: the robot profile's terrain gait for the scenario's own walk (its footholds),
+  // as ScenarioRun chooses it.
+  gait::FootstepPlan own_walk;
+  if (scenario_gait_) {
+    own_walk.initial_left = start_feet_[0];
+    own_walk.initial_right = start_feet_[1];
+    own_walk.steps = scenario_steps_;
+  }
+  const control::ControllerOptions copts =
+      scenario::scenarioControllerOptions(s, std::nullopt, scenario_gait_ ? &own_walk : nullptr);
+  for (auto& c : controllers_) c = std::make_unique<control::WalkingController>(*planner_model_, copts);
   gait::GaitTrajectory posture_gait;
   if (!scenario_gait_) {
     if (s.plan && s.plan->initial_left && s.plan->initial_right && !s.start_given)

@@ -1,5 +1,6 @@
 #include "walk/gait/terrain_gait_options.hpp"
 
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -117,6 +118,18 @@ GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name) {
   o.swing.edge_lag_s = base.swing.edge_lag_s;
   o.swing.min_descent_fraction = base.swing.min_descent_fraction;
   return o;
+}
+
+bool hasHighRiser(const FootstepPlan& plan, const GaitLimits& limits, double high_riser_fraction) {
+  if (!plan.initial_left || !plan.initial_right) return false;
+  const double high_m = high_riser_fraction * limits.max_step_up_m;
+  std::array<double, 2> z{plan.initial_left->z_m, plan.initial_right->z_m};
+  for (const FootstepPlanStep& st : plan.steps) {
+    const std::size_t s = static_cast<std::size_t>(index(st.side)), o = 1 - s;
+    if (std::abs(st.placement.z_m - z[o]) > high_m || std::abs(st.placement.z_m - z[s]) > high_m) return true;
+    z[s] = st.placement.z_m;
+  }
+  return false;
 }
 
 GaitOptions closedLoopTerrainGaitOptions(const std::string& robot_name) {

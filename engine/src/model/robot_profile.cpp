@@ -97,9 +97,10 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
         r.positive(heel, "min_behind_fraction", "heel_lift", profile.heel_lift_min_behind_fraction);
   }
   if (const YAML::Node tg = root["terrain_gait"]) {
-    r.rejectUnknown(tg, "terrain_gait", {"toe_roll", "angular_momentum_row"});
+    r.rejectUnknown(tg, "terrain_gait", {"toe_roll", "angular_momentum_row_on_stairs"});
     profile.toe_roll = r.flag(tg, "toe_roll", profile.toe_roll, "terrain_gait");
-    profile.angular_momentum_row = r.flag(tg, "angular_momentum_row", profile.angular_momentum_row, "terrain_gait");
+    profile.angular_momentum_row_on_stairs =
+        r.flag(tg, "angular_momentum_row_on_stairs", profile.angular_momentum_row_on_stairs, "terrain_gait");
   }
   if (const YAML::Node req = root["request"]) {
     r.rejectUnknown(req, "request",

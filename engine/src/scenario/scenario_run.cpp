@@ -73,7 +73,8 @@ gait::GaitOptions scenarioGaitOptions(const Scenario& scenario) {
   return o;
 }
 
-control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, std::optional<PatternGenerator> pattern_override) {
+control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, std::optional<PatternGenerator> pattern_override,
+                                                     const gait::FootstepPlan* walk) {
   control::ControllerOptions o;
   o.control_period_s = scenario.sim.control_period_s;
   o.zmp_feedback = scenario.controller.zmp_feedback;
@@ -81,9 +82,15 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   // The L_z row and the stairs posture: the robot profile's terrain gait unless the scenario
   // overrides them (stairs_posture alone implies the row off).
   const ControllerSettings& c = scenario.controller;
-  const bool row = c.angular_momentum_task.value_or(c.stairs_posture.value_or(false)
-                                                        ? false
-                                                        : scenarioRobotProfile(scenario).angular_momentum_row);
+  bool profile_row = true;
+  if (walk != nullptr && !scenarioRobotProfile(scenario).angular_momentum_row_on_stairs) {
+    try {
+      profile_row = !gait::hasHighRiser(*walk, gait::gaitLimitsFromModel(loadRobot(scenario.robot), scenario.limit_factors));
+    } catch (const ModelError&) {
+      profile_row = true;
+    }
+  }
+  const bool row = c.angular_momentum_task.value_or(c.stairs_posture.value_or(false) ? false : profile_row);
   o.angular_momentum_task = row;
   o.stairs_posture = c.stairs_posture.value_or(!row && !c.angular_momentum_task.has_value());
   o.pattern = pattern_override.value_or(scenario.controller.pattern);
@@ -170,7 +177,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
 
   // Controller and the robot standing at the gait's first posture.
-  const control::ControllerOptions copts = scenarioControllerOptions(scenario_, options_.pattern);
+  const control::ControllerOptions copts = scenarioControllerOptions(scenario_, options_.pattern, &plan_);
   Eigen::VectorXd q0;
   try {
     q0 = control::WalkingController::initialPosture(*planner_model_, gait_, copts);

@@ -83,6 +83,13 @@ GaitOptions closedLoopGaitOptions(const std::string& robot_name);
 // stairs route over DDS falls with this one (7 of 12 steps), so it is a per-scenario choice.
 GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name);
 
+// True when a step of the plan lands more than high_riser_fraction x the step-height limit
+// (GaitLimits::max_step_up_m) above or below the other foot or its own lift-off: stairs-class
+// risers (adult: 0.13 m), where a profile may switch the L_z row off
+// (RobotProfile::angular_momentum_row_on_stairs). The route planner's high risers are the same
+// (RoutePlannerOptions::step_up_from_beside_fraction).
+bool hasHighRiser(const FootstepPlan& plan, const GaitLimits& limits, double high_riser_fraction = 0.6);
+
 // What the closed loop walks with by default (ScenarioRun, the server's session): the robot
 // profile's terrain gait (RobotProfile::toe_roll, docs/ROBOTS.md): closedLoopToeRollStairsGaitOptions
 // for a robot whose profile asks for the toe roll, closedLoopGaitOptions otherwise. Both change

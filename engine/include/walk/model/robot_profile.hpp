@@ -37,9 +37,11 @@ struct RobotProfile {
   // off far behind, the reference ZMP first crosses the trailing toe line and the heel lifts after
   // it (gait::toeRollStairsGaitOptions); elsewhere the gait is unchanged.
   bool toe_roll = false;
-  // angular_momentum_row false: the controller's IK without the L_z row of (3-39), the finger
-  // joints locked and the null-space posture objective (gait::noMomentumRowPlannerOptions).
-  bool angular_momentum_row = true;
+  // angular_momentum_row_on_stairs false: a walk with a high riser (gait::hasHighRiser: a step
+  // changing height by more than 0.6 x the step-height limit) runs the controller's IK without the
+  // L_z row of (3-39), the finger joints locked and the null-space posture objective
+  // (gait::noMomentumRowPlannerOptions); every other walk keeps the row.
+  bool angular_momentum_row_on_stairs = true;
   RobotRequestDefaults request;
   // Grid of the optimised-COG-height database (walk-plan cz-database): step length [m], step
   // (swing) height [m], step time [s]; empty: derived from the leg.

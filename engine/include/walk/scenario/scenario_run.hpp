@@ -51,9 +51,13 @@ gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& plann
 // The gait options of a closed-loop walk: the scenario's preset (`controller: {gait: ...}`,
 // gait::closedLoopGaitOptions by default) at the control period.
 gait::GaitOptions scenarioGaitOptions(const Scenario& scenario);
-// The controller options from the scenario's `controller:` and `sim:` keys (pattern overridable).
+// The controller options from the scenario's `controller:` and `sim:` keys (pattern overridable)
+// and the robot profile's terrain gait for `walk` (its footholds: the L_z row off over stairs when
+// the profile says so, gait::hasHighRiser; no walk: the scenario's own plan is not known, the row
+// stays unless the scenario switches it off).
 control::ControllerOptions scenarioControllerOptions(const Scenario& scenario,
-                                                     std::optional<PatternGenerator> pattern_override = std::nullopt);
+                                                     std::optional<PatternGenerator> pattern_override = std::nullopt,
+                                                     const gait::FootstepPlan* walk = nullptr);
 // The pelvis pose that puts the stance sole of the gait's first sample on its foothold with the
 // joints at q (forwardKinematicsFixedFoot): where the robot is placed at the start.
 Pose startPelvisPose(const Model& model, const Eigen::VectorXd& q, const gait::GaitTrajectory& gait);
