@@ -12,17 +12,9 @@ terrain:
 route:
   waypoints:
     - {x: 1.40, y: 0.0, yaw: 0.0}
-  # Footholds 1 cm (a tenth of the foot) from every block edge: without it the route planner put
-  # the heels exactly on the edges of block_a and block_b (x = 0.65 and 0.85), and the lagging
-  # swing heel landed on the higher block's edge at the steps down.
-  edge_margin_m: 0.01
 timing: {step_time_s: 0.6, dsp_time_s: 0.15, swing_height_m: 0.02}
 cog_height: {mode: terrain, height_m: 0.19, smoothing_s: 0.4}
 expect:
   goal_tolerance_m: 0.05
   no_fall: true
   max_mean_zmp_error_m: 0.02
-
-# The L_z row off in the controller's IK: with it the swing heel lags its target by ~1.3 cm at the
-# tread edge and catches it on the way down (docs/CONTROL.md, "Landing drift correction").
-controller: {angular_momentum_task: false}

@@ -120,6 +120,7 @@ struct WalkingController::Impl {
   int window = 0;           // planned motion solved this many samples beyond k + 1
   int corrected = -1;       // last sample whose reference carries the multibody correction
   double correction_gain = 0.0;
+  double max_correction_m = 0.0;  // cap of the multibody ZMP correction (advancePlan)
   Eigen::VectorXd tau_hold;  // feed-forward of the last command (held after the end)
   // Solves the planned motion through `through` (at most max_new samples) and moves the new
   // samples' ZMP reference by the multibody correction. No allocation.
@@ -128,7 +129,14 @@ struct WalkingController::Impl {
     for (int j = corrected + 1; j <= planned->readyThrough(); ++j) {
       // Second stage: p_ref - gain (p_multibody - p_ref).
       const gait::GaitSample& s = gait.samples[static_cast<std::size_t>(j)];
-      const Eigen::Vector3d d = correction_gain * (planned->multibodyZmp(j) - s.p_WZmpRef);
+      Eigen::Vector3d d = correction_gain * (planned->multibodyZmp(j) - s.p_WZmpRef);
+      // The correction makes room for the links' angular momentum, a few centimetres; a planned
+      // sample whose IK jumped (a leg at its reach over a step's edge) has a multibody ZMP metres
+      // off, which the pattern would follow (model ZMP spikes of +-4 m at a 4 cm step down).
+      // Capped at max_correction_m (twice the foot length: at the foot length the open-loop
+      // preview pattern of the height sweep no longer fell where the test pins it).
+      const double dn = d.head<2>().norm();
+      if (dn > max_correction_m) d.head<2>() *= max_correction_m / dn;
       rx[static_cast<std::size_t>(j)] = s.p_WZmpRef.x() - d.x();
       ry[static_cast<std::size_t>(j)] = s.p_WZmpRef.y() - d.y();
     }
@@ -207,29 +215,51 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
   const sim::JointGains g = sim::servoGains(model, gp);
   kp_ = g.kp;
   kd_ = g.kd;
-  impl_ = new Impl(model, options_);
-  for (int s = 0; s < 2; ++s) {
-    impl_->ankle_pitch_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnklePitch)]);
-    impl_->ankle_roll_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnkleRoll)]);
+  impl_ = makeImpl(model, options_);
+  // The L_z row chosen per walk (ControllerOptions::angular_momentum_from_terrain): a second
+  // workspace without it, built here so start() only swaps (no allocation in the control loop).
+  if (options_.angular_momentum_from_terrain && options_.angular_momentum_task) {
+    ControllerOptions no_lz = options_;
+    no_lz.angular_momentum_task = false;
+    impl_other_ = makeImpl(model, no_lz);
   }
-  StabiliserParams sp;
-  sp.dcm_gain = options_.dcm_gain;
-  sp.max_zmp_offset_m = options_.max_zmp_offset_m >= 0.0 ? options_.max_zmp_offset_m : 0.25 * impl_->limits.footLength();
-  sp.support_margin_m = options_.support_margin_m >= 0.0 ? options_.support_margin_m : 0.1 * impl_->limits.footWidth();
-  sp.ankle_damping_time_s = options_.ankle_damping_time_s;
-  sp.ankle_return_time_s = options_.ankle_return_time_s;
-  sp.max_ankle_correction_rad = options_.max_ankle_correction_rad;
-  sp.force_difference_time_s = options_.force_difference_time_s;
-  sp.force_return_time_s = options_.force_return_time_s;
-  sp.force_filter_cutoff_hz = options_.force_filter_cutoff_hz;
-  sp.max_foot_height_correction_m = options_.max_foot_height_correction_m >= 0.0 ? options_.max_foot_height_correction_m
-                                                                                 : 0.02 * impl_->limits.leg_length_m;
-  impl_->stabiliser = std::make_unique<Stabiliser>(
-      impl_->limits, sp, options_.control_period_s, model.total_mass_kg * 9.81, impl_->limits.leg_length_m,
-      kp_(impl_->ankle_pitch_q[0]), kp_(impl_->ankle_roll_q[0]));
 }
 
-WalkingController::~WalkingController() { delete impl_; }
+WalkingController::Impl* WalkingController::makeImpl(const Model& model, const ControllerOptions& options) const {
+  Impl* impl = new Impl(model, options);
+  for (int s = 0; s < 2; ++s) {
+    impl->ankle_pitch_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnklePitch)]);
+    impl->ankle_roll_q[s] = Model::qIndex(model.legs[s].body[static_cast<int>(LegJoint::AnkleRoll)]);
+  }
+  StabiliserParams sp;
+  sp.dcm_gain = options.dcm_gain;
+  sp.max_zmp_offset_m = options.max_zmp_offset_m >= 0.0 ? options.max_zmp_offset_m : 0.25 * impl->limits.footLength();
+  sp.support_margin_m = options.support_margin_m >= 0.0 ? options.support_margin_m : 0.1 * impl->limits.footWidth();
+  sp.ankle_damping_time_s = options.ankle_damping_time_s;
+  sp.ankle_return_time_s = options.ankle_return_time_s;
+  sp.max_ankle_correction_rad = options.max_ankle_correction_rad;
+  sp.force_difference_time_s = options.force_difference_time_s;
+  sp.force_return_time_s = options.force_return_time_s;
+  sp.force_filter_cutoff_hz = options.force_filter_cutoff_hz;
+  sp.max_foot_height_correction_m = options.max_foot_height_correction_m >= 0.0 ? options.max_foot_height_correction_m
+                                                                                 : 0.02 * impl->limits.leg_length_m;
+  impl->stabiliser = std::make_unique<Stabiliser>(
+      impl->limits, sp, options.control_period_s, model.total_mass_kg * 9.81, impl->limits.leg_length_m,
+      kp_(impl->ankle_pitch_q[0]), kp_(impl->ankle_roll_q[0]));
+  return impl;
+}
+
+bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait, const ControllerOptions& options) {
+  if (!options.angular_momentum_task) return false;
+  if (!options.angular_momentum_from_terrain || !model.hasLegs()) return true;
+  const double leg_length_m = gait::gaitLimitsFromModel(model).leg_length_m;
+  return gait::largestStepHeightChange_m(gait.footholds) < options.angular_momentum_off_step_fraction * leg_length_m;
+}
+
+WalkingController::~WalkingController() {
+  delete impl_;
+  delete impl_other_;
+}
 
 Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait::GaitTrajectory& gait,
                                                   const ControllerOptions& options) {
@@ -237,12 +267,17 @@ Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait
   gait::GaitTrajectory first;
   first.dt_s = gait.dt_s;
   first.samples.assign(gait.samples.begin(), gait.samples.begin() + 1);
-  const gait::WalkPlan plan = gait::WalkPlanner(model, plannerOptionsFor(model, options)).plan(first);
+  ControllerOptions o = options;
+  o.angular_momentum_task = angularMomentumRowFor(model, gait, options);
+  const gait::WalkPlan plan = gait::WalkPlanner(model, plannerOptionsFor(model, o)).plan(first);
   if (!plan.success) throw std::invalid_argument("WalkingController::initialPosture: " + plan.message);
   return plan.q.front();
 }
 
 void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now) {
+  // The workspace with or without the L_z row, as this walk's terrain asks (angularMomentumRowFor).
+  if (impl_other_ && impl_other_->planner_options.angular_momentum_task == angularMomentumRowFor(model_, gait, options_))
+    std::swap(impl_, impl_other_);
   Impl& m = *impl_;
   if (std::abs(gait.dt_s - options_.control_period_s) > 1e-9)
     throw std::invalid_argument("WalkingController::start: the gait's dt " + std::to_string(gait.dt_s) +
@@ -341,6 +376,7 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.yaw_correction = m.drift_correction && options_.landing_yaw_correction;
   m.max_yaw_drift_rad = std::max(0.0, options_.max_yaw_drift_rad);
   m.correction_gain = options_.multibody_zmp_correction_gain;
+  m.max_correction_m = 2.0 * m.limits.footLength();
   m.corrected = -1;
   m.planned->begin(m.gait, q0, m.limb_offset_P);
   m.advancePlan(1, 3);  // samples 0 and 1 (their differences need sample 2)

@@ -1,6 +1,7 @@
 // Foot poses following the terrain surface.
 #include "walk/gait/foot_pose.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace walk::gait {
@@ -33,6 +34,20 @@ Footholds resolveFootholds(const FootstepPlan& plan, const std::array<FootPlacem
     out.push_back(next);
   }
   return out;
+}
+
+double largestStepHeightChange_m(const Footholds& footholds) {
+  double largest = 0.0;
+  for (std::size_t i = 1; i < footholds.size(); ++i)
+    for (int side = 0; side < 2; ++side) {
+      const double z = footholds[i][static_cast<std::size_t>(side)].p.z();
+      const double z_before = footholds[i - 1][static_cast<std::size_t>(side)].p.z();
+      if (std::abs(z - z_before) < 1e-12 && footholds[i][static_cast<std::size_t>(side)].p == footholds[i - 1][static_cast<std::size_t>(side)].p)
+        continue;  // this foot did not move at step i
+      const double z_other = footholds[i][static_cast<std::size_t>(1 - side)].p.z();
+      largest = std::max({largest, std::abs(z - z_before), std::abs(z - z_other)});
+    }
+  return largest;
 }
 
 double headingOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }

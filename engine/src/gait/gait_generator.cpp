@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "walk/gait/heel_lift.hpp"
@@ -89,7 +90,18 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     const lqsi::ReferenceWindow window{rx, ry, czs, rz};
     lq.plan(x0, y0, window);
   };
-  CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, {}, &hl);
+  // Terrain mode: the COG-height targets are capped for the legs' reach at the lift-off and
+  // touch-down instants (cog_height.hpp); between them (the 9th-degree blends, the COG moving over
+  // a step's edge) a supporting leg may still reach farther than the plan-level check allows. Then
+  // the cap is tightened by the excess (as a fraction of the leg length, plus 0.5 %) and the COG
+  // height built again, at most kMaxReachPasses times: the COG comes down at steps down or up by
+  // itself, and only there (a cap binds only where the terrain changes height).
+  constexpr int kMaxReachPasses = 6;
+  CogHeightOptions cog_options = options_.cog_height;
+  const bool reach_retry = plan.cog_height.mode == CogHeightMode::terrain && limits_.max_hip_to_sole_m > 0.0 &&
+                           limits_.reject_hip_to_sole_m > 0.0;
+  for (int pass = 0;; ++pass) {
+  CogHeightTrajectory cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, cog_options, {}, &hl);
   runLqsi(cz);
   if (plan.cog_height.mode == CogHeightMode::terrain && limits_.max_hip_to_sole_m > 0.0) {
     // Second pass: the terrain targets capped for the legs' reach, with the hips over the
@@ -99,13 +111,15 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
     const CogXyPath path = [&xy, dt, n](double t) {
       return xy[static_cast<std::size_t>(std::clamp(static_cast<int>(std::lround(t / dt)), 0, n))];
     };
-    cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, options_.cog_height, path, &hl);
+    cz = buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, cog_options, path, &hl);
     runLqsi(cz);
   }
 
   out.lqsi_reference = LqsiReferenceSamples{rx, ry, czs, rz, x0, y0};
 
   out.samples.resize(static_cast<std::size_t>(n + 1));
+  double worst_reach_m = 0.0;
+  std::optional<PlanError> reach_error;
   const int n_steps = static_cast<int>(plan.steps.size());
   double prev_yaw = 0.0;
   for (int k = 0; k <= n; ++k) {
@@ -179,20 +193,34 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
       for (Side leg : {Side::Left, Side::Right}) {
         if (st.phase == SupportPhase::ssp && leg != st.stance) continue;
         const double d = hipToSoleDistance(limits_, leg, g.sole(leg).p, g.p_WCog, yaw);
-        if (d > limits_.reject_hip_to_sole_m) {
+        worst_reach_m = std::max(worst_reach_m, d);
+        if (d > limits_.reject_hip_to_sole_m && !reach_error) {
           char buf[320];
           std::snprintf(buf, sizeof buf,
                         "%s: at t = %.3f s the %s leg's hip would be %.4f m from its sole, beyond the leg's reach "
-                        "of %.4f m (%.2f x leg length %.4f m): lower the COG or shorten the step",
+                        "of %.4f m (%.2f x leg length %.4f m) with the COG already lowered for it: take a lower or shorter step",
                         st.step < 0 ? "initial stance" : st.step >= n_steps ? "final stance" : ("step " + std::to_string(st.step)).c_str(),
                         g.t_s, sideName(leg), d, limits_.reject_hip_to_sole_m,
                         limits_.reject_hip_to_sole_m / limits_.leg_length_m, limits_.leg_length_m);
-          throw PlanError(st.step >= n_steps ? -1 : st.step, buf);
+          reach_error.emplace(st.step >= n_steps ? -1 : st.step, buf);
         }
       }
     }
   }
-  return out;
+  if (!reach_error) return out;
+  // Tighten the reach cap by the excess and build the COG height again (see above).
+  const double cap_fraction = cog_options.reach_cap_fraction > 0.0 ? cog_options.reach_cap_fraction
+                                                                   : limits_.max_hip_to_sole_m / limits_.leg_length_m;
+  const double next_fraction =
+      cap_fraction - (worst_reach_m - limits_.reject_hip_to_sole_m) / limits_.leg_length_m - 0.005;
+  if (!reach_retry || pass + 1 >= kMaxReachPasses || next_fraction <= 0.5) throw *reach_error;
+  cog_options.reach_cap_fraction = next_fraction;
+  try {
+    (void)buildCogHeight(plan, out.schedule, out.footholds, zmp, limits_, cog_options, {}, &hl);
+  } catch (const PlanError&) {
+    throw *reach_error;  // lower still is below the robot's minimum COG height: the step is beyond reach
+  }
+  }
 }
 
 void GaitGenerator::replanHorizontalCog(GaitTrajectory& gait, std::span<const Eigen::Vector2d> zmp_shift_m) const {

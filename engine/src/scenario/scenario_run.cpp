@@ -14,6 +14,7 @@
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/walk_context.hpp"
 
 namespace walk::scenario {
 
@@ -60,6 +61,8 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   o.zmp_feedback = scenario.controller.zmp_feedback;
   o.stabiliser = scenario.controller.stabiliser;
   o.angular_momentum_task = scenario.controller.angular_momentum_task;
+  // Without the key the controller chooses the L_z row per walk from its footholds.
+  o.angular_momentum_from_terrain = !scenario.controller.angular_momentum_task_given;
   o.stairs_posture = scenario.controller.stairs_posture;
   o.pattern = pattern_override.value_or(scenario.controller.pattern);
   return o;
@@ -134,7 +137,8 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
   planner_model_ = std::make_unique<Model>(
       perturbMasses(*true_model_, scenario_.mass_error.fraction, scenario_.mass_error.seed));
-  const gait::GaitLimits limits = scenarioGaitLimits(scenario_, *planner_model_);
+  limits_ = scenarioGaitLimits(scenario_, *planner_model_);
+  const gait::GaitLimits& limits = limits_;
 
   // Footsteps, COG height and gait (shared with the server's session).
   {
@@ -309,11 +313,20 @@ RunOutcome ScenarioRun::outcome() const {
       std::snprintf(buf, sizeof buf, "t = %.3f s: the pelvis dropped to %.3f m above the ground", f.t_s,
                     f.pelvis_height_m);
     }
-    o.fall_description = buf;
+    // Where in the walk, in the user's terms, and what to change (walk_context.hpp). The fall
+    // starts before it is detected: the step of 0.3 s earlier.
+    const double t_cause = std::max(0.0, f.t_s - 0.3);
+    o.fall_description = std::string(buf) + " during " + walkContext(gait_, plan_, plan_.terrain, limits_, t_cause) +
+                         "; " + walkAdvice(gait_, plan_, limits_, t_cause);
   }
   o.completed = completed_;
   o.controller_failed = controller_->failed();
   o.controller_error = controller_->error();
+  if (o.controller_failed) {
+    const double t_cause = world_->time();
+    o.controller_error += " during " + walkContext(gait_, plan_, plan_.terrain, limits_, t_cause) + "; " +
+                          walkAdvice(gait_, plan_, limits_, t_cause);
+  }
   o.timed_out = done_ && !completed_ && !o.fell && !o.controller_failed;
   o.goal = goal_;
   o.final_feet_middle = feetMiddle(&o.final_heading_rad);

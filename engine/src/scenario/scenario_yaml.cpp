@@ -184,6 +184,7 @@ ControllerSettings parseController(const YAML::Node& n, const std::string& where
   c.zmp_feedback = optionalBool(n, "zmp_feedback", c.zmp_feedback, where);
   c.stabiliser = optionalBool(n, "stabiliser", c.stabiliser, where);
   c.angular_momentum_task = optionalBool(n, "angular_momentum_task", c.angular_momentum_task, where);
+  c.angular_momentum_task_given = has(n, "angular_momentum_task");
   c.stairs_posture = optionalBool(n, "stairs_posture", c.stairs_posture, where);
   if (c.stairs_posture && c.angular_momentum_task)
     throw ScenarioError(where + ": 'stairs_posture: true' needs 'angular_momentum_task: false' (the stairs posture plans without the L_z row)");

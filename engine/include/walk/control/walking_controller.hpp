@@ -99,6 +99,12 @@ struct ControllerOptions {
   std::vector<std::string> limb_frames;   // hand tasks (small robot: l_hand, r_hand); default by robot
   bool limb_frames_default = true;   // true: {"l_hand","r_hand"} for the small robot, none else
   bool angular_momentum_task = true;  // the L_z row of (3-39) in the IK (and the feed-forward plan)
+  // With angular_momentum_task: the row chosen per walk from its footholds (start()): off for a
+  // walk with a step that changes the sole height by at least angular_momentum_off_step_fraction
+  // of the leg length (stairs, blocks, ledges: with the row the swing heel lags its target at a
+  // tread edge and catches it; docs/CONTROL.md), on elsewhere (flat ground, ramps, turns).
+  bool angular_momentum_from_terrain = true;
+  double angular_momentum_off_step_fraction = 0.1;
   // Without the L_z row: fingers locked and the posture objective of the offline stairs plans
   // (gait::noMomentumRowPlannerOptions) in the IK and the planned motion. Needs
   // angular_momentum_task = false (WalkingController throws otherwise).
@@ -220,7 +226,9 @@ class WalkingController {
   const Model& model_;
   ControllerOptions options_;
   Eigen::VectorXd kp_, kd_;
-  Impl* impl_ = nullptr;
+  Impl* impl_ = nullptr;        // the workspace of the running walk
+  Impl* impl_other_ = nullptr;  // with angular_momentum_from_terrain: the one without the L_z row
+  Impl* makeImpl(const Model& model, const ControllerOptions& options) const;
   int k_ = 0;
   bool started_ = false, finished_ = false, failed_ = false;
   int ik_failures_ = 0, ik_failures_in_a_row_ = 0;
@@ -228,5 +236,9 @@ class WalkingController {
   std::string error_;
   CycleRecord record_;
 };
+
+// Whether a walk of `gait` runs with the L_z row (ControllerOptions::angular_momentum_task and
+// angular_momentum_from_terrain): what start() and initialPosture() choose.
+bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait, const ControllerOptions& options);
 
 }  // namespace walk::control

@@ -22,6 +22,10 @@ Pose footPose(const FootPlacement& placement, const terrain::Terrain& terrain);
 using Footholds = std::vector<std::array<Pose, 2>>;
 Footholds resolveFootholds(const FootstepPlan& plan, const std::array<FootPlacement, 2>& initial_feet);
 
+// The largest change of sole height [m] at a step: between the foot's landing pose and the pose it
+// left or the other (stance) foot, over all steps of `footholds` (0 for fewer than two entries).
+double largestStepHeightChange_m(const Footholds& footholds);
+
 // Heading of a rotation: the yaw of its x axis projected on the horizontal plane.
 double headingOf(const Eigen::Matrix3d& R_WF);
 

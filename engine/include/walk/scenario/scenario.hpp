@@ -71,9 +71,11 @@ struct ControllerSettings {
   bool zmp_feedback = true;
   bool stabiliser = true;
   PatternGenerator pattern = PatternGenerator::lqsi;  // preview: the constant-height cart-table servo (section 4.3)
-  // The L_z row of (3-39) in the controller's IK; off for the stairs, where it lets the swing heel
-  // lag its target by about 1.3 cm at the tread edge (docs/CONTROL.md, "Landing drift correction").
+  // The L_z row of (3-39) in the controller's IK. Not given: the controller chooses it per walk
+  // from the footholds (ControllerOptions::angular_momentum_from_terrain: off where a step changes
+  // the sole height by a tenth of the leg length or more). Given: an override for every walk.
   bool angular_momentum_task = true;
+  bool angular_momentum_task_given = false;
   // `stairs_posture: true`: fingers locked and the offline stairs plans' posture objective in the
   // controller's IK (ControllerOptions::stairs_posture; needs angular_momentum_task: false).
   bool stairs_posture = false;

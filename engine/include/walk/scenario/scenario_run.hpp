@@ -137,6 +137,7 @@ class ScenarioRun {
   std::unique_ptr<Model> true_model_, planner_model_;
   gait::FootstepPlan plan_;
   gait::GaitTrajectory gait_;
+  gait::GaitLimits limits_;  // the planner model's (fall and stop reasons)
   Waypoint goal_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::SimulatedMotors> motors_;

@@ -1,0 +1,110 @@
+// Where in a walk something happened, in the user's terms (walk_context.hpp).
+#include "walk/scenario/walk_context.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace walk::scenario {
+namespace {
+
+struct StepFacts {
+  int step = -1;                 // plan step concerned (-1: standing before the first)
+  int n_steps = 0;
+  Side side = Side::Left;        // the foot that moves at that step
+  bool swinging = false;         // single support, the foot in the air
+  Pose from, to;                 // the foot's sole before and after the step
+  double stance_z_m = 0.0;       // the other foot's sole height
+};
+
+StepFacts stepFacts(const gait::GaitTrajectory& gait, const gait::FootstepPlan& plan, double t_s) {
+  StepFacts f;
+  const double t = std::clamp(t_s, 0.0, gait.duration());
+  const gait::SupportState st = gait.schedule.at(t);
+  f.n_steps = static_cast<int>(gait.footholds.size()) - 1;
+  f.step = std::min(st.step, f.n_steps - 1);
+  f.swinging = st.phase == gait::SupportPhase::ssp;
+  if (f.step < 0) return f;
+  const auto& before = gait.footholds[static_cast<std::size_t>(f.step)];
+  const auto& after = gait.footholds[static_cast<std::size_t>(f.step + 1)];
+  f.side = f.step < static_cast<int>(plan.steps.size()) ? plan.steps[static_cast<std::size_t>(f.step)].side
+                                                        : otherSide(st.stance);
+  f.from = before[static_cast<std::size_t>(index(f.side))];
+  f.to = after[static_cast<std::size_t>(index(f.side))];
+  f.stance_z_m = after[static_cast<std::size_t>(index(otherSide(f.side)))].p.z();
+  return f;
+}
+
+std::string objectName(const terrain::Terrain& terrain, int object) {
+  return object < 0 ? std::string("the ground") : "'" + terrain.objects()[static_cast<std::size_t>(object)].id + "'";
+}
+
+// Distance along the sole's heading from the sole point p (sole frame x offset x_S) backwards
+// (direction -1) or forwards (+1) to where the support under it changes; < 0 when none within 5 cm.
+double edgeDistance(const terrain::Terrain& terrain, const Pose& X, double x_S, double direction) {
+  const Eigen::Vector3d p = X.p + X.R * Eigen::Vector3d(x_S, 0.0, 0.0);
+  const Eigen::Vector3d d = direction * X.R.col(0);
+  const int here = terrain.supportUnder(p.x(), p.y(), p.z() + 0.005).object;
+  for (int mm = 1; mm <= 50; ++mm) {
+    const Eigen::Vector3d q = p + 1e-3 * mm * d;
+    const terrain::Terrain::Support s = terrain.supportUnder(q.x(), q.y(), p.z() + 0.05);
+    if (s.object != here || std::abs(s.z_m - p.z()) > 0.003) return 1e-3 * mm;
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+std::string walkContext(const gait::GaitTrajectory& gait, const gait::FootstepPlan& plan, const terrain::Terrain& terrain,
+                        const gait::GaitLimits& limits, double t_s) {
+  if (gait.samples.empty() || gait.footholds.size() < 2) return "before the walk";
+  const StepFacts f = stepFacts(gait, plan, t_s);
+  char buf[400];
+  if (f.step < 0) return "in the initial double support, before the first step";
+  const double dz = f.to.p.z() - f.from.p.z();
+  const int from_obj = terrain.supportUnder(f.from.p.x(), f.from.p.y(), f.from.p.z() + 0.005).object;
+  const int to_obj = terrain.supportUnder(f.to.p.x(), f.to.p.y(), f.to.p.z() + 0.005).object;
+  std::string what;
+  if (std::abs(dz) >= 0.005) {
+    std::snprintf(buf, sizeof buf, "a step %s of %.1f cm from %s onto %s", dz > 0.0 ? "up" : "down", std::abs(dz) * 100.0,
+                  objectName(terrain, from_obj).c_str(), objectName(terrain, to_obj).c_str());
+    what = buf;
+    // How close the landing sole is to the edge it crossed: its heel (step down: the riser
+    // behind it) or its toe (step up: the riser ahead of the next step).
+    const double heel = edgeDistance(terrain, f.to, limits.foot_min_S.x(), -1.0);
+    const double toe = edgeDistance(terrain, f.to, limits.foot_max_S.x(), 1.0);
+    if (heel >= 0.0 && (toe < 0.0 || heel <= toe)) {
+      std::snprintf(buf, sizeof buf, ", its heel %.0f mm from an edge behind it", heel * 1e3);
+      what += buf;
+    } else if (toe >= 0.0) {
+      std::snprintf(buf, sizeof buf, ", its toe %.0f mm from an edge ahead of it", toe * 1e3);
+      what += buf;
+    }
+  } else {
+    const double len = (f.to.p - f.from.p).head<2>().norm();
+    std::snprintf(buf, sizeof buf, "a step of %.1f cm on %s", len * 100.0, objectName(terrain, to_obj).c_str());
+    what = buf;
+  }
+  std::snprintf(buf, sizeof buf, "step %d of %d (the %s foot, %s): ", f.step + 1, f.n_steps, sideName(f.side),
+                f.swinging ? "in the air" : "just landed");
+  return buf + what;
+}
+
+std::string walkAdvice(const gait::GaitTrajectory& gait, const gait::FootstepPlan& plan, const gait::GaitLimits& limits,
+                       double t_s) {
+  if (gait.samples.empty() || gait.footholds.size() < 2) return "";
+  const StepFacts f = stepFacts(gait, plan, t_s);
+  if (f.step < 0) return "check the start pose and the first step";
+  const double dz = f.to.p.z() - f.from.p.z();
+  char buf[400];
+  if (std::abs(dz) >= 0.005) {
+    std::snprintf(buf, sizeof buf,
+                  "the step %s is %.1f cm of the robot's %.1f cm limit: try a lower step, slower steps (step_time_s) "
+                  "or the footholds farther from the edge (route edge_margin_m)",
+                  dz > 0.0 ? "up" : "down", std::abs(dz) * 100.0, limits.max_step_up_m * 100.0);
+    return buf;
+  }
+  return "try shorter (step_length_m) or slower (step_time_s) steps";
+}
+
+}  // namespace walk::scenario
