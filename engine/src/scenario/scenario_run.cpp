@@ -17,6 +17,7 @@
 #include "walk/scenario/envelope.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/walk_context.hpp"
 
 namespace walk::scenario {
 
@@ -96,7 +97,9 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   o.zmp_feedback = scenario.controller.zmp_feedback;
   o.stabiliser = scenario.controller.stabiliser;
   // The L_z row and the stairs posture: the robot profile's terrain gait unless the scenario
-  // overrides them (stairs_posture alone implies the row off).
+  // overrides them (stairs_posture alone implies the row off). Where the profile keeps the row and
+  // the scenario has no key, the controller chooses it per walk from the footholds
+  // (ControllerOptions::angular_momentum_from_terrain).
   const ControllerSettings& c = scenario.controller;
   bool profile_row = true;
   if (walk != nullptr && !scenarioRobotProfile(scenario).angular_momentum_row_on_stairs) {
@@ -108,6 +111,7 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   }
   const bool row = c.angular_momentum_task.value_or(c.stairs_posture.value_or(false) ? false : profile_row);
   o.angular_momentum_task = row;
+  o.angular_momentum_from_terrain = row && !c.angular_momentum_task.has_value() && !c.stairs_posture.has_value();
   o.stairs_posture = c.stairs_posture.value_or(!row && !c.angular_momentum_task.has_value());
   o.pattern = pattern_override.value_or(scenario.controller.pattern);
   return o;
@@ -199,7 +203,8 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
   }
   planner_model_ = std::make_unique<Model>(
       perturbMasses(*true_model_, scenario_.mass_error.fraction, scenario_.mass_error.seed));
-  const gait::GaitLimits limits = scenarioGaitLimits(scenario_, *planner_model_);
+  limits_ = scenarioGaitLimits(scenario_, *planner_model_);
+  const gait::GaitLimits& limits = limits_;
 
   // Footsteps, COG height and gait (shared with the server's session).
   {
@@ -358,11 +363,20 @@ RunOutcome ScenarioRun::outcome() const {
       std::snprintf(buf, sizeof buf, "t = %.3f s: the pelvis dropped to %.3f m above the ground", f.t_s,
                     f.pelvis_height_m);
     }
-    o.fall_description = buf;
+    // Where in the walk, in the user's terms, and what to change (walk_context.hpp). The fall
+    // starts before it is detected: the step of 0.3 s earlier.
+    const double t_cause = std::max(0.0, f.t_s - 0.3);
+    o.fall_description = std::string(buf) + " during " + walkContext(gait_, plan_, plan_.terrain, limits_, t_cause) +
+                         "; " + walkAdvice(gait_, plan_, limits_, t_cause);
   }
   o.completed = completed_;
   o.controller_failed = controller_->failed();
   o.controller_error = controller_->error();
+  if (o.controller_failed) {
+    const double t_cause = world_->time();
+    o.controller_error += " during " + walkContext(gait_, plan_, plan_.terrain, limits_, t_cause) + "; " +
+                          walkAdvice(gait_, plan_, limits_, t_cause);
+  }
   o.timed_out = done_ && !completed_ && !o.fell && !o.controller_failed;
   o.goal = goal_;
   o.final_feet_middle = feetMiddle(&o.final_heading_rad);
