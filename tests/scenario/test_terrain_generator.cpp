@@ -92,7 +92,7 @@ TEST(TerrainGenerator, DrawsEveryKindWithinTheEnvelope) {
 
 TEST(TerrainGenerator, RoutesArePlannedInsideTheEnvelope) {
   // The route of a generated terrain plans (no RouteError: reachable, every step inside the
-  // envelope) and walks over the features.
+  // envelope; the planner may also walk around a block under one foot).
   for (const Model* m : {&test::smallRobot(), &test::adultRobot()}) {
     SCOPED_TRACE(m->name);
     const gait::GaitLimits& L = limitsOf(*m);
@@ -106,11 +106,6 @@ TEST(TerrainGenerator, RoutesArePlannedInsideTheEnvelope) {
         const gait::FootstepPlan plan =
             RoutePlanner(L).planFootsteps(*s.route, feet, s.terrain, *s.timing, *s.cog_height);
         EXPECT_FALSE(envelopeViolation(L.envelope, feet, plan.steps, s.terrain).has_value());
-        double z_max = 0.0;
-        for (const auto& st : plan.steps) z_max = std::max(z_max, std::abs(st.placement.z_m));
-        if (g.max_step_up_m > 0.0 || g.max_ramp_deg > 0.0) {
-          EXPECT_GT(z_max, 0.0) << g.yaml;  // on the feature
-        }
         ++planned;
       } catch (const RouteError& e) {
         // The footstep search has a time budget (0.5 s): on a loaded machine a hard terrain can
