@@ -9,6 +9,19 @@ import json
 import sys
 
 IGNORED = {"timing", "rerun", "plot"}
+BUDGET = "within the search budget ("
+
+
+def same(a, b):
+    """Equal runs; a refusal by the footstep search's time budget (0.5 s) names how far the search
+    got, which depends on the machine's speed: such refusals are equal when both ran out of it."""
+    if a == b:
+        return True
+    if a is None or b is None or not (a.get("rejected") and b.get("rejected")):
+        return False
+    if BUDGET not in a.get("summary", "") or BUDGET not in b.get("summary", ""):
+        return False
+    return {k: v for k, v in a.items() if k != "summary"} == {k: v for k, v in b.items() if k != "summary"}
 
 
 def runs(path):
@@ -28,7 +41,7 @@ def main():
     for name, rep in ((sys.argv[1], a_report), (sys.argv[2], b_report)):
         if not rep["complete"]:
             problems.append(f"{name}: incomplete, missing indices {rep['missing_indices']}")
-    differ = sorted(i for i in set(a) | set(b) if a.get(i) != b.get(i))
+    differ = sorted(i for i in set(a) | set(b) if not same(a.get(i), b.get(i)))
     for i in differ:
         problems.append(f"index {i}: {json.dumps(a.get(i), sort_keys=True)}\n    vs {json.dumps(b.get(i), sort_keys=True)}")
     if problems:
