@@ -373,7 +373,7 @@ RunOutcome ScenarioRun::outcome() const {
   o.controller_failed = controller_->failed();
   o.controller_error = controller_->error();
   if (o.controller_failed) {
-    const double t_cause = world_->time();
+    const double t_cause = robot_->time();
     o.controller_error += " during " + walkContext(gait_, plan_, plan_.terrain, limits_, t_cause) + "; " +
                           walkAdvice(gait_, plan_, limits_, t_cause);
   }
