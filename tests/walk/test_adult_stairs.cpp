@@ -389,9 +389,20 @@ TEST(AdultStairs, ToeLineCrossingOnlyWhereTheGroundSteps) {
   };
   EXPECT_LT(maxDifference("adult_flat_10.yaml", with, without), 1e-12);
   EXPECT_GT(maxDifference("adult_flat_10.yaml", everywhere, without), 0.01);  // it would fire there
-  // On the stairs every crossing stays (without them the gait is out of the legs' reach: PlanError).
+  // On the stairs every crossing stays. Without them the legs do not reach at the stairs' COG
+  // height: the gait either refuses the plan (PlanError) or lowers the COG for reach somewhere
+  // (GaitGenerator's reach passes), never plans the same COG path.
   EXPECT_LT(maxDifference("adult_stairs.yaml", with, everywhere), 1e-12);
-  EXPECT_THROW(GaitGenerator(L, without).generate(loadFootstepPlan(test::planPath("adult_stairs.yaml"))), PlanError);
+  const FootstepPlan stairs = loadFootstepPlan(test::planPath("adult_stairs.yaml"));
+  const GaitTrajectory g_with = GaitGenerator(L, with).generate(stairs);
+  try {
+    const GaitTrajectory g_without = GaitGenerator(L, without).generate(stairs);
+    double lowered_m = 0.0;
+    for (std::size_t k = 0; k < std::min(g_with.samples.size(), g_without.samples.size()); ++k)
+      lowered_m = std::max(lowered_m, g_with.samples[k].p_WCog.z() - g_without.samples[k].p_WCog.z());
+    EXPECT_GT(lowered_m, 1e-3) << "without the toe-line crossings the COG must be lowered for reach";
+  } catch (const PlanError&) {
+  }
 }
 
 }  // namespace
