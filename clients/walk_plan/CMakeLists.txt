@@ -36,12 +36,20 @@ target_link_libraries(walk-plan PRIVATE walk_gait)
 if(WALK_BUILD_TESTS)
   set(_steps_data ${CMAKE_SOURCE_DIR}/tests/walk/data)
   set(_steps_check ${CMAKE_SOURCE_DIR}/tests/walk/steps_check.cmake)
-  # Good plan: 0.5 s + 4 x 0.5 s + 0.5 s at 5 ms = 601 samples.
+  # Good plan: 0.5 s + 4 x 0.5 s + 0.5 s at 5 ms = 601 samples as requested; its first step moves
+  # r_knee_pitch at 7.21 rad/s (limit 7.00), so that step is re-timed x1.06: 607 samples.
   add_test(NAME walk_plan_steps_writes_trajectory
     COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DPLAN=${_steps_data}/good_small_4.yaml
-      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_good_small_4.csv -DROWS=601
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_good_small_4.csv -DROWS=607
       -DJOINTS=l_hip_yaw,l_knee_pitch,l_ankle_roll,r_hip_yaw,r_knee_pitch,r_ankle_roll -P ${_steps_check})
   set_tests_properties(walk_plan_steps_writes_trajectory PROPERTIES LABELS walk)
+  # --keep-timing: the same plan at the requested timing is refused, naming the joint and the sample.
+  add_test(NAME walk_plan_steps_keep_timing_refuses_too_fast_joint
+    COMMAND ${CMAKE_COMMAND} -DCMD=$<TARGET_FILE:walk-plan> -DPLAN=${_steps_data}/good_small_4.yaml
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/steps_good_small_4_kept.csv -DARGS=--keep-timing
+      "-DREGEX=refused: joint velocity limit exceeded: joint 'r_knee_pitch' at sample [0-9]+ \\(t = [0-9.]+ s\\): 7\\.[0-9]+ rad/s, limit 7\\.00 rad/s"
+      -P ${_steps_check})
+  set_tests_properties(walk_plan_steps_keep_timing_refuses_too_fast_joint PROPERTIES LABELS walk)
   # Bad plans are rejected before any solving, naming the step.
   walk_plan_expect_failures(walk_plan_steps_rejects walk ${_steps_data} ${_steps_check} PLAN
     "bad_reach.yaml|step 1: .*beyond the leg's reach"

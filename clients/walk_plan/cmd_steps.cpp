@@ -4,6 +4,13 @@
 //   walk-plan steps --plan PLAN.yaml --out TRAJ.csv [--png PLOT.png] [--limbs l_hand,r_hand]
 //                   [--no-momentum] [--continuous-wln] [--gait flat|terrain|stairs|toe-roll-stairs]
 //                   [--zmp-filter] [--damped-filter] [--lock-fingers] [--hold-posture]
+//                   [--keep-timing] [--velocity-guard]
+//
+// Joint velocity limits: a plan whose joint trajectory moves a joint faster than its URDF limit is
+// re-timed (the steps in which a joint is too fast slowed by the factor that brings it under its
+// limit, gait::planWithinJointVelocityLimits) and planned again; the line "re-timed ..." says so.
+// --keep-timing refuses such a plan instead, naming the joint and the sample. --velocity-guard
+// also holds each joint at its limit inside the IK.
 //
 // --gait picks the gait preset (terrain_gait_options.hpp: heel lift and slope swing; stairs adds
 // the COG over the higher foot at a step down; toe-roll-stairs adds the toe-line crossing of the
@@ -47,6 +54,7 @@
 #include "walk/gait/walk_plan_dynamics.hpp"
 #include "walk/gait/zmp_dynamics_filter.hpp"
 #include "walk/gait/walk_planner.hpp"
+#include "walk/gait/velocity_time_scaling.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
 #include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/urdf_loader.hpp"
@@ -67,6 +75,7 @@ struct StepsOptions {
   bool lock_fingers = false;
   bool hold_posture = false;
   bool velocity_guard = false;
+  bool keep_timing = false;
   bool damped_filter = false;
 };
 
@@ -153,10 +162,9 @@ void run(const StepsOptions& o) {
   options.ik.wln_direction_rule = !o.continuous_wln;
   if (o.lock_fingers) options.ik.locked_joints = fingerJoints(model);
   if (o.hold_posture) options = noMomentumRowPlannerOptions(model, options);
-  // --velocity-guard: every sample keeps every joint within its URDF velocity limit (the IK's
-  // velocity guard) and a plan that still moves a joint faster is refused. Off by default: with the
-  // guard on, the shipped small robot's flat plans miss their IK tolerance (neck_yaw held at its
-  // 7 rad/s limit); without it the speeds over a limit are reported.
+  // --velocity-guard: the IK's velocity guard holds every joint within its URDF velocity limit at
+  // each sample. Off by default: with it the shipped small robot's flat plans miss their IK
+  // tolerance (neck_yaw held at its 7 rad/s limit); the re-timing below keeps the limits instead.
   if (o.velocity_guard) options.ik.velocity_limit_fraction = 1.0;
   const GaitOptions gait_options = gaitPreset(o.gait, plan.robot);
   const WalkPlanner planner(model, options);  // checks the limb names before the gait is built
@@ -164,46 +172,62 @@ void run(const StepsOptions& o) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpuSeconds();
   const GaitGenerator generator(limits, gait_options);
-  GaitTrajectory gait;
+  std::vector<ZmpFilterPass> passes;
+  int best_pass = -1;
+  const MakeWalk make_walk = [&](const FootstepPlan& timed) {
+    GaitTrajectory g = generator.generate(timed);
+    if (!(o.zmp_filter || o.damped_filter)) {
+      WalkPlan w = planner.plan(g);
+      return std::make_pair(std::move(g), std::move(w));
+    }
+    const ZmpDynamicsFilterOptions filter_options = o.damped_filter ? dampedZmpFilterOptions() : ZmpDynamicsFilterOptions{};
+    ZmpDynamicsFilterResult r = ZmpDynamicsFilter(model, limits, generator, planner, filter_options).run(std::move(g));
+    passes = std::move(r.passes);
+    best_pass = r.best_pass;
+    return std::make_pair(std::move(r.gait), std::move(r.plan));
+  };
+  // Joint velocity limits: by default a plan that moves a joint faster than its URDF limit is
+  // re-timed (every duration scaled, gait::planWithinJointVelocityLimits) and planned again;
+  // --keep-timing plans once and refuses it instead. Either way a plan over a limit is never written.
+  VelocityTimeScalingOptions scaling;
+  if (o.keep_timing) scaling.max_passes = 1;
+  VelocityTimedWalk timed;
   try {
-    gait = generator.generate(plan);
+    timed = planWithinJointVelocityLimits(model, plan, make_walk, scaling);
   } catch (const PlanError& e) {
     throw std::runtime_error(o.plan + ": rejected: " + e.what());
   }
-  WalkPlan walk;
-  std::vector<ZmpFilterPass> passes;
-  if (o.zmp_filter || o.damped_filter) {
-    const ZmpDynamicsFilterOptions filter_options = o.damped_filter ? dampedZmpFilterOptions() : ZmpDynamicsFilterOptions{};
-    ZmpDynamicsFilterResult r =
-        ZmpDynamicsFilter(model, limits, generator, planner, filter_options).run(std::move(gait));
-    gait = std::move(r.gait);
-    walk = std::move(r.plan);
-    passes = std::move(r.passes);
-    for (const ZmpFilterPass& p : passes) {
-      if (!p.ik_success) {
-        std::printf("ZMP filter pass %d: IK failed: %s\n", p.pass, p.ik_message.c_str());
-        continue;
-      }
-      std::printf("ZMP filter pass %d: true ZMP min margin %.2f mm (t = %.3f s), %d samples outside, max |e| %.2f mm%s\n",
-                  p.pass, p.min_margin_m * 1e3, p.worst_t_s, p.samples_outside, p.max_error_m * 1e3,
-                  p.pass == r.best_pass ? "  <- written" : "");
-    }
-  } else {
-    walk = planner.plan(gait);
-  }
   const double cpu_s = cpuSeconds() - cpu0;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (!walk.success) throw std::runtime_error(o.plan + ": IK failed at " + walk.message);
-  {
-    // Joint speeds against the URDF velocity limits: the IK's velocity guard keeps them; a plan
-    // that still moves a joint faster (a sample the guard had to give up) is refused.
-    std::vector<double> t_s;
-    for (std::size_t k = 0; k < walk.size() && k < gait.samples.size(); ++k) t_s.push_back(gait.samples[k].t_s);
-    const std::string too_fast = jointVelocityViolation(model, walk.q, t_s);
-    if (!too_fast.empty()) {
-      if (o.velocity_guard) throw std::runtime_error(o.plan + ": refused: joint velocity limit exceeded: " + too_fast);
-      std::printf("warning: joint velocity limit exceeded (--velocity-guard holds or refuses it): %s\n", too_fast.c_str());
+  for (const ZmpFilterPass& p : passes) {
+    if (!p.ik_success) {
+      std::printf("ZMP filter pass %d: IK failed: %s\n", p.pass, p.ik_message.c_str());
+      continue;
     }
+    std::printf("ZMP filter pass %d: true ZMP min margin %.2f mm (t = %.3f s), %d samples outside, max |e| %.2f mm%s\n",
+                p.pass, p.min_margin_m * 1e3, p.worst_t_s, p.samples_outside, p.max_error_m * 1e3,
+                p.pass == best_pass ? "  <- written" : "");
+  }
+  const GaitTrajectory& gait = timed.gait;
+  const WalkPlan& walk = timed.walk;
+  if (!walk.success) throw std::runtime_error(o.plan + ": " + timed.message);
+  if (!timed.within_limits)
+    throw std::runtime_error(o.plan + ": refused: joint velocity limit exceeded: " + timed.message +
+                             (o.keep_timing ? " (--keep-timing: not re-timed)" : ""));
+  if (timed.steps_re_timed > 0) {
+    std::string slowed;
+    for (std::size_t p = 0; p < timed.phase_scale.size(); ++p) {
+      if (!(timed.phase_scale[p] > 1.0)) continue;
+      char one[64];
+      if (p == 0) std::snprintf(one, sizeof one, "%sinitial DSP x%.2f", slowed.empty() ? "" : ", ", timed.phase_scale[p]);
+      else if (p + 1 == timed.phase_scale.size())
+        std::snprintf(one, sizeof one, "%sfinal DSP x%.2f", slowed.empty() ? "" : ", ", timed.phase_scale[p]);
+      else std::snprintf(one, sizeof one, "%sstep %zu x%.2f", slowed.empty() ? "" : ", ", p - 1, timed.phase_scale[p]);
+      slowed += one;
+    }
+    std::printf("re-timed for the joint velocity limits (%d plans): %s; the walk takes x%.3f as long; fastest joint "
+                "now %s\n",
+                timed.passes, slowed.c_str(), timed.time_scale, timed.peak.describe(model).c_str());
   }
 
   writeTrajectoryCsv(o.out, model, gait, walk);
@@ -243,6 +267,9 @@ void setup(CLI::App& app) {
   sub->add_flag("--lock-fingers", opts->lock_fingers, "keep the finger joints out of the IK");
   sub->add_flag("--velocity-guard", opts->velocity_guard,
                 "hold every joint within its URDF velocity limit in the IK; refuse a plan that still exceeds one");
+  sub->add_flag("--keep-timing", opts->keep_timing,
+                "plan at the requested timing only: refuse (naming the joint and sample) a plan that moves a joint "
+                "faster than its velocity limit instead of re-timing it");
   sub->add_flag("--hold-posture", opts->hold_posture,
                 "no L_z row, fingers locked, IK null-space posture objective (the stairs' planner settings)");
   sub->add_flag("--damped-filter", opts->damped_filter,

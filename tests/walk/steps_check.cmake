@@ -1,11 +1,11 @@
 # End-to-end checks of `walk-plan steps` (registered in clients/walk_plan/CMakeLists.txt).
-#   -DCMD=walk-plan -DPLAN=plan.yaml -DOUT=traj.csv
+#   -DCMD=walk-plan -DPLAN=plan.yaml -DOUT=traj.csv [-DARGS=<extra options, ;-separated>]
 #   good plan: -DROWS=<samples> -DJOINTS=<comma-separated joint names> : exit 0, the header starts with the fixed
 #              columns, names every joint, and the file has ROWS data rows of equal width;
 #   bad plan:  -DREGEX=<message> : exit non-zero with a message matching REGEX, no CSV written.
 cmake_policy(SET CMP0057 NEW)
 file(REMOVE ${OUT})
-execute_process(COMMAND ${CMD} steps --plan ${PLAN} --out ${OUT}
+execute_process(COMMAND ${CMD} steps --plan ${PLAN} --out ${OUT} ${ARGS}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(DEFINED REGEX)
   if(rc EQUAL 0)
