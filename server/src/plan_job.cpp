@@ -105,6 +105,14 @@ PlanResult runPlanJob(const PlanJob& job) {
     } else {
       g = std::make_shared<gait::GaitTrajectory>(std::move(tail));
     }
+    {
+      // A spliced gait's steps are not plan.steps (the carried step comes first): the contexts
+      // then take the moving foot from the footholds.
+      gait::FootstepPlan steps_of_gait;
+      if (!r.spliced) steps_of_gait.steps = plan.steps;
+      r.contexts = std::make_shared<const scenario::StepContexts>(
+          scenario::stepContexts(*g, steps_of_gait, plan.terrain, job.generator->limits()));
+    }
     r.steps = std::move(plan.steps);
     r.gait_ready_s = monotonicSeconds();
     try {

@@ -67,8 +67,10 @@ void Session::reportWalk(const control::WalkingController& c) {
   }
   if (c.failed() && !w.failure_reported) {
     w.failure_reported = true;
-    char msg[300];
-    std::snprintf(msg, sizeof msg, "controller stopped: %s", c.error().c_str());
+    char where[400];
+    walkContextNow(0.0, where, sizeof where);
+    char msg[512];
+    std::snprintf(msg, sizeof msg, "controller stopped: %s%s%s", c.error().c_str(), where[0] ? " during " : "", where);
     emitWalking(walking_status::kFailed, w.id, 0.0, msg);
   } else if (w.kind == PlanKind::stop && !w.end_reported && rec.phase == gait::SupportPhase::dsp && rec.step >= n) {
     w.end_reported = true;
@@ -92,6 +94,16 @@ void Session::reportWalk(const control::WalkingController& c) {
   }
 }
 
+// The running walk's step lookback_s before the controller's current sample, in the user's terms
+// (scenario::StepContexts::describe: no allocation); "" when no walk is running.
+void Session::walkContextNow(double lookback_s, char* out, std::size_t size) const {
+  if (size == 0) return;
+  out[0] = '\0';
+  if (!controller_started_ || !walk_ || !walk_->contexts || !walk_->gait) return;
+  const double t_s = controllers_[active_]->lastRecord().t_s - lookback_s;
+  walk_->contexts->describe(*walk_->gait, std::max(0.0, t_s), out, size);
+}
+
 // Alarms (section 6.3's highest class): a fall, a joint at its limit, a motor fault.
 void Session::reportAlarms() {
   Rig& rig = *rig_;
@@ -103,9 +115,14 @@ void Session::reportAlarms() {
     e.t_s = time();
     e.alarm_kind = alarm_kind::kFall;
     e.source.set(f.link);
-    char msg[256];
-    std::snprintf(msg, sizeof msg, "fall: %s (%s%s%s), pelvis %.3f m above the support", sim::reasonName(f.reason),
-                  f.link.c_str(), f.terrain_id.empty() ? "" : " touched ", f.terrain_id.c_str(), f.pelvis_height_m);
+    // Where in the walk, in the user's terms, and what to change: the step of 0.3 s before the
+    // fall was detected (as ScenarioRun), from the contexts made with the gait.
+    char where[400];
+    walkContextNow(0.3, where, sizeof where);
+    char msg[512];
+    std::snprintf(msg, sizeof msg, "fall: %s (%s%s%s), pelvis %.3f m above the support%s%s", sim::reasonName(f.reason),
+                  f.link.c_str(), f.terrain_id.empty() ? "" : " touched ", f.terrain_id.c_str(), f.pelvis_height_m,
+                  where[0] ? " during " : "", where);
     e.text.set(msg);
     emit(e);
     emitWalking(walking_status::kFell, walk_ ? walk_->id : 0, 0.0, msg);

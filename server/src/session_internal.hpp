@@ -46,6 +46,7 @@ struct Session::Walk {
   PlanKind kind = PlanKind::steps;
   bool abort = false;
   std::shared_ptr<const gait::GaitTrajectory> gait;
+  std::shared_ptr<const scenario::StepContexts> contexts;  // fall / stop reasons (PlanResult::contexts)
   std::vector<gait::FootstepPlanStep> steps;
   std::optional<scenario::Route> route;
   gait::PlanDefaults defaults;

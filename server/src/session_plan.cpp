@@ -244,6 +244,7 @@ void Session::handOver() {
   w->kind = r.kind;
   w->abort = it.abort;
   w->gait = r.gait;
+  w->contexts = r.contexts;
   w->steps = r.kind == PlanKind::stop ? std::vector<gait::FootstepPlanStep>{} : std::move(r.steps);
   if (r.carried_step >= 0 && walk_) {
     w->steps.insert(w->steps.begin(), walk_->steps.at(static_cast<std::size_t>(r.carried_step)));

@@ -27,8 +27,12 @@ StepFacts stepFacts(const gait::GaitTrajectory& gait, const gait::FootstepPlan& 
   if (f.step < 0) return f;
   const auto& before = gait.footholds[static_cast<std::size_t>(f.step)];
   const auto& after = gait.footholds[static_cast<std::size_t>(f.step + 1)];
-  f.side = f.step < static_cast<int>(plan.steps.size()) ? plan.steps[static_cast<std::size_t>(f.step)].side
-                                                        : otherSide(st.stance);
+  if (f.step < static_cast<int>(plan.steps.size())) {
+    f.side = plan.steps[static_cast<std::size_t>(f.step)].side;
+  } else {  // steps not given (a spliced gait): the foot whose foothold moves at this step
+    const double moved_l = (after[0].p - before[0].p).norm(), moved_r = (after[1].p - before[1].p).norm();
+    f.side = moved_l > moved_r ? Side::Left : moved_r > moved_l ? Side::Right : otherSide(st.stance);
+  }
   f.from = before[static_cast<std::size_t>(index(f.side))];
   f.to = after[static_cast<std::size_t>(index(f.side))];
   f.stance_z_m = after[static_cast<std::size_t>(index(otherSide(f.side)))].p.z();
@@ -105,6 +109,45 @@ std::string walkAdvice(const gait::GaitTrajectory& gait, const gait::FootstepPla
     return buf;
   }
   return "try shorter (step_length_m) or slower (step_time_s) steps";
+}
+
+StepContexts stepContexts(const gait::GaitTrajectory& gait, const gait::FootstepPlan& plan,
+                          const terrain::Terrain& terrain, const gait::GaitLimits& limits) {
+  StepContexts c;
+  c.before_first = walkContext(gait, plan, terrain, limits, 0.0);
+  c.before_first_advice = walkAdvice(gait, plan, limits, 0.0);
+  const std::size_t n = gait.footholds.size() >= 2 ? gait.footholds.size() - 1 : 0;
+  c.in_air.resize(n);
+  c.landed.resize(n);
+  c.advice.resize(n);
+  for (const gait::SupportInterval& iv : gait.schedule.intervals()) {  // two per step: its SSP, the DSP after it
+    const int step = std::min(iv.step, static_cast<int>(n) - 1);
+    if (step < 0) continue;
+    const auto i = static_cast<std::size_t>(step);
+    std::string& slot = iv.phase == gait::SupportPhase::ssp ? c.in_air[i] : c.landed[i];
+    if (!slot.empty()) continue;
+    const double t_mid_s = 0.5 * (iv.t0_s + iv.t1_s);
+    slot = walkContext(gait, plan, terrain, limits, t_mid_s);
+    if (c.advice[i].empty()) c.advice[i] = walkAdvice(gait, plan, limits, t_mid_s);
+  }
+  return c;
+}
+
+void StepContexts::describe(const gait::GaitTrajectory& gait, double t_s, char* out, std::size_t size) const {
+  if (size == 0) return;
+  out[0] = '\0';
+  if (gait.samples.empty()) return;
+  const gait::SupportState st = gait.schedule.at(std::clamp(t_s, 0.0, gait.duration()));
+  const int step = std::min(st.step, static_cast<int>(in_air.size()) - 1);
+  const std::string* context = &before_first;
+  const std::string* what_to_change = &before_first_advice;
+  if (step >= 0) {
+    const auto i = static_cast<std::size_t>(step);
+    context = st.phase == gait::SupportPhase::ssp ? &in_air[i] : &landed[i];
+    if (context->empty()) context = st.phase == gait::SupportPhase::ssp ? &landed[i] : &in_air[i];
+    what_to_change = &advice[i];
+  }
+  std::snprintf(out, size, "%s%s%s", context->c_str(), what_to_change->empty() ? "" : "; ", what_to_change->c_str());
 }
 
 }  // namespace walk::scenario

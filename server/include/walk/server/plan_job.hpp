@@ -24,6 +24,7 @@
 #include "walk/gait/gait_generator.hpp"
 #include "walk/scenario/route_planner.hpp"
 #include "walk/scenario/scenario.hpp"
+#include "walk/scenario/walk_context.hpp"
 #include "walk/server/spsc_queue.hpp"
 
 namespace walk::server {
@@ -57,6 +58,9 @@ struct PlanResult {
   std::string error;
   PlanKind kind = PlanKind::steps;
   std::shared_ptr<const gait::GaitTrajectory> gait;
+  // Each step of gait in the user's terms (which foot, the height change, the edge), for the fall
+  // and stop reasons the control thread reports without allocating (walk_context.hpp).
+  std::shared_ptr<const scenario::StepContexts> contexts;
   std::vector<gait::FootstepPlanStep> steps;  // the new gait's steps (the carried step first)
   int carried_step = -1;                      // running's step carried over as step 0
   int k_splice = 0;

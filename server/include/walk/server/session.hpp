@@ -164,6 +164,7 @@ class Session {
   Pose solePose(Side side) const;
   void reportWalk(const control::WalkingController& controller);  // session_cycle.cpp
   void reportAlarms();
+  void walkContextNow(double lookback_s, char* out, std::size_t size) const;  // session_cycle.cpp
   void emit(const Event& event);
   void emitWalking(std::uint8_t status, std::uint64_t plan_id, double latency_s, std::string_view detail);
   Intent walkIntent() const;  // the loaded scenario's walk
