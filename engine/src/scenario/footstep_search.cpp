@@ -23,14 +23,19 @@ struct Node {
   bool root = false;  // one of the feet where the search starts
 };
 
+// A candidate step of the swing foot in the stance foot's frame.
+enum class StepKind { walk, straight, side, turn, long_step };
 struct Offset {
   double dx = 0, dy = 0, dyaw = 0;  // in the stance frame; dy toward the swing side
+  StepKind kind = StepKind::walk;   // straight: the step of the step length along the heading
 };
 
+// Open list entry; ties broken by the node's index (first created first), so the order of
+// expansion, and the plan, depend on the input only.
 struct Open {
   double f;
   int node;
-  bool operator>(const Open& o) const { return f > o.f; }
+  bool operator>(const Open& o) const { return f > o.f || (f == o.f && node > o.node); }
 };
 
 // Middle of the feet when the other foot stands at its nominal place beside `foot`.
@@ -96,19 +101,27 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   const double cell = std::max(0.005, o.search_cell_fraction * Ls);
   const int n_yaw = std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi / (0.5 * Ts))));
   const double yaw_bin = 2.0 * std::numbers::pi / n_yaw;
+  // The step set (the gait's and the controller's steps, as the motion primitives make them):
+  // straight steps along the stance foot's heading at the foot separation (back, in place, up to
+  // the step length), side steps in place, turns on the spot about the feet's middle (the swing
+  // foot to its nominal place beside the turned middle, as the primitives' turn increments), and
+  // long steps beyond the step length (onto or off a block, over a gap) tried only where the
+  // straight step does not land. Walking diagonally or turning while stepping far left the feet
+  // splayed and the small robot off its ZMP reference in Bullet.
   std::vector<Offset> offsets;
   {
-    const double dxs[] = {-Bs, 0.0, 0.25 * Ls, 0.5 * Ls, 0.75 * Ls, Ls};
-    const double dys[] = {sep - 0.5 * Ss, sep, sep + 0.5 * Ss, sep + Ss};
-    const double dyaws[] = {-Ts, -0.5 * Ts, 0.0, 0.5 * Ts, Ts};
-    for (double dx : dxs)
-      for (double dy : dys)
-        for (double dyaw : dyaws) offsets.push_back({dx, dy, dyaw});
-    // Long steps (onto or off a block, over a gap): beyond the step length in quarters of a foot
-    // length up to the reach, far enough to put a whole sole past an edge.
+    for (double dx : {Ls, 0.75 * Ls, 0.5 * Ls, 0.25 * Ls, 0.0, -0.5 * Bs, -Bs})
+      offsets.push_back({dx, sep, 0.0, dx == Ls ? StepKind::straight : StepKind::walk});
+    for (double dy : {sep + 0.5 * Ss, sep + Ss, sep - 0.5 * Ss}) offsets.push_back({0.0, dy, 0.0, StepKind::side});
+    for (double dyaw : {0.5 * Ts, -0.5 * Ts, Ts, -Ts}) {
+      // The swing foot beside the middle turned by dyaw: middle + R(dyaw) (0, sep / 2).
+      offsets.push_back({-std::sin(dyaw) * 0.5 * sep, 0.5 * sep + std::cos(dyaw) * 0.5 * sep, dyaw, StepKind::turn});
+    }
+    // Long steps: beyond the step length in eighths of a foot length up to the reach, far enough
+    // to put a whole sole past an edge.
     const double far = std::min(0.95 * lim.max_distance_m, Ls + L.footLength() + 2.0 * lim.edge_margin_m + 2.0 * cell);
-    for (double dx = Ls + 0.25 * L.footLength(); dx <= far + 1e-9; dx += 0.25 * L.footLength())
-      for (double dyaw : {-0.5 * Ts, 0.0, 0.5 * Ts}) offsets.push_back({dx, sep, dyaw});
+    for (double dx = Ls + 0.125 * L.footLength(); dx <= far + 1e-9; dx += 0.125 * L.footLength())
+      for (double dy : {sep, sep - 0.5 * Ss}) offsets.push_back({dx, dy, 0.0, StepKind::long_step});
   }
 
   // Region: the box around the start and the goal, grown by the search margin.
@@ -133,6 +146,20 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         const auto k = static_cast<std::size_t>(iy * nx + ix);
         height[k] = t.groundHeight(x, y);
         low_roof[k] = t.overheadClearance(x, y, height[k] + 1e-3) - height[k] < stepper.headRoomNeeded();
+        // The head-room check looks this far around the soles: a cell that near a low underside
+        // is as bad as one under it (the body path then keeps the robot's reach away from a bar).
+        const double grow = o.head_room_reach_hip_widths * L.hip_width_m;
+        for (const terrain::TerrainObject& ob : t.objects()) {
+          if (low_roof[k] || ob.bottom_z_m <= height[k] + 1e-3 || ob.bottom_z_m - height[k] >= stepper.headRoomNeeded())
+            continue;
+          // Nearest point of the footprint to the cell, in the footprint's frame.
+          const double cy = std::cos(ob.yaw_rad), sy = std::sin(ob.yaw_rad);
+          const double ux = cy * (x - ob.center_xy_m.x()) + sy * (y - ob.center_xy_m.y());
+          const double uy = -sy * (x - ob.center_xy_m.x()) + cy * (y - ob.center_xy_m.y());
+          const double ox = std::max(0.0, std::abs(ux) - ob.half_size_m.x());
+          const double oy = std::max(0.0, std::abs(uy) - ob.half_size_m.y());
+          if (ox <= grow && oy <= grow) low_roof[k] = 1;
+        }
       }
     auto cellOf = [&](const Eigen::Vector2d& p) {
       const int ix = std::clamp(static_cast<int>(std::lround((p.x() - lo.x()) / hc)), 0, nx - 1);
@@ -213,10 +240,78 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
     return (static_cast<std::uint64_t>(ix) << 34) | (static_cast<std::uint64_t>(iy) << 12) |
            (static_cast<std::uint64_t>(iyaw) << 1) | static_cast<std::uint64_t>(index(s));
   };
-  auto stepCost = [&](const gait::FootPlacement& from, const gait::FootPlacement& to) {
-    return step_cost + std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) +
-           yaw_w * std::abs(wrapAngle(to.yaw_rad - from.yaw_rad)) +
-           o.search_height_weight * Ls * std::pow((to.z_m - from.z_m) / std::max(L.max_step_up_m, 1e-3), 2);
+  // A step of the swing foot from `from` to `to` beside the stance foot: the step, the foot's
+  // travel and turn, the height change, and its shape against the nominal step in the stance
+  // foot's frame (as IHMC's ideal-step cost): longer than the step length, feet turned apart
+  // (splay), closer or wider than the foot separation.
+  auto stepCost = [&](const gait::FootPlacement& from, const gait::FootPlacement& to,
+                      const gait::FootPlacement& stance, Side swing_side) {
+    const double c = std::cos(stance.yaw_rad), s = std::sin(stance.yaw_rad);
+    const double ex = to.x_m - stance.x_m, ey = to.y_m - stance.y_m;
+    const double fwd = c * ex + s * ey;
+    const double lat = sideSign(swing_side) * (-s * ex + c * ey);
+    const double dz = (to.z_m - from.z_m) / std::max(L.max_step_up_m, 1e-3);
+    // A step up or down faces the edge it crosses: the foot's heading against the normal of the
+    // higher support's edge nearest the lower foot (boxes and ramps have their edges along their
+    // own axes); walking along an edge while stepping over it climbed stairs obliquely.
+    double edge = 0.0;
+    if (std::abs(to.z_m - from.z_m) > 1e-3 && o.search_edge_angle_weight > 0.0) {
+      const bool up = to.z_m > from.z_m;
+      const gait::FootPlacement& hi_foot = up ? to : from;
+      const gait::FootPlacement& lo_foot = up ? from : to;
+      const int ob = t.supportUnder(hi_foot.x_m, hi_foot.y_m, hi_foot.z_m + 1e-3).object;
+      if (ob >= 0) {
+        const terrain::TerrainObject& obj = t.objects()[static_cast<std::size_t>(ob)];
+        const double cy = std::cos(obj.yaw_rad), sy = std::sin(obj.yaw_rad);
+        const double dx = lo_foot.x_m - obj.center_xy_m.x(), dy = lo_foot.y_m - obj.center_xy_m.y();
+        const double u = cy * dx + sy * dy, v = -sy * dx + cy * dy;
+        const bool across_x = std::abs(u) / std::max(obj.half_size_m.x(), 1e-6) >= std::abs(v) / std::max(obj.half_size_m.y(), 1e-6);
+        const double normal = obj.yaw_rad + (across_x ? 0.0 : 0.5 * std::numbers::pi);
+        const double a = to.yaw_rad - normal;
+        edge = std::abs(a - std::numbers::pi * std::round(a / std::numbers::pi));
+      }
+    }
+    return step_cost + std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) + o.search_edge_angle_weight * Ls * edge +
+           yaw_w * std::abs(wrapAngle(to.yaw_rad - from.yaw_rad)) + o.search_height_weight * Ls * dz * dz +
+           o.search_long_step_weight * std::max(0.0, std::abs(fwd) - Ls) +
+           o.search_splay_weight * yaw_w * std::abs(wrapAngle(to.yaw_rad - stance.yaw_rad)) +
+           o.search_lateral_weight * std::abs(lat - sep);
+  };
+
+  // Steps far from every object are checked against the ground plane alone (the same checks; a
+  // terrain with no objects answers every query there as the full one would): a step's queries
+  // all lie within `reach` of its three soles (stance, lift-off, landing): the sole rectangle
+  // grown by the edge margins, the body-room circle around the feet's middle, the head-room box
+  // around the soles, the swing path between them. Each object's footprint is kept as a box.
+  const terrain::Terrain ground_only(t.groundPlaneZ());
+  const Stepper ground_stepper(L, o, lim, ground_only);
+  double reach = 0.0;
+  for (Side sd : {Side::Left, Side::Right}) {
+    const Eigen::Vector2d a = L.footMin(sd).cwiseAbs().cwiseMax(L.footMax(sd).cwiseAbs());
+    reach = std::max(reach, a.norm());
+  }
+  reach += lim.edge_margin_m + std::max(0.0, o.step_down_edge_margin_foot_lengths) * L.footLength();
+  reach = std::max({reach, stepper.bodyRadius(), o.head_room_reach_hip_widths * L.hip_width_m * std::sqrt(2.0)});
+  reach += 0.01;
+  std::vector<Eigen::Vector4d> object_box;  // x min, y min, x max, y max of each footprint
+  object_box.reserve(t.objects().size());
+  for (const terrain::TerrainObject& ob : t.objects()) {
+    const double cy = std::cos(ob.yaw_rad), sy = std::sin(ob.yaw_rad);
+    const double ex = std::abs(cy) * ob.half_size_m.x() + std::abs(sy) * ob.half_size_m.y();
+    const double ey = std::abs(sy) * ob.half_size_m.x() + std::abs(cy) * ob.half_size_m.y();
+    object_box.emplace_back(ob.center_xy_m.x() - ex, ob.center_xy_m.y() - ey, ob.center_xy_m.x() + ex,
+                            ob.center_xy_m.y() + ey);
+  }
+  auto clearOfObjects = [&](double x0, double y0, double x1, double y1) {
+    for (const Eigen::Vector4d& b : object_box)
+      if (b[0] <= x1 + reach && b[2] >= x0 - reach && b[1] <= y1 + reach && b[3] >= y0 - reach) return false;
+    return true;
+  };
+  // The stepper for the swing foot from `from` to (x, y) beside G.
+  auto stepperFor = [&](const gait::FootPlacement& G, const gait::FootPlacement& from, double x, double y) -> const Stepper& {
+    const double x0 = std::min({G.x_m, from.x_m, x}), x1 = std::max({G.x_m, from.x_m, x});
+    const double y0 = std::min({G.y_m, from.y_m, y}), y1 = std::max({G.y_m, from.y_m, y});
+    return clearOfObjects(x0, y0, x1, y1) ? ground_stepper : stepper;
   };
 
   // Rejections: per object, a weight (more near the goal) and the reason at the nearest place.
@@ -244,15 +339,21 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   std::vector<Node> nodes;
   std::unordered_map<std::uint64_t, int> index_of;
   std::vector<PlacedStep> path;
+  const int budget = std::max(1, o.search_expansion_budget);
+  nodes.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 4);
+  index_of.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 4);
   int total_expansions = 0;
-  bool out_of_time = false;
-  bool capped = false;
+  int improve_limit = budget;  // total expansions allowed once a plan is found
+  bool budget_spent = false;
+  bool wall_guard = false;
   double weight = o.search_initial_weight;
 
-  for (int pass = 0; pass < o.search_max_passes && !out_of_time; ++pass) {
+  for (int pass = 0; pass < o.search_max_passes && !budget_spent && !wall_guard; ++pass) {
     nodes.clear();
     index_of.clear();
-    std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+    std::vector<Open> open_store;
+    open_store.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 8);
+    std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open(std::greater<Open>{}, std::move(open_store));
     // Roots: the last-placed foot of either side (next swing the other), unless the first swing is given.
     for (Side s : {Side::Left, Side::Right}) {
       if (next_swing >= 0 && index(otherSide(s)) != next_swing) continue;
@@ -281,18 +382,19 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       if (n.closed) continue;
       n.closed = true;
       if (n.g >= best_cost) continue;  // cannot improve on the plan already found
+      if (have_best && total_expansions >= improve_limit) break;  // a later pass: its share is spent
+      if (total_expansions >= budget) {
+        budget_spent = true;
+        break;
+      }
       ++expansions;
       ++total_expansions;
-      if ((total_expansions & 7) == 0 &&
-          std::chrono::duration<double>(Clock::now() - t0).count() > o.search_time_budget_s) {
-        out_of_time = true;
+      // The safety net only: the budget above is what stops a search.
+      if ((total_expansions & 63) == 0 &&
+          std::chrono::duration<double>(Clock::now() - t0).count() > o.search_wall_guard_s) {
+        wall_guard = true;
         break;
       }
-      if (expansions > o.search_max_expansions) {
-        capped = true;
-        break;
-      }
-      if (have_best && total_expansions > o.search_expansion_budget) break;  // a later pass: its budget is spent
       const Node stance = n;  // copy: nodes may grow below
       const gait::FootPlacement swing_from = nodes[static_cast<std::size_t>(stance.parent)].foot;
       const Side swing = otherSide(stance.side);
@@ -302,8 +404,19 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
                                                          0.5 * (stance.foot.y_m + swing_from.y_m)))
                                       .norm());
 
-      // Goal: the swing foot to its goal place, then the stance foot to its own.
-      if (dgoal <= near_goal) {
+      // Goal: the swing foot to its goal place, then the stance foot to its own, when both are
+      // steps of the step set's shape (within the step length forward or the back step, the side
+      // step across, the turn step): the plan ends with the steps it walks, not one long diagonal.
+      auto regular = [&](const gait::FootPlacement& stance_foot, Side swing_side, const gait::FootPlacement& to) {
+        const double cs = std::cos(stance_foot.yaw_rad), sn = std::sin(stance_foot.yaw_rad);
+        const double ex = to.x_m - stance_foot.x_m, ey = to.y_m - stance_foot.y_m;
+        const double fwd = cs * ex + sn * ey, lat = sideSign(swing_side) * (-sn * ex + cs * ey);
+        return fwd <= Ls + 1e-9 && fwd >= -Bs - 1e-9 && std::abs(lat - sep) <= Ss + 1e-9;
+      };
+      if (dgoal <= near_goal &&
+          regular(stance.foot, swing, goal_feet[static_cast<std::size_t>(index(swing))]) &&
+          regular(goal_feet[static_cast<std::size_t>(index(swing))], stance.side,
+                  goal_feet[static_cast<std::size_t>(index(stance.side))])) {
         const gait::FootPlacement& A = goal_feet[static_cast<std::size_t>(index(swing))];
         const gait::FootPlacement& B = goal_feet[static_cast<std::size_t>(index(stance.side))];
         auto yawFail = [&](double dyaw) {
@@ -329,7 +442,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           if (ok) {
             a_place = ca.placement;
             fin[static_cast<std::size_t>(nf++)] = {swing, a_place};
-            c_add += stepCost(swing_from, a_place);
+            c_add += stepCost(swing_from, a_place, stance.foot, swing);
           } else {
             reject(ca, 0.0);
           }
@@ -341,7 +454,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           ok = cb.reason == Reason::none;
           if (ok) {
             fin[static_cast<std::size_t>(nf++)] = {stance.side, cb.placement};
-            c_add += stepCost(stance.foot, cb.placement);
+            c_add += stepCost(stance.foot, cb.placement, a_place, stance.side);
           } else {
             reject(cb, 0.0);
           }
@@ -357,15 +470,20 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
 
       const double c = std::cos(stance.foot.yaw_rad), s = std::sin(stance.foot.yaw_rad);
       const double sg = sideSign(swing);
+      // Long steps only where the straight step of the step length straddles the edge of a
+      // support within the step height: on open ground and beside walls the plan keeps to the
+      // step length.
+      bool straight_off_terrain = false;
       for (const Offset& off : offsets) {
+        if (off.kind == StepKind::long_step && !straight_off_terrain) continue;
         const double lat = sg * off.dy;
-        double px = stance.foot.x_m + c * off.dx - s * lat;
-        double py = stance.foot.y_m + s * off.dx + c * lat;
-        double yaw = stance.foot.yaw_rad + off.dyaw;
-        px = std::round(px / cell) * cell;
-        py = std::round(py / cell) * cell;
-        yaw = wrapAngle(std::round(yaw / yaw_bin) * yaw_bin);
-        if (std::abs(wrapAngle(yaw - stance.foot.yaw_rad)) > Ts + 1e-9) continue;
+        const double fx = off.kind == StepKind::turn ? sg * off.dx : off.dx;  // the turn mirrored for a right swing
+        const double dyaw = off.dyaw;
+        const double px = stance.foot.x_m + c * fx - s * lat;
+        const double py = stance.foot.y_m + s * fx + c * lat;
+        // The candidate keeps its exact offset from the stance foot (the steps the gait walks);
+        // the lattice cell only identifies the node (as hybrid A*).
+        const double yaw = wrapAngle(stance.foot.yaw_rad + dyaw);
         if (std::hypot(px - swing_from.x_m, py - swing_from.y_m) < 1e-4 &&
             std::abs(wrapAngle(yaw - swing_from.yaw_rad)) < 1e-4)
           continue;  // no step
@@ -377,7 +495,11 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
-        Check ch = stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
+        const Stepper& near = stepperFor(stance.foot, swing_from, px, py);
+        Check ch = near.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
+        if (off.kind == StepKind::straight && ch.reason == Reason::off_terrain &&
+            std::abs(ch.fit.height_mismatch_m) <= L.max_step_up_m + 1e-6)
+          straight_off_terrain = true;  // over the edge of something to step onto or off (not a wall)
         // Wiggle (IHMC's snap and wiggle): a sole over an edge moves away from the sample that is
         // off its plane, in steps of half a cell, keeping its lattice node.
         double wx = px, wy = py;
@@ -395,10 +517,26 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           ch = stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
         }
         if (ch.reason != Reason::none) {
+          if (ch.reason == Reason::off_terrain && ch.fit.height_mismatch_m > L.max_step_up_m) {
+            // The sole on the edge of something higher than a step: reported as what it is (the
+            // robot's step-height limit), not as an edge it straddles.
+            ch.reason = Reason::step_height;
+            ch.value = ch.fit.height_mismatch_m;
+            ch.limit = L.max_step_up_m;
+            ch.object = ch.fit.bad_object;
+          }
           reject(ch, (gxy - cmid).norm());
           continue;
         }
-        const double g = stance.g + stepCost(swing_from, ch.placement);
+        // A long step changes height by at most a fraction of the step-height limit: a long step
+        // over two stair treads left the gait's COG profile under its minimum height.
+        if (off.kind == StepKind::long_step &&
+            std::abs(ch.placement.z_m - stance.foot.z_m) > o.search_long_step_max_dz_fraction * L.max_step_up_m)
+          continue;
+        // Narrower long steps (less 3D reach) only down off a support: up, they left the gait's
+        // COG under its minimum on stairs.
+        if (off.kind == StepKind::long_step && off.dy < sep && !(ch.placement.z_m < stance.foot.z_m - 1e-3)) continue;
+        const double g = stance.g + stepCost(swing_from, ch.placement, stance.foot, swing);
         if (it != index_of.end()) {
           Node& old = nodes[static_cast<std::size_t>(it->second)];
           if (g >= old.g) continue;
@@ -420,6 +558,9 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       }
     }
     ++res.passes;
+    if (pass == 0 && found_node >= 0) {
+      improve_limit = std::min(budget, total_expansions + static_cast<int>(std::ceil(o.search_improve_fraction * total_expansions)));
+    }
     if (found_node >= 0 && found_cost < best_cost) {
       best_cost = found_cost;
       path.clear();
@@ -433,7 +574,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       have_best = true;
     }
     if (found_node < 0 && !have_best) break;  // nothing at this weight: a lower one will not find more
-    if (weight <= 1.0 + 1e-9 || total_expansions >= o.search_expansion_budget) break;
+    if (weight <= 1.0 + 1e-9 || total_expansions >= improve_limit) break;
     weight = std::max(1.0, weight * o.search_weight_decrease);
   }
 
@@ -445,7 +586,8 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
     out.insert(out.end(), best.begin(), best.end());
     return res;
   }
-  res.timed_out = out_of_time || capped;
+  res.budget_spent = budget_spent;
+  res.wall_guard = wall_guard;
   // The object that blocked most (ground-plane rejections only when nothing else blocked).
   std::size_t pick = 0;
   double w_best = -1.0;

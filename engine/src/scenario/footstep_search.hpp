@@ -1,14 +1,16 @@
-// Footstep search (internal to the route planner; docs/FOOTSTEP_PLAN.md "Route planner: footstep
-// search"): a bounded-time weighted A* over a lattice of foothold poses (x, y on a grid, yaw in
-// bins) in the style of the IHMC / ARA* footstep planners. A node is one placed foot (side and
-// pose) with its parent, the other foot's last place; its children are the steps of the other
-// foot from a fixed set of offsets in the stance foot's frame (forward / back, across, turned)
-// built from the route's step limits, snapped to the lattice and checked by Stepper (terrain,
-// robot, head room, body, swing path). The heuristic is the distance and the turn to the goal
-// stance; the search runs with a decreasing weight (first pass greedy, later passes closer to
-// A*) while the expansion budget lasts, keeps the cheapest plan, and stops at a time budget.
-// When no plan is found, the outcome names the terrain object that blocked the most steps near
-// the goal and why.
+// Footstep search (internal to the route planner; docs/FOOTSTEP_PLAN.md "Routes: the footstep
+// search"): a weighted A* bounded by a count of node expansions over a lattice of foothold poses
+// (x, y cells, yaw bins) in the style of the IHMC / ARA* footstep planners. A node is one placed
+// foot (side and pose) with its parent, the other foot's last place; its children are the steps
+// of the other foot from a fixed set of offsets in the stance foot's frame built from the route's
+// step limits (straight steps along the heading, side steps and turns on the spot, long steps
+// where the straight one does not land), kept at their exact offsets (the lattice cell is the
+// node's key only) and checked by Stepper (terrain, robot, head room, body, swing path). The
+// heuristic is a body-path distance and the turn to the goal stance; the search runs with a
+// decreasing weight (first pass greedy, later passes closer to A* for a share of the first pass's
+// expansions), keeps the cheapest plan, and stops on the expansion budget: no clock decides the
+// plan (a wall-clock guard is a safety net only, reported as such). When no plan is found, the
+// outcome names the terrain object that blocked the most steps near the goal and why.
 #pragma once
 
 #include <array>
@@ -30,7 +32,8 @@ struct PlacedStep {
 
 struct SearchOutcome {
   bool found = false;
-  bool timed_out = false;     // stopped by the time budget before the region was searched
+  bool budget_spent = false;  // stopped by the expansion budget before a plan was found
+  bool wall_guard = false;    // stopped by the wall-clock safety guard
   bool goal_blocked = false;  // the goal's own footholds do not fit (blocking says why)
   Side goal_side = Side::Left;
   double time_s = 0.0;

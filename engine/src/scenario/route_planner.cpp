@@ -274,10 +274,16 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       if (out.goal_blocked) {
         why = std::string("the goal stance does not fit (the ") + sideName(out.goal_side) + " foot): " +
               describe(out.blocking, terrain);
-      } else if (out.timed_out) {
-        why = "no path found within the search budget" +
-              fmt(" (%.3f s, %.0f footholds expanded, nearest %.3f m from the goal); ", out.time_s,
-                  double(out.expansions), out.closest_m) +
+      } else if (out.wall_guard) {
+        // The safety net, not the budget: this message depends on the machine's speed.
+        why = "the search was stopped by its wall-clock safety guard" +
+              fmt(" (%.1f s, after %.0f of the %.0f footholds of the expansion budget", options_.search_wall_guard_s,
+                  double(out.expansions), double(options_.search_expansion_budget)) +
+              fmt(", nearest %.3f m from the goal); the nearest steps have no foothold: ", out.closest_m) +
+              describe(out.blocking, terrain);
+      } else if (out.budget_spent) {
+        why = "no path found within the expansion budget" +
+              fmt(" (%.0f footholds expanded, nearest %.3f m from the goal); ", double(out.expansions), out.closest_m) +
               "the nearest steps have no foothold: " + describe(out.blocking, terrain);
       } else {
         why = "no foothold within the robot's step limits leads there" +
@@ -288,7 +294,9 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       RouteError e(wi, where(wi) + "unreachable: " + obstacle + ", " + why);
       e.obstacle = out.blocking_object >= 0 ? terrain.objects()[static_cast<std::size_t>(out.blocking_object)].id : "";
       e.search_time_s = out.time_s;
-      e.search_timed_out = out.timed_out;
+      e.search_expansions = out.expansions;
+      e.search_budget_spent = out.budget_spent;
+      e.search_wall_guard = out.wall_guard;
       throw e;
     }
     for (const detail::PlacedStep& ps : searched) {

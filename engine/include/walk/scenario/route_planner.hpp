@@ -43,8 +43,10 @@ struct RouteError : std::runtime_error {
   int waypoint = -1;  // -1: the route as a whole
   // Set when the footstep search declared the waypoint unreachable.
   std::string obstacle;        // id of the terrain object that blocked it ("" for the ground / a limit)
-  double search_time_s = 0.0;  // time the search took
-  bool search_timed_out = false;
+  double search_time_s = 0.0;  // time the search took (for reports; the search does not stop on it)
+  int search_expansions = 0;   // node expansions it made
+  bool search_budget_spent = false;  // stopped by RoutePlannerOptions::search_expansion_budget
+  bool search_wall_guard = false;    // stopped by the wall-clock safety guard (search_wall_guard_s)
   // Set when the route is outside the robot's capability envelope: the limit's name
   // (EnvelopeViolation::limit, e.g. "max_step_up_m").
   std::string envelope_limit;
@@ -101,22 +103,35 @@ struct RoutePlannerOptions {
   double body_margin_m = 0.02;
   double head_room_reach_hip_widths = 2.0;  // overhead objects within this x hip width of the soles
   // Footstep search (footstep_search.hpp), used for a waypoint the motion primitives cannot reach.
+  // It stops on counts of node expansions, not on the clock: the same request gives the same plan
+  // (or the same refusal) on any machine and under any load.
   bool search = true;
-  double search_time_budget_s = 0.5;   // hard stop: then "unreachable ... within the time budget"
+  int search_expansion_budget = 6000;  // node expansions over all passes; then "within the expansion budget"
+  double search_improve_fraction = 0.5;  // later (lower-weight) passes: at most this x the first pass's expansions
+  double search_wall_guard_s = 5.0;    // safety net only (never reached by the budget on this machine's
+                                       // slowest runs); reported as the wall-clock guard, not as the budget
   double search_margin_m = 1.0;        // the searched region: start and goal box grown by this
-  double search_cell_fraction = 0.2;   // lattice cell x step length (at least 5 mm)
+  double search_cell_fraction = 0.2;   // lattice cell x step length (at least 5 mm); the node's key only
   double search_step_cost = 0.5;       // cost of a step x step length, on top of the distance
   double search_yaw_weight = 0.5;      // cost of a turn: x step length per turn step
   double search_height_weight = 10.0;  // cost x step length x (swing dz / step-height limit)^2: one tread a step
+  // Step shape (as IHMC's ideal-step cost): the gait and the controller walk straight steps of the
+  // nominal width along the feet's heading, turn on the spot and side-step in place.
+  double search_long_step_weight = 3.0;   // cost x the forward length beyond the step length
+  double search_splay_weight = 2.0;       // x the turn cost, per rad between the feet's headings
+  double search_lateral_weight = 1.0;     // cost x |across the stance foot - foot separation|
+  double search_edge_angle_weight = 4.0;  // step up or down: cost x step length per rad off the support's axes
+  double search_long_step_max_dz_fraction = 0.9;  // a long step changes height by <= this x the step-height limit
   double search_initial_weight = 3.0;  // weighted A*: heuristic weight of the first pass
   double search_weight_decrease = 0.5; // x per later pass, down to 1
   int search_max_passes = 3;
   int search_wiggle_steps = 4;         // a candidate over an edge moved up to this x half a cell
-  double search_cog_margin_fraction = 0.0;  // leg reach with the COG this x its height range above the minimum
+  // Leg reach with the COG this x its height range above the minimum: the gait's COG profile is
+  // smoothed between the capped instants and dipped under the minimum (0.127 m < 0.128 m) on a
+  // 90-degree stairs route at 0.
+  double search_cog_margin_fraction = 0.1;
   double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
-  int search_max_expansions = 60000;   // per pass
-  int search_expansion_budget = 4000;  // no later (lower-weight) pass once this many were expanded
 };
 
 struct RouteRequest {
