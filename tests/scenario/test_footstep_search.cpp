@@ -462,17 +462,12 @@ TEST(FootstepSearch, ExpansionBudgetAndWallClockGuardAreReportedApart) {
 }
 
 // ---- walked in Bullet ------------------------------------------------------------------------
-// Not passing yet (so DISABLED_, run them with --gtest_also_run_disabled_tests; a failure prints
-// the footsteps, and a plan the gait refuses fails its case without stopping the others). On
-// 2026-12-22 (this branch, main f65f7c8): block_45 and mat_30 stop with "whole-body IK missed a
-// task" at t = 1.7-2.3 s, platform_90 at t = 2.8 s, the dog-leg falls at t = 6.85 s. The
-// searched plans walk diagonally with the feet turned apart by a yaw bin on alternate steps,
-// steps of 2-2.5 x the step length (the long-step offsets) and snapped to the 1 cm lattice; the
-// primitives' plans that walk turn on the spot and walk along their heading. Branch
-// s6-search-experiment (not merged) shapes the steps (long, splayed and off-separation steps
-// cost extra, turned and side steps only in place, exact offsets): there the dog-leg walks, but
-// mat_30 and two stairs plans of the offline test are refused by the gait (reach 0.1990 > 0.1988
-// m, COG 0.124 m under the 0.128 m minimum: its COG-height profile between the capped instants).
+// The searched plans walk straight steps along the feet's heading, turn on the spot and step long
+// only past an edge (the shape costs of docs/FOOTSTEP_PLAN.md): block_45 and mat_30 (DISABLED_
+// before), block_30 onto, mat_90 over and the dog-leg walk. Every one of the 32 angle cases at
+// scene yaw 0 run once on 2026-12-22 (DISABLED_EveryAngle below, the table in
+// docs/FOOTSTEP_PLAN.md): block and mat 0/30/45 onto and over, mat_90 over and platform_0 onto
+// walk; the rest do not yet (a failure prints the footsteps).
 
 std::string yamlOf(const terrain::Terrain& t) {
   std::ostringstream y;
@@ -518,14 +513,14 @@ void expectWalks(const std::string& name, const terrain::Terrain& t, const Eigen
   EXPECT_TRUE(v.passed) << v.summary() << "\nthe footsteps:\n" << steps;
 }
 
-TEST(FootstepSearchBullet, DISABLED_RepresentativeAnglesWalk) {
+TEST(FootstepSearchBullet, RepresentativeAnglesWalk) {
   const std::vector<Scene> sc = scenes();
   struct Case {
     int scene;
     double deg;
     bool over;
   };
-  for (const Case c : {Case{0, 45.0, true}, Case{1, 30.0, true}, Case{3, 90.0, false}}) {
+  for (const Case c : {Case{0, 45.0, true}, Case{1, 30.0, true}, Case{0, 30.0, false}, Case{1, 90.0, true}}) {
     const Trip tr = trip(sc[static_cast<std::size_t>(c.scene)], 0.0, c.deg, c.over);
     expectWalks(sc[static_cast<std::size_t>(c.scene)].name + "_" + std::to_string(int(c.deg)),
                 sceneTerrain(sc[static_cast<std::size_t>(c.scene)], 0.0), tr.start, tr.start_yaw,
@@ -533,7 +528,29 @@ TEST(FootstepSearchBullet, DISABLED_RepresentativeAnglesWalk) {
   }
 }
 
-TEST(FootstepSearchBullet, DISABLED_DogLegBetweenBlocksWalks) {
+// Not passing yet: platform_90 onto (a 4 cm platform approached walking along its edge) is
+// planned as side steps then a step onto the platform facing its edge, then side and straight
+// steps in turn across it; the small robot fell at t = 8.52 s (step 13 of 33, head on the
+// ground). The other cases that do not walk yet are in docs/FOOTSTEP_PLAN.md.
+TEST(FootstepSearchBullet, DISABLED_PlatformAlongItsEdgeWalks) {
+  const std::vector<Scene> sc = scenes();
+  const Trip tr = trip(sc[3], 0.0, 90.0, false);
+  expectWalks("platform_90", sceneTerrain(sc[3], 0.0), tr.start, tr.start_yaw, {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
+}
+
+// All 32 angle cases at scene yaw 0, for the table in docs/FOOTSTEP_PLAN.md.
+TEST(FootstepSearchBullet, DISABLED_EveryAngle) {
+  const std::vector<Scene> sc = scenes();
+  for (std::size_t k = 0; k < sc.size(); ++k)
+    for (double deg : {0.0, 30.0, 45.0, 90.0})
+      for (bool over : {false, true}) {
+        const Trip tr = trip(sc[k], 0.0, deg, over);
+        expectWalks(sc[k].name + "_" + std::to_string(int(deg)) + (over ? "_over" : "_onto"), sceneTerrain(sc[k], 0.0),
+                    tr.start, tr.start_yaw, {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
+      }
+}
+
+TEST(FootstepSearchBullet, DogLegBetweenBlocksWalks) {
   // Into the gap between a 1 cm and a 2 cm block, then out left past the 1 cm block's far corner
   // to a goal facing +y.
   terrain::Terrain t;
