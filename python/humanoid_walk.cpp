@@ -73,6 +73,9 @@ PYBIND11_MODULE(humanoid_walk, m) {
       .value("aborted", wc::WalkStatus::aborted).value("fell", wc::WalkStatus::fell)
       .value("replanned", wc::WalkStatus::replanned).value("failed", wc::WalkStatus::failed)
       .value("unknown", wc::WalkStatus::unknown);
+  py::enum_<wc::PlanKind> plan_kind(m, "PlanKind");
+  plan_kind.value("footsteps", wc::PlanKind::footsteps).value("route", wc::PlanKind::route)
+      .value("stop", wc::PlanKind::stop).value("none", wc::PlanKind::none).value("unknown", wc::PlanKind::unknown);
   py::enum_<wc::WalkEnd> walk_end(m, "WalkEnd");
   walk_end.value("completed", wc::WalkEnd::completed).value("aborted", wc::WalkEnd::aborted)
       .value("fell", wc::WalkEnd::fell).value("failed", wc::WalkEnd::failed).value("timed_out", wc::WalkEnd::timed_out);
@@ -98,6 +101,8 @@ PYBIND11_MODULE(humanoid_walk, m) {
       .def_property_readonly("q", [](const wc::State& s) { return vector(s.q); })
       .def_property_readonly("q_dot", [](const wc::State& s) { return vector(s.q_dot); })
       .def_property_readonly("tau", [](const wc::State& s) { return vector(s.tau); })
+      .def_property_readonly("q_command", [](const wc::State& s) { return vector(s.q_command); })
+      .def_property_readonly("q_dot_command", [](const wc::State& s) { return vector(s.q_dot_command); })
       .def_property_readonly("p_WCogPlanned", [](const wc::State& s) -> Eigen::Vector3d { return s.p_WCogPlanned; })
       .def_property_readonly("p_WCogActual", [](const wc::State& s) -> Eigen::Vector3d { return s.p_WCogActual; })
       .def_property_readonly("p_WZmpRef", [](const wc::State& s) -> Eigen::Vector3d { return s.p_WZmpRef; })
@@ -156,6 +161,26 @@ PYBIND11_MODULE(humanoid_walk, m) {
       .def_readonly("yaml", &wc::ScenarioInfo::yaml)
       .def_readonly("revision", &wc::ScenarioInfo::revision);
 
+  py::class_<wc::PlannedStep>(m, "PlannedStep")
+      .def_readonly("side", &wc::PlannedStep::side)
+      .def_property_readonly("p_WSole", [](const wc::PlannedStep& f) -> Eigen::Vector3d { return f.p_WSole; })
+      .def_property_readonly("R_WSole", [](const wc::PlannedStep& f) -> Eigen::Matrix3d { return f.R_WSole; })
+      .def_readonly("lift_off_s", &wc::PlannedStep::lift_off_s)
+      .def_readonly("touch_down_s", &wc::PlannedStep::touch_down_s)
+      .def_readonly("transfer_end_s", &wc::PlannedStep::transfer_end_s);
+  py::class_<wc::Plan>(m, "Plan")
+      .def_readonly("t_s", &wc::Plan::t_s)
+      .def_readonly("plan_id", &wc::Plan::plan_id)
+      .def_readonly("revision", &wc::Plan::revision)
+      .def_readonly("kind", &wc::Plan::kind)
+      .def_readonly("replanned", &wc::Plan::replanned)
+      .def_readonly("start_s", &wc::Plan::start_s)
+      .def_readonly("end_s", &wc::Plan::end_s)
+      .def_readonly("steps", &wc::Plan::steps)
+      .def("__repr__", [](const wc::Plan& p) {
+        return "<Plan " + std::to_string(p.plan_id) + " " + wc::name(p.kind) + ": " + std::to_string(p.steps.size()) + " steps>";
+      });
+
   py::class_<wc::Footstep>(m, "Footstep")
       .def(py::init([](wc::Side s, const Eigen::Vector3d& p, double yaw, double swing_height, double swing_time,
                        double transfer_time, std::optional<double> cog_height) {
@@ -196,6 +221,7 @@ PYBIND11_MODULE(humanoid_walk, m) {
       .def("load_scenario_yaml", &wc::Client::loadScenarioYaml, py::arg("yaml"), release())
       .def("reset_scenario", &wc::Client::resetScenario, release())
       .def("scenario", &wc::Client::scenario, py::arg("timeout_s") = 2.0, release())
+      .def("plan", &wc::Client::plan, py::arg("timeout_s") = 2.0, release())
       .def("run", &wc::Client::run, release())
       .def(
           "route",

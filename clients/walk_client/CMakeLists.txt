@@ -7,7 +7,9 @@ find_package(CycloneDDS REQUIRED)
 idlc_generate(TARGET walk_client_dds_idl FILES ${PROJECT_SOURCE_DIR}/server/idl/walk_msgs.idl DEFAULT_EXTENSIBILITY final)
 set(WALK_CLIENT_SERVER_SOURCES client.cpp dds_convert.cpp dds_domain.cpp dds_security.cpp topics.cpp requests.cpp events.cpp)
 list(TRANSFORM WALK_CLIENT_SERVER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/server/src/)
-add_library(walk_client_objects OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_client.cpp ${WALK_CLIENT_SERVER_SOURCES})
+# The scenario topic carries the server's terrain (walk::terrain::Terrain, self-contained).
+add_library(walk_client_objects OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/src/walk_client.cpp ${WALK_CLIENT_SERVER_SOURCES}
+  ${PROJECT_SOURCE_DIR}/engine/src/terrain/terrain.cpp)
 set_target_properties(walk_client_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Cyclone's DDS Security plugins (docs/SECURITY.md), where Debian's libddsc0debian puts them.
 find_path(WALK_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so

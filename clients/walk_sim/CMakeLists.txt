@@ -2,7 +2,7 @@
 # in the engine; this tool only reads arguments, prints the table and writes the report and plots.
 # The campaign runner, shards and merge (campaign.hpp) and the output helpers are a library so
 # that tests/campaign can test them.
-add_library(walk_sim_campaign STATIC campaign.cpp sim_output.cpp)
+add_library(walk_sim_campaign STATIC campaign.cpp sim_output.cpp trajectory.cpp)
 target_include_directories(walk_sim_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(walk_sim_campaign PUBLIC walk_scenario walk_plot yaml-cpp nlohmann_json::nlohmann_json)
 add_executable(walk-sim main.cpp height_sweep.cpp)

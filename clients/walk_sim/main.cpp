@@ -1,5 +1,7 @@
 // walk-sim: headless scenario runs in Bullet (issue 5).
-//   walk-sim run SCENARIO.yaml... | --all [--out DIR]     pass/fail table, report.json, <name>.png
+//   walk-sim run SCENARIO.yaml... | --all [--out DIR] [--trajectory-hz HZ]
+//                                                           pass/fail table, report.json (with each run's trajectory
+//                                                           for walk-viewer --replay), <name>.png
 //   walk-sim height-sweep --robot small [--out DIR] [--feedback full,zmp,open]
 //                                                           the experiment of Fig. 4-25 (height_sweep.hpp)
 //   walk-sim campaign FILE.yaml | --robot R --seed S --count N [--shard I/N] [--jobs J] [--out DIR]
@@ -13,10 +15,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "campaign.hpp"
 #include "height_sweep.hpp"
 #include "sim_output.hpp"
+#include "trajectory.hpp"
 #include "walk/plot/png_plot.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/report.hpp"
@@ -31,7 +35,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int runScenarios(std::vector<std::string> files, bool all, const std::string& out_dir, bool plots) {
+int runScenarios(std::vector<std::string> files, bool all, const std::string& out_dir, bool plots, double trajectory_hz) {
   if (all) {
     const auto shipped = walk::scenario::listScenarioFiles(walk::scenario::scenarioDir());
     files.insert(files.end(), shipped.begin(), shipped.end());
@@ -52,9 +56,15 @@ int runScenarios(std::vector<std::string> files, bool all, const std::string& ou
       ScenarioRun run(s);
       const double setup = secondsSince(t0);
       const auto t1 = std::chrono::steady_clock::now();
-      run.runToEnd();
+      std::optional<walk::sim_tool::TrajectoryRecorder> trajectory;
+      if (trajectory_hz > 0.0) trajectory.emplace(run, trajectory_hz);
+      if (trajectory) trajectory->sample(run);
+      while (run.step())
+        if (trajectory) trajectory->sample(run);
+      if (trajectory) trajectory->sample(run, true);
       const double wall = secondsSince(t1);
       r = walk::scenario::runReport(run, wall, setup);
+      if (trajectory) r["trajectory"] = trajectory->toJson(run);
       if (plots) {
         const std::string png = (fs::path(out_dir) / (s.name + ".png")).string();
         walk::sim_tool::writeRunPlots(png, run);
@@ -88,6 +98,10 @@ int main(int argc, char** argv) {
   run->add_flag("--all", all, "every scenarios/*.yaml");
   run->add_option("--out", out_dir, "output folder");
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
+  double trajectory_hz = 20.0;
+  run->add_option("--trajectory-hz", trajectory_hz,
+                  "each run's trajectory in the report at this rate, for walk-viewer --replay (0: none)")
+      ->capture_default_str();
 
   std::string robot = "small", base_file, sweep_out = "walk-sim-out";
   walk::sim_tool::SweepSettings sweep_settings;
@@ -178,7 +192,10 @@ int main(int argc, char** argv) {
       return runLocal(spec, jobs, campaign_out);
     }
     if (merge->parsed()) return walk::sim_tool::mergeShards(merge_dirs, merge_out.empty() ? merge_dirs.front() : merge_out);
-    if (run->parsed()) return runScenarios(files, all, out_dir, !no_plots);
+    if (run->parsed()) {
+      if (trajectory_hz < 0.0) throw std::invalid_argument("--trajectory-hz must be >= 0");
+      return runScenarios(files, all, out_dir, !no_plots, trajectory_hz);
+    }
     if (sweep->parsed()) {
       if (base_file.empty()) {
         if (walk::isUrdfPath(robot))

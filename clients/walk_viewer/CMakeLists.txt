@@ -4,7 +4,7 @@
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(walk_viewer STATIC src/gateway.cpp src/bridge.cpp)
+add_library(walk_viewer STATIC src/gateway.cpp src/bridge.cpp src/report_replay.cpp)
 target_include_directories(walk_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(walk_viewer PUBLIC walk_server walk_engine Boost::boost Threads::Threads nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp)
@@ -19,7 +19,7 @@ if(WALK_BUILD_TESTS)
     add_test(NAME viewer_e2e_chromium
              COMMAND ${WALK_NODE} ${PROJECT_SOURCE_DIR}/web/test/e2e.mjs
                      --server $<TARGET_FILE:walk-server> --viewer $<TARGET_FILE:walk-viewer>
-                     --cli $<TARGET_FILE:walk-cli> --out ${CMAKE_BINARY_DIR}/viewer-e2e)
+                     --cli $<TARGET_FILE:walk-cli> --sim $<TARGET_FILE:walk-sim> --out ${CMAKE_BINARY_DIR}/viewer-e2e)
     set_tests_properties(viewer_e2e_chromium PROPERTIES TIMEOUT 900 LABELS viewer RUN_SERIAL TRUE
       ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/server/config/cyclonedds-loopback.xml")
     # JVRC-1 as published (../shared/robots, not in the repository): loaded and drawn where its

@@ -25,7 +25,8 @@ def spin_until(robot, condition, timeout_s):
 def test_state_is_numpy(robot):
     s = robot.state()
     assert isinstance(s.q, np.ndarray) and s.q.ndim == 1 and s.q.size > 10
-    assert s.q.shape == s.q_dot.shape == s.tau.shape
+    assert s.q.shape == s.q_dot.shape == s.tau.shape == s.q_command.shape == s.q_dot_command.shape
+    assert np.abs(s.q_command - s.q).max() < 0.05  # standing: the joints at their command
     assert s.p_WPelvis.shape == (3,) and s.R_WPelvis.shape == (3, 3)
     np.testing.assert_allclose(s.R_WPelvis @ s.R_WPelvis.T, np.eye(3), atol=1e-6)
     assert s.p_WSole.shape == (2, 3)
@@ -57,6 +58,24 @@ def test_walks_a_route(robot):
     assert math.hypot(*(feet_middle(end)[:2] - goal[:2])) < 0.05
     assert end.mode == hw.Mode.standing
     assert 0.0 < result.event.zmp_error_mean_m <= result.event.zmp_error_max_m  # the walk's ZMP statistics arrive
+
+
+def test_plan_of_a_route(robot):
+    robot.reset_scenario()
+    start = robot.state()
+    desired = {}
+    robot.on_step_event(lambda e: desired.__setitem__((e.plan_id, e.step_index), e.p_WSoleDesired) if e.completed else None)
+    robot.route([(start.p_WPelvis[0] + 0.3, start.p_WPelvis[1] + 0.05, 0.0)])
+    result = robot.wait_for_walk(timeout_s=300.0)
+    robot.on_step_event(None)
+    assert result.completed, result
+    plan = robot.plan()
+    assert plan.plan_id == result.event.plan_id and plan.kind == hw.PlanKind.route and not plan.replanned
+    assert len(plan.steps) == result.event.steps_total > 0
+    for i, step in enumerate(plan.steps):
+        np.testing.assert_allclose(desired[(plan.plan_id, i)], step.p_WSole, atol=1e-9)  # landed where planned
+        assert step.lift_off_s < step.touch_down_s < step.transfer_end_s
+    assert plan.start_s <= plan.steps[0].lift_off_s and plan.steps[-1].transfer_end_s <= plan.end_s
 
 
 def test_footsteps(robot):

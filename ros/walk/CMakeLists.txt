@@ -13,7 +13,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   msg/LoadScenario.msg msg/Waypoint.msg msg/Route.msg msg/FootstepData.msg msg/FootstepDataList.msg
   msg/TerrainEdit.msg msg/Command.msg
   msg/Reply.msg msg/FootstepStatus.msg msg/WalkingStatus.msg msg/ScenarioInfo.msg
-  msg/RobotState.msg msg/Alarm.msg)
+  msg/RobotState.msg msg/Alarm.msg
+  msg/TerrainObject.msg msg/PlannedFootstep.msg msg/SupportPhase.msg msg/FootstepPlan.msg)
 
 ament_export_dependencies(rosidl_default_runtime)
 ament_package()

@@ -96,6 +96,7 @@ Client::Client(const ClientOptions& options) : options_(options) {
   r_state_ = reader(&walk_msg_dds__RobotState__desc, topics::kState, topics::stateQos());
   r_scenario_ = reader(&walk_msg_dds__ScenarioInfo__desc, topics::kScenario, topics::scenarioQos());
   r_alarm_ = reader(&walk_msg_dds__Alarm__desc, topics::kAlarm, topics::alarmQos());
+  r_plan_ = reader(&walk_msg_dds__FootstepPlan__desc, topics::kPlan, topics::planQos());
   reply_ws_ = dds_create_waitset(participant_);
   check(reply_ws_, "create waitset");
   if (r_reply_ != 0) {
@@ -320,6 +321,8 @@ std::optional<StateMsg> Client::latestState(double timeout_s) {
       s.q.assign(m.q._buffer, m.q._buffer + m.q._length);
       s.q_dot.assign(m.q_dot._buffer, m.q_dot._buffer + m.q_dot._length);
       s.tau.assign(m.tau._buffer, m.tau._buffer + m.tau._length);
+      s.q_command.assign(m.q_command._buffer, m.q_command._buffer + m.q_command._length);
+      s.q_dot_command.assign(m.q_dot_command._buffer, m.q_dot_command._buffer + m.q_dot_command._length);
       s.p_WCogPlanned = vec3(m.cog_planned);
       s.p_WCogActual = vec3(m.cog_actual);
       s.p_WZmpRef = vec3(m.zmp_reference);
@@ -340,7 +343,21 @@ std::optional<ScenarioInfo> Client::scenario(double timeout_s) {
     std::optional<ScenarioInfo> out;
     takeAll<walk_msg_dds__ScenarioInfo_>(r_scenario_, [&](const walk_msg_dds__ScenarioInfo_& m, const dds_sample_info_t& info) {
       if (!fromServer(r_scenario_, info.publication_handle)) return;
-      out = ScenarioInfo{str(m.name), str(m.model), str(m.yaml), m.revision};
+      out = fromDds(m);
+    });
+    if (out) return out;
+    if (now_s() > end) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+std::optional<PlanInfo> Client::plan(double timeout_s) {
+  const double end = now_s() + timeout_s;
+  for (;;) {
+    std::optional<PlanInfo> out;
+    takeAll<walk_msg_dds__FootstepPlan_>(r_plan_, [&](const walk_msg_dds__FootstepPlan_& m, const dds_sample_info_t& info) {
+      if (!fromServer(r_plan_, info.publication_handle)) return;
+      out = fromDds(m);
     });
     if (out) return out;
     if (now_s() > end) return std::nullopt;

@@ -202,8 +202,114 @@ dds_return_t writeAlarm(dds_entity_t writer, const Event& e) {
 }
 
 dds_return_t writeScenario(dds_entity_t writer, const ScenarioInfo& info) {
-  walk_msg_dds__ScenarioInfo_ m{cstr(info.name), cstr(info.model), cstr(info.yaml), info.revision};
+  const auto& objects = info.terrain.objects();
+  std::vector<walk_msg_dds__TerrainObject_> t(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const terrain::TerrainObject& o = objects[i];
+    auto& m = t[i];
+    m.id = cstr(o.id);
+    m.object_type = static_cast<std::uint8_t>(o.type);
+    m.center[0] = o.center_xy_m.x();
+    m.center[1] = o.center_xy_m.y();
+    m.yaw = o.yaw_rad;
+    m.half_size[0] = o.half_size_m.x();
+    m.half_size[1] = o.half_size_m.y();
+    m.bottom_z = o.bottom_z_m;
+    m.top_z = o.top_z_m;
+    m.top_slope = o.top_slope;
+    m.floating = o.floating;
+  }
+  walk_msg_dds__ScenarioInfo_ m{};
+  m.name = cstr(info.name);
+  m.model = cstr(info.model);
+  m.yaml = cstr(info.yaml);
+  m.revision = info.revision;
+  m.ground_z = info.terrain.groundPlaneZ();
+  m.terrain._length = m.terrain._maximum = static_cast<uint32_t>(t.size());
+  m.terrain._buffer = t.data();
+  m.terrain._release = false;
   return dds_write(writer, &m);
+}
+
+ScenarioInfo fromDds(const walk_msg_dds__ScenarioInfo_& m) {
+  ScenarioInfo info;
+  info.name = m.name ? m.name : "";
+  info.model = m.model ? m.model : "";
+  info.yaml = m.yaml ? m.yaml : "";
+  info.revision = m.revision;
+  info.terrain = terrain::Terrain(m.ground_z);
+  for (uint32_t i = 0; i < m.terrain._length; ++i) {
+    const auto& t = m.terrain._buffer[i];
+    terrain::TerrainObject o;
+    o.id = t.id ? t.id : "";
+    o.type = t.object_type == 2 ? terrain::ObjectType::overhead
+                                : (t.object_type == 1 ? terrain::ObjectType::slope : terrain::ObjectType::box);
+    o.center_xy_m = {t.center[0], t.center[1]};
+    o.yaw_rad = t.yaw;
+    o.half_size_m = {t.half_size[0], t.half_size[1]};
+    o.bottom_z_m = t.bottom_z;
+    o.top_z_m = t.top_z;
+    o.top_slope = t.top_slope;
+    o.floating = t.floating;
+    info.terrain.add(o);  // throws TerrainError for an object the terrain refuses (named)
+  }
+  return info;
+}
+
+dds_return_t writePlan(dds_entity_t writer, const PlanInfo& p) {
+  std::vector<walk_msg_dds__PlannedFootstep_> steps(p.footsteps.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const PlannedFootstep& f = p.footsteps[i];
+    steps[i].robot_side = f.side;
+    toDds(f.X_WSole, steps[i].sole);
+    steps[i].lift_off_time = f.lift_off_s;
+    steps[i].touch_down_time = f.touch_down_s;
+    steps[i].transfer_end_time = f.transfer_end_s;
+  }
+  std::vector<walk_msg_dds__SupportPhase_> phases(p.phases.size());
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    const PlannedPhase& f = p.phases[i];
+    phases[i] = {f.phase, f.stance, f.step, f.t0_s, f.t1_s};
+  }
+  walk_msg_dds__FootstepPlan_ m{};
+  m.time = p.t_s;
+  m.plan_id = p.plan_id;
+  m.revision = p.revision;
+  m.kind = p.kind;
+  m.replanned = p.replanned;
+  m.start_time = p.start_s;
+  m.end_time = p.end_s;
+  toDds(p.X_WSoleInitial[0], m.initial_sole[0]);
+  toDds(p.X_WSoleInitial[1], m.initial_sole[1]);
+  m.footsteps._length = m.footsteps._maximum = static_cast<uint32_t>(steps.size());
+  m.footsteps._buffer = steps.data();
+  m.footsteps._release = false;
+  m.phases._length = m.phases._maximum = static_cast<uint32_t>(phases.size());
+  m.phases._buffer = phases.data();
+  m.phases._release = false;
+  return dds_write(writer, &m);
+}
+
+PlanInfo fromDds(const walk_msg_dds__FootstepPlan_& m) {
+  PlanInfo p;
+  p.t_s = m.time;
+  p.plan_id = m.plan_id;
+  p.revision = m.revision;
+  p.kind = m.kind;
+  p.replanned = m.replanned;
+  p.start_s = m.start_time;
+  p.end_s = m.end_time;
+  p.X_WSoleInitial[0] = fromDds(m.initial_sole[0]);
+  p.X_WSoleInitial[1] = fromDds(m.initial_sole[1]);
+  for (uint32_t i = 0; i < m.footsteps._length; ++i) {
+    const auto& f = m.footsteps._buffer[i];
+    p.footsteps.push_back({f.robot_side, fromDds(f.sole), f.lift_off_time, f.touch_down_time, f.transfer_end_time});
+  }
+  for (uint32_t i = 0; i < m.phases._length; ++i) {
+    const auto& f = m.phases._buffer[i];
+    p.phases.push_back({f.phase, f.stance_side, f.step_index, f.start_time, f.end_time});
+  }
+  return p;
 }
 
 dds_return_t writeState(dds_entity_t writer, const StateSample& s, walk_msg_dds__RobotState_& m) {
@@ -223,6 +329,8 @@ dds_return_t writeState(dds_entity_t writer, const StateSample& s, walk_msg_dds_
   seq(m.q, s.q);
   seq(m.q_dot, s.q_dot);
   seq(m.tau, s.tau);
+  seq(m.q_command, s.q_command);
+  seq(m.q_dot_command, s.q_dot_command);
   put3(s.p_WCogPlanned, m.cog_planned);
   put3(s.p_WCogActual, m.cog_actual);
   put3(s.p_WZmpRef, m.zmp_reference);

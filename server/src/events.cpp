@@ -35,4 +35,14 @@ const char* robot_mode::name(std::uint8_t v) {
   }
 }
 
+const char* plan_kind::name(std::uint8_t v) {
+  switch (v) {
+    case kFootsteps: return "footsteps";
+    case kRoute: return "route";
+    case kStop: return "stop";
+    case kNone: return "none";
+    default: return "unknown";
+  }
+}
+
 }  // namespace walk::server

@@ -20,6 +20,7 @@
 #include "walk/server/dds_security.hpp"
 #include "walk/server/identity_check.hpp"
 #include "walk/server/dds_take.hpp"
+#include "walk/server/plan_topic.hpp"
 #include "walk/server/topics.hpp"
 
 namespace walk::server {
@@ -58,12 +59,13 @@ struct RateBucket {
 struct Server::Dds {
   dds_entity_t participant = 0, waitset = 0, stop_guard = 0;
   dds_entity_t r_scenario = 0, r_route = 0, r_footsteps = 0, r_terrain = 0, r_command = 0;
-  dds_entity_t w_reply = 0, w_footstep = 0, w_walking = 0, w_scenario = 0, w_state = 0, w_alarm = 0;
+  dds_entity_t w_reply = 0, w_footstep = 0, w_walking = 0, w_scenario = 0, w_state = 0, w_alarm = 0, w_plan = 0;
   SpscQueue<ReceivedRequest> requests;
   SpscQueue<std::uint64_t> lost_participants{256};
   EventQueue events{4096};
   std::unique_ptr<SpscQueue<StateSample>> states;  // sized for the robot
   SpscQueue<ScenarioInfo> scenarios{16};
+  SpscQueue<PlanSnapshot> plans{16};  // control thread -> writer thread (the plan message is made there)
   SpscQueue<OutReply> rejects{1 << 15};  // request thread -> writer thread
   std::atomic<std::uint64_t> holder_publication{0}, holder_participant{0};
   std::atomic<double> pelvis_x{0.0}, pelvis_y{0.0};  // the latest state sample's pelvis (route work bound)
@@ -160,6 +162,7 @@ Server::Server(const ServerOptions& options) : options_(options) {
   d.w_scenario = writer(&walk_msg_dds__ScenarioInfo__desc, topics::kScenario, topics::scenarioWriterQos());
   d.w_state = writer(&walk_msg_dds__RobotState__desc, topics::kState, topics::stateWriterQos());
   d.w_alarm = writer(&walk_msg_dds__Alarm__desc, topics::kAlarm, topics::alarmWriterQos());
+  d.w_plan = writer(&walk_msg_dds__FootstepPlan__desc, topics::kPlan, topics::planWriterQos());
 
   d.waitset = dds_create_waitset(d.participant);
   check(d.waitset, "create waitset");
@@ -314,6 +317,10 @@ void Server::controlLoop() {
     if (session_->scenarioChanged()) {
       ScenarioInfo info = session_->scenarioInfo();
       d.scenarios.push(std::move(info));
+    }
+    if (session_->planChanged()) {
+      PlanSnapshot plan = session_->planSnapshot();  // a shared pointer to the gait and the steps' sides
+      d.plans.push(std::move(plan));
     }
     // The control step.
     session_->step();
@@ -529,6 +536,15 @@ void Server::writerLoop() {
     }
     ScenarioInfo info;
     while (d.scenarios.pop(info)) writeScenario(d.w_scenario, info);
+    PlanSnapshot plan;
+    while (d.plans.pop(plan)) {
+      try {
+        written(writePlan(d.w_plan, planInfo(plan)));
+      } catch (const std::exception& e) {
+        counters_.replies_failed++;
+        spdlog::error("walk-server: plan {} not published: {}", plan.plan_id, e.what());
+      }
+    }
     if (d.writer_stop.load()) break;
     d.out_seq.wait(seen, std::memory_order_acquire);
     seen = d.out_seq.load(std::memory_order_acquire);

@@ -173,7 +173,9 @@ void Session::build(const scenario::Scenario& s) {
   info_.model = model_.name;
   info_.yaml = s.source;
   ++info_.revision;
+  info_.terrain = terrain();
   scenario_changed_ = true;
+  notePlan(false);  // standing: no plan
 }
 
 double Session::time() const { return rig_->sim.time(); }

@@ -144,6 +144,8 @@ void Session::fillState(StateSample& out) const {
   out.q = rig.state.q;
   out.q_dot = rig.state.q_dot;
   out.tau = rig.state.tau;
+  out.q_command = rig.command.q_target;  // sized once for the robot: no allocation
+  out.q_dot_command = rig.command.q_dot_target;
   out.p_WCogActual = rig.sim.world().cog_W();
   const auto& r = rig.sim.sensors().readings();  // the world now (after the cycle's physics)
   out.p_WZmpMeasured = r.zmp.p_W;

@@ -278,6 +278,7 @@ void Session::handOver() {
   } else {
     paused_ = false;
   }
+  notePlan(r.spliced);
   if (r.spliced) {
     ++replans_;
     emitWalking(walking_status::kReplanned, walk_->id, last_plan_latency_s_, detail);
@@ -285,6 +286,27 @@ void Session::handOver() {
   if (r.kind != PlanKind::stop) emitWalking(walking_status::kStarted, walk_->id, last_plan_latency_s_, detail);
   ready_.reset();
   enter(PlanState::idle);
+}
+
+void Session::notePlan(bool replanned) {
+  PlanSnapshot& p = plan_snapshot_;
+  ++p.revision;
+  p.replanned = replanned;
+  p.t0_s = time();
+  p.sides.clear();
+  if (walk_) {
+    p.plan_id = walk_->id;
+    p.kind = walk_->kind == PlanKind::route ? plan_kind::kRoute
+                                            : (walk_->kind == PlanKind::stop ? plan_kind::kStop : plan_kind::kFootsteps);
+    p.gait = walk_->gait;
+    for (const auto& s : walk_->steps) p.sides.push_back(static_cast<std::uint8_t>(index(s.side)));
+  } else {
+    p.plan_id = 0;
+    p.kind = plan_kind::kNone;
+    p.gait.reset();
+  }
+  p.X_WSoleStanding = {solePose(Side::Left), solePose(Side::Right)};
+  plan_changed_ = true;
 }
 
 void Session::beginCycle() {

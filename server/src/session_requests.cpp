@@ -177,6 +177,7 @@ HandlerResult Session::terrainEdit(const TerrainEditRequest& r, double arrival_s
     return HandlerResult::rejected(e.what());
   }
   ++info_.revision;
+  info_.terrain = terrain();
   scenario_changed_ = true;
   if (walking() && walk_->kind != PlanKind::stop && touchesPath(before, terrain())) {
     Intent it;

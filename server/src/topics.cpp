@@ -42,6 +42,7 @@ dds_qos_t* statusQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 64, DDS_DUR
 dds_qos_t* stateQos() { return makeQos(false, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_VOLATILE); }
 dds_qos_t* scenarioQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 dds_qos_t* alarmQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 64, DDS_DURABILITY_TRANSIENT_LOCAL); }
+dds_qos_t* planQos() { return makeQos(true, DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
 dds_qos_t* replyWriterQos() {
   return serverWriter(makeQos(true, DDS_HISTORY_KEEP_LAST, kReplyWriterDepth, DDS_DURABILITY_VOLATILE));
@@ -50,5 +51,6 @@ dds_qos_t* statusWriterQos() { return serverWriter(statusQos()); }
 dds_qos_t* stateWriterQos() { return serverWriter(stateQos()); }
 dds_qos_t* scenarioWriterQos() { return serverWriter(scenarioQos()); }
 dds_qos_t* alarmWriterQos() { return serverWriter(alarmQos()); }
+dds_qos_t* planWriterQos() { return serverWriter(planQos()); }
 
 }  // namespace walk::server::topics

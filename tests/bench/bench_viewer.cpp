@@ -83,6 +83,9 @@ walk::server::StateMsg sampleState(const walk::viewer::RobotView& robot) {
     s.q[i] = 0.1 * std::sin(static_cast<double>(i));
     s.q_dot[i] = 0.3 * std::cos(static_cast<double>(i));
   }
+  s.q_command = s.q;  // the commanded joints (state q_command) as the server sends them
+  s.q_dot_command = s.q_dot;
+  for (std::size_t i = 0; i < n; ++i) s.q_command[i] += 0.002 * std::cos(static_cast<double>(3 * i));
   s.p_WCogPlanned = {0.13, 0.01, 0.19};
   s.p_WCogActual = {0.131, 0.012, 0.1902};
   s.p_WZmpRef = {0.15, -0.03, 0.0};

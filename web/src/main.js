@@ -50,11 +50,20 @@ resize();
 
 const terrain = new TerrainView(scene);
 const overlays = new Overlays(scene);
-const charts = makeCharts($('chart-zmp'), $('chart-joint'));
+const charts = makeCharts($('chart-zmp'), $('chart-joint'), $('chart-track'));
 
 // ---- robot -------------------------------------------------------------------------------------
 let hello = null, robot = null, rootOffset = new THREE.Matrix4(), lastState = null;
-const stats = { states: 0, hello: 0, replies: [], walking: [], alarms: [], terrainRevision: -1 };
+const stats = { states: 0, hello: 0, replies: [], walking: [], alarms: [], terrainRevision: -1, plans: 0 };
+let planMsg = null;
+function showPlan(m) {
+  planMsg = m;
+  overlays.plan(m, hello);
+  const n = m ? m.footsteps.length : 0;
+  $('plan').textContent = m && m.kind !== 'none' ? `plan ${m.plan} (${m.kind}${m.replanned ? ', re-planned' : ''}): ${n} footsteps` : 'none';
+  if (lastState) overlays.planTime(lastState.t);
+  dirty = true;
+}
 
 function loadRobot(h) {
   // robotLoaded once the URDF and every mesh it names have loaded.
@@ -90,6 +99,7 @@ function loadRobot(h) {
     if (link) rootOffset = link.matrixWorld.clone().invert().multiply(robot.matrixWorld);
     $('joint').innerHTML = h.joints.map((n, i) => `<option value="${i}">${n}</option>`).join('');
     if (lastState) applyState(lastState);
+    if (planMsg) showPlan(planMsg);
     dirty = true;
   }, undefined, (err) => log(`robot ${h.urdf}: ${err}`, 'refused'));
 }
@@ -105,6 +115,7 @@ function applyState(s) {
     X.decompose(robot.position, robot.quaternion, robot.scale);
   }
   overlays.update(s);
+  overlays.planTime(s.t);
   $('mode').textContent = modeNames[s.mode] || s.mode;
   $('support').textContent = s.phase === 0 ? 'DSP (both feet)' : `SSP on ${s.stance === 0 ? 'left' : 'right'}`;
   $('step').textContent = s.step >= 0 ? `${s.step + 1} / ${s.steps}` : '-';
@@ -148,7 +159,12 @@ function onMessage(m) {
       dirty = true;
       if (m.note) log(`terrain: ${m.note}`, 'alarm');
       break;
+    case 'plan':
+      stats.plans++;
+      showPlan(m);
+      break;
     case 'steps':
+      stats.stepsMsg = m;
       overlays.steps(m.steps, hello);
       dirty = true;
       break;
@@ -284,23 +300,28 @@ async function startReplay(h) {
   const text = await (await fetch(h.recording)).text();
   const msgs = text.split('\n').filter((l) => l.trim()).map((l) => JSON.parse(l)).filter((m) => m.type !== 'recording');
   // Each state frame with the newest terrain / steps / walking message before it.
-  let terrainMsg = null, stepsMsg = null, walkMsg = null;
+  let terrainMsg = null, stepsMsg = null, walkMsg = null, planM = null;
   for (const m of msgs) {
     if (m.type === 'terrain') terrainMsg = m;
     else if (m.type === 'steps') stepsMsg = m;
     else if (m.type === 'walking') walkMsg = m;
-    else if (m.type === 'state') frames.push({ state: m, terrain: terrainMsg, steps: stepsMsg, walking: walkMsg });
+    else if (m.type === 'plan') planM = m;
+    else if (m.type === 'scenario') $('scenario-name').textContent = `${m.name}${m.verdict ? ' - ' + m.verdict : ''}`;
+    else if (m.type === 'state') frames.push({ state: m, terrain: terrainMsg, steps: stepsMsg, walking: walkMsg, plan: planM });
   }
+  // A scenario report's last walking message is its verdict.
+  if (h.report) log(`report ${h.report.file}: run '${h.report.run}' ${h.report.passed ? 'passed' : 'failed'}: ${h.report.summary}`, h.report.passed ? 'accepted' : 'refused');
   $('scrub').max = Math.max(0, frames.length - 1);
   $('scrub').oninput = () => showFrame(Number($('scrub').value));
   $('play').onclick = () => { playing = !playing; $('play').textContent = playing ? 'pause' : 'play'; };
   showFrame(0);
   window.viewer.replayFrames = frames.length;
 }
-let shownTerrain = null, shownSteps = null;
+let shownTerrain = null, shownSteps = null, shownPlan = null;
 function showFrame(i) {
   const f = frames[i];
   if (!f) return;
+  if (f.plan !== shownPlan) { showPlan(f.plan); shownPlan = f.plan; }
   if (f.terrain && f.terrain !== shownTerrain) { terrain.update(f.terrain); shownTerrain = f.terrain; }
   if (f.steps && f.steps !== shownSteps) { overlays.steps(f.steps.steps, hello); shownSteps = f.steps; }
   if (f.walking) $('walk').textContent = `plan ${f.walking.plan} ${f.walking.status} ${f.walking.steps_completed}/${f.walking.steps_total}`;
@@ -338,6 +359,9 @@ window.viewer = {
   state: () => lastState,
   hello: () => hello,
   terrain: () => terrain.objects(),
+  plan: () => overlays.planned(),
+  charts: () => charts.read(),
+  setPlanVisible(on) { overlays.setPlanVisible(on); renderer.render(scene, camera); },
   // CSS pixel position of a world point in the page (for clicks and the screenshot check).
   worldToScreen(p) {
     const v = new THREE.Vector3(...p).project(camera);

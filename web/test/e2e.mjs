@@ -2,10 +2,12 @@
 // puppeteer-core: a real-time walk-server of the small robot, walk-viewer in front of it, and
 // pages that load, draw the robot where its pelvis state says, walk to a clicked point (the
 // state over DDS, read by walk-cli, confirms), drag a block onto the path (the server re-plans),
-// and a page without the token that cannot command. Then the recording is replayed.
+// and a page without the token that cannot command; the server's plan drawn as the footsteps
+// ahead, the commanded-vs-measured joint charts, a block added by another DDS client (walk-cli)
+// shown. Then the recording is replayed, and a walk-sim scenario report (--sim) is replayed.
 // Screenshots: <out>/*.png. Usage (ctest viewer_e2e_chromium):
 //   node web/test/e2e.mjs --server build/server/walk-server --viewer build/clients/walk_viewer/walk-viewer \
-//        --cli build/clients/walk_cli/walk-cli --out build/viewer-e2e
+//        --cli build/clients/walk_cli/walk-cli --sim build/clients/walk_sim/walk-sim --out build/viewer-e2e
 import { spawn, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -16,7 +18,8 @@ const arg = (name, fallback) => {
   const i = process.argv.indexOf(`--${name}`);
   return i > 0 ? process.argv[i + 1] : fallback;
 };
-const serverBin = arg('server'), viewerBin = arg('viewer'), cliBin = arg('cli');
+const serverBin = arg('server'), viewerBin = arg('viewer'), cliBin = arg('cli'), simBin = arg('sim');
+const repoRoot = path.resolve(path.dirname(new URL(import.meta.url).pathname), '../..');
 const out = arg('out', 'viewer-e2e');
 const chromium = arg('chromium', '/usr/bin/chromium');
 // --model URDF --draw-only: another robot (JVRC-1), only loaded and drawn (step 1); exit 77
@@ -110,7 +113,14 @@ const stats = (page) => page.evaluate(() => ({
   walking: window.viewer.stats.walking.map((w) => ({ plan: w.plan, status: w.status, detail: w.detail })),
   robotLoaded: window.viewer.robotLoaded,
   terrain: window.viewer.terrain(),
+  plan: window.viewer.plan().msg,
+  planDrawn: window.viewer.plan().drawn,
+  steps: window.viewer.stats.stepsMsg ? window.viewer.stats.stepsMsg.steps : [],
 }));
+// walk-cli as another DDS client (not the page's gateway).
+function cli(args) {
+  return execFileSync(cliBin, ['--robot', robotNs, '--domain', domain, '--timeout', '10', ...args], { encoding: 'utf8' });
+}
 async function screen(page, p) {
   const r = await page.evaluate((p) => {
     const s = window.viewer.worldToScreen(p);
@@ -129,6 +139,13 @@ async function replyTo(page, op, from) {
 
 let browser;
 try {
+  // The scenario report to replay (step 7): walk-sim runs the small robot's stairs meanwhile.
+  let simDone = null;
+  if (simBin && !drawOnly) {
+    const sim = start(simBin, ['run', path.join(repoRoot, 'scenarios/small_stairs.yaml'), '--out', path.join(out, 'report'), '--no-plots',
+      '--trajectory-hz', '20'], 'walk-sim');
+    simDone = new Promise((resolve) => sim.on('exit', (code) => resolve(code)));
+  }
   start(serverBin, ['--robot', robotNs, '--domain', domain, '--model', model, '--clock', 'realtime'], 'walk-server');
   // 20 states/s to the page: a software-rendered (swiftshader) page on a loaded machine keeps up;
   // the 60 Hz stream is measured by the gateway benchmark (docs/PERFORMANCE.md).
@@ -172,6 +189,30 @@ try {
   await page.mouse.click(p.x, p.y);
   const routeReply = await replyTo(page, 'route', from);
   check(routeReply.accepted, `a click on the ground at (${goal}) sends a route: ${routeReply.accepted ? 'accepted' : routeReply.reason}`);
+  // The server's plan (topic plan) reaches the page and its footsteps ahead are drawn: the pixels
+  // that differ with the plan shown / hidden (robot, overlays and terrain hidden) at each planned
+  // sole not landed yet.
+  const planned = await waitFor('the plan in the page', async () => {
+    const s = await stats(page);
+    return s.plan && s.plan.kind === 'route' && s.plan.footsteps.length >= 4 ? s.plan : null;
+  }, 30000, 50);
+  await page.evaluate(() => { window.viewer.setRobotVisible(false); window.viewer.setOverlaysVisible(false); window.viewer.setPlanVisible(true); });
+  const planShot = path.join(out, 'plan.png'), planHidden = path.join(out, 'plan_hidden.png');
+  await page.screenshot({ path: planShot });
+  await page.evaluate(() => window.viewer.setPlanVisible(false));
+  await page.screenshot({ path: planHidden });
+  // Ahead during both screenshots: not landed by the state time after the second.
+  const tShot = await page.evaluate(() => window.viewer.state().t);
+  await page.evaluate(() => { window.viewer.setRobotVisible(true); window.viewer.setOverlaysVisible(true); });
+  const ahead = planned.footsteps.filter((f) => f.touch_down > tShot + 0.05);
+  let seen = 0;
+  for (const f of ahead) {
+    const c = await screen(page, f.sole.p);
+    if (differsNear(decode(planShot), decode(planHidden), c.x, c.y, 3) >= 20) seen++;
+  }
+  check(ahead.length >= 3 && seen === ahead.length,
+    `the plan (plan ${planned.plan}, ${planned.footsteps.length} footsteps) is drawn: ${seen} of the ${ahead.length} footsteps ahead seen at their soles (plan.png)`);
+  await page.screenshot({ path: path.join(out, 'plan_walking.png') });
   const ended = await waitFor('the walk to end', async () => {
     const w = (await stats(page)).walking;
     return w.find((x) => ['completed', 'aborted', 'fell', 'failed'].includes(x.status));
@@ -182,6 +223,17 @@ try {
   check(ended.status === 'completed' && err < 0.06,
     `the robot walked there: walk ${ended.status}, pelvis over DDS (${dds.pelvis}) ${(err * 100).toFixed(1)} cm from the goal, mode ${dds.mode}`);
   await page.screenshot({ path: path.join(out, 'walked.png') });
+  const afterWalk = await stats(page);
+  const landed = afterWalk.steps.filter((st) => st.plan === planned.plan && st.status === 'completed');
+  const off = landed.map((st) => Math.hypot(...st.desired.p.map((v, i) => v - planned.footsteps[st.index].sole.p[i])));
+  check(landed.length === planned.footsteps.length && Math.max(...off) < 1e-6,
+    `every planned footstep landed where the plan drawn said: ${landed.length} of ${planned.footsteps.length} completed, largest offset ${(Math.max(...off) * 1e3).toFixed(4)} mm`);
+  const track = await page.evaluate(() => ({ c: window.viewer.charts(), s: window.viewer.state(), j: Number(document.getElementById('joint').value || 0) }));
+  check(track.c.samples > 50 && track.s.q_cmd.length === track.s.q.length && Number.isFinite(track.c.err_mrad) &&
+    Math.abs(track.c.cmd - track.s.q_cmd[track.j]) < 1e-9 && Math.abs(track.c.err_mrad - 1e3 * (track.s.q_cmd[track.j] - track.s.q[track.j])) < 1e-6 &&
+    track.c.max_err_mrad > 0,
+    `the joint tracking charts: ${track.c.samples} samples of command vs measurement; joint ${track.j}: command ${track.c.cmd.toFixed(4)} rad, ` +
+    `measured ${track.c.meas.toFixed(4)} rad, error ${track.c.err_mrad.toFixed(2)} mrad, largest over the joints ${track.c.max_err_mrad.toFixed(2)} mrad`);
 
   // 3. A block added beside the path and dragged onto it while walking: the server re-plans.
   await page.evaluate(() => window.viewer.lookAt([1.5, 0.15, 0.0], [1.2, -2.8, 2.3]));
@@ -234,6 +286,25 @@ try {
   await page.click('[data-op="reset"]');
   const resetReply = await replyTo(page, 'reset', from);
   check(resetReply.accepted, `reset (button): ${resetReply.accepted ? 'accepted' : resetReply.reason}`);
+  const cleared = await waitFor('the plan cleared by the reset', async () => { const pl = (await stats(page)).plan; return pl && pl.kind === 'none' ? pl : null; }, 10000);
+  check(cleared.footsteps.length === 0 && (await stats(page)).planDrawn === 0, 'the reset clears the plan in the page (plan kind none)');
+  // A terrain edit by another DDS client (walk-cli) appears in the page: the gateway lets control go first.
+  from = (await stats(page)).replies.length;
+  await page.click('[data-op="release_control"]');
+  const released = await replyTo(page, 'release_control', from);
+  check(released.accepted, `release control (button): ${released.accepted ? 'accepted' : released.reason}`);
+  const cliOut = cli(['terrain', 'add', 'cli_block', '--center', '0.45,-0.35,0.015', '--size', '0.12,0.2,0.03', '--yaw', '0.4']);
+  const other = await waitFor('the other client\'s block in the page', async () => (await stats(page)).terrain.find((o) => o.id === 'cli_block'), 15000);
+  await page.evaluate(() => window.viewer.lookAt([0.35, -0.2, 0.05], [-0.4, -1.3, 0.8]));
+  await sleep(300);
+  await page.screenshot({ path: path.join(out, 'other_client_block.png') });
+  const ob = await screen(page, [0.45, -0.35, 0.03]);
+  const shot = decode(path.join(out, 'other_client_block.png'));
+  const pix = (x, y) => { const i = 4 * (Math.round(y) * shot.width + Math.round(x)); return [shot.data[i], shot.data[i + 1], shot.data[i + 2]]; };
+  const px = pix(ob.x, ob.y);
+  check(Math.abs(other.top - 0.03) < 1e-9 && Math.abs(other.center[0] - 0.45) < 1e-9 && Math.abs(other.yaw - 0.4) < 1e-9 && px[0] > px[2] + 20,
+    `a block added by walk-cli (${cliOut.trim().split('\n').pop()}) is in the page as the server rested it: top ${other.top} m, ` +
+    `drawn at its projection (${ob.x.toFixed(0)}, ${ob.y.toFixed(0)}) in the block's colour rgb(${px})`);
   await page.close();
   // 4. A page without the token (and one with a wrong token) cannot command.
   let before = ddsStatus();
@@ -276,6 +347,37 @@ try {
   await sleep(200);
   await rp.screenshot({ path: path.join(out, 'replay.png') });
   check(nFrames > 100 && xm > x0 + 0.1, `the recording replays: ${nFrames} frames, pelvis x ${x0.toFixed(3)} at the start, ${xm.toFixed(3)} halfway`);
+  const replayPlan = await stats(rp);
+  check(replayPlan.plan && replayPlan.planDrawn === replayPlan.plan.footsteps.length, `the recording replays the plan: ${replayPlan.planDrawn} footsteps drawn at frame ${Math.floor(nFrames * 0.5)}`);
+  await rp.close();
+  replay.p.kill('SIGTERM');
+
+  // 7. A scenario report (walk-sim run --trajectory-hz 20 of small_stairs) replays in the page.
+  if (simDone) {
+    const code = await simDone;
+    const reportFile = path.join(out, 'report', 'report.json');
+    const report = JSON.parse(fs.readFileSync(reportFile, 'utf8'));
+    const runR = report.runs[0];
+    console.log(`info walk-sim exited ${code}: small_stairs ${runR.passed ? 'passed' : 'failed'} (${runR.summary})`);
+    const rr = await startViewer(['--replay', reportFile], 'walk-viewer-report');
+    const rq = await openPage(browser, rr.url.replace(/\?token=.*$/, ''));
+    const n = await waitFor('the report in the page', async () => rq.evaluate(() => window.viewer.replayFrames || 0), 30000);
+    await waitFor('the robot in the report replay', async () => (await stats(rq)).robotLoaded, 30000);
+    const f0 = await rq.evaluate(() => { window.viewer.showFrame(0); return window.viewer.state(); });
+    const fm = await rq.evaluate((n) => { const i = Math.floor(n * 0.45); document.getElementById('scrub').value = i; document.getElementById('scrub').dispatchEvent(new Event('input')); return window.viewer.state(); }, n);
+    const rs = await stats(rq);
+    const frameCount = runR.trajectory.frames.length;
+    const mid = runR.trajectory.frames[Math.floor(n * 0.45)];
+    await rq.evaluate(() => window.viewer.lookAt([0.5, 0.0, 0.1], [-0.2, -1.2, 0.8]));
+    await sleep(300);
+    await rq.screenshot({ path: path.join(out, 'report_replay.png') });
+    check(n === frameCount && rs.terrain.length === runR.trajectory.terrain.objects.length && rs.terrain.length > 0 &&
+      rs.planDrawn === runR.trajectory.footsteps.length && rs.planDrawn > 0 &&
+      Math.abs(fm.pelvis.p[0] - mid.pelvis.p[0]) < 1e-4 && fm.pelvis.p[0] > f0.pelvis.p[0] + 0.1,
+      `the scenario report replays: run '${runR.scenario}', ${n} frames (report ${frameCount}), ${rs.terrain.length} terrain objects, ` +
+      `${rs.planDrawn} planned footsteps; scrubbed to 45 %: pelvis (${fm.pelvis.p.map((v) => v.toFixed(3))}) as the report's frame, from x ${f0.pelvis.p[0].toFixed(3)}`);
+    await rq.close();
+  }
 } catch (e) {
   if (e.message !== 'draw only') {
     failed++;

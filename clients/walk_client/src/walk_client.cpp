@@ -22,6 +22,7 @@ RequestRejected::RequestRejected(std::string request, std::string reason)
 const char* name(Mode mode) { return ws::robot_mode::name(static_cast<std::uint8_t>(mode)); }
 const char* name(AlarmKind kind) { return ws::alarm_kind::name(static_cast<std::uint8_t>(kind)); }
 const char* name(WalkStatus status) { return ws::walking_status::name(static_cast<std::uint8_t>(status)); }
+const char* name(PlanKind kind) { return ws::plan_kind::name(static_cast<std::uint8_t>(kind)); }
 const char* name(WalkEnd end) {
   switch (end) {
     case WalkEnd::completed: return "completed";
@@ -61,6 +62,8 @@ State toState(const ws::StateMsg& m) {
   s.q = m.q;
   s.q_dot = m.q_dot;
   s.tau = m.tau;
+  s.q_command = m.q_command;
+  s.q_dot_command = m.q_dot_command;
   s.p_WCogPlanned = m.p_WCogPlanned;
   s.p_WCogActual = m.p_WCogActual;
   s.p_WZmpRef = m.p_WZmpRef;
@@ -217,6 +220,22 @@ ScenarioInfo Client::scenario(double timeout_s) {
   const auto info = impl_->client.scenario(timeout_s);
   if (!info) throw Timeout("no scenario published by robot '" + impl_->options.robot + "' within " + std::to_string(timeout_s) + " s");
   return {info->name, info->model, info->yaml, info->revision};
+}
+
+Plan Client::plan(double timeout_s) {
+  const auto p = impl_->client.plan(timeout_s);
+  if (!p) throw Timeout("no plan published by robot '" + impl_->options.robot + "' within " + std::to_string(timeout_s) + " s");
+  Plan out;
+  out.t_s = p->t_s;
+  out.plan_id = p->plan_id;
+  out.revision = p->revision;
+  out.kind = p->kind <= ws::plan_kind::kNone ? static_cast<PlanKind>(p->kind) : PlanKind::unknown;
+  out.replanned = p->replanned;
+  out.start_s = p->start_s;
+  out.end_s = p->end_s;
+  for (const auto& f : p->footsteps)
+    out.steps.push_back({side(f.side), f.X_WSole.p, f.X_WSole.R, f.lift_off_s, f.touch_down_s, f.transfer_end_s});
+  return out;
 }
 
 void Client::run() { impl_->sendWalk(ws::CommandRequest{{}, ws::command::kRun}); }

@@ -194,6 +194,10 @@ std::string stateJson(const RobotView& robot, const server::StateMsg& s) {
   vec(o, s.q.data(), static_cast<int>(s.q.size()));
   o += ",\"q_dot\":";
   vec(o, s.q_dot.data(), static_cast<int>(s.q_dot.size()));
+  o += ",\"q_cmd\":";
+  vec(o, s.q_command.data(), static_cast<int>(s.q_command.size()));
+  o += ",\"q_dot_cmd\":";
+  vec(o, s.q_dot_command.data(), static_cast<int>(s.q_dot_command.size()));
   o += ",\"cog_planned\":";
   vec3(o, s.p_WCogPlanned);
   o += ",\"cog\":";
@@ -298,6 +302,7 @@ void Bridge::opened(std::uint64_t session, bool commander) {
   if (!snap_scenario_.empty()) gateway_.sendTo(session, snap_scenario_);
   gateway_.sendTo(session, snap_terrain_);
   gateway_.sendTo(session, snap_steps_);
+  if (!snap_plan_.empty()) gateway_.sendTo(session, snap_plan_);
   if (!snap_walking_.empty()) gateway_.sendTo(session, snap_walking_);
   for (const auto& a : snap_alarms_) gateway_.sendTo(session, a);
 }
@@ -347,7 +352,7 @@ void Bridge::process(const ClientMessage& m) {
   if (!j.contains("op") || !j["op"].is_string()) return reply(m.session, id, "", false, "the message has no string 'op'", "gateway");
   const std::string op = j["op"].get<std::string>();
   auto refuse = [&](const std::string& why) { reply(m.session, id, op, false, why, "gateway"); };
-  Pending p{m.session, id, op, std::nullopt, {}, false};
+  Pending p{m.session, id, op, false};
   server::Request req;
   try {
     if (op == "route") {
@@ -371,23 +376,13 @@ void Bridge::process(const ClientMessage& m) {
         r.center_m = vec3Of(j["center"]);
         r.size_m = vec3Of(j["size"]);
         r.yaw_rad = numberOr(j, "yaw", 0.0);
-        try {
-          p.edit_result = terrain_.rested(terrain::TerrainObject::box(r.object_id, r.center_m, r.size_m, r.yaw_rad));
-        } catch (const std::exception&) {
-          // The server names the error in its reply.
-        }
       } else if (op == "move") {
         if (!finite3(j.value("delta", json()))) return refuse("move needs 'delta': [dx, dy, dz] in m");
         r.action = server::terrain_action::kMove;
         r.delta_m = vec3Of(j["delta"]);
         r.delta_yaw_rad = numberOr(j, "delta_yaw", 0.0);
-        try {
-          p.edit_result = terrain_.moved(r.object_id, r.delta_m, r.delta_yaw_rad);
-        } catch (const std::exception&) {
-        }
       } else {
         r.action = server::terrain_action::kRemove;
-        p.edit_remove = r.object_id;
       }
       req = r;
     } else if (op == "reset") {
@@ -425,37 +420,13 @@ void Bridge::process(const ClientMessage& m) {
 }
 
 void Bridge::updateScenario(const server::ScenarioInfo& info) {
-  const bool ours = info.revision == terrain_base_revision_ + own_edits_;
-  if (ours && terrain_base_revision_ != 0) return;
-  const bool same_scenario = info.name == scenario_name_ && info.yaml == scenario_source_;
+  // The server's terrain as it holds it now: after a load, a reset and every edit by any client.
+  const bool other_scenario = info.name != scenario_name_ || info.yaml != scenario_source_;
   scenario_name_ = info.name;
   scenario_source_ = info.yaml;
-  terrain_base_revision_ = info.revision;
-  own_edits_ = 0;
-  terrain_known_ = true;
-  terrain_note_.clear();
-  std::error_code ec;
-  try {
-    if (fs::is_regular_file(info.yaml, ec)) {
-      const fs::path path(info.yaml);
-      terrain_ = server::loadNamedScenario(path.parent_path().string(), path.filename().string(), robot_.model_name).terrain;
-    } else if (info.yaml == "<default>") {
-      terrain_ = terrain::Terrain();
-    } else {
-      terrain_ = terrain::Terrain();
-      terrain_known_ = false;
-      terrain_note_ = "scenario '" + info.name + "' came inline from another client: its terrain is not known here";
-    }
-  } catch (const std::exception& e) {
-    terrain_ = terrain::Terrain();
-    terrain_known_ = false;
-    terrain_note_ = std::string("the scenario's terrain could not be read: ") + e.what();
-  }
-  if (same_scenario && terrain_known_ && info.revision > 1)
-    terrain_note_ = "the terrain changed (revision " + std::to_string(info.revision) +
-                    ") by a reset or another client's edit: shown as the scenario loads it";
-  steps_.clear();
-  const std::string t = terrainJson(terrain_, info.revision, terrain_known_, terrain_note_);
+  terrain_ = info.terrain;
+  if (other_scenario) steps_.clear();
+  const std::string t = terrainJson(terrain_, info.revision, true, "");
   const std::string sc = json{{"type", "scenario"}, {"name", info.name}, {"model", info.model}, {"revision", info.revision}}.dump();
   const std::string st = stepsJson();
   {
@@ -466,7 +437,49 @@ void Bridge::updateScenario(const server::ScenarioInfo& info) {
   }
   publish(sc, false);
   publish(t, false);
-  publish(st, false);
+  if (other_scenario) publish(st, false);
+}
+
+std::string planJson(const server::PlanInfo& p) {
+  json steps = json::array();
+  for (std::size_t i = 0; i < p.footsteps.size(); ++i) {
+    const auto& f = p.footsteps[i];
+    steps.push_back({{"index", i},
+                     {"side", f.side == 0 ? "left" : "right"},
+                     {"sole", poseJson(f.X_WSole)},
+                     {"lift_off", f.lift_off_s},
+                     {"touch_down", f.touch_down_s},
+                     {"transfer_end", f.transfer_end_s}});
+  }
+  json phases = json::array();
+  for (const auto& ph : p.phases)
+    phases.push_back({{"phase", ph.phase == 1 ? "SSP" : "DSP"}, {"stance", ph.stance == 0 ? "left" : "right"}, {"step", ph.step},
+                      {"t0", ph.t0_s}, {"t1", ph.t1_s}});
+  return json{{"type", "plan"},
+              {"plan", p.plan_id},
+              {"revision", p.revision},
+              {"kind", server::plan_kind::name(p.kind)},
+              {"replanned", p.replanned},
+              {"t", p.t_s},
+              {"start", p.start_s},
+              {"end", p.end_s},
+              {"initial_soles", {poseJson(p.X_WSoleInitial[0]), poseJson(p.X_WSoleInitial[1])}},
+              {"footsteps", steps},
+              {"phases", phases}}
+      .dump();
+}
+
+void Bridge::updatePlan(const server::PlanInfo& plan) {
+  if (plan.kind == server::plan_kind::kNone) steps_.clear();  // a load or reset: the old walk's steps go
+  std::string text = planJson(plan);
+  const std::string st = stepsJson();
+  {
+    std::lock_guard<std::mutex> lock(snapshot_mutex_);
+    snap_plan_ = text;
+    snap_steps_ = st;
+  }
+  publish(std::move(text), false);
+  if (plan.kind == server::plan_kind::kNone) publish(st, false);
 }
 
 bool Bridge::run(const std::atomic<bool>& stop) {
@@ -479,7 +492,6 @@ bool Bridge::run(const std::atomic<bool>& stop) {
   if (!client_->waitForServer(options_.connect_timeout_s)) return false;
   const double period = 1.0 / std::max(1.0, options_.state_hz);
   double last_state = 0.0;
-  std::optional<server::ScenarioInfo> deferred_scenario;
   while (!stop.load()) {
     std::vector<ClientMessage> inbox;
     {
@@ -495,35 +507,22 @@ bool Bridge::run(const std::atomic<bool>& stop) {
         continue;
       }
       const Pending& p = it->second;
-      if (r->accepted) {
-        if (p.edit_result) {
-          if (terrain_.find(p.edit_result->id)) terrain_.replace(*p.edit_result);
-          else terrain_.add(*p.edit_result);
-          ++own_edits_;
-        } else if (!p.edit_remove.empty()) {
-          if (terrain_.find(p.edit_remove)) terrain_.remove(p.edit_remove);
-          ++own_edits_;
-        }
-        if (p.edit_result || !p.edit_remove.empty()) {
-          const std::string t = terrainJson(terrain_, terrain_base_revision_ + own_edits_, terrain_known_, terrain_note_);
-          {
-            std::lock_guard<std::mutex> lock(snapshot_mutex_);
-            snap_terrain_ = t;
-          }
-          publish(t, false);
-        }
-      }
       reply(p.session, p.id, p.op, r->accepted, r->reason, "server");
       it = pending_.erase(it);
     }
 
-    if (auto info = client_->scenario(0.0)) deferred_scenario = std::move(info);
-    bool edits_in_flight = false;
-    for (const auto& [seq, p] : pending_) edits_in_flight |= p.edit_result.has_value() || !p.edit_remove.empty();
-    if (deferred_scenario && !edits_in_flight) {
-      updateScenario(*deferred_scenario);
-      deferred_scenario.reset();
+    try {
+      if (auto info = client_->scenario(0.0)) updateScenario(*info);
+    } catch (const std::exception& e) {
+      // An object this side's terrain refuses: the page keeps the last terrain and says why.
+      std::string text = terrainJson(terrain_, 0, false, std::string("the server's terrain could not be read: ") + e.what());
+      {
+        std::lock_guard<std::mutex> lock(snapshot_mutex_);
+        snap_terrain_ = text;
+      }
+      publish(std::move(text), false);
     }
+    if (auto plan = client_->plan(0.0)) updatePlan(*plan);
 
     for (const auto& w : client_->takeWalkingStatus()) {
       if (w.status == server::walking_status::kStarted && w.plan_id != steps_plan_) steps_.clear();

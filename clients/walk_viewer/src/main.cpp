@@ -2,6 +2,7 @@
 // server like walk-cli, and an HTTP + WebSocket gateway (Boost.Beast) for the page in web/:
 //   walk-viewer --robot walker --model small [--listen 127.0.0.1:8080] [--record walk.jsonl]
 //   walk-viewer --replay walk.jsonl [--listen ...]          # a recorded walk, scrubbed in the page
+//   walk-viewer --replay report.json [--run NAME]           # a walk-sim report's run (its trajectory)
 // Prints the page's address with the command token; a page opened without it only watches.
 #include <CLI/CLI.hpp>
 
@@ -13,9 +14,12 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <unistd.h>
+
 #include "walk/model/data_dir.hpp"
 #include "walk/viewer/bridge.hpp"
 #include "walk/viewer/gateway.hpp"
+#include "walk/viewer/report_replay.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -50,7 +54,7 @@ bool isRobotFile(const std::string& path) {
 int main(int argc, char** argv) {
   CLI::App app{"walk-viewer: the browser view of a walk-server (HTTP + WebSocket gateway, a DDS client)"};
   std::string robot = "walker", model, listen = "127.0.0.1:8080", web_dir, record, replay, dds_config, token, scenarios_dir,
-              url_file;
+              url_file, run_name;
   std::uint32_t domain = 0;
   double state_hz = 60.0, connect_timeout_s = 10.0;
   app.add_option("--robot", robot, "the server's robot name (DDS namespace)")->capture_default_str();
@@ -61,7 +65,9 @@ int main(int argc, char** argv) {
   app.add_option("--dds-config", dds_config, "Cyclone DDS XML (default: the embedded loopback configuration)");
   app.add_option("--state-hz", state_hz, "state messages per second to the page")->capture_default_str();
   app.add_option("--record", record, "write every message the pages get to this file (JSON lines)");
-  app.add_option("--replay", replay, "serve a recording (from --record) instead of a live server");
+  app.add_option("--replay", replay,
+                 "serve a recording (from --record) or a walk-sim report.json (a run's trajectory) instead of a live server");
+  app.add_option("--run", run_name, "--replay of a report: the run (scenario name; default: the first with a trajectory)");
   app.add_option("--token", token, "the command token (default: random, printed)");
   app.add_option("--scenarios-dir", scenarios_dir, "the scenarios the page offers (default <data>/scenarios)");
   app.add_option("--connect-timeout", connect_timeout_s, "seconds to wait for the server")->capture_default_str();
@@ -86,7 +92,23 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
 
   try {
+    std::string report_recording;  // a report's run written as a recording (removed at exit)
     if (!replay.empty()) {
+      {
+        std::ifstream text_in(replay);
+        const std::string text((std::istreambuf_iterator<char>(text_in)), std::istreambuf_iterator<char>());
+        if (walk::viewer::isScenarioReport(text)) {
+          const auto lines = walk::viewer::reportRecording(json::parse(text), replay, run_name, model);
+          report_recording = (fs::temp_directory_path() / ("walk-viewer-report-" + std::to_string(::getpid()) + ".jsonl")).string();
+          std::ofstream out(report_recording);
+          for (const auto& l : lines) out << l << '\n';
+          if (!out) throw std::runtime_error("walk-viewer: cannot write " + report_recording);
+          std::printf("walk-viewer: report %s, run '%s': %zu state frames\n", replay.c_str(),
+                      json::parse(lines.front())["report"]["run"].get<std::string>().c_str(), lines.size() - 5);
+        }
+      }
+      const std::string source = replay;
+      if (!report_recording.empty()) replay = report_recording;
       std::ifstream in(replay);
       std::string first;
       if (!in || !std::getline(in, first)) {
@@ -121,10 +143,11 @@ int main(int argc, char** argv) {
                                        {"reason", "a replay: there is no robot to command"}, {"by", "gateway"}}.dump());
       });
       gateway.start();
-      std::printf("walk-viewer: replay of %s at %s\n", replay.c_str(), gateway.url().c_str());
+      std::printf("walk-viewer: replay of %s at %s\n", source.c_str(), gateway.url().c_str());
       std::fflush(stdout);
       if (!url_file.empty()) std::ofstream(url_file) << gateway.url() << '\n';
       while (!g_stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (!report_recording.empty()) fs::remove(report_recording);
       return 0;
     }
 

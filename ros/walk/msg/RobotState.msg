@@ -10,6 +10,8 @@ Pose base  # pelvis in world
 float64[] q
 float64[] q_dot
 float64[] tau
+float64[] q_command  # the joint targets sent to the motors this cycle (q order) [rad]
+float64[] q_dot_command  # their velocities [rad/s]
 float64[3] cog_planned
 float64[3] cog_actual
 float64[3] zmp_reference

@@ -125,6 +125,7 @@ class ScenarioRun {
   JointTracking jointTracking() const;
   KneeTorque kneeTorque() const;
   const control::WalkingController& controller() const { return *controller_; }
+  const hw::JointCommand& lastCommand() const { return command_; }  // the joint targets of the last cycle
   sim::World& world() { return robot_->world(); }
   const sim::SimulatedRobot& robot() const { return *robot_; }
   const Model& trueModel() const { return *true_model_; }

@@ -64,6 +64,7 @@ struct StateMsg {
   Pose X_WPelvis;
   std::array<Pose, 2> X_WSole;  // measured sole frames (left, right)
   std::vector<double> q, q_dot, tau;
+  std::vector<double> q_command, q_dot_command;  // the joint targets sent to the motors that cycle
   Eigen::Vector3d p_WCogPlanned, p_WCogActual, p_WZmpRef, p_WZmpModel, p_WZmpMeasured;
   bool zmp_measured_valid = false;
 };
@@ -108,7 +109,12 @@ class Client {
   // The newest state sample within timeout_s.
   std::optional<StateMsg> latestState(double timeout_s);
   std::size_t statesReceived() const { return states_received_; }  // state samples taken so far
+  // The newest scenario (with the server's current terrain) within timeout_s. Throws
+  // walk::terrain::TerrainError when the server's terrain has an object this side refuses.
   std::optional<ScenarioInfo> scenario(double timeout_s);
+  // The newest footstep plan (topic plan: published when a walk starts, is re-planned or stopped,
+  // and at a scenario load or reset) within timeout_s; std::nullopt when none came.
+  std::optional<PlanInfo> plan(double timeout_s);
 
   // The DDS writer of a request kind (tests: deleting a client releases control).
   dds_entity_t participant() const { return participant_; }
@@ -118,7 +124,7 @@ class Client {
   std::string role_;
   dds_entity_t participant_ = 0;
   dds_entity_t w_[5] = {};  // by RequestKind
-  dds_entity_t r_reply_ = 0, r_footstep_ = 0, r_walking_ = 0, r_state_ = 0, r_scenario_ = 0, r_alarm_ = 0;
+  dds_entity_t r_reply_ = 0, r_footstep_ = 0, r_walking_ = 0, r_state_ = 0, r_scenario_ = 0, r_alarm_ = 0, r_plan_ = 0;
   dds_entity_t reply_ws_ = 0;
   bool fromServer(dds_entity_t reader, std::uint64_t publication);
   std::uint64_t participantOf(dds_entity_t reader, std::uint64_t publication);

@@ -41,7 +41,12 @@ dds_return_t writeReply(dds_entity_t writer, const Event& e, const char* control
 dds_return_t writeFootstepStatus(dds_entity_t writer, const Event& e);
 dds_return_t writeWalkingStatus(dds_entity_t writer, const Event& e);
 dds_return_t writeAlarm(dds_entity_t writer, const Event& e);
-dds_return_t writeScenario(dds_entity_t writer, const ScenarioInfo& info);
+dds_return_t writeScenario(dds_entity_t writer, const ScenarioInfo& info);  // with its terrain
+// Client side: the scenario with its terrain (throws walk::terrain::TerrainError for an object the
+// terrain refuses, naming it).
+ScenarioInfo fromDds(const walk_msg_dds__ScenarioInfo_& m);
+dds_return_t writePlan(dds_entity_t writer, const PlanInfo& plan);
+PlanInfo fromDds(const walk_msg_dds__FootstepPlan_& m);
 // The state sample; `scratch` is a sample whose sequences are reused between calls.
 dds_return_t writeState(dds_entity_t writer, const StateSample& s, walk_msg_dds__RobotState_& scratch);
 

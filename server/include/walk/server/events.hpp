@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "walk/model/pose.hpp"
+#include "walk/terrain/terrain.hpp"
 
 namespace walk::server {
 
@@ -72,7 +74,11 @@ struct Event {
 struct StateSample {
   StateSample() = default;
   explicit StateSample(int nq)
-      : q(Eigen::VectorXd::Zero(nq)), q_dot(Eigen::VectorXd::Zero(nq)), tau(Eigen::VectorXd::Zero(nq)) {}
+      : q(Eigen::VectorXd::Zero(nq)),
+        q_dot(Eigen::VectorXd::Zero(nq)),
+        tau(Eigen::VectorXd::Zero(nq)),
+        q_command(Eigen::VectorXd::Zero(nq)),
+        q_dot_command(Eigen::VectorXd::Zero(nq)) {}
   double t_s = 0.0;
   std::uint64_t cycle = 0;
   std::uint8_t mode = robot_mode::kStanding;
@@ -82,6 +88,7 @@ struct StateSample {
   Pose X_WPelvis;
   std::array<Pose, 2> X_WSole;  // measured sole frames (left, right)
   Eigen::VectorXd q, q_dot, tau;
+  Eigen::VectorXd q_command, q_dot_command;  // the joint targets sent this cycle (hw::JointCommand)
   Eigen::Vector3d p_WCogPlanned = Eigen::Vector3d::Zero(), p_WCogActual = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WZmpRef = Eigen::Vector3d::Zero(), p_WZmpModel = Eigen::Vector3d::Zero(),
                   p_WZmpMeasured = Eigen::Vector3d::Zero();
@@ -89,9 +96,41 @@ struct StateSample {
   std::array<Eigen::Matrix<double, 6, 1>, 2> foot_wrench{};  // force, torque (ankle sensor axes)
 };
 
+// The current scenario and its terrain as the session holds it (after every edit).
 struct ScenarioInfo {
   std::string name, model, yaml;
   std::uint64_t revision = 0;
+  terrain::Terrain terrain;
+};
+
+namespace plan_kind {
+constexpr std::uint8_t kFootsteps = 0, kRoute = 1, kStop = 2, kNone = 3;
+const char* name(std::uint8_t value);
+}
+
+// The footstep plan the robot walks (topic plan, docs/SERVER.md "The plan topic"). Made between
+// cycles when a walk takes over (Session::handOver) or a scenario is set up; published by the
+// writer thread. Times on the server clock (Session::time()).
+struct PlannedFootstep {
+  std::uint8_t side = 0;  // 0 left, 1 right
+  Pose X_WSole;           // at the landing
+  double lift_off_s = 0.0, touch_down_s = 0.0, transfer_end_s = 0.0;
+};
+struct PlannedPhase {
+  std::uint8_t phase = 0;  // 0 DSP, 1 SSP
+  std::uint8_t stance = 0;
+  int step = -1;
+  double t0_s = 0.0, t1_s = 0.0;
+};
+struct PlanInfo {
+  double t_s = 0.0;
+  std::uint64_t plan_id = 0, revision = 0;
+  std::uint8_t kind = plan_kind::kNone;
+  bool replanned = false;
+  double start_s = 0.0, end_s = 0.0;
+  std::array<Pose, 2> X_WSoleInitial;
+  std::vector<PlannedFootstep> footsteps;
+  std::vector<PlannedPhase> phases;
 };
 
 }  // namespace walk::server

@@ -41,6 +41,7 @@
 #include "walk/server/events.hpp"
 #include "walk/server/motor_backend.hpp"
 #include "walk/server/plan_job.hpp"
+#include "walk/server/plan_topic.hpp"
 #include "walk/server/requests.hpp"
 #include "walk/server/spsc_queue.hpp"
 
@@ -100,6 +101,10 @@ class Session {
   const ScenarioInfo& scenarioInfo() const { return info_; }
   const scenario::Scenario& scenario() const { return scenario_; }
   bool scenarioChanged() { const bool c = scenario_changed_; scenario_changed_ = false; return c; }
+  // The plan the robot walks (topic plan): changed when a walk takes over (handOver) or a scenario
+  // is set up; the snapshot shares the immutable gait (no copy, no scan on the control thread).
+  const PlanSnapshot& planSnapshot() const { return plan_snapshot_; }
+  bool planChanged() { const bool c = plan_changed_; plan_changed_ = false; return c; }
   double time() const;
   std::uint64_t cycle() const { return cycle_; }
   std::uint8_t mode() const;
@@ -155,6 +160,7 @@ class Session {
   std::optional<std::string> take(PlanResult&& result);  // a finished job; the reason of a rejection
   void handOver();                        // swaps in the ready plan at its take-over sample
   void replyTo(const ReplyTo& to, const std::optional<std::string>& reason);
+  void notePlan(bool replanned);          // plan_snapshot_ of walk_ (none without a walk)
   std::vector<gait::FootstepPlanStep> remainingSteps(int k) const;
   std::optional<scenario::Route> remainingRoute() const;
   std::array<gait::FootPlacement, 2> standingFeet() const;
@@ -187,6 +193,8 @@ class Session {
   gait::CogHeightSpec request_cog_height_;
   ScenarioInfo info_;
   bool scenario_changed_ = true;
+  PlanSnapshot plan_snapshot_;
+  bool plan_changed_ = false;
   std::unique_ptr<Rig> rig_;
   std::unique_ptr<PlannerThread> planner_;
 

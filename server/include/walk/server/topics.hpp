@@ -18,6 +18,7 @@ inline constexpr const char* kWalkingStatus = "status/walking";
 inline constexpr const char* kScenario = "scenario";
 inline constexpr const char* kState = "state";
 inline constexpr const char* kAlarm = "alarm";
+inline constexpr const char* kPlan = "plan";
 
 inline std::string name(const std::string& robot, const char* topic) { return "rt/" + robot + "/" + topic; }
 
@@ -43,11 +44,13 @@ dds_qos_t* statusQos();   // reliable, keep last 64, volatile
 dds_qos_t* stateQos();    // best effort, keep last 1, volatile
 dds_qos_t* scenarioQos(); // reliable, transient local, keep last 1 (late joiners get the current scenario)
 dds_qos_t* alarmQos();    // reliable, transient local, keep last 64
+dds_qos_t* planQos();     // reliable, transient local, keep last 1 (late joiners get the plan walked now)
 
 dds_qos_t* replyWriterQos();     // reliable, keep last kReplyWriterDepth, volatile
 dds_qos_t* statusWriterQos();    // statusQos + lease
 dds_qos_t* stateWriterQos();     // stateQos + lease
 dds_qos_t* scenarioWriterQos();  // scenarioQos + lease
 dds_qos_t* alarmWriterQos();     // alarmQos + lease
+dds_qos_t* planWriterQos();      // planQos + lease
 
 }  // namespace walk::server::topics

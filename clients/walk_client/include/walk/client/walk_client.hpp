@@ -115,6 +115,7 @@ struct State {
   // allocated inside the library and freed by a program built with other instruction sets must not
   // depend on Eigen's alignment (which follows -march).
   std::vector<double> q, q_dot, tau;
+  std::vector<double> q_command, q_dot_command;  // the joint targets sent to the motors that cycle [rad, rad/s]
   Eigen::Vector3d p_WCogPlanned = Eigen::Vector3d::Zero(), p_WCogActual = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WZmpRef = Eigen::Vector3d::Zero(), p_WZmpModel = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WZmpMeasured = Eigen::Vector3d::Zero();
@@ -170,6 +171,26 @@ struct ScenarioInfo {
   std::uint64_t revision = 0;
 };
 
+// The footstep plan the robot walks (topic plan, docs/SERVER.md "The plan topic").
+enum class PlanKind : std::uint8_t { footsteps = 0, route = 1, stop = 2, none = 3, unknown = 255 };
+const char* name(PlanKind kind);
+
+struct PlannedStep {
+  Side side = Side::left;  // the foot that moves
+  Eigen::Vector3d p_WSole = Eigen::Vector3d::Zero();  // where its sole lands
+  Eigen::Matrix3d R_WSole = Eigen::Matrix3d::Identity();
+  double lift_off_s = 0.0, touch_down_s = 0.0, transfer_end_s = 0.0;  // server clock (State::t_s)
+};
+
+struct Plan {
+  double t_s = 0.0;  // when it took over
+  std::uint64_t plan_id = 0, revision = 0;  // plan_id: WalkEvent / StepEvent::plan_id; revision +1 per plan
+  PlanKind kind = PlanKind::unknown;
+  bool replanned = false;
+  double start_s = 0.0, end_s = 0.0;
+  std::vector<PlannedStep> steps;  // StepEvent::step_index i is steps[i]
+};
+
 // ---- The client --------------------------------------------------------------------------------
 
 class Client {
@@ -193,6 +214,9 @@ class Client {
   ScenarioInfo scenario(double timeout_s = 2.0);
   // Walk the loaded scenario's own plan or route.
   void run();
+  // The newest footstep plan (published at each walk's start, re-plan, stop and at a load or
+  // reset; throws Timeout when none came within timeout_s).
+  Plan plan(double timeout_s = 2.0);
 
   // Walks (the server plans the footsteps of a route over its terrain).
   void route(const std::vector<Waypoint>& waypoints, const RouteOptions& options = {});

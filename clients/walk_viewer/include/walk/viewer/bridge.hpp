@@ -1,8 +1,9 @@
 #pragma once
 // The DDS side of walk-viewer (docs/VIEWER.md): one walk::server::Client of the robot's server
 // (a DDS client like walk-cli: the server's control loop is not touched), the robot model of the
-// page, a mirror of the server's terrain, and the JSON messages of the page:
-//   to the page: hello, state (at state_hz), terrain, steps, walking, alarm, reply, scenarios
+// page, the server's terrain (topic scenario) and the JSON messages of the page:
+//   to the page: hello, state (at state_hz), terrain (the server's, topic scenario), plan (topic
+//                plan), steps, walking, alarm, reply, scenarios
 //   from the page: {"id": n, "op": "route" | "add_box" | "move" | "remove" | "pause" | "resume" |
 //                   "abort" | "reset" | "load" | "run" | "take_control" | "release_control", ...}
 // A page without the token is refused here (reason named) and never reaches DDS.
@@ -51,6 +52,9 @@ std::vector<Eigen::Vector2d> supportPolygon(const RobotView& robot, const server
 // The state message of the page (JSON text).
 std::string stateJson(const RobotView& robot, const server::StateMsg& s);
 std::string terrainJson(const terrain::Terrain& t, std::uint64_t revision, bool known, const std::string& note);
+// The plan message of the page: footsteps (side, sole pose, lift-off, touch-down, transfer end)
+// and the SSP/DSP phases.
+std::string planJson(const server::PlanInfo& plan);
 
 struct BridgeOptions {
   std::string robot = "walker";
@@ -79,8 +83,6 @@ class Bridge {
     std::uint64_t session = 0;
     std::int64_t id = 0;
     std::string op;
-    std::optional<terrain::TerrainObject> edit_result;  // the mirror's object after an accepted edit
-    std::string edit_remove;                             // id removed when accepted
     bool reset = false;
   };
   void process(const ClientMessage& m);
@@ -88,6 +90,7 @@ class Bridge {
   void reply(std::uint64_t session, std::int64_t id, const std::string& op, bool accepted, const std::string& reason,
              const std::string& by);
   void updateScenario(const server::ScenarioInfo& info);
+  void updatePlan(const server::PlanInfo& plan);
   std::string helloJson(bool commander) const;
   std::string stepsJson() const;
 
@@ -103,10 +106,7 @@ class Bridge {
   // DDS thread only.
   std::map<std::uint64_t, Pending> pending_;  // by request seq
   terrain::Terrain terrain_;
-  bool terrain_known_ = true;
-  std::string terrain_note_;
-  std::uint64_t terrain_base_revision_ = 0, own_edits_ = 0;
-  std::string scenario_name_, scenario_source_, last_inline_yaml_;
+  std::string scenario_name_, scenario_source_;
   std::uint64_t steps_plan_ = 0;
   std::vector<server::FootstepStatusMsg> steps_;
   std::atomic<std::uint64_t> states_forwarded_{0};
@@ -114,7 +114,7 @@ class Bridge {
 
   // Snapshots for a page that opens (io thread reads, DDS thread writes).
   mutable std::mutex snapshot_mutex_;
-  std::string snap_terrain_, snap_steps_, snap_walking_, snap_scenario_;
+  std::string snap_terrain_, snap_steps_, snap_walking_, snap_scenario_, snap_plan_;
   std::vector<std::string> snap_alarms_;
 };
 
