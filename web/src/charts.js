@@ -35,6 +35,8 @@ export function makeCharts(zmpEl, jointEl, trackEl) {
     for (const c of [zmp, joint, track]) { for (const a of c.data) a.length = 0; c.u.setData(c.data); }
   }
   function push(s) {
+    const n = zmp.data[0].length;
+    if (n && s.t < zmp.data[0][n - 1] - 0.5) clear();  // a reset or load: the server's time starts again
     add(zmp, [s.t, s.zmp_valid ? hyp(s.zmp, s.zmp_ref) : null, hyp(s.zmp_model, s.zmp_ref), hyp(s.cog, s.cog_planned)]);
     const j = Number(sel.value || 0);
     const cmd = s.q_cmd && s.q_cmd.length === s.q.length ? s.q_cmd : null;

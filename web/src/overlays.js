@@ -113,8 +113,8 @@ export class Overlays {
     let ahead = 0;
     for (const s of this.planSteps) {
       const landed = t >= s.userData.touch_down;
-      s.userData.fill.material.color.setHex(landed ? 0x777f88 : s.userData.colour);
-      s.userData.fill.material.opacity = landed ? 0.25 : 0.55;
+      s.userData.fill.material.color.setHex(landed ? 0xa8b0b8 : s.userData.colour);
+      s.userData.fill.material.opacity = landed ? 0.35 : 0.55;
       ahead += !landed;
     }
     return ahead;

@@ -189,29 +189,30 @@ try {
   await page.mouse.click(p.x, p.y);
   const routeReply = await replyTo(page, 'route', from);
   check(routeReply.accepted, `a click on the ground at (${goal}) sends a route: ${routeReply.accepted ? 'accepted' : routeReply.reason}`);
-  // The server's plan (topic plan) reaches the page and its footsteps ahead are drawn: the pixels
-  // that differ with the plan shown / hidden (robot, overlays and terrain hidden) at each planned
-  // sole not landed yet.
+  // The server's plan (topic plan) reaches the page and its footsteps are drawn: the pixels that
+  // differ with the plan shown / hidden (robot, overlays and terrain hidden) at each planned sole
+  // (the ones ahead blue, the landed ones grey: both drawn).
   const planned = await waitFor('the plan in the page', async () => {
     const s = await stats(page);
     return s.plan && s.plan.kind === 'route' && s.plan.footsteps.length >= 4 ? s.plan : null;
   }, 30000, 50);
+  const tPlan = await page.evaluate(() => window.viewer.state().t);
   await page.evaluate(() => { window.viewer.setRobotVisible(false); window.viewer.setOverlaysVisible(false); window.viewer.setPlanVisible(true); });
   const planShot = path.join(out, 'plan.png'), planHidden = path.join(out, 'plan_hidden.png');
   await page.screenshot({ path: planShot });
   await page.evaluate(() => window.viewer.setPlanVisible(false));
   await page.screenshot({ path: planHidden });
-  // Ahead during both screenshots: not landed by the state time after the second.
-  const tShot = await page.evaluate(() => window.viewer.state().t);
   await page.evaluate(() => { window.viewer.setRobotVisible(true); window.viewer.setOverlaysVisible(true); });
-  const ahead = planned.footsteps.filter((f) => f.touch_down > tShot + 0.05);
+  const shotA = decode(planShot), shotB = decode(planHidden);
   let seen = 0;
-  for (const f of ahead) {
+  for (const f of planned.footsteps) {
     const c = await screen(page, f.sole.p);
-    if (differsNear(decode(planShot), decode(planHidden), c.x, c.y, 3) >= 20) seen++;
+    if (differsNear(shotA, shotB, c.x, c.y, 3) >= 20) seen++;
   }
-  check(ahead.length >= 3 && seen === ahead.length,
-    `the plan (plan ${planned.plan}, ${planned.footsteps.length} footsteps) is drawn: ${seen} of the ${ahead.length} footsteps ahead seen at their soles (plan.png)`);
+  const aheadAtPlan = planned.footsteps.filter((f) => f.touch_down > tPlan).length;
+  check(seen === planned.footsteps.length,
+    `the plan (plan ${planned.plan}, ${planned.footsteps.length} footsteps, ${aheadAtPlan} ahead when it reached the page) is drawn: ` +
+    `${seen} footsteps seen at their soles (plan.png)`);
   await page.screenshot({ path: path.join(out, 'plan_walking.png') });
   const ended = await waitFor('the walk to end', async () => {
     const w = (await stats(page)).walking;
