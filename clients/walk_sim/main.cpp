@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   run->add_flag("--all", all, "every scenarios/*.yaml");
   run->add_option("--out", out_dir, "output folder");
   run->add_flag("--no-plots", no_plots, "skip the PNG plots");
-  double trajectory_hz = 20.0;
+  double trajectory_hz = 0.0;
   run->add_option("--trajectory-hz", trajectory_hz,
                   "each run's trajectory in the report at this rate, for walk-viewer --replay (0: none)")
       ->capture_default_str();

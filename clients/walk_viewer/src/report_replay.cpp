@@ -78,7 +78,7 @@ std::vector<std::string> reportRecording(const json& report, const std::string& 
   }
   const std::string name = run->value("scenario", "");
   if (!run->contains("trajectory") || !(*run)["trajectory"].is_object())
-    bad("run '" + name + "' has no trajectory (walk-sim run --trajectory-hz 0, or a walk-scenarios report); run walk-sim run with --trajectory-hz 20");
+    bad("run '" + name + "' has no trajectory (walk-sim run without --trajectory-hz, or a walk-scenarios report); run walk-sim run with --trajectory-hz 20");
   const json& tr = (*run)["trajectory"];
 
   // The robot: as the scenario names it (a URDF path relative to the scenario file), or --model.
