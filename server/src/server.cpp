@@ -295,6 +295,7 @@ void Server::controlLoop() {
   clock_->start();
   ReceivedRequest r;
   std::uint64_t lost = 0;
+  bool plan_pending = false;
   while (!stop_.load(std::memory_order_relaxed)) {
     // Between cycles: requests, control authority, queued plans, the scenario topic.
     while (d.lost_participants.pop(lost))
@@ -318,9 +319,12 @@ void Server::controlLoop() {
       ScenarioInfo info = session_->scenarioInfo();
       d.scenarios.push(std::move(info));
     }
-    if (session_->planChanged()) {
-      PlanSnapshot plan = session_->planSnapshot();  // a shared pointer to the gait and the steps' sides
-      d.plans.push(std::move(plan));
+    // The plan walked now: a shared pointer to the gait and the steps' sides (planInfo on the
+    // writer thread); a full queue keeps it pending for the next cycle.
+    plan_pending = session_->planChanged() || plan_pending;
+    if (plan_pending) {
+      PlanSnapshot plan = session_->planSnapshot();
+      plan_pending = !d.plans.push(std::move(plan));
     }
     // The control step.
     session_->step();
