@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -141,6 +142,19 @@ long maxRssKb() {
 
 }  // namespace
 
+namespace {
+
+// The perturbations added by issue 21's second part, as (key, range); in the digest only when
+// given, so that the digests of campaigns without them stay what they were.
+std::vector<std::pair<const char*, const Range*>> laterPerturbations(const Perturbations& p) {
+  return {{"motor_delay_s", &p.motor_delay_s},       {"encoder_bias_rad", &p.encoder_bias_rad},
+          {"imu_tilt_bias_rad", &p.imu_tilt_bias_rad}, {"gyro_bias_rad_s", &p.gyro_bias_rad_s},
+          {"accel_bias_m_s2", &p.accel_bias_m_s2},   {"force_bias_N", &p.force_bias_N},
+          {"torque_bias_Nm", &p.torque_bias_Nm}};
+}
+
+}  // namespace
+
 std::string CampaignSpec::digest() const {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(toJson().dump())));
@@ -152,7 +166,7 @@ json CampaignSpec::toJson() const {
   for (auto k : terrain.kinds) kinds.push_back(scenario::featureKindName(k));
   const auto& t = terrain;
   const auto& p = perturbations;
-  return {{"name", name},
+  json j = {{"name", name},
           {"robots", robots},
           {"count", count},
           {"seed", seed},
@@ -174,7 +188,11 @@ json CampaignSpec::toJson() const {
             {"push_impulse_Ns", rangeJson(p.push_impulse_Ns)},
             {"push_time_fraction", json::array({p.push_time_fraction.min, p.push_time_fraction.max})},
             {"push_direction", p.push_direction}}}};
+  for (const auto& [key, r] : laterPerturbations(p))
+    if (r->given) j["perturbations"][key] = rangeJson(*r);
+  return j;
 }
+
 
 std::string CampaignSpec::rerunCommand(int index, const std::string& out_dir) const {
   std::string robots_arg;
@@ -275,13 +293,22 @@ CampaignSpec loadCampaign(const std::string& path) {
   }
   if (const YAML::Node p = doc["perturbations"]) {
     const std::string w = path + ": perturbations";
-    rejectUnknown(p, w, {"mass_error", "friction", "motor_gain_scale", "force_noise_N", "torque_noise_Nm", "push"});
+    rejectUnknown(p, w, {"mass_error", "friction", "motor_gain_scale", "force_noise_N", "torque_noise_Nm", "push",
+                         "motor_delay_s", "encoder_bias_rad", "imu_tilt_bias_rad", "gyro_bias_rad_s", "accel_bias_m_s2",
+                         "force_bias_N", "torque_bias_Nm"});
     auto& q = c.perturbations;
     if (p["mass_error"]) q.mass_error = range(p["mass_error"], w + ": mass_error", 0.0, 0.9);
     if (p["friction"]) q.friction = range(p["friction"], w + ": friction", 0.01, 5.0);
     if (p["motor_gain_scale"]) q.motor_gain_scale = range(p["motor_gain_scale"], w + ": motor_gain_scale", 0.05, 20.0);
     if (p["force_noise_N"]) q.force_noise_N = range(p["force_noise_N"], w + ": force_noise_N", 0.0, 1e4);
     if (p["torque_noise_Nm"]) q.torque_noise_Nm = range(p["torque_noise_Nm"], w + ": torque_noise_Nm", 0.0, 1e3);
+    if (p["motor_delay_s"]) q.motor_delay_s = range(p["motor_delay_s"], w + ": motor_delay_s", 0.0, 0.1);
+    if (p["encoder_bias_rad"]) q.encoder_bias_rad = range(p["encoder_bias_rad"], w + ": encoder_bias_rad", 0.0, 0.5);
+    if (p["imu_tilt_bias_rad"]) q.imu_tilt_bias_rad = range(p["imu_tilt_bias_rad"], w + ": imu_tilt_bias_rad", 0.0, 0.5);
+    if (p["gyro_bias_rad_s"]) q.gyro_bias_rad_s = range(p["gyro_bias_rad_s"], w + ": gyro_bias_rad_s", 0.0, 10.0);
+    if (p["accel_bias_m_s2"]) q.accel_bias_m_s2 = range(p["accel_bias_m_s2"], w + ": accel_bias_m_s2", 0.0, 50.0);
+    if (p["force_bias_N"]) q.force_bias_N = range(p["force_bias_N"], w + ": force_bias_N", 0.0, 1e4);
+    if (p["torque_bias_Nm"]) q.torque_bias_Nm = range(p["torque_bias_Nm"], w + ": torque_bias_Nm", 0.0, 1e3);
     if (const YAML::Node push = p["push"]) {
       rejectUnknown(push, w + ": push", {"impulse_Ns", "time_fraction", "direction"});
       if (!push["impulse_Ns"]) fail(w + ": push", "missing field 'impulse_Ns'");
@@ -362,9 +389,19 @@ struct DrawnPerturbations {
   unsigned mass_seed = 1, sensor_seed = 7;
   double push_impulse_Ns = 0.0, push_time_fraction = 0.0, push_direction_rad = 0.0;  // direction in the heading frame
   bool push = false;
+  double motor_delay_s = 0.0;
+  // Bias magnitudes drawn per run and the offsets drawn from them.
+  double encoder_bias_rad = 0.0, imu_tilt_bias_rad = 0.0, gyro_bias_rad_s = 0.0, accel_bias_m_s2 = 0.0,
+         force_bias_N = 0.0, torque_bias_Nm = 0.0;
+  std::vector<double> encoder_bias;
+  std::array<double, 3> imu_tilt{}, gyro{}, accel{};
+  std::array<double, 6> force{}, torque{};  // left xyz, right xyz
 };
 
-DrawnPerturbations drawPerturbations(const Perturbations& p, std::uint64_t run_seed) {
+// A whole number of milliseconds (the generated scenarios' physics step).
+double wholeMs(double t_s) { return std::round(t_s * 1000.0) / 1000.0; }
+
+DrawnPerturbations drawPerturbations(const Perturbations& p, std::uint64_t run_seed, int num_joints) {
   scenario::SplitMix64 rng(run_seed ^ 0x5DEECE66Dull);
   DrawnPerturbations d;
   // Every draw happens whether or not it is used, so adding one perturbation keeps the others.
@@ -391,7 +428,31 @@ DrawnPerturbations drawPerturbations(const Perturbations& p, std::uint64_t run_s
     else if (dir == "sideways") d.push_direction_rad = dir_u < 0.5 ? 0.5 * M_PI : -0.5 * M_PI;
     else d.push_direction_rad = 2.0 * M_PI * dir_u - M_PI;
   }
+  // Drawn after every earlier draw (the runs of campaigns without them stay as they were).
+  const double md = p.motor_delay_s.draw(rng), eb = p.encoder_bias_rad.draw(rng), tb = p.imu_tilt_bias_rad.draw(rng),
+               gb = p.gyro_bias_rad_s.draw(rng), ab = p.accel_bias_m_s2.draw(rng), fb = p.force_bias_N.draw(rng),
+               qb = p.torque_bias_Nm.draw(rng);
+  if (p.motor_delay_s.given) d.motor_delay_s = wholeMs(md);
+  const auto offsets = [&rng](double b, double* out, int n) {
+    for (int i = 0; i < n; ++i) out[i] = rng.uniform(-b, b);
+  };
+  if (p.encoder_bias_rad.given) {
+    d.encoder_bias_rad = eb;
+    d.encoder_bias.resize(static_cast<std::size_t>(num_joints));
+    offsets(eb, d.encoder_bias.data(), num_joints);
+  }
+  if (p.imu_tilt_bias_rad.given) offsets(d.imu_tilt_bias_rad = tb, d.imu_tilt.data(), 3);
+  if (p.gyro_bias_rad_s.given) offsets(d.gyro_bias_rad_s = gb, d.gyro.data(), 3);
+  if (p.accel_bias_m_s2.given) offsets(d.accel_bias_m_s2 = ab, d.accel.data(), 3);
+  if (p.force_bias_N.given) offsets(d.force_bias_N = fb, d.force.data(), 6);
+  if (p.torque_bias_Nm.given) offsets(d.torque_bias_Nm = qb, d.torque.data(), 6);
   return d;
+}
+
+std::string listYaml(const double* v, int n) {
+  std::string s = "[";
+  for (int i = 0; i < n; ++i) s += (i ? ", " : "") + num(v[i]);
+  return s + "]";
 }
 
 std::string perturbationYaml(const Perturbations& p, const DrawnPerturbations& d) {
@@ -404,6 +465,16 @@ std::string perturbationYaml(const Perturbations& p, const DrawnPerturbations& d
   if (p.force_noise_N.given) add("force_noise_N: " + num(d.force_noise_N));
   if (p.torque_noise_Nm.given) add("torque_noise_Nm: " + num(d.torque_noise_Nm));
   if (p.force_noise_N.given || p.torque_noise_Nm.given) add("sensor_seed: " + std::to_string(d.sensor_seed));
+  if (p.motor_delay_s.given) add("motor_delay_s: " + num(d.motor_delay_s));
+  if (p.encoder_bias_rad.given)
+    add("encoder_bias_rad: " + listYaml(d.encoder_bias.data(), static_cast<int>(d.encoder_bias.size())));
+  if (p.imu_tilt_bias_rad.given) add("imu_tilt_bias_rad: " + listYaml(d.imu_tilt.data(), 3));
+  if (p.gyro_bias_rad_s.given) add("gyro_bias_rad_s: " + listYaml(d.gyro.data(), 3));
+  if (p.accel_bias_m_s2.given) add("accel_bias_m_s2: " + listYaml(d.accel.data(), 3));
+  if (p.force_bias_N.given)
+    add("force_bias_N: {left: " + listYaml(d.force.data(), 3) + ", right: " + listYaml(d.force.data() + 3, 3) + "}");
+  if (p.torque_bias_Nm.given)
+    add("torque_bias_Nm: {left: " + listYaml(d.torque.data(), 3) + ", right: " + listYaml(d.torque.data() + 3, 3) + "}");
   if (!sim.empty()) y += "sim: {" + sim + "}\n";
   return y;
 }
@@ -426,7 +497,7 @@ scenario::GeneratedScenario campaignScenario(const CampaignSpec& spec, int index
   const std::string& robot = spec.robots[static_cast<std::size_t>(index) % spec.robots.size()];
   const RobotData& rd = robotData(robot);
   const std::uint64_t rs = scenario::runSeed(spec.seed, static_cast<std::uint64_t>(index));
-  const DrawnPerturbations d = drawPerturbations(spec.perturbations, rs);
+  const DrawnPerturbations d = drawPerturbations(spec.perturbations, rs, rd.model->nq());
   gait::GaitLimits limits = rd.limits;
   std::string extra = perturbationYaml(spec.perturbations, d);
   if (spec.envelope_given) {
@@ -448,7 +519,7 @@ json runCampaignIndex(const CampaignSpec& spec, int index, const std::string& ou
   const auto t0 = std::chrono::steady_clock::now();
   const std::string& robot = spec.robots[static_cast<std::size_t>(index) % spec.robots.size()];
   const scenario::GeneratedScenario g = campaignScenario(spec, index);
-  const DrawnPerturbations d = drawPerturbations(spec.perturbations, g.run_seed);
+  const DrawnPerturbations d = drawPerturbations(spec.perturbations, g.run_seed, robotData(robot).model->nq());
   json r;
   r["index"] = index;
   r["robot"] = robot;
@@ -467,6 +538,13 @@ json runCampaignIndex(const CampaignSpec& spec, int index, const std::string& ou
   if (p.motor_gain_scale.given) pj["motor_gain_scale"] = d.motor_gain_scale;
   if (p.force_noise_N.given) pj["force_noise_N"] = d.force_noise_N;
   if (p.torque_noise_Nm.given) pj["torque_noise_Nm"] = d.torque_noise_Nm;
+  if (p.motor_delay_s.given) pj["motor_delay_s"] = d.motor_delay_s;
+  if (p.encoder_bias_rad.given) pj["encoder_bias_rad"] = d.encoder_bias_rad;  // the magnitudes b
+  if (p.imu_tilt_bias_rad.given) pj["imu_tilt_bias_rad"] = d.imu_tilt_bias_rad;
+  if (p.gyro_bias_rad_s.given) pj["gyro_bias_rad_s"] = d.gyro_bias_rad_s;
+  if (p.accel_bias_m_s2.given) pj["accel_bias_m_s2"] = d.accel_bias_m_s2;
+  if (p.force_bias_N.given) pj["force_bias_N"] = d.force_bias_N;
+  if (p.torque_bias_Nm.given) pj["torque_bias_Nm"] = d.torque_bias_Nm;
   if (d.push) {
     pj["push_impulse_Ns"] = d.push_impulse_Ns;
     pj["push_time_fraction"] = d.push_time_fraction;
@@ -763,6 +841,43 @@ int mergeShards(const std::vector<std::string>& dirs, const std::string& out_dir
     for (const auto& [k, kb] : per_kind[robot]) report["per_robot_terrain"][robot][k] = rateJson(kb);
   }
   report["failures"] = failures;
+  // The largest push survived per robot and direction (forward: within 45 degrees of the heading,
+  // backward: within 45 degrees of its opposite, sideways: the rest): the largest impulse of a run
+  // that walked without a fall (whatever else it failed), and the smallest impulse that fell.
+  {
+    struct PushStats {
+      int pushed = 0, fell = 0;
+      double largest_survived_Ns = -1.0, smallest_fallen_Ns = INFINITY;
+      int largest_survived_index = -1, smallest_fallen_index = -1;
+    };
+    std::map<std::string, std::map<std::string, PushStats>> push;
+    for (const json& r : runs) {
+      const json& p = r["perturbations"];
+      if (!p.contains("push_impulse_Ns") || r.value("rejected", false)) continue;
+      const double a = std::abs(p["push_direction_deg"].get<double>());
+      const std::string dir = a <= 45.0 ? "forward" : a >= 135.0 ? "backward" : "sideways";
+      PushStats& ps = push[r["robot"].get<std::string>()][dir];
+      const double J = p["push_impulse_Ns"].get<double>();
+      ++ps.pushed;
+      if (r.value("fell", false)) {
+        ++ps.fell;
+        if (J < ps.smallest_fallen_Ns) ps.smallest_fallen_Ns = J, ps.smallest_fallen_index = r["index"].get<int>();
+      } else if (J > ps.largest_survived_Ns) {
+        ps.largest_survived_Ns = J, ps.largest_survived_index = r["index"].get<int>();
+      }
+    }
+    json pj = json::object();
+    for (const auto& [robot, dirs] : push)
+      for (const auto& [dir, ps] : dirs) {
+        json d = {{"runs", ps.pushed}, {"fell", ps.fell}};
+        if (ps.largest_survived_index >= 0)
+          d["largest_survived_Ns"] = ps.largest_survived_Ns, d["largest_survived_index"] = ps.largest_survived_index;
+        if (ps.smallest_fallen_index >= 0)
+          d["smallest_fallen_Ns"] = ps.smallest_fallen_Ns, d["smallest_fallen_index"] = ps.smallest_fallen_index;
+        pj[robot][dir] = d;
+      }
+    if (!push.empty()) report["push"] = pj;
+  }
   fs::create_directories(out_dir);
   json charts;
   auto chart = [&](const char* file, const char* title, const char* x_label,
@@ -784,7 +899,8 @@ int mergeShards(const std::vector<std::string>& dirs, const std::string& out_dir
   };
   chart("pass_rate_step_height.png", "Pass rate against the largest step (up or down)", "step height [cm]", stepValue, 1.0);
   chart("pass_rate_slope.png", "Pass rate against the steepest ramp", "ramp angle [deg]", slopeValue, 2.0);
-  for (const char* key : {"mass_error", "friction", "motor_gain_scale", "push_impulse_Ns"}) {
+  for (const char* key : {"mass_error", "friction", "motor_gain_scale", "push_impulse_Ns", "motor_delay_s",
+                          "encoder_bias_rad", "imu_tilt_bias_rad", "force_bias_N", "torque_bias_Nm"}) {
     double lo = INFINITY, hi = -INFINITY;
     for (const json& r : runs)
       if (r["perturbations"].contains(key)) {
@@ -832,6 +948,13 @@ int mergeShards(const std::vector<std::string>& dirs, const std::string& out_dir
     for (const auto& [k, kb] : per_kind[robot])
       std::printf("    %-16s %d / %d (%.1f %%)\n", k.c_str(), kb.passed, kb.n, kb.n ? 100.0 * kb.passed / kb.n : 0.0);
   }
+  if (report.contains("push"))
+    for (const auto& [robot, dirs] : report["push"].items())
+      for (const auto& [dir, d] : dirs.items())
+        std::printf("  push %-6s %-8s %d walked without a fall of %d; largest survived %s N s, smallest fallen %s N s\n",
+                    robot.c_str(), dir.c_str(), d["runs"].get<int>() - d["fell"].get<int>(), d["runs"].get<int>(),
+                    d.contains("largest_survived_Ns") ? num(d["largest_survived_Ns"].get<double>()).c_str() : "-",
+                    d.contains("smallest_fallen_Ns") ? num(d["smallest_fallen_Ns"].get<double>()).c_str() : "-");
   if (!missing.empty()) {
     std::string list;
     for (std::size_t k = 0; k < missing.size() && k < 20; ++k) list += (k ? ", " : "") + std::to_string(missing[k]);

@@ -39,6 +39,15 @@ struct Perturbations {
   Range motor_gain_scale;  // factor on the motors' kp, kd (sim.motor_gain_scale)
   Range force_noise_N;     // F/T sensor noise (sim.force_noise_N)
   Range torque_noise_Nm;   // (sim.torque_noise_Nm)
+  Range motor_delay_s;     // transport delay of the joint commands (sim.motor_delay_s), rounded to whole ms
+  // Sensor bias: a magnitude b drawn per run (a number or [min, max]), then every component
+  // (joint, axis, foot) its own offset uniform in [-b, b] (sim.encoder_bias_rad, ...).
+  Range encoder_bias_rad;   // per joint
+  Range imu_tilt_bias_rad;  // per axis of the IMU's orientation
+  Range gyro_bias_rad_s;    // per axis
+  Range accel_bias_m_s2;    // per axis
+  Range force_bias_N;       // per foot and axis
+  Range torque_bias_Nm;     // per foot and axis
   // A push on the pelvis: a velocity change of impulse / robot mass at a time drawn over the walk.
   Range push_impulse_Ns;
   Range push_time_fraction{0.2, 0.8, false};  // of the gait's duration

@@ -3,12 +3,14 @@
 // conflicting indices and reports of another campaign.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 
 #include "campaign.hpp"
+#include "walk/model/urdf_loader.hpp"
 
 namespace walk::sim_tool {
 namespace {
@@ -210,6 +212,103 @@ TEST(CampaignFile, ParsesAndNamesBadKeys) {
   }
   std::ofstream(f) << "robot: small\ncount: 2\nterrain: {kinds: [stair]}\n";
   EXPECT_THROW(loadCampaign(f.string()), std::invalid_argument);
+  fs::remove_all(d);
+}
+
+
+TEST(CampaignFile, MotorDelayAndSensorBiasAreDrawnPerRunAndWalkTheSameTwice) {
+  const fs::path d = tempDir("delay_bias");
+  const fs::path f = d / "c.yaml", g = d / "without.yaml";
+  const std::string common =
+      "robot: small\ncount: 4\nseed: 21\nterrain: {kinds: [block], features: 1}\n"
+      "perturbations: {mass_error: 0.1, friction: [0.5, 1.0], force_noise_N: 0.5";
+  std::ofstream(f) << common
+                   << ", motor_delay_s: [0.0, 0.010], encoder_bias_rad: 0.002, imu_tilt_bias_rad: 0.005,"
+                      " gyro_bias_rad_s: 0.002, accel_bias_m_s2: 0.05, force_bias_N: 0.5, torque_bias_Nm: 0.02}\n";
+  std::ofstream(g) << common << "}\n";
+  const CampaignSpec c = loadCampaign(f.string()), without = loadCampaign(g.string());
+  EXPECT_NE(c.digest(), without.digest());
+  const Model model = loadRobot("small");
+  for (int i = 0; i < 4; ++i) {
+    const scenario::GeneratedScenario a = campaignScenario(c, i), b = campaignScenario(without, i);
+    EXPECT_EQ(a.yaml, campaignScenario(c, i).yaml);
+    const scenario::Scenario sa = scenario::parseScenario(a.yaml, "a.yaml", ".");
+    const scenario::Scenario sb = scenario::parseScenario(b.yaml, "b.yaml", ".");
+    // The earlier draws are untouched by the new perturbations.
+    EXPECT_EQ(sa.sim.friction, sb.sim.friction);
+    EXPECT_EQ(sa.mass_error.fraction, sb.mass_error.fraction);
+    EXPECT_EQ(sa.sim.sensor_seed, sb.sim.sensor_seed);
+    // The delay: whole milliseconds in [0, 10 ms]; every bias within its drawn magnitude.
+    EXPECT_GE(sa.sim.motor_delay_s, 0.0);
+    EXPECT_LE(sa.sim.motor_delay_s, 0.010 + 1e-12);
+    EXPECT_NEAR(sa.sim.motor_delay_s * 1000.0, std::round(sa.sim.motor_delay_s * 1000.0), 1e-9);
+    EXPECT_EQ(sb.sim.motor_delay_s, 0.0);
+    ASSERT_EQ(sa.sim.encoder_bias_rad.size(), model.nq()) << a.yaml;
+    EXPECT_LE(sa.sim.encoder_bias_rad.cwiseAbs().maxCoeff(), 0.002);
+    EXPECT_GT(sa.sim.encoder_bias_rad.cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(sb.sim.encoder_bias_rad.size(), 0);
+    EXPECT_LE(sa.sim.imu_tilt_bias_rad.cwiseAbs().maxCoeff(), 0.005);
+    EXPECT_GT(sa.sim.imu_tilt_bias_rad.norm(), 0.0);
+    EXPECT_LE(sa.sim.force_bias_N[1].cwiseAbs().maxCoeff(), 0.5);
+    EXPECT_GT(sa.sim.force_bias_N[0].norm(), 0.0);
+    EXPECT_LE(sa.sim.torque_bias_Nm[0].cwiseAbs().maxCoeff(), 0.02);
+  }
+  // A scenario's delay must be whole physics steps; a bias list of the wrong length is refused
+  // when the robot is built.
+  {
+    std::string y = campaignScenario(c, 0).yaml;
+    const auto k = y.find("motor_delay_s: ");
+    ASSERT_NE(k, std::string::npos);
+    y.replace(k, y.find(',', k) - k, "motor_delay_s: 0.0025");
+    try {
+      scenario::parseScenario(y, "d.yaml", ".");
+      ADD_FAILURE() << "a delay of 2.5 physics steps accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("motor_delay_s"), std::string::npos) << e.what();
+    }
+  }
+  // The same index walks to the same result (a pure function of campaign and index).
+  const json r1 = runCampaignIndex(c, 1, (d / "out").string());
+  const json r2 = runCampaignIndex(c, 1, (d / "out").string());
+  EXPECT_EQ(deterministicPart(r1), deterministicPart(r2));
+  EXPECT_FALSE(r1["rejected"].get<bool>()) << r1.dump();
+  EXPECT_TRUE(r1["perturbations"].contains("motor_delay_s"));
+  EXPECT_TRUE(r1["perturbations"].contains("encoder_bias_rad"));
+  std::ofstream(f) << "robot: small\ncount: 2\nperturbations: {motor_delay_s: [0, 0.5]}\n";
+  try {
+    loadCampaign(f.string());
+    ADD_FAILURE() << "a 0.5 s motor delay accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("motor_delay_s"), std::string::npos) << e.what();
+  }
+  fs::remove_all(d);
+}
+
+TEST(CampaignMerge, LargestPushSurvivedPerRobotAndDirection) {
+  const fs::path d = tempDir("push");
+  CampaignSpec c = spec(5);
+  c.perturbations.push_impulse_Ns = Range{0.0, 1.0, true};
+  auto pushed = [](int i, double J, double dir_deg, bool fell) {
+    json r = fakeRun(i, !fell);
+    r["rejected"] = false;
+    r["fell"] = fell;
+    r["perturbations"] = {{"push_impulse_Ns", J}, {"push_time_fraction", 0.5}, {"push_direction_deg", dir_deg}};
+    return r;
+  };
+  writeShard(d / "a", c, 0, 1,
+             {pushed(0, 0.2, 10.0, false), pushed(1, 0.3, -30.0, false), pushed(2, 0.25, 20.0, true),
+              pushed(3, 0.4, 170.0, false), pushed(4, 0.1, 90.0, true)});
+  mergeShards({(d / "a").string()}, (d / "m").string());
+  const json r = readReport(d / "m");
+  const json& p = r["push"]["small"];
+  EXPECT_DOUBLE_EQ(p["forward"]["largest_survived_Ns"].get<double>(), 0.3);
+  EXPECT_EQ(p["forward"]["largest_survived_index"], 1);
+  EXPECT_DOUBLE_EQ(p["forward"]["smallest_fallen_Ns"].get<double>(), 0.25);
+  EXPECT_EQ(p["forward"]["runs"], 3);
+  EXPECT_DOUBLE_EQ(p["backward"]["largest_survived_Ns"].get<double>(), 0.4);
+  EXPECT_FALSE(p["sideways"].contains("largest_survived_Ns"));
+  EXPECT_EQ(p["sideways"]["fell"], 1);
+  EXPECT_TRUE(fs::exists(d / "m" / "push_recovery.png"));
   fs::remove_all(d);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "sim_test_helpers.hpp"
 
@@ -173,6 +174,85 @@ TEST(Motors, WriteAndReadCheckTheirInput) {
   hw::JointState wrong(3);
   EXPECT_THROW(r.motors.read(wrong), std::invalid_argument);
   EXPECT_EQ(r.motors.numJoints(), model.nq());
+}
+
+
+TEST(MotorDelay, ACommandIsAppliedExactlyTheDelayAfterItWasWritten) {
+  const Model& model = test::robot("small");
+  MotorParams p;
+  p.command_delay_s = 0.007;  // 7 physics steps of 1 ms
+  HungRobot r(model, ServoMode::Implicit, p);
+  EXPECT_EQ(r.motors.delaySteps(), 7);
+  hw::JointCommand c = r.command;
+  r.motors.write(c);  // the first command: applied at once
+  const int j = Model::qIndex(model.jointIndex("r_knee_pitch"));
+  long step = 0;
+  std::vector<double> applied;  // q_target of the knee the servo used at each step
+  for (int cycle = 0; cycle < 6; ++cycle) {
+    c.q_target[j] = r.q0[j] + 0.01 * (cycle + 1);  // written at step 5 (cycle + 1)
+    for (int k = 0; k < 5; ++k, ++step) {
+      r.motors.applyTorques();
+      applied.push_back(r.motors.command().q_target[j]);
+      r.world.step();
+    }
+    r.motors.write(c);
+  }
+  ASSERT_EQ(applied.size(), 30u);
+  for (int k = 0; k < 30; ++k) {
+    // The command written at step 5 m (m >= 1) applies from step 5 m + 7 on.
+    const int newest_written = k >= 12 ? (k - 7) / 5 : 0;  // cycle index m of the newest aged command
+    const double expected = newest_written == 0 ? r.q0[j] : r.q0[j] + 0.01 * newest_written;
+    EXPECT_DOUBLE_EQ(applied[k], expected) << "step " << k;
+  }
+}
+
+TEST(MotorDelay, ZeroDelayIsTheUndelayedServoAndBadDelaysAreRefused) {
+  const Model& model = test::robot("small");
+  HungRobot plain(model), zero(model, ServoMode::Implicit, MotorParams{});
+  plain.command.q_target.array() += 0.05;
+  zero.command.q_target.array() += 0.05;
+  plain.run(0.05);
+  zero.run(0.05);
+  EXPECT_EQ(plain.state.q, zero.state.q);
+  // Within the delay the servo still applies the command held before: the robot moves exactly as
+  // one whose command did not change, and an undelayed one has moved on.
+  MotorParams d;
+  d.command_delay_s = 0.01;
+  HungRobot late(model, ServoMode::Implicit, d), hold(model), early(model);
+  late.motors.write(late.command);  // the first command: the posture held
+  late.command.q_target.array() += 0.05;
+  late.run(0.005);  // written now, applied after 10 ms
+  hold.run(0.005);
+  early.motors.write(early.command);
+  early.command.q_target.array() += 0.05;
+  early.run(0.005);
+  EXPECT_EQ(late.state.q, hold.state.q);
+  EXPECT_GT((early.state.q - hold.state.q).norm(), 1e-3);
+  World& w = plain.world;
+  MotorParams half;
+  half.command_delay_s = 0.0025;  // not a whole number of 1 ms steps
+  EXPECT_THROW(SimulatedMotors(w, half), std::invalid_argument);
+  MotorParams negative;
+  negative.command_delay_s = -0.001;
+  EXPECT_THROW(SimulatedMotors(w, negative), std::invalid_argument);
+}
+
+TEST(Encoders, BiasOffsetsEveryJointByItsOwnValue) {
+  const Model& model = test::robot("small");
+  MotorParams p;
+  p.position_bias_rad = Eigen::VectorXd::LinSpaced(model.nq(), -0.01, 0.01);
+  HungRobot r(model, ServoMode::Implicit, p);
+  r.run(0.02);
+  for (int j = 0; j < model.nq(); ++j)
+    EXPECT_NEAR(r.state.q[j] - r.world.jointPosition(j), p.position_bias_rad[j], 1e-15) << j;
+  MotorParams wrong;
+  wrong.position_bias_rad = Eigen::VectorXd::Zero(3);
+  try {
+    SimulatedMotors m(r.world, wrong);
+    ADD_FAILURE() << "a bias of 3 entries accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("position_bias_rad"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Simulated sensors: the ankle F/T sensors (noise, filter, COP, ZMP), the low-pass filter.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 #include "sim_test_helpers.hpp"
@@ -118,6 +120,38 @@ TEST(Imu, AtRestReadsGravityWithTheConfiguredNoise) {
   EXPECT_LT(mean.segment<2>(3).norm(), 0.01);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(s[i], 0.01, 0.0012) << "gyro " << i;
   for (int i = 3; i < 6; ++i) EXPECT_NEAR(s[i], 0.1, 0.012) << "accelerometer " << i;
+}
+
+
+TEST(SensorBias, OffsetsEveryChannelByItsBiasAndNothingElse) {
+  // Two identical standing robots in two worlds, one with biased sensors: the readings differ by
+  // exactly the bias (the physics is the same: the sensors do not act on the robot).
+  SensorParams biased;
+  biased.force_bias_N = {Eigen::Vector3d(0.5, -0.2, 1.0), Eigen::Vector3d(-0.3, 0.4, -0.8)};
+  biased.torque_bias_Nm = {Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(-0.01, 0.0, 0.02)};
+  biased.gyro_bias_rad_s = Eigen::Vector3d(0.003, -0.002, 0.001);
+  biased.accel_bias_m_s2 = Eigen::Vector3d(0.05, 0.02, -0.04);
+  biased.imu_tilt_bias_rad = Eigen::Vector3d(0.01, -0.005, 0.0);
+  const Model& model = test::robot("small");
+  test::StandingRig plain(model), bias(model, terrain::Terrain(), WorldParams(), biased);
+  plain.run(0.3);
+  bias.run(0.3);
+  const SensorReadings& a = plain.sensors->readings();
+  const SensorReadings& b = bias.sensors->readings();
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_LT((b.ft_A[s].force - a.ft_A[s].force - biased.force_bias_N[s]).norm(), 1e-9) << "foot " << s;
+    EXPECT_LT((b.ft_A[s].torque - a.ft_A[s].torque - biased.torque_bias_Nm[s]).norm(), 1e-9) << "foot " << s;
+  }
+  EXPECT_LT((b.omega_Imu - a.omega_Imu - biased.gyro_bias_rad_s).norm(), 1e-12);
+  EXPECT_LT((b.specific_force_Imu - a.specific_force_Imu - biased.accel_bias_m_s2).norm(), 1e-9);
+  const Eigen::AngleAxisd tilt(a.R_WImu.transpose() * b.R_WImu);
+  EXPECT_NEAR(tilt.angle(), biased.imu_tilt_bias_rad.norm(), 1e-9);
+  EXPECT_LT((tilt.angle() * tilt.axis() - biased.imu_tilt_bias_rad).norm(), 1e-9);
+  EXPECT_LT((plain.world.pelvisPose().p - bias.world.pelvisPose().p).norm(), 1e-15);
+
+  SensorParams bad;
+  bad.gyro_bias_rad_s.x() = std::nan("");
+  EXPECT_THROW(Sensors(plain.world, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -182,6 +182,13 @@ sim::SimulatedRobotParams simulatedRobotParams(const Scenario& scenario, int sol
   p.sensors.torque_noise_Nm = scenario.sim.torque_noise_Nm;
   p.sensors.ft_cutoff_hz = scenario.sim.ft_cutoff_hz;
   p.sensors.seed = scenario.sim.sensor_seed;
+  p.sensors.force_bias_N = scenario.sim.force_bias_N;
+  p.sensors.torque_bias_Nm = scenario.sim.torque_bias_Nm;
+  p.sensors.gyro_bias_rad_s = scenario.sim.gyro_bias_rad_s;
+  p.sensors.accel_bias_m_s2 = scenario.sim.accel_bias_m_s2;
+  p.sensors.imu_tilt_bias_rad = scenario.sim.imu_tilt_bias_rad;
+  p.motors.command_delay_s = scenario.sim.motor_delay_s;
+  p.motors.position_bias_rad = scenario.sim.encoder_bias_rad;
   p.control_period_s = scenario.sim.control_period_s;
   return p;
 }

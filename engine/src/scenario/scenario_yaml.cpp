@@ -212,7 +212,9 @@ ControllerSettings parseController(const YAML::Node& n, const std::string& where
 
 SimSettings parseSim(const YAML::Node& n, const std::string& where) {
   yf::rejectUnknownKeys<ScenarioError>(n, {"physics_dt_s", "control_period_s", "force_noise_N", "torque_noise_Nm",
-                                           "ft_cutoff_hz", "sensor_seed", "settle_s", "friction", "motor_gain_scale"},
+                                           "ft_cutoff_hz", "sensor_seed", "settle_s", "friction", "motor_gain_scale",
+                                           "motor_delay_s", "encoder_bias_rad", "force_bias_N", "torque_bias_Nm",
+                                           "gyro_bias_rad_s", "accel_bias_m_s2", "imu_tilt_bias_rad"},
                                        where);
   SimSettings s;
   s.physics_dt_s = yf::optionalNumber<ScenarioError>(n, "physics_dt_s", s.physics_dt_s, where);
@@ -225,6 +227,30 @@ SimSettings parseSim(const YAML::Node& n, const std::string& where) {
   s.motor_gain_scale = yf::optionalNumber<ScenarioError>(n, "motor_gain_scale", s.motor_gain_scale, where);
   requirePositive(s.friction, "friction", where);
   requirePositive(s.motor_gain_scale, "motor_gain_scale", where);
+  s.motor_delay_s = yf::optionalNumber<ScenarioError>(n, "motor_delay_s", s.motor_delay_s, where);
+  requireNonNegative(s.motor_delay_s, "motor_delay_s", where);
+  if (has(n, "encoder_bias_rad")) {
+    const YAML::Node b = n["encoder_bias_rad"];
+    if (!b.IsSequence() || b.size() == 0)
+      throw ScenarioError(where + ": field 'encoder_bias_rad' must be a list of numbers (one per joint)");
+    s.encoder_bias_rad.resize(static_cast<Eigen::Index>(b.size()));
+    for (std::size_t i = 0; i < b.size(); ++i)
+      s.encoder_bias_rad[static_cast<Eigen::Index>(i)] =
+          yf::toNumber<ScenarioError>(b[i], "encoder_bias_rad[" + std::to_string(i) + "]", where);
+  }
+  for (const char* key : {"force_bias_N", "torque_bias_Nm"}) {
+    if (!has(n, key)) continue;
+    const YAML::Node b = n[key];
+    const std::string w = where + ": " + key;
+    yf::rejectUnknownKeys<ScenarioError>(b, {"left", "right"}, w);
+    auto& v = std::string(key) == "force_bias_N" ? s.force_bias_N : s.torque_bias_Nm;
+    if (has(b, "left")) v[0] = yf::requireVector<ScenarioError, Eigen::Vector3d>(b, "left", w);
+    if (has(b, "right")) v[1] = yf::requireVector<ScenarioError, Eigen::Vector3d>(b, "right", w);
+  }
+  if (has(n, "gyro_bias_rad_s")) s.gyro_bias_rad_s = yf::requireVector<ScenarioError, Eigen::Vector3d>(n, "gyro_bias_rad_s", where);
+  if (has(n, "accel_bias_m_s2")) s.accel_bias_m_s2 = yf::requireVector<ScenarioError, Eigen::Vector3d>(n, "accel_bias_m_s2", where);
+  if (has(n, "imu_tilt_bias_rad"))
+    s.imu_tilt_bias_rad = yf::requireVector<ScenarioError, Eigen::Vector3d>(n, "imu_tilt_bias_rad", where);
   const double seed = yf::optionalNumber<ScenarioError>(n, "sensor_seed", s.sensor_seed, where);
   requirePositive(s.physics_dt_s, "physics_dt_s", where);
   requirePositive(s.control_period_s, "control_period_s", where);
@@ -239,6 +265,10 @@ SimSettings parseSim(const YAML::Node& n, const std::string& where) {
     throw ScenarioError(where + ": control_period_s " + num(s.control_period_s) +
                         " s is not a whole number of physics_dt_s " + num(s.physics_dt_s) + " s");
   }
+  const double delay_steps = s.motor_delay_s / s.physics_dt_s;
+  if (std::abs(delay_steps - std::round(delay_steps)) > 1e-6)
+    throw ScenarioError(where + ": motor_delay_s " + num(s.motor_delay_s) + " s is not a whole number of physics_dt_s " +
+                        num(s.physics_dt_s) + " s");
   return s;
 }
 

@@ -17,6 +17,21 @@ SimulatedMotors::SimulatedMotors(World& world, const MotorParams& params)
     q_min_[j] = l.q_min_rad;
     q_max_[j] = l.q_max_rad;
   }
+  if (params.position_bias_rad.size() != 0 && params.position_bias_rad.size() != n_)
+    throw std::invalid_argument("SimulatedMotors: position_bias_rad has " + std::to_string(params.position_bias_rad.size()) +
+                                " entries, the robot has " + std::to_string(n_) + " joints");
+  if (params.position_bias_rad.size() != 0 && !params.position_bias_rad.allFinite())
+    throw std::invalid_argument("SimulatedMotors: position_bias_rad must be finite");
+  const double dt = world.dt();
+  const double ratio = params.command_delay_s / dt;
+  delay_steps_ = static_cast<int>(std::lround(ratio));
+  if (!(params.command_delay_s >= 0.0) || !std::isfinite(ratio) || std::abs(ratio - delay_steps_) > 1e-6)
+    throw std::invalid_argument("SimulatedMotors: command_delay_s = " + std::to_string(params.command_delay_s) +
+                                " s is not a whole number (>= 0) of physics steps of " + std::to_string(dt) + " s");
+  if (delay_steps_ > 0) {
+    pending_.resize(static_cast<std::size_t>(delay_steps_) + 2);
+    for (auto& p : pending_) p.command = hw::JointCommand(n_);
+  }
 }
 
 void SimulatedMotors::write(const hw::JointCommand& c) {
@@ -35,15 +50,46 @@ void SimulatedMotors::write(const hw::JointCommand& c) {
       throw std::invalid_argument("SimulatedMotors::write: joint '" + name + "': gains kp = " + std::to_string(c.kp[j]) +
                                   ", kd = " + std::to_string(c.kd[j]) + " must be finite and >= 0");
   }
-  command_.q_target = c.q_target;
-  command_.q_dot_target = c.q_dot_target;
-  command_.tau_ff = c.tau_ff;
-  command_.kp = c.kp;
-  command_.kd = c.kd;
+  const auto copy = [&c](hw::JointCommand& to) {  // same sizes: no allocation
+    to.q_target = c.q_target;
+    to.q_dot_target = c.q_dot_target;
+    to.tau_ff = c.tau_ff;
+    to.kp = c.kp;
+    to.kd = c.kd;
+  };
+  if (delay_steps_ == 0 || !written_) copy(command_);
+  written_ = true;
+  if (delay_steps_ == 0) return;
+  const int cap = static_cast<int>(pending_.size());
+  const int newest = (head_ + pending_count_ - 1) % cap;
+  if (pending_count_ > 0 && pending_[newest].step == step_) {
+    copy(pending_[newest].command);  // written twice before a physics step: the later one counts
+    return;
+  }
+  if (pending_count_ == cap) {  // more writes than physics steps: the oldest is superseded
+    head_ = (head_ + 1) % cap;
+    --pending_count_;
+  }
+  Pending& slot = pending_[(head_ + pending_count_) % cap];
+  slot.step = step_;
+  copy(slot.command);
+  ++pending_count_;
 }
 
 void SimulatedMotors::applyTorques() {
   const double dt = world_.dt();
+  // The commands that have aged by the delay; the newest of them is the one applied.
+  while (pending_count_ > 0 && pending_[head_].step + delay_steps_ <= step_) {
+    const hw::JointCommand& c = pending_[head_].command;
+    command_.q_target = c.q_target;
+    command_.q_dot_target = c.q_dot_target;
+    command_.tau_ff = c.tau_ff;
+    command_.kp = c.kp;
+    command_.kd = c.kd;
+    head_ = (head_ + 1) % static_cast<int>(pending_.size());
+    --pending_count_;
+  }
+  ++step_;
   for (int j = 0; j < n_; ++j) {
     const double q = world_.jointPosition(j), q_dot = world_.jointVelocity(j);
     const double kp = command_.kp[j], kd = command_.kd[j];
@@ -73,6 +119,7 @@ void SimulatedMotors::read(hw::JointState& s) {
   for (int j = 0; j < n_; ++j) {
     const double q_true = world_.jointPosition(j);
     double q = q_true;
+    if (params_.position_bias_rad.size() != 0) q += params_.position_bias_rad[j];
     if (params_.position_noise_rad > 0.0) q += params_.position_noise_rad * normal_(rng_);
     if (params_.resolution_rad > 0.0) q = params_.resolution_rad * std::round(q / params_.resolution_rad);
     double q_dot = world_.jointVelocity(j);

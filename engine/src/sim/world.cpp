@@ -55,7 +55,13 @@ void validate(const WorldParams& p) {
 World::World(const Model& model, const terrain::Terrain& terrain, const WorldParams& params)
     : model_(model), params_(params), terrain_(terrain) {
   validate(params_);
-  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  // Bullet's default pools hold 4096 manifolds and 4096 collision algorithms, zeroed at
+  // construction (about 3 % of a 10-step walk's CPU, all of it set-up); a robot on terrain needs
+  // a few dozen. A full pool falls back to the heap (Bullet's default), so nothing else changes.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = 256;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = 256;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   if (params_.shared_mass_matrix_rows) {

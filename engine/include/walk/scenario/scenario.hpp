@@ -4,10 +4,13 @@
 // Format: docs/SCENARIOS.md; files: scenarios/*.yaml.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "walk/gait/footstep_plan.hpp"
 #include "walk/gait/gait_limits.hpp"
@@ -95,6 +98,17 @@ struct SimSettings {
   // motors apply (kp and kd of every joint command).
   double friction = 0.8;
   double motor_gain_scale = 1.0;
+  // A pure transport delay of the joint commands (sim::MotorParams::command_delay_s; a whole
+  // number of physics steps) and sensor offsets (sim::SensorParams, sim::MotorParams): per joint
+  // on the encoders (size nq, checked when the robot is built; empty = none), per foot on the
+  // F/T sensors (index 0 left, 1 right), on the IMU's rates, specific force and orientation.
+  double motor_delay_s = 0.0;
+  Eigen::VectorXd encoder_bias_rad;
+  std::array<Eigen::Vector3d, 2> force_bias_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> torque_bias_Nm{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_tilt_bias_rad = Eigen::Vector3d::Zero();
 };
 
 // The planner's model masses (and inertias) scaled by 1 + u, u uniform in [-fraction, fraction]

@@ -14,6 +14,11 @@
 //    R_WI, angular velocity in I axes, and the specific force (proper acceleration)
 //    f_I = R_WI^T (a_W - g_W) with a_W from finite differences of the IMU point's velocity; at rest
 //    it reads +g upward. Optional Gaussian noise on the rates and the specific force.
+// Sensor bias (campaigns, issue 21): fixed offsets added to the raw readings before the filter:
+// per foot to the F/T wrench (force_bias_N, torque_bias_Nm, sensor axes), to the gyro rates and
+// the specific force, and an orientation offset of the IMU (imu_tilt_bias_rad, a rotation vector
+// in I axes: R_WI measured = R_WI exp([b]x), the mounting / attitude-estimate error). All zero by
+// default (the readings are then exactly the unbiased ones).
 // No allocation after construction.
 #include <array>
 #include <random>
@@ -33,6 +38,11 @@ struct SensorParams {
   double gyro_noise_rad_s = 0.0;
   double accel_noise_m_s2 = 0.0;
   unsigned seed = 7;
+  std::array<Eigen::Vector3d, 2> force_bias_N{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};    // left, right
+  std::array<Eigen::Vector3d, 2> torque_bias_Nm{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left, right
+  Eigen::Vector3d gyro_bias_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias_m_s2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_tilt_bias_rad = Eigen::Vector3d::Zero();
 };
 
 // The readings are the hardware's type (hw::SensorReadings, walk/hw/sensor_readings.hpp).
@@ -60,6 +70,8 @@ class Sensors {
   std::array<LowPassFilter<6>, 2> ft_filter_;
   Eigen::Vector3d v_prev_W_ = Eigen::Vector3d::Zero();
   bool have_prev_ = false;
+  bool ft_bias_ = false, imu_rate_bias_ = false, imu_tilt_bias_ = false;
+  Eigen::Matrix3d R_tilt_ = Eigen::Matrix3d::Identity();
   SensorReadings out_;
 };
 
