@@ -167,32 +167,31 @@ json CampaignSpec::toJson() const {
   const auto& t = terrain;
   const auto& p = perturbations;
   json j = {{"name", name},
-          {"robots", robots},
-          {"count", count},
-          {"seed", seed},
-          {"terrain",
-           {{"kinds", kinds},
-            {"features", {t.min_features, t.max_features}},
-            {"height_fraction", {t.min_height_fraction, t.max_height_fraction}},
-            {"ramp_fraction", {t.min_ramp_fraction, t.max_ramp_fraction}},
-            {"tread_fraction", {t.min_tread_fraction, t.max_tread_fraction}},
-            {"stairs", {t.min_stairs, t.max_stairs}},
-            {"max_clearance_fraction", t.max_clearance_fraction}}},
-          {"envelope", envelopeJson(envelope, envelope_given)},
-          {"perturbations",
-           {{"mass_error", rangeJson(p.mass_error)},
-            {"friction", rangeJson(p.friction)},
-            {"motor_gain_scale", rangeJson(p.motor_gain_scale)},
-            {"force_noise_N", rangeJson(p.force_noise_N)},
-            {"torque_noise_Nm", rangeJson(p.torque_noise_Nm)},
-            {"push_impulse_Ns", rangeJson(p.push_impulse_Ns)},
-            {"push_time_fraction", json::array({p.push_time_fraction.min, p.push_time_fraction.max})},
-            {"push_direction", p.push_direction}}}};
+            {"robots", robots},
+            {"count", count},
+            {"seed", seed},
+            {"terrain",
+             {{"kinds", kinds},
+              {"features", {t.min_features, t.max_features}},
+              {"height_fraction", {t.min_height_fraction, t.max_height_fraction}},
+              {"ramp_fraction", {t.min_ramp_fraction, t.max_ramp_fraction}},
+              {"tread_fraction", {t.min_tread_fraction, t.max_tread_fraction}},
+              {"stairs", {t.min_stairs, t.max_stairs}},
+              {"max_clearance_fraction", t.max_clearance_fraction}}},
+            {"envelope", envelopeJson(envelope, envelope_given)},
+            {"perturbations",
+             {{"mass_error", rangeJson(p.mass_error)},
+              {"friction", rangeJson(p.friction)},
+              {"motor_gain_scale", rangeJson(p.motor_gain_scale)},
+              {"force_noise_N", rangeJson(p.force_noise_N)},
+              {"torque_noise_Nm", rangeJson(p.torque_noise_Nm)},
+              {"push_impulse_Ns", rangeJson(p.push_impulse_Ns)},
+              {"push_time_fraction", json::array({p.push_time_fraction.min, p.push_time_fraction.max})},
+              {"push_direction", p.push_direction}}}};
   for (const auto& [key, r] : laterPerturbations(p))
     if (r->given) j["perturbations"][key] = rangeJson(*r);
   return j;
 }
-
 
 std::string CampaignSpec::rerunCommand(int index, const std::string& out_dir) const {
   std::string robots_arg;
