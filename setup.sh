@@ -18,7 +18,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools liburdfdom-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libspdlog-dev can-utils ccache libssl-dev openssl
   libcairo2-dev
-  pybind11-dev python3-numpy python3-pytest
+  pybind11-dev python3-numpy python3-pytest python3-can
   libboost-dev nodejs chromium
 )
 # The cluster scheduler of cluster/slurm_test.sh (a single-node Slurm on loopback): `slurm-test` only.

@@ -8,7 +8,7 @@ set(WALK_TEST_LIBS_model walk_kinematics)
 set(WALK_TEST_LIBS_dynamics walk_sim)
 set(WALK_TEST_LIBS_control walk_sim)  # the tests stand the controller in the simulated world
 set(WALK_TEST_LIBS_plot walk_plot PkgConfig::CAIRO)
-set(WALK_TEST_LIBS_can walk_gait walk_control)
+set(WALK_TEST_LIBS_can walk_gait walk_control walk_scenario)  # test_walk_hil: the scenario rig
 set(WALK_TEST_LIBS_cog_opt walk_scenario)
 set(WALK_TEST_LIBS_security walk_server)
 set(WALK_TEST_LIBS_ros walk_server)

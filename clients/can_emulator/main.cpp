@@ -7,7 +7,9 @@
 //   --free-run       nodes follow the wall clock instead;
 //   --bus-load       prints the load of every bus for the configuration and exits (non-zero when a
 //                    bus is above the limit);
-//   --log FILE       candump log of every bus (hosted hubs only);
+//   --log FILE       candump log of every bus (hosted hubs only); its size limits are the
+//                    configuration's `log:`, or --log-max-bytes N, --log-max-s S (rotate FILE ->
+//                    FILE.1 -> ...), --log-keep N (rotated files kept);
 //   --fault JOINT=KIND@T  inject over-current | following-error | lost | silence into JOINT's node
 //                    after T seconds of wall time (repeatable); --duration-s stops after a time.
 // Prints "ready <bus>=<address> ... [link=<address>]" once listening. Stops on SIGINT / SIGTERM.
@@ -71,6 +73,11 @@ int main(int argc, char** argv) {
   app.add_flag("--free-run", free_run, "advance node time with the wall clock instead of on SYNC");
   app.add_flag("--bus-load", bus_load, "print the bus loads and exit");
   app.add_option("--log", log_path, "candump log file of all buses (with --host-hubs)");
+  double log_max_bytes = -1.0, log_max_s = -1.0;
+  int log_keep = -1;
+  app.add_option("--log-max-bytes", log_max_bytes, "rotate the log at this size (0: no limit; default: the configuration's log.max_file_bytes)");
+  app.add_option("--log-max-s", log_max_s, "rotate the log after this many seconds of frames (0: no limit)");
+  app.add_option("--log-keep", log_keep, "rotated log files kept (FILE.1 .. FILE.N)");
   app.add_option("--fault", faults, "JOINT=KIND@SECONDS: inject a fault (over-current, following-error, lost, silence)");
   app.add_option("--duration-s", duration_s, "stop after this many seconds (0: run until a signal)");
   CLI11_PARSE(app, argc, argv);
@@ -98,7 +105,13 @@ int main(int argc, char** argv) {
     }
 
     std::unique_ptr<walk::can::CandumpWriter> log;
-    if (!log_path.empty()) log = std::make_unique<walk::can::CandumpWriter>(log_path);
+    if (log_max_bytes >= 0.0) {
+      if (log_max_bytes > 0.0 && log_max_bytes < 1024.0) throw std::invalid_argument("--log-max-bytes must be 0 (no limit) or >= 1024");
+      config.log.max_file_bytes = static_cast<std::uint64_t>(log_max_bytes);
+    }
+    if (log_max_s >= 0.0) config.log.max_file_s = log_max_s;
+    if (log_keep >= 0) config.log.keep_files = log_keep;
+    if (!log_path.empty()) log = std::make_unique<walk::can::CandumpWriter>(log_path, config.log);
     std::unique_ptr<walk::can::BusHub> hub;
     std::vector<std::jthread> threads;
     std::string ready = "ready";

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   app.add_option("--can-config", o.session.motor_backend.can_config, "CAN configuration YAML (default clients/can_tools/config/<model>.yaml)")
       ->check(CLI::ExistingFile);
   app.add_option("--can-log", o.session.motor_backend.can_log, "candump -l log of the CAN traffic");
+  app.add_option("--can-log-max-bytes", o.session.motor_backend.can_log_max_bytes, "rotate the CAN log at this size in bytes (0: no limit; default: the CAN configuration's log.max_file_bytes)");
+  app.add_option("--can-log-max-s", o.session.motor_backend.can_log_max_s, "rotate the CAN log after this many seconds of frames (0: no limit; default: log.max_file_s)");
+  app.add_option("--can-log-keep", o.session.motor_backend.can_log_keep, "rotated CAN log files kept (LOG.1 .. LOG.N; default: log.keep_files)");
+  app.add_flag("--can-log-walking-only{1}", o.session.motor_backend.can_log_walking_only, "log the CAN traffic only while walking (1 s after, and in a safe stop)");
   app.add_option("--can-report", o.session.motor_backend.can_report, "per-joint tracking error CSV written at exit (--motors can)");
   app.add_option("--can-fault", can_faults, "JOINT=KIND@START[:END]: fault of the emulated node (over-current, following-error, lost, silence), seconds after the first walk began (simulated time)");
   app.add_option("--duration", duration_s, "stop after this many seconds of wall time (0: until SIGINT/SIGTERM)");

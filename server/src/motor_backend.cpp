@@ -102,20 +102,30 @@ CanRobot::CanRobot(const Model& model, sim::SimulatedRobot& plant, double contro
   if (std::abs(config_.control_period_s - control_period_s) > 1e-12)
     throw std::runtime_error("CAN configuration '" + path + "': control_period_s " + std::to_string(config_.control_period_s) +
                              " s differs from the server's control period " + std::to_string(control_period_s) + " s");
+  if (options_.can_log_max_bytes >= 0.0) {
+    if (options_.can_log_max_bytes > 0.0 && options_.can_log_max_bytes < 1024.0)
+      throw std::runtime_error("--can-log-max-bytes " + std::to_string(options_.can_log_max_bytes) + ": must be 0 (no limit) or >= 1024");
+    config_.log.max_file_bytes = static_cast<std::uint64_t>(options_.can_log_max_bytes);
+  }
+  if (options_.can_log_max_s >= 0.0) config_.log.max_file_s = options_.can_log_max_s;
+  if (options_.can_log_keep >= 0) config_.log.keep_files = options_.can_log_keep;
+  if (options_.can_log_walking_only >= 0) config_.log.only_while_walking = options_.can_log_walking_only > 0;
   const int nq = model.nq();
   if (kp.size() != nq || kd.size() != nq) throw std::runtime_error("CanRobot: servo gains for " + std::to_string(kp.size()) + " joints, model has " + std::to_string(nq));
-  // The controller's kp / kd replace the configuration's gains (SDO 0x2100 at start). An integral
-  // gain tuned for the configuration's stiffer kp can make the node's loop with the reflected rotor
-  // inertia J_a unstable: J_a s^3 + kd s^2 + kp s + ki is stable only if kd kp > J_a ki (Routh);
-  // such a ki is set to 0 (PD + the controller's feed-forward torque, as the simulated backend).
-  for (can::BusConfig& b : config_.buses)
-    for (can::JointCanConfig& j : b.joints) {
-      const double Ja = j.motor.gear_ratio * j.motor.gear_ratio * j.motor.rotor_inertia_kgm2 + j.motor.load_inertia_kgm2;
-      const double kpj = kp[j.q_index], kdj = kd[j.q_index];
-      if (!(kdj * kpj > 2.0 * Ja * j.gains.ki)) j.gains.ki = 0.0;  // factor 2: margin
-      j.gains.kp = kpj;
-      j.gains.kd = kdj;
-    }
+  // With the configuration's command_gains the controller's kp / kd replace the drives' gains (SDO
+  // 0x2100 at start). An integral gain tuned for the configuration's stiffer kp can make the node's
+  // loop with the reflected rotor inertia J_a unstable: J_a s^3 + kd s^2 + kp s + ki is stable only
+  // if kd kp > J_a ki (Routh); such a ki is set to 0. Without it (the shipped configurations) the
+  // drives keep the gains chosen from their inertia (can_config.hpp, GainTuning).
+  if (config_.command_gains)
+    for (can::BusConfig& b : config_.buses)
+      for (can::JointCanConfig& j : b.joints) {
+        const double Ja = j.motor.driveInertiaKgm2();
+        const double kpj = kp[j.q_index], kdj = kd[j.q_index];
+        if (!(kdj * kpj > 2.0 * Ja * j.gains.ki)) j.gains.ki = 0.0;  // factor 2: margin
+        j.gains.kp = kpj;
+        j.gains.kd = kdj;
+      }
 
   tracking_.joints.resize(static_cast<std::size_t>(nq));
   for (int q = 0; q < nq; ++q) tracking_.joints[static_cast<std::size_t>(q)] = model.bodies[Model::bodyOfQ(q)].joint_name;
@@ -236,6 +246,9 @@ void CanRobot::write(const hw::JointCommand& command) {
   // Table 7-4: the encoder after the SYNC against the set-point sent with it, while the set-points move.
   const bool moving = have_prev_ && (command.q_target - q_target_prev_).cwiseAbs().maxCoeff() > 1e-9;
   if (moving && walk_t0_s_ < 0.0) walk_t0_s_ = plant_robot_.time();
+  if (moving) last_moving_s_ = plant_robot_.time();
+  if (can::CandumpWriter* log = motors_->log(); log && config_.log.only_while_walking)
+    log->setRecording(motors_->safeStopped() || plant_robot_.time() - last_moving_s_ <= 1.0);  // walking, 1 s after, a safe stop
   if (!motors_->safeStopped() && moving) {
     err_rad_ = (state_.q - command.q_target).cwiseAbs();
     tracking_.sum_rad += err_rad_;

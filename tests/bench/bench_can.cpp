@@ -14,11 +14,20 @@
 //   BM_CanMasterCycle24/master_wall: wall time of write() + read() less the time read() was
 //                                    blocked in poll() for the answers: the master's own work in
 //                                    wall time, transport system calls included.
+//
+//   BM_CanBackendWalkCycle / BM_SimBackendWalkCycle: small_flat_10 walked in Bullet by the
+//   WalkingController (tests/can/hil_walk.hpp); per walking cycle the wall time of the motors'
+//   write() + read() - CAN: the master, the hub, the 24 emulated nodes (25 PID ticks each) and the
+//   5 physics steps of BulletJointPlant; sim: SimRunner's 5 physics steps. Counters p50_us,
+//   p99_us, max_us over the walk's cycles (one walk per iteration).
+#include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "../can/can_rig.hpp"
+#include "../can/hil_walk.hpp"
 
 namespace {
 
@@ -69,5 +78,43 @@ void BM_CanMasterCycle24MasterWall(benchmark::State& state) { runCycles(state, M
 BENCHMARK(BM_CanMasterCycle24)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CanMasterCycle24RoundTrip)->Name("BM_CanMasterCycle24/real_time")->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CanMasterCycle24MasterWall)->Name("BM_CanMasterCycle24/master_wall")->UseManualTime()->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// Args: solver iterations (0: the backend's default), warm start of the servo rows (0 / 1).
+void walkCycles(benchmark::State& state, walk::can::test::Motors motors) {
+  const int iterations = state.range(0) > 0 ? static_cast<int>(state.range(0)) : 0;
+  const bool warm = state.range(1) != 0;
+  walk::can::test::HilResult last;
+  std::vector<double> work;
+  work.reserve(4000);
+  for (auto _ : state) {
+    work.clear();
+    const walk::can::test::HilResult r = walk::can::test::walkScenario("small_flat_10", motors, [&](double s) { work.push_back(s); }, iterations, warm);
+    last = r;
+    if (!r.finished || r.fell || r.safe_stopped) {
+      state.SkipWithError(("the walk did not finish: " + r.fall_text + r.alarm + r.controller_error).c_str());
+      return;
+    }
+  }
+  if (work.empty()) return;
+  std::sort(work.begin(), work.end());
+  const auto at = [&](double p) { return 1e6 * work[std::min(work.size() - 1, static_cast<std::size_t>(p * static_cast<double>(work.size())))]; };
+  state.counters["p50_us"] = at(0.5);
+  state.counters["p99_us"] = at(0.99);
+  state.counters["max_us"] = 1e6 * work.back();
+  state.counters["cycles"] = static_cast<double>(work.size());
+  // What the walk gave: the worst joint's mean tracking error (Table 7-4 form) and the soles' distance
+  // from their final footholds.
+  state.counters["worst_joint_deg"] = last.joint_error_mean_rad.size() ? last.joint_error_mean_rad.maxCoeff() * 180.0 / M_PI : 0.0;
+  state.counters["foot_error_mm"] = 1e3 * std::max(last.final_foot_error_m[0], last.final_foot_error_m[1]);
+}
+
+void BM_CanBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Can); }
+void BM_SimBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Sim); }
+BENCHMARK(BM_CanBackendWalkCycle)->ArgNames({"iters", "warm"})->Args({100, 0})->Args({20, 1})->Args({10, 1})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimBackendWalkCycle)->ArgNames({"iters", "warm"})->Args({0, 0})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -37,6 +37,7 @@ class CanMotorsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     config = test::smallConfig();
+    config.command_gains = true;  // GainsGoToTheNodeBySdo: the command's kp, kd go to the nodes
     rig = std::make_unique<Rig>(config);
     // Start inside the joint limits (a target beyond a software limit is clipped there, and the
     // node would report a following error).

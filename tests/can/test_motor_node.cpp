@@ -19,15 +19,17 @@ struct NodeFixture {
   JointCanConfig joint;
   std::vector<CanFrame> out;
   std::unique_ptr<MotorNode> node;
-  explicit NodeFixture(DriveMode mode = DriveMode::CyclicSyncPosition) {
+  explicit NodeFixture(DriveMode mode = DriveMode::CyclicSyncPosition, CspInterpolation interpolation = CspInterpolation::Linear,
+                       bool lockstep = true) {
     robot.mode = mode;
+    robot.interpolation = interpolation;
     joint.joint = "test_joint";
     joint.node = 5;
     joint.q_index = 0;
     joint.gains = {300.0, 3000.0, 3.0};
     joint.q_min_rad = -2.0;
     joint.q_max_rad = 2.0;
-    node = std::make_unique<MotorNode>(joint, robot, true);
+    node = std::make_unique<MotorNode>(joint, robot, lockstep);
     node->powerOn(out);
   }
   void send(const CanFrame& f) { node->handle(f, out); }
@@ -38,10 +40,14 @@ struct NodeFixture {
     ASSERT_EQ(sdo::parse(out[0]).kind, sdo::Kind::DownloadResponse) << "0x" << std::hex << index;
   }
   double cpr() const { return joint.motor.countsPerRad(); }
-  void rpdo(std::uint16_t cw, double q_rad, double tau_ff_permille = 0) {
+  // RPDO2 (controlword, acts at once), then RPDO1 (target, velocity offset, torque offset).
+  void rpdo(std::uint16_t cw, double q_rad, double tau_ff_permille = 0, double v_ff_rad_s = 0) {
+    std::uint8_t c[2];
+    putU16(c, cw);
+    send(makeFrame(kRpdo2Base + 5, c, 2));
     std::uint8_t d[8];
-    putU16(d, cw);
-    putU32(d + 2, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(q_rad * cpr()))));
+    putU32(d, static_cast<std::uint32_t>(static_cast<std::int32_t>(std::lround(q_rad * cpr()))));
+    putU16(d + 4, static_cast<std::uint16_t>(static_cast<std::int16_t>(std::lround(v_ff_rad_s * 1e3))));
     putU16(d + 6, static_cast<std::uint16_t>(static_cast<std::int16_t>(tau_ff_permille)));
     send(makeFrame(kRpdo1Base + 5, d, 8));
   }
@@ -118,6 +124,36 @@ TEST(MotorNode, StaticFrictionHoldsAnUnpoweredJoint) {
   fx.node->setLoadTorque(0.5);  // above the friction: it falls
   for (int i = 0; i < 20; ++i) fx.sync();
   EXPECT_LT(fx.node->truePosition(), 0.45);
+}
+
+// CSP with velocity offsets: the cubic (Hermite) reference through (set-point, velocity offset)
+// pairs reproduces a parabola q = a t^2 between the set-points (to the encoder's quantisation),
+// where the linear ramp is off by up to a T^2 / 4 in the middle of a period.
+double midPeriodErrorOnAParabola(CspInterpolation interpolation) {
+  NodeFixture fx(DriveMode::CyclicSyncPosition, interpolation, /*lockstep=*/false);
+  fx.enable();
+  const double T = fx.robot.control_period_s, a = 20.0, tick = 1.0 / 5000.0;  // up to 4 rad/s: within the motor's reach
+  double worst = 0.0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k * T;
+    fx.rpdo(kCwEnableOperation, a * t * t, 0, 2.0 * a * t);
+    fx.sync();  // free running: sample, then latch the set-point for the next period
+    // The reference moves from set-point k-1 to set-point k over the next 25 ticks: after 12 it
+    // stands for t - T + 12 ticks.
+    fx.node->advance(12 * tick, fx.out);
+    const double tm = t - T + 12 * tick;
+    if (k > 1) worst = std::max(worst, std::abs(fx.node->reference() - a * tm * tm));
+    fx.node->advance(13 * tick, fx.out);
+  }
+  return worst;
+}
+
+TEST(MotorNode, CubicInterpolationFollowsPositionAndVelocityOffsets) {
+  const double T = 0.005, a = 20.0;
+  const double cubic = midPeriodErrorOnAParabola(CspInterpolation::Cubic);
+  const double linear = midPeriodErrorOnAParabola(CspInterpolation::Linear);
+  EXPECT_LT(cubic, 2e-5) << "the Hermite cubic of a parabola is the parabola";
+  EXPECT_NEAR(linear, a * T * T * 0.48 * 0.52, 2e-5) << "the chord of a parabola misses it by a T^2 s (1 - s)";
 }
 
 TEST(MotorNode, InterpolatedPositionBuffersFourSetpoints) {

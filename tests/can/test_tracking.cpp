@@ -71,6 +71,8 @@ Tracking replay(CanConfig config, bool feed_forward, int lead) {
   auto commandFor = [&](int k) {
     const int kk = std::min(k, N - 1);
     cmd.q_target = plan.q[static_cast<std::size_t>(kk)];
+    // The velocity offset (0x60B1) as the controller sends it: the set-points' backward difference.
+    cmd.q_dot_target = (plan.q[static_cast<std::size_t>(kk)] - plan.q[static_cast<std::size_t>(std::max(kk - 1, 0))]) / plan.dt_s;
     cmd.tau_ff = feed_forward ? pw.dyn.tau[static_cast<std::size_t>(kk)] : Eigen::VectorXd::Zero(n);
   };
   for (int k = 1; k <= lead; ++k) {

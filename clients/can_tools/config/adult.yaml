@@ -9,10 +9,13 @@
 #   right_arm 6: 375500 (37.5 %); left_hand, right_hand 12: 713000 (71.3 %).
 # Motors: legs 48 V, gear 160 (stall torque at the joint eta N kt V / R = 896 N m, no-load speed
 # V / (kt N) = 6 rad/s, the URDF's velocity limit); arms 48 V, gear 120; fingers as the small robot's
-# 24 V motor. Gains are starting values: the server's controller writes its own kp, kd by SDO.
+# 24 V motor. Gains from each joint's inertia (reflected rotor + the model's link subtree; docs/CAN.md
+# "Tracking"): the drives keep them (command_gains: false), the controller's kp, kd are not sent.
 robot: adult
 control_period_s: 0.005
 mode: csp
+csp_interpolation: cubic       # Hermite through set-points and velocity offsets (0x60B1), docs/CAN.md
+command_gains: false
 ip_buffer_size: 4
 heartbeat_period_s: 0.05
 heartbeat_timeout_factor: 2.0
@@ -30,9 +33,9 @@ motors:
                          rotor_inertia_kgm2: 5.0e-7, viscous_Nms_per_rad: 0.02, coulomb_Nm: 0.03,
                          encoder_counts_per_rev: 2048, current_limit_A: 10.0, over_current_time_s: 0.01}
 gains:
-  leg: &leg_gains {kp: 3000.0, ki: 0.0, kd: 60.0}
-  arm: &arm_gains {kp: 800.0, ki: 0.0, kd: 16.0}
-  finger: &finger_gains {kp: 20.0, ki: 0.0, kd: 0.2}
+  leg: &leg_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
+  arm: &arm_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
+  finger: &finger_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
 defaults:
   motor: *arm_motor
   gains: *arm_gains

@@ -3,6 +3,8 @@
 robot: small
 control_period_s: 0.005        # 200 Hz SYNC (section 7.2.3)
 mode: csp
+csp_interpolation: cubic       # Hermite through set-points and velocity offsets (0x60B1), docs/CAN.md
+command_gains: false           # the drives keep the gains below; the controller's kp, kd are not sent
 ip_buffer_size: 4              # 0x60C4: the FIFO of 4 future set-points (used with mode: ip)
 heartbeat_period_s: 0.05
 heartbeat_timeout_factor: 2.0
@@ -16,7 +18,9 @@ defaults:
   motor: {gear_ratio: 200, efficiency: 0.7, kt_Nm_per_A: 0.008, resistance_ohm: 3.0, supply_V: 24.0,
           rotor_inertia_kgm2: 5.0e-7, viscous_Nms_per_rad: 0.02, coulomb_Nm: 0.03,
           encoder_counts_per_rev: 2048, current_limit_A: 10.0, over_current_time_s: 0.01}
-  gains: {kp: 300.0, ki: 3000.0, kd: 3.0}
+  # kp = J w^2, kd = 2 zeta J w, ki = integral_ratio kp w, J = N^2 J_rotor (0.02 kg m^2) + the model's
+  # link subtree about the joint axis (docs/CAN.md "Tracking").
+  gains: {bandwidth_hz: 40.0, damping_ratio: 1.0, integral_ratio: 0.25}
   following_error_rad: 0.2
   following_error_time_s: 0.02
 buses:

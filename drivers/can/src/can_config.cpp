@@ -16,6 +16,34 @@ namespace walk::can {
 
 double MotorModelParams::countsPerRad() const { return encoder_counts_per_rev * gear_ratio / (2.0 * M_PI); }
 double MotorModelParams::ratedTorqueNm() const { return efficiency * gear_ratio * kt_Nm_per_A * supply_V / resistance_ohm; }
+double MotorModelParams::driveInertiaKgm2() const { return gear_ratio * gear_ratio * rotor_inertia_kgm2 + load_inertia_kgm2; }
+
+PidGains gainsFromInertia(const GainTuning& t, double J) {
+  const double w = 2.0 * M_PI * t.bandwidth_hz;
+  PidGains g;
+  g.kp = J * w * w;
+  g.kd = 2.0 * t.damping_ratio * J * w;
+  g.ki = t.integral_ratio * g.kp * w;
+  if (!(g.kd * g.kp >= 2.0 * J * g.ki)) g.ki = 0.0;  // Routh kd kp > J ki, with a margin of 2
+  return g;
+}
+
+double subtreeInertiaAboutAxis(const Model& model, int body) {
+  // Poses of the subtree's bodies in the frame of `body` at q = 0 (preorder: parents first).
+  const int end = model.subtree_end[static_cast<std::size_t>(body)];
+  std::vector<Pose> X(static_cast<std::size_t>(end - body));
+  const Eigen::Vector3d a = model.bodies[static_cast<std::size_t>(body)].axis_B;
+  double I = 0.0;
+  for (int c = body; c < end; ++c) {
+    const Body& bc = model.bodies[static_cast<std::size_t>(c)];
+    Pose& Xc = X[static_cast<std::size_t>(c - body)];
+    if (c != body) Xc = X[static_cast<std::size_t>(bc.parent - body)] * bc.X_PJ;
+    const Eigen::Vector3d p = Xc * bc.p_BCom;
+    const Eigen::Vector3d r = p - a * a.dot(p);  // from the axis (through the joint origin)
+    I += a.dot(Xc.R * bc.I_Com_B * Xc.R.transpose() * a) + bc.mass_kg * r.squaredNorm();
+  }
+  return I;
+}
 
 int CanConfig::numJoints() const {
   int n = 0;
@@ -70,8 +98,23 @@ void readMotor(const YAML::Node& n, MotorModelParams& m, const std::string& wher
   m.over_current_time_s = positive(n, "over_current_time_s", m.over_current_time_s, where);
 }
 
-void readGains(const YAML::Node& n, PidGains& g, const std::string& where) {
+void readGains(const YAML::Node& n, PidGains& g, GainTuning& t, const std::string& where) {
   if (!n) return;
+  if (!n.IsMap()) fail(where, "must be a map");
+  static const std::set<std::string> known = {"kp", "ki", "kd", "bandwidth_hz", "damping_ratio", "integral_ratio"};
+  for (const auto& kv : n)
+    if (!known.count(kv.first.as<std::string>())) fail(where + "." + kv.first.as<std::string>(), "unknown field");
+  const bool explicit_gains = n["kp"] || n["ki"] || n["kd"];
+  const bool tuned = n["bandwidth_hz"] || n["damping_ratio"] || n["integral_ratio"];
+  if (explicit_gains && tuned) fail(where, "give kp, ki, kd or bandwidth_hz, damping_ratio, integral_ratio, not both");
+  if (tuned) {
+    t.from_inertia = true;
+    t.bandwidth_hz = positive(n, "bandwidth_hz", t.bandwidth_hz, where);
+    t.damping_ratio = positive(n, "damping_ratio", t.damping_ratio, where);
+    t.integral_ratio = nonNegative(n, "integral_ratio", t.integral_ratio, where);
+    return;
+  }
+  t.from_inertia = false;
   g.kp = nonNegative(n, "kp", g.kp, where);
   g.ki = nonNegative(n, "ki", g.ki, where);
   g.kd = nonNegative(n, "kd", g.kd, where);
@@ -80,7 +123,7 @@ void readGains(const YAML::Node& n, PidGains& g, const std::string& where) {
 void readJointDefaults(const YAML::Node& n, JointCanConfig& j, const std::string& where) {
   if (!n) return;
   readMotor(n["motor"], j.motor, where + ".motor");
-  readGains(n["gains"], j.gains, where + ".gains");
+  readGains(n["gains"], j.gains, j.tuning, where + ".gains");
   j.following_error_rad = positive(n, "following_error_rad", j.following_error_rad, where);
   j.following_error_time_s = positive(n, "following_error_time_s", j.following_error_time_s, where);
   if (n["home_switch_rad"]) j.home_switch_rad = n["home_switch_rad"].as<double>();
@@ -105,6 +148,19 @@ CanConfig parseCanConfig(const std::string& yaml_text) {
     else if (m == "ip") c.mode = DriveMode::InterpolatedPosition;
     else fail("mode", "'" + m + "' is not csp or ip");
   }
+  if (root["csp_interpolation"]) {
+    const std::string m = root["csp_interpolation"].as<std::string>();
+    if (m == "cubic") c.interpolation = CspInterpolation::Cubic;
+    else if (m == "linear") c.interpolation = CspInterpolation::Linear;
+    else fail("csp_interpolation", "'" + m + "' is not cubic or linear");
+  }
+  if (root["command_gains"]) {
+    try {
+      c.command_gains = root["command_gains"].as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("command_gains", "not true or false");
+    }
+  }
   if (root["ip_buffer_size"]) {
     c.ip_buffer_size = root["ip_buffer_size"].as<int>();
     if (c.ip_buffer_size < 1 || c.ip_buffer_size > 16) fail("ip_buffer_size", "must be 1..16 (got " + std::to_string(c.ip_buffer_size) + ")");
@@ -114,6 +170,23 @@ CanConfig parseCanConfig(const std::string& yaml_text) {
   c.max_bus_load = positive(root, "max_bus_load", c.max_bus_load, "max_bus_load");
   c.status_event_rate_hz = nonNegative(root, "status_event_rate_hz", c.status_event_rate_hz, "status_event_rate_hz");
   c.sdo_budget_frames_per_s = nonNegative(root, "sdo_budget_frames_per_s", c.sdo_budget_frames_per_s, "sdo_budget_frames_per_s");
+  if (const YAML::Node lg = root["log"]) {
+    if (!lg.IsMap()) fail("log", "must be a map");
+    static const std::set<std::string> known = {"max_file_bytes", "max_file_s", "keep_files", "only_while_walking"};
+    for (const auto& kv : lg)
+      if (!known.count(kv.first.as<std::string>())) fail("log." + kv.first.as<std::string>(), "unknown field");
+    c.log.max_file_bytes = static_cast<std::uint64_t>(nonNegative(lg, "max_file_bytes", 0.0, "log"));
+    c.log.max_file_s = nonNegative(lg, "max_file_s", 0.0, "log");
+    c.log.keep_files = static_cast<int>(nonNegative(lg, "keep_files", c.log.keep_files, "log"));
+    if (lg["only_while_walking"]) {
+      try {
+        c.log.only_while_walking = lg["only_while_walking"].as<bool>();
+      } catch (const YAML::Exception&) {
+        fail("log.only_while_walking", "not true or false");
+      }
+    }
+    if (c.log.max_file_bytes > 0 && c.log.max_file_bytes < 1024) fail("log.max_file_bytes", "must be 0 (no limit) or >= 1024");
+  }
   JointCanConfig defaults;
   readJointDefaults(root["defaults"], defaults, "defaults");
   const YAML::Node buses = root["buses"];
@@ -176,6 +249,8 @@ void resolveJoints(CanConfig& config, const Model& model, bool require_all) {
                                     "' is continuous (no position limits); the drives' software position limits need them");
       j.q_min_rad = model.bodies[static_cast<std::size_t>(body)].limits.q_min_rad;
       j.q_max_rad = model.bodies[static_cast<std::size_t>(body)].limits.q_max_rad;
+      j.link_inertia_kgm2 = subtreeInertiaAboutAxis(model, body);
+      if (j.tuning.from_inertia) j.gains = gainsFromInertia(j.tuning, j.motor.driveInertiaKgm2() + j.link_inertia_kgm2);
     }
   }
   if (require_all) {

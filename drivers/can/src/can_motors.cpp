@@ -53,7 +53,7 @@ CanMotors::CanMotors(const CanConfig& config, int n_joints, std::vector<std::uni
 }
 
 void CanMotors::init(std::vector<std::unique_ptr<CanTransport>> transports) {
-  if (!options_.log_path.empty()) log_ = std::make_unique<CandumpWriter>(options_.log_path);
+  if (!options_.log_path.empty()) log_ = std::make_unique<CandumpWriter>(options_.log_path, config_.log);
   joints_.assign(static_cast<std::size_t>(n_), JointRef{});
   joint_names_.assign(static_cast<std::size_t>(n_), "");
   for (std::size_t b = 0; b < config_.buses.size(); ++b) {
@@ -97,7 +97,7 @@ void CanMotors::checkCommand(const hw::JointCommand& c) const {
   if (c.size() != n_ || c.q_dot_target.size() != n_ || c.tau_ff.size() != n_ || c.kp.size() != n_ || c.kd.size() != n_)
     throw std::invalid_argument("CanMotors::write: command for " + std::to_string(c.size()) + " joints, backend has " + std::to_string(n_));
   for (int j = 0; j < n_; ++j) {
-    if (!std::isfinite(c.q_target[j]) || !std::isfinite(c.tau_ff[j]))
+    if (!std::isfinite(c.q_target[j]) || !std::isfinite(c.tau_ff[j]) || !std::isfinite(c.q_dot_target[j]))
       throw std::invalid_argument("CanMotors::write: non-finite target of joint " + joint_names_[static_cast<std::size_t>(j)]);
     if (!std::isfinite(c.kp[j]) || c.kp[j] < 0 || !std::isfinite(c.kd[j]) || c.kd[j] < 0)
       throw std::invalid_argument("CanMotors::write: bad gain of joint " + joint_names_[static_cast<std::size_t>(j)] + " (kp " + std::to_string(c.kp[j]) + ", kd " +
@@ -117,9 +117,10 @@ void CanMotors::setTargets(const hw::JointCommand& c) {
     }
     // Following (or no safe stop): the caller's command, also to a faulted node - a silent node
     // still listens and follows it; a lost node or a drive in Fault ignores it (limp).
-    m.setTarget(r.k, c.q_target[j], c.tau_ff[j]);
+    m.setTarget(r.k, c.q_target[j], c.tau_ff[j], c.q_dot_target[j]);
     q_cmd_[j] = c.q_target[j];
     tau_cmd_[j] = c.tau_ff[j];
+    if (!config_.command_gains) continue;  // the drives keep the configuration's gains
     if (c.kp[j] != kp_sent_[j] && m.queueSdoWrite(r.k, canopen::kPidGains, 1, sdo::floatBits(static_cast<float>(c.kp[j])), 4)) kp_sent_[j] = c.kp[j];
     if (c.kd[j] != kd_sent_[j] && m.queueSdoWrite(r.k, canopen::kPidGains, 3, sdo::floatBits(static_cast<float>(c.kd[j])), 4)) kd_sent_[j] = c.kd[j];
   }

@@ -1,7 +1,10 @@
 // candump log lines (candump_log.hpp).
 #include "walk/can/candump_log.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -64,23 +67,121 @@ CandumpRecord parseCandumpLine(const std::string& line) {
   return r;
 }
 
-CandumpWriter::CandumpWriter(const std::string& path) : path_(path) {
+std::string rotatedLogPath(const std::string& path, int k) { return path + "." + std::to_string(k); }
+
+CandumpWriter::CandumpWriter(const std::string& path, CandumpLogLimits limits) : path_(path), limits_(limits) {
+  if (limits_.keep_files < 0) throw std::invalid_argument("candump log: keep_files " + std::to_string(limits_.keep_files) + " must be >= 0");
+  if (!(limits_.max_file_s >= 0.0)) throw std::invalid_argument("candump log: max_file_s must be >= 0");
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error("candump log: cannot open " + path + ": " + std::strerror(errno));
+  std::uint64_t n = 1024;
+  while (n < static_cast<std::uint64_t>(std::max(1, limits_.ring_frames))) n <<= 1;
+  ring_ = std::make_unique<Cell[]>(n);
+  for (std::uint64_t i = 0; i < n; ++i) ring_[i].seq.store(i, std::memory_order_relaxed);
+  mask_ = n - 1;
+  thread_ = std::thread([this] { run(); });
 }
 
 CandumpWriter::~CandumpWriter() {
+  stop_.store(true);
+  if (thread_.joinable()) thread_.join();
   if (file_) std::fclose(file_);
 }
 
 void CandumpWriter::write(double t_s, const char* iface, const CanFrame& f) {
-  char line[96];
-  const int n = formatCandumpLine(line, sizeof line, t_s, iface, f);
-  line[n] = '\n';
-  std::fwrite(line, 1, static_cast<std::size_t>(n) + 1, file_);
-  ++lines_;
+  if (!recording_.load(std::memory_order_relaxed)) {
+    gated_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  // Bounded multi-producer queue (sequence number per cell): claim a cell, fill it, publish it.
+  std::uint64_t pos = enqueue_.load(std::memory_order_relaxed);
+  Cell* cell = nullptr;
+  for (;;) {
+    cell = &ring_[pos & mask_];
+    const std::uint64_t seq = cell->seq.load(std::memory_order_acquire);
+    const auto diff = static_cast<std::int64_t>(seq - pos);
+    if (diff == 0) {
+      if (enqueue_.compare_exchange_weak(pos, pos + 1, std::memory_order_relaxed)) break;
+    } else if (diff < 0) {
+      dropped_.fetch_add(1, std::memory_order_relaxed);  // full: the writer thread is behind
+      return;
+    } else {
+      pos = enqueue_.load(std::memory_order_relaxed);
+    }
+  }
+  cell->r.t_s = t_s;
+  std::strncpy(cell->r.iface, iface, sizeof cell->r.iface - 1);
+  cell->r.iface[sizeof cell->r.iface - 1] = '\0';
+  cell->r.frame = f;
+  cell->seq.store(pos + 1, std::memory_order_release);
 }
 
-void CandumpWriter::flush() { std::fflush(file_); }
+bool CandumpWriter::pop(Record& r) {
+  Cell& cell = ring_[dequeue_ & mask_];
+  if (cell.seq.load(std::memory_order_acquire) != dequeue_ + 1) return false;
+  r = cell.r;
+  cell.seq.store(dequeue_ + mask_ + 1, std::memory_order_release);
+  ++dequeue_;
+  return true;
+}
+
+void CandumpWriter::rotate() {
+  std::fclose(file_);
+  file_ = nullptr;
+  if (limits_.keep_files == 0) {
+    std::remove(path_.c_str());
+  } else {
+    std::remove(rotatedLogPath(path_, limits_.keep_files).c_str());
+    for (int k = limits_.keep_files - 1; k >= 1; --k) std::rename(rotatedLogPath(path_, k).c_str(), rotatedLogPath(path_, k + 1).c_str());
+    std::rename(path_.c_str(), rotatedLogPath(path_, 1).c_str());
+  }
+  file_ = std::fopen(path_.c_str(), "w");
+  file_bytes_.store(0);
+  file_t0_s_ = -1.0;
+  rotations_.fetch_add(1);
+}
+
+void CandumpWriter::writeLine(const Record& r) {
+  if (!file_) return;
+  char line[96];
+  const int n = formatCandumpLine(line, sizeof line, r.t_s, r.iface, r.frame);
+  line[n] = '\n';
+  const std::uint64_t len = static_cast<std::uint64_t>(n) + 1;
+  // Rotate before a line that would take the file past its size, or past its time span.
+  const bool by_size = limits_.max_file_bytes > 0 && file_bytes_.load() > 0 && file_bytes_.load() + len > limits_.max_file_bytes;
+  const bool by_time = limits_.max_file_s > 0.0 && file_t0_s_ >= 0.0 && r.t_s - file_t0_s_ >= limits_.max_file_s;
+  if (by_size || by_time) rotate();
+  if (!file_) return;
+  if (file_t0_s_ < 0.0) file_t0_s_ = r.t_s;
+  std::fwrite(line, 1, len, file_);
+  file_bytes_.fetch_add(len);
+  lines_.fetch_add(1);
+}
+
+void CandumpWriter::run() {
+  Record r;
+  for (;;) {
+    const bool stopping = stop_.load();
+    {
+      std::lock_guard<std::mutex> lock(file_mutex_);
+      int n = 0;
+      while (pop(r)) {
+        writeLine(r);
+        ++n;
+      }
+      if (n > 0 && file_) std::fflush(file_);
+      consumed_.store(dequeue_, std::memory_order_release);
+    }
+    if (stopping) return;  // drained after the stop request
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+void CandumpWriter::flush() {
+  const std::uint64_t target = enqueue_.load();
+  while (consumed_.load(std::memory_order_acquire) < target) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  std::lock_guard<std::mutex> lock(file_mutex_);
+  if (file_) std::fflush(file_);
+}
 
 }  // namespace walk::can

@@ -46,11 +46,12 @@ CanopenMaster::CanopenMaster(const BusConfig& bus, const CanConfig& config, std:
   }
 }
 
-void CanopenMaster::setTarget(int k, double q_rad, double tau_ff_Nm) {
+void CanopenMaster::setTarget(int k, double q_rad, double tau_ff_Nm, double q_dot_ff_rad_s) {
   MasterNode& n = nodes_[static_cast<std::size_t>(k)];
   if (n.phase != NodePhase::Ready) return;
   n.target_counts = static_cast<std::int32_t>(std::lround(q_rad * n.counts_per_rad));
   n.tau_ff_permille = static_cast<std::int16_t>(std::clamp(std::lround(tau_ff_Nm / n.rated_torque_Nm * 1e3), -32767L, 32767L));
+  n.v_ff_mrad_s = static_cast<std::int16_t>(std::clamp(std::lround(q_dot_ff_rad_s * 1e3), -32767L, 32767L));
 }
 
 bool CanopenMaster::queueSdoWrite(int k, std::uint16_t index, std::uint8_t sub, std::uint32_t value, int size) {
@@ -105,6 +106,7 @@ void CanopenMaster::configure(MasterNode& n, double now_s) {
   n.sdo_count = 0;
   n.sdo_in_flight = false;
   n.phase = NodePhase::Configuring;
+  n.controlword_sent = false;
   n.have_status = n.have_position = false;
   n.hb_monitoring = false;
   const double cpr = n.counts_per_rad;
@@ -155,11 +157,22 @@ void CanopenMaster::rpdo(MasterNode& n) {
   if (n.phase != NodePhase::Ready) {  // hold at the actual position while enabling
     n.target_counts = n.position_counts;
     n.tau_ff_permille = 0;
+    n.v_ff_mrad_s = 0;
   }
+  // RPDO2 (controlword) is event-driven: sent when it changes, and every cycle until the drive is
+  // enabled and ready (a node that rebooted or faulted needs the sequence again) - not cyclic.
+  const std::uint16_t cw = controlwordFor(n);
+  const bool settled = n.phase == NodePhase::Ready && n.drive != DriveState::Fault;
+  if (!n.controlword_sent || cw != n.last_controlword || !settled) {
+    std::uint8_t c[2];
+    putU16(c, cw);
+    queueFrame(makeFrame(kRpdo2Base + static_cast<std::uint32_t>(n.cfg.node), c, 2));
+    n.controlword_sent = true;
+  }
+  n.last_controlword = cw;
   std::uint8_t d[8];
-  n.last_controlword = controlwordFor(n);
-  putU16(d, n.last_controlword);
-  putU32(d + 2, static_cast<std::uint32_t>(n.target_counts));
+  putU32(d, static_cast<std::uint32_t>(n.target_counts));
+  putU16(d + 4, static_cast<std::uint16_t>(n.v_ff_mrad_s));
   putU16(d + 6, static_cast<std::uint16_t>(n.tau_ff_permille));
   queueFrame(makeFrame(kRpdo1Base + static_cast<std::uint32_t>(n.cfg.node), d, 8));
 }

@@ -39,6 +39,8 @@ MotorNode::MotorNode(const JointCanConfig& joint, const CanConfig& robot, bool l
       substeps_(std::max(1, substeps)),
       counts_per_rad_(joint.motor.countsPerRad()),
       rated_torque_(joint.motor.ratedTorqueNm()),
+      cubic_(robot.interpolation == CspInterpolation::Cubic),
+      drive_inertia_(robot.interpolation == CspInterpolation::Cubic ? joint.motor.driveInertiaKgm2() : 0.0),
       motor_(joint.motor) {
   ip_buffer_size_ = std::clamp(robot.ip_buffer_size, 1, static_cast<int>(ip_fifo_.size()));
   status_inhibit_s_ = robot.status_event_rate_hz > 0 ? 1.0 / robot.status_event_rate_hz : 0.0;
@@ -56,6 +58,7 @@ void MotorNode::setExternalPlant(JointPlant* plant) {
   external_ = plant;
   sync_pending_ = false;
   q_ref_ = q_from_ = q_to_ = measuredPosition();
+  v_from_ = v_to_ = 0.0;
   q_meas_prev_ = q_ref_;
   q_dot_filtered_ = 0.0;
   integral_ = 0.0;
@@ -73,6 +76,7 @@ void MotorNode::setMechanismPosition(double q_rad, double encoder_error_rad) {
   if (!external_) motor_.reset(q_rad);  // an external mechanism is placed by its owner
   encoder_offset_rad_ = encoder_error_rad;
   q_ref_ = q_from_ = q_to_ = measuredPosition();
+  v_from_ = v_to_ = 0.0;
   q_meas_prev_ = q_ref_;
   q_dot_filtered_ = 0.0;
   integral_ = 0.0;
@@ -166,6 +170,7 @@ void MotorNode::powerOn(std::vector<CanFrame>& out) {
   last_cw_ = 0;
   last_status_sent_ = last_error_sent_ = 0xFFFF;
   q_ref_ = q_from_ = q_to_ = measuredPosition();
+  v_from_ = v_to_ = 0.0;
   nmt_ = NmtState::PreOperational;
   emit(makeFrame(kHeartbeatBase + static_cast<std::uint32_t>(cfg_.node), {static_cast<std::uint8_t>(NmtState::BootUp)}), out);
 }
@@ -212,6 +217,7 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
     auto enable = [&] {
       drive_ = DriveState::OperationEnabled;
       q_ref_ = q_from_ = q_to_ = measuredPosition();
+      v_from_ = v_to_ = 0.0;
       q_meas_prev_ = q_ref_;
       integral_ = 0.0;
       have_pending_target_ = false;
@@ -237,7 +243,10 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
     }
   }
   const bool halt = (cw & kCwHalt) != 0;
-  if (halt && !halt_) q_from_ = q_to_ = q_ref_;  // stop the reference where it is
+  if (halt && !halt_) {  // stop the reference where it is
+    q_from_ = q_to_ = q_ref_;
+    v_from_ = v_to_ = 0.0;
+  }
   halt_ = halt;
   if (drive_ == DriveState::OperationEnabled && mode_ == Mode::Homing && bit4_edge) {
     homing_active_ = true;
@@ -248,6 +257,7 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
       homing_active_ = false;
       homing_attained_ = homed_ = true;
       q_ref_ = q_from_ = q_to_ = measuredPosition();
+      v_from_ = v_to_ = 0.0;
       q_meas_prev_ = q_ref_;
     }
   }
@@ -255,25 +265,37 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
   updatePrimary();
 }
 
+void MotorNode::hold() {
+  q_from_ = q_to_;
+  v_from_ = v_to_ = 0.0;
+}
+
 void MotorNode::latchSetpoint(std::int32_t target_counts) {
   const std::int32_t t = std::clamp(target_counts, limit_min_counts_, limit_max_counts_);
   q_from_ = q_ref_;
+  v_from_ = v_ref_;
   q_to_ = t / counts_per_rad_;
+  v_to_ = cubic_ ? v_ff_pending_ : 0.0;
   segment_t_ = 0.0;
+}
+
+void MotorNode::onControlword(const CanFrame& f, std::vector<CanFrame>& out) {
+  if (nmt_ != NmtState::Operational || f.len < 2) return;
+  controlword(getU16(f.data), out);
+  sendStatusIfChanged(out, false);
 }
 
 void MotorNode::onRpdo(const CanFrame& f, std::vector<CanFrame>& out) {
   if (nmt_ != NmtState::Operational || f.len < 8) return;
   ++counters_.rpdos;
-  const std::uint16_t cw = getU16(f.data);
-  const std::int32_t target = static_cast<std::int32_t>(getU32(f.data + 2));
+  const std::int32_t target = static_cast<std::int32_t>(getU32(f.data));
+  v_ff_pending_ = static_cast<std::int16_t>(getU16(f.data + 4)) * 1e-3;
   tau_ff_pending_ = static_cast<std::int16_t>(getU16(f.data + 6)) * 1e-3 * rated_torque_;
-  controlword(cw, out);
   if (drive_ == DriveState::OperationEnabled) {
     if (mode_ == Mode::CyclicSyncPosition) {
       pending_target_ = target;
       have_pending_target_ = true;
-    } else if (mode_ == Mode::InterpolatedPosition && (cw & kCwOperationModeBit4)) {
+    } else if (mode_ == Mode::InterpolatedPosition && (last_cw_ & kCwOperationModeBit4)) {
       if (ip_count_ >= ip_buffer_size_) {
         ++counters_.ip_overflows;
       } else {
@@ -287,9 +309,29 @@ void MotorNode::onRpdo(const CanFrame& f, std::vector<CanFrame>& out) {
 
 void MotorNode::pid(double dt, std::vector<CanFrame>& out) {
   segment_t_ += dt;
-  const double s = std::min(segment_t_ / period_s_, 1.0);
-  q_ref_ = q_from_ + (q_to_ - q_from_) * s;
-  const double q_dot_ref = s < 1.0 ? (q_to_ - q_from_) / period_s_ : 0.0;
+  double q_dot_ref = 0.0, q_ddot_ref = 0.0;
+  // Cubic in CSP only: IP's FIFO set-points carry no velocity of their own, homing moves by ramp.
+  const bool cubic = cubic_ && mode_ == Mode::CyclicSyncPosition;
+  if (cubic) {
+    // Cubic (Hermite) interpolation from (q_from, v_from) to (q_to, v_to) over one period: position
+    // and velocity continuous at every set-point; its acceleration times the drive's inertia is a
+    // torque feed-forward. Past the period (no new set-point) the reference rests at q_to.
+    const double T = period_s_;
+    if (segment_t_ <= T + 0.5 * dt) {
+      const double s = std::min(segment_t_ / T, 1.0), s2 = s * s, s3 = s2 * s;
+      const double dq = q_to_ - q_from_, a0 = T * v_from_, a1 = T * v_to_;
+      q_ref_ = q_from_ + (3 * s2 - 2 * s3) * dq + (s3 - 2 * s2 + s) * a0 + (s3 - s2) * a1;
+      q_dot_ref = ((6 * s - 6 * s2) * dq + (3 * s2 - 4 * s + 1) * a0 + (3 * s2 - 2 * s) * a1) / T;
+      q_ddot_ref = ((6 - 12 * s) * dq + (6 * s - 4) * a0 + (6 * s - 2) * a1) / (T * T);
+    } else {
+      q_ref_ = q_to_;
+    }
+  } else {
+    const double s = std::min(segment_t_ / period_s_, 1.0);
+    q_ref_ = q_from_ + (q_to_ - q_from_) * s;
+    q_dot_ref = s < 1.0 ? (q_to_ - q_from_) / period_s_ : 0.0;
+  }
+  v_ref_ = q_dot_ref;
   const double q = measuredPosition();
   const double q_dot_raw = (q - q_meas_prev_) / dt;
   q_meas_prev_ = q;
@@ -299,7 +341,7 @@ void MotorNode::pid(double dt, std::vector<CanFrame>& out) {
   const double tau_max = max_torque_permille_ * 1e-3 * rated_torque_;
   integral_ += e * dt;
   if (gains_.ki > 0) integral_ = std::clamp(integral_, -tau_max / gains_.ki, tau_max / gains_.ki);
-  double tau = gains_.kp * e + gains_.ki * integral_ + gains_.kd * (q_dot_ref - q_dot_filtered_) + tau_ff_;
+  double tau = gains_.kp * e + gains_.ki * integral_ + gains_.kd * (q_dot_ref - q_dot_filtered_) + (cubic ? drive_inertia_ * q_ddot_ref : 0.0) + tau_ff_;
   tau = std::clamp(tau, -tau_max, tau_max);
   const double V = motor_.voltageFor(tau, q_dot_filtered_);
   drivePlant(V, dt);
@@ -318,6 +360,7 @@ void MotorNode::pid(double dt, std::vector<CanFrame>& out) {
 void MotorNode::homing(double dt, std::vector<CanFrame>& out) {
   const double dir = cfg_.home_switch_rad >= plantQ() ? 1.0 : -1.0;
   q_to_ = q_from_ = q_ref_ + dir * homing_speed_counts_s_ / counts_per_rad_ * dt;
+  v_from_ = v_to_ = 0.0;
   segment_t_ = period_s_;
   pid(dt, out);
   if ((plantQ() - cfg_.home_switch_rad) * dir >= 0.0) {  // the home switch closes
@@ -326,6 +369,7 @@ void MotorNode::homing(double dt, std::vector<CanFrame>& out) {
     homing_active_ = false;
     homing_attained_ = homed_ = true;
     q_ref_ = q_from_ = q_to_ = measuredPosition();
+    v_from_ = v_to_ = 0.0;
     q_meas_prev_ = q_ref_;
     integral_ = 0.0;
     updatePrimary();
@@ -341,6 +385,7 @@ void MotorNode::tick(std::vector<CanFrame>& out) {
       // H-bridge off: no current, the joint moves under its load and friction.
       drivePlant(motor_.voltageFor(0.0, velocity()), pid_dt_);
       q_ref_ = q_from_ = q_to_ = measuredPosition();
+      v_from_ = v_to_ = 0.0;
       q_meas_prev_ = q_ref_;
       break;
   }
@@ -375,9 +420,10 @@ void MotorNode::onSync(std::vector<CanFrame>& out) {
   auto latch = [&] {
     if (halt_) {
       q_from_ = q_to_ = q_ref_;
+      v_from_ = v_to_ = 0.0;
     } else if (mode_ == Mode::CyclicSyncPosition) {
       if (have_pending_target_) latchSetpoint(pending_target_);
-      else q_from_ = q_to_;
+      else hold();
       have_pending_target_ = false;
     } else if (mode_ == Mode::InterpolatedPosition && drive_ == DriveState::OperationEnabled && (last_cw_ & kCwOperationModeBit4)) {
       if (ip_count_ > 0) {
@@ -386,7 +432,7 @@ void MotorNode::onSync(std::vector<CanFrame>& out) {
         --ip_count_;
       } else {
         ++counters_.ip_underflows;
-        q_from_ = q_to_;
+        hold();
       }
     }
     tau_ff_ = tau_ff_pending_;
@@ -425,6 +471,7 @@ bool MotorNode::sdoWrite(std::uint16_t index, std::uint8_t sub, std::uint32_t v,
       runSecondary(SecondaryState::SetEncoder);
       encoder_offset_rad_ = i32 / counts_per_rad_ - plantQ();
       q_ref_ = q_from_ = q_to_ = measuredPosition();
+      v_from_ = v_to_ = 0.0;
       q_meas_prev_ = q_ref_;
       return true;
     case kModesOfOperation: {
@@ -535,6 +582,8 @@ void MotorNode::handle(const CanFrame& f, std::vector<CanFrame>& out) {
     onSync(out);
   } else if (id == kRpdo1Base + static_cast<std::uint32_t>(cfg_.node)) {
     onRpdo(f, out);
+  } else if (id == kRpdo2Base + static_cast<std::uint32_t>(cfg_.node)) {
+    onControlword(f, out);
   } else if (id == kSdoRxBase + static_cast<std::uint32_t>(cfg_.node)) {
     onSdo(f, out);
   }

@@ -77,6 +77,11 @@ struct MotorBackendOptions {
   MotorBackendKind kind = MotorBackendKind::sim;
   std::string can_config;                // CAN configuration YAML; empty: clients/can_tools/config/<model>.yaml
   std::string can_log;                   // candump -l log of all buses ("" = none)
+  // Overrides of the CAN configuration's `log:` limits (negative: the configuration's value).
+  double can_log_max_bytes = -1.0;       // rotate at this size (0: no size limit)
+  double can_log_max_s = -1.0;           // rotate after this span of frames (0: no time limit)
+  int can_log_keep = -1;                 // rotated files kept
+  int can_log_walking_only = -1;         // 1: log only while walking (and 1 s after, and in a safe stop)
   std::string can_report;                // per-joint tracking error CSV, written when the backend closes ("" = none)
   std::vector<CanFaultSpec> can_faults;  // injected in lockstep at simulated times
 };
@@ -158,6 +163,7 @@ class CanRobot final : public hw::RobotInterface {
   std::vector<std::uint8_t> fault_state_;  // 0 pending, 1 injected, 2 cleared
   double last_ack_s_ = -1e9;
   double walk_t0_s_ = -1.0;  // simulated time of the first cycle whose set-points moved
+  double last_moving_s_ = -1e9;  // simulated time of the last cycle whose set-points moved (log gate)
   long long plant_timeouts_ = 0;
   hw::SafeStopChange last_change_ = hw::SafeStopChange::none;
 };

@@ -6,9 +6,14 @@
 //   robot: small
 //   control_period_s: 0.005
 //   mode: csp                      # csp (cyclic synchronous position) | ip (interpolated, 0x60C4 FIFO of 4)
+//   csp_interpolation: cubic       # cubic (Hermite through set-points and velocity offsets) | linear
+//   command_gains: false           # false: the drives keep the configuration's gains; true: the
+//                                  # controller's kp, kd (JointCommand) go to the nodes by SDO
 //   heartbeat_period_s: 0.05       # producer time written to 0x1017 of every node
 //   heartbeat_timeout_factor: 2.0  # consumer time = factor x producer time (alarm within 3 periods)
 //   max_bus_load: 0.8
+//   log: {max_file_bytes: 20000000, max_file_s: 0, keep_files: 4, only_while_walking: false}
+//                                  # candump log limits (candump_log.hpp), when a log path is given
 //   defaults: {motor: {...}, gains: {kp: .., ki: .., kd: ..}, following_error_rad: 0.2}
 //   buses:
 //     - {name: left_leg, interface: can0, bitrate_bps: 1000000,
@@ -16,11 +21,13 @@
 #include <string>
 #include <vector>
 
+#include "walk/can/candump_log.hpp"
 #include "walk/model/model.hpp"
 
 namespace walk::can {
 
 enum class DriveMode { CyclicSyncPosition, InterpolatedPosition };
+enum class CspInterpolation { Linear, Cubic };
 
 struct MotorModelParams {
   double gear_ratio = 200.0;
@@ -37,6 +44,7 @@ struct MotorModelParams {
   double over_current_time_s = 0.01;
   double countsPerRad() const;             // at the joint
   double ratedTorqueNm() const;            // stall torque at the joint: eta N kt V / R
+  double driveInertiaKgm2() const;         // at the joint: N^2 rotor_inertia + load_inertia
 };
 
 struct PidGains {
@@ -45,12 +53,28 @@ struct PidGains {
   double kd = 0.6;    // N m s/rad
 };
 
+// Gains chosen from the inertia the joint's drive moves (YAML gains: {bandwidth_hz, damping_ratio,
+// integral_ratio} instead of kp, ki, kd): J = N^2 J_rotor + load_inertia + link inertia (the
+// model's subtree about the joint axis, zero posture; resolveJoints), w = 2 pi bandwidth_hz,
+//   kp = J w^2,  kd = 2 damping_ratio J w,  ki = integral_ratio kp w.
+// The loop J s^3 + kd s^2 + kp s + ki is stable iff kd kp > J ki (Routh), i.e.
+// integral_ratio < 2 damping_ratio; ki is kept only with a margin of 2 (integral_ratio <=
+// damping_ratio), else set to 0 (PD).
+struct GainTuning {
+  bool from_inertia = false;
+  double bandwidth_hz = 25.0;
+  double damping_ratio = 1.0;
+  double integral_ratio = 0.25;
+};
+
 struct JointCanConfig {
   std::string joint;
   int node = 0;
   int q_index = -1;              // in the model's configuration order (resolveJoints)
   MotorModelParams motor;
   PidGains gains;
+  GainTuning tuning;
+  double link_inertia_kgm2 = 0.0;  // the model's subtree about the joint axis (resolveJoints)
   double following_error_rad = 0.2;
   double following_error_time_s = 0.02;
   double q_min_rad = -3.14, q_max_rad = 3.14;  // software limits (from the model by resolveJoints)
@@ -68,12 +92,15 @@ struct CanConfig {
   std::string robot;
   double control_period_s = 0.005;
   DriveMode mode = DriveMode::CyclicSyncPosition;
+  CspInterpolation interpolation = CspInterpolation::Linear;
+  bool command_gains = true;              // the controller's kp, kd replace the drives' gains
   int ip_buffer_size = 4;                 // 0x60C4 sub 2: the dissertation's FIFO of 4 future setpoints
   double heartbeat_period_s = 0.05;
   double heartbeat_timeout_factor = 2.0;
   double max_bus_load = 0.8;
   double status_event_rate_hz = 10.0;     // budget of event TPDO2 (statusword) per node (inhibit time)
   double sdo_budget_frames_per_s = 200.0; // budget for SDO traffic per bus (request + response = 2)
+  CandumpLogLimits log;                   // size / time rotation of the candump log
   std::vector<BusConfig> buses;
   int numJoints() const;
 };
@@ -82,7 +109,13 @@ struct CanConfig {
 CanConfig parseCanConfig(const std::string& yaml_text);
 CanConfig loadCanConfig(const std::string& path);
 
-// Fills q_index and the software limits of every joint from the model; throws
+// The gains of a GainTuning (from_inertia) for a joint whose total inertia is J_kgm2.
+PidGains gainsFromInertia(const GainTuning& t, double J_kgm2);
+// Inertia of the model's subtree below joint body `body` about its axis, at the zero posture.
+double subtreeInertiaAboutAxis(const Model& model, int body);
+
+// Fills q_index, the software limits and link_inertia_kgm2 of every joint from the model, and the
+// gains of joints tuned from their inertia; throws
 // std::invalid_argument for an unknown joint, a joint on two buses, or a model joint on no bus
 // when `require_all` is set.
 void resolveJoints(CanConfig& config, const Model& model, bool require_all = true);

@@ -2,8 +2,10 @@
 // The server's `can` motor backend: hw::MotorInterface over one CanopenMaster per bus of the
 // robot's CAN configuration (same interface as walk::sim::SimulatedMotors).
 //
-//   write(): joint targets (and feed-forward torques) go into each bus's RPDOs, then the SYNC;
-//            changed gains (kp, kd) go to the nodes by expedited SDO (0x2100), at bulk priority.
+//   write(): joint targets, velocity set-points (velocity offset 0x60B1) and feed-forward torques
+//            (torque offset 0x60B2) go into each bus's RPDO1s, then the SYNC; with the
+//            configuration's command_gains, changed gains (kp, kd) go to the nodes by expedited
+//            SDO (0x2100), at bulk priority (otherwise the drives keep the configuration's gains).
 //   read():  encoder positions, velocities and torques from the TPDOs of the last SYNC;
 //            fault bits: kFaultCommunication (node lost, silent or not ready), kFaultDrive (EMCY /
 //            drive fault).
@@ -37,7 +39,7 @@ namespace walk::can {
 
 struct CanMotorsOptions {
   MasterOptions master;
-  std::string log_path;                     // candump log of all buses ("" = none)
+  std::string log_path;                     // candump log of all buses ("" = none); limits: CanConfig::log
   std::vector<std::string> hub_addresses;   // per bus, for the user-space transport (default "@walk-can-<bus>")
   // One connection for all buses without SocketCAN: the hub's link address (hub_link.hpp; its bus
   // order is the configuration's). "" = a connection per bus (hub_addresses).
@@ -86,6 +88,8 @@ class CanMotors final : public hw::MotorInterface {
   // of write() + read() is the master's own work, transport system calls included.
   double lockstepWait_s() const { return wait_s_; }
   const std::vector<BusLoad>& busLoads() const { return loads_; }
+  // The candump log (options.log_path; limits from the configuration's `log:`), or null.
+  CandumpWriter* log() { return log_.get(); }
   int numBuses() const { return static_cast<int>(masters_.size()); }
   CanopenMaster& master(int bus) { return *masters_[static_cast<std::size_t>(bus)]; }
   const std::vector<std::string>& transportReasons() const { return reasons_; }

@@ -5,8 +5,12 @@
 //
 // PDO mappings (one command and one feedback frame per node per control cycle, as the
 // dissertation's 200 Hz command + 200 Hz feedback per node, section 7.2.2):
-//   RPDO1 0x200+id, 8 bytes: controlword u16 (0x6040) | target position i32 counts (0x607A, or
-//         0x60C1.1 in interpolated position mode) | torque offset i16 per mille of rated (0x60B2)
+//   RPDO1 0x200+id, 8 bytes, every SYNC (cyclic synchronous position with offsets): target position
+//         i32 counts (0x607A, or 0x60C1.1 in interpolated position mode) | velocity offset i16 in
+//         1e-3 rad/s at the joint (0x60B1; the standard's INTEGER32 mapped with its low 16 bits, so
+//         that the three fit one frame: +-32.7 rad/s) | torque offset i16 per mille of rated (0x60B2)
+//   RPDO2 0x300+id, 2 bytes, event-driven (sent when it changes, and every cycle while the node
+//         is not yet enabled or is in Fault): controlword u16 (0x6040). A node acts on it at once.
 //   TPDO1 0x180+id, 8 bytes, every SYNC: position actual i32 counts (0x6064) | velocity actual
 //         i16 in 1e-3 rad/s at the joint (0x2011) | torque actual i16 per mille of rated (0x6077)
 //   TPDO2 0x280+id, 4 bytes, on change (inhibit time): statusword u16 (0x6041) | error code u16 (0x603F)
@@ -21,6 +25,7 @@ constexpr std::uint32_t kEmcyBase = 0x080;
 constexpr std::uint32_t kTpdo1Base = 0x180;
 constexpr std::uint32_t kRpdo1Base = 0x200;
 constexpr std::uint32_t kTpdo2Base = 0x280;
+constexpr std::uint32_t kRpdo2Base = 0x300;
 constexpr std::uint32_t kSdoTxBase = 0x580;  // server (node) -> client (master)
 constexpr std::uint32_t kSdoRxBase = 0x600;  // client -> server
 constexpr std::uint32_t kHeartbeatBase = 0x700;
@@ -56,7 +61,8 @@ constexpr std::uint16_t kHomingSpeed = 0x6099;            // sub 1: u32 counts/s
 constexpr std::uint16_t kInterpolationData = 0x60C1;      // sub 1: i32 counts
 constexpr std::uint16_t kInterpolationPeriod = 0x60C2;    // sub 1 u8 units, sub 2 i8 exponent (s)
 constexpr std::uint16_t kInterpolationBuffer = 0x60C4;    // sub 2 buffer size (4), sub 3 organisation (0 FIFO), sub 4 position, sub 6 clear
-constexpr std::uint16_t kTorqueOffset = 0x60B2;
+constexpr std::uint16_t kVelocityOffset = 0x60B1;          // RPDO1: i16, 1e-3 rad/s at the joint
+constexpr std::uint16_t kTorqueOffset = 0x60B2;            // RPDO1: i16, per mille of rated torque
 
 enum class Mode : std::int8_t { ProfilePosition = 1, Homing = 6, InterpolatedPosition = 7, CyclicSyncPosition = 8 };
 

@@ -72,8 +72,10 @@ struct MasterNode {
   // Command.
   std::int32_t target_counts = 0;
   std::int16_t tau_ff_permille = 0;
+  std::int16_t v_ff_mrad_s = 0;          // velocity offset (0x60B1) [1e-3 rad/s]
   bool fault_reset_requested = false;
   std::uint16_t last_controlword = 0;
+  bool controlword_sent = false;         // last_controlword reached the node (RPDO2 is event-driven)
   // SDO client: a ring of requests, one in flight.
   std::array<SdoRequest, 32> sdo_ring{};
   int sdo_head = 0, sdo_count = 0;
@@ -104,8 +106,9 @@ class CanopenMaster {
   const MasterStats& stats() const { return stats_; }
   SendQueue& sendQueue() { return queue_; }
 
-  // The command of node k for the next SYNC (ignored until the node is Ready).
-  void setTarget(int k, double q_rad, double tau_ff_Nm);
+  // The command of node k for the next SYNC (ignored until the node is Ready): position, torque
+  // offset (0x60B2) and velocity offset (0x60B1).
+  void setTarget(int k, double q_rad, double tau_ff_Nm, double q_dot_ff_rad_s = 0.0);
   void setHalt(bool halt) { halt_ = halt; }
   // IP mode: one RPDO (a set-point into the node's 0x60C4 FIFO) per ready node, no SYNC.
   void sendSetpoints(double now_s);

@@ -12,8 +12,16 @@
 // PID at pid_rate_hz (5 kHz) on the quantised encoder, output as a joint torque
 //     tau* = kp e + ki int(e) + kd (q_dot_ref - q_dot) + tau_ff,  e = q_ref - q   (clipped to the max torque)
 // turned into the H-bridge voltage by the motor's constants (DcMotorGearbox::voltageFor). The
-// reference moves linearly from the previous set-point to the one latched at a SYNC over one
-// control period (CSP: the RPDO's target; IP: the next entry of the 0x60C4 FIFO of 4 set-points).
+// reference moves from the previous set-point to the one latched at a SYNC over one control period
+// (CSP: the RPDO1's target; IP: the next entry of the 0x60C4 FIFO of 4 set-points):
+//   linear (csp_interpolation: linear): a ramp, q_dot_ref its slope (the velocity offset unused);
+//   cubic  (csp_interpolation: cubic): the Hermite cubic through (previous set-point, previous
+//          velocity offset 0x60B1) and (new set-point, new velocity offset), q_dot_ref its
+//          derivative, and its acceleration times the drive's inertia (N^2 J_rotor + load inertia)
+//          added as torque feed-forward: the position / velocity / acceleration feed-forward of a
+//          servo drive's cascade fed by CSP with velocity offset.
+// The torque offset 0x60B2 is added to the PID's torque. The controlword comes in RPDO2
+// (event-driven) and acts at once; RPDO1's target, offsets are latched at the next SYNC.
 //
 // Faults: over-current (|i| > limit for over_current_time_s), following error (|e| > window for
 // the timeout) -> CiA 402 Fault, EMCY sent at once; injected faults: OverCurrent (the current
@@ -106,6 +114,8 @@ class MotorNode {
   void homing(double dt, std::vector<CanFrame>& out);
   void onSync(std::vector<CanFrame>& out);
   void onRpdo(const CanFrame& f, std::vector<CanFrame>& out);
+  void onControlword(const CanFrame& f, std::vector<CanFrame>& out);
+  void hold();
   void onSdo(const CanFrame& f, std::vector<CanFrame>& out);
   void onNmt(canopen::NmtCommand cmd, std::vector<CanFrame>& out);
   void controlword(std::uint16_t cw, std::vector<CanFrame>& out);
@@ -128,6 +138,8 @@ class MotorNode {
   const int substeps_;
   const double counts_per_rad_;
   const double rated_torque_;
+  const bool cubic_;
+  const double drive_inertia_;  // acceleration feed-forward [kg m^2] (cubic only)
   DcMotorGearbox motor_;
   JointPlant* external_ = nullptr;
   bool sync_pending_ = false;
@@ -160,6 +172,7 @@ class MotorNode {
   double encoder_offset_rad_ = 0.0;   // encoder reading = true angle + offset (quantised)
   double tau_load_ = 0.0, tau_ff_ = 0.0, tau_ff_pending_ = 0.0;
   double q_ref_ = 0.0, q_from_ = 0.0, q_to_ = 0.0, segment_t_ = 0.0;
+  double v_ref_ = 0.0, v_from_ = 0.0, v_to_ = 0.0, v_ff_pending_ = 0.0;
   std::int32_t pending_target_ = 0;
   bool have_pending_target_ = false;
   std::array<std::int32_t, 16> ip_fifo_{};

@@ -1,0 +1,180 @@
+#pragma once
+// Hardware in the loop: a scenario walked in Bullet by the WalkingController through the `can`
+// backend or the simulated motors (tests/can/test_walk_hil.cpp, tests/bench/bench_can.cpp).
+// WalkingController -> CanMotors (RPDO1 position + velocity offset 0x60B1 + torque offset 0x60B2,
+// SYNC, over the user-space bus) -> motor-node emulator (Fig. 7-4 nodes, PID at 5 kHz, cubic
+// interpolation between set-points) -> BulletJointPlant (DC motor torque on the Bullet joints, 1 kHz
+// physics, 5 PID ticks per step) -> TPDOs -> CanMotors::read() -> controller, in lockstep: one
+// SYNC = 5 ms of physics. The rig is the scenario's own (scenarioWalk, scenarioControllerOptions,
+// simulatedRobotParams, startPelvisPose: what ScenarioRun and the server's session use); only the
+// motors differ, so the final footholds of the two can be compared.
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "can_rig.hpp"
+#include "walk/can/bullet_joint_plant.hpp"
+#include "walk/control/planned_torques.hpp"
+#include "walk/control/walking_controller.hpp"
+#include "walk/scenario/scenario_run.hpp"
+
+namespace walk::can::test {
+
+
+enum class Motors { Sim, Can };
+
+struct HilResult {
+  bool started = false, fell = false, finished = false, controller_failed = false, safe_stopped = false;
+  std::string fall_text, controller_error, alarm;
+  double t_end_s = 0.0;
+  int cycles = 0;
+  std::array<double, 2> final_foot_error_m{};   // horizontal, sole vs the gait's final foothold
+  std::array<Eigen::Vector2d, 2> final_sole_W;  // horizontal sole positions at the end
+  Eigen::VectorXd joint_error_mean_rad;         // |encoder after the SYNC - set-point sent with it|
+  std::vector<std::string> joint_names;
+  double cog_est_vs_true_mean_m = 0, cog_est_vs_true_max_m = 0;  // horizontal, true = Bullet
+  double zmp_error_mean_m = 0;
+};
+
+inline std::string scenarioPath(const std::string& name) { return std::string(WALK_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
+
+// The scenario walked by the WalkingController on the simulated robot, through `motors`.
+// cycle_work (optional): called every walking cycle with the wall time of the motors' write() +
+// read() (CAN: master, hub, emulated nodes and the 5 physics steps; sim: SimRunner's 5 steps).
+// solver_iterations 0: 100 with CAN (the stiff rotor rows), the scenario's own with sim motors;
+// warm_start: WorldParams::warm_start_servos.
+inline HilResult walkScenario(const std::string& scenario_name, Motors motors_kind, const std::function<void(double)>& cycle_work = {},
+                              int solver_iterations = 0, bool warm_start = false) {
+  HilResult out;
+  const scenario::Scenario sc = scenario::loadScenario(scenarioPath(scenario_name));
+  const Model model = loadUrdf(robotUrdfPath(sc.robot));
+  const int nq = model.nq();
+  const gait::GaitLimits limits = scenario::scenarioGaitLimits(sc, model);
+  const scenario::ScenarioWalk walk = scenario::scenarioWalk(sc, limits);
+  const control::ControllerOptions options = scenario::scenarioControllerOptions(sc, std::nullopt, &walk.plan);
+  const gait::GaitTrajectory& gait = walk.gait;
+  const Eigen::VectorXd q0 = control::WalkingController::initialPosture(model, gait, options);
+  const bool can = motors_kind == Motors::Can;
+  // CAN: every joint carries its gearbox's reflected rotor inertia as a stiff row
+  // (bullet_joint_plant.hpp), which needs 100 solver iterations (the server's CAN backend, too).
+  sim::SimulatedRobotParams params = scenario::simulatedRobotParams(sc, solver_iterations > 0 ? solver_iterations : (can ? 100 : 0));
+  params.world.warm_start_servos = warm_start;
+  sim::SimulatedRobot robot(model, sc.terrain, params, q0, scenario::startPelvisPose(model, q0, gait));
+
+  hw::JointState state(nq);
+  hw::SensorReadings sensors;
+  hw::JointCommand command(nq);
+  control::WalkingController controller(model, options);
+  command.q_target = q0;
+  command.kp = controller.kp();
+  command.kd = controller.kd();
+  if (options.feedforward_torque) {  // standing: the start sample's torques (as the session)
+    control::PlannedTorqueWorkspace ws(model);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(nq);
+    control::plannedTorqueAt(model, limits, gait.samples.front(), q0, zero, zero, ws, command.tau_ff);
+  }
+
+  std::unique_ptr<BulletJointPlant> plant;
+  std::unique_ptr<Rig> rig;
+  std::unique_ptr<CanMotors> can_motors;
+  if (can) {
+    CanConfig config = loadCanConfig(configPath(sc.robot));
+    resolveJoints(config, model);
+    plant = std::make_unique<BulletJointPlant>(robot.world(), config, &robot.sensors(), &robot.fallDetector());
+    rig = std::make_unique<Rig>(config, EmulatorOptions{}, plant.get());
+    can_motors = rig->motors(nq);
+    out.started = can_motors->start(400);
+    if (!out.started) return out;
+    // Drives up, robot held: 60 cycles (0.3 s) for the SDO traffic of the bring-up to end.
+    for (int i = 0; i < 60; ++i) {
+      can_motors->write(command);
+      can_motors->read(state);
+    }
+    plant->setRunning(true);
+  }
+  out.started = true;
+  auto read = [&] {
+    if (can) {
+      can_motors->read(state);  // the TPDOs after 5 ms of physics
+      sensors = robot.sensors().readings();
+    } else {
+      robot.read(state, sensors);
+    }
+  };
+  auto write = [&] {
+    if (can) can_motors->write(command);
+    else robot.write(command);
+  };
+
+  controller.start(gait, q0);
+  Eigen::VectorXd err_sum = Eigen::VectorXd::Zero(nq);
+  int err_n = 0, cog_n = 0, zmp_n = 0;
+  double cog_t_sum = 0, zmp_sum = 0;
+  Eigen::VectorXd q_target_prev = command.q_target;
+  const int settle = static_cast<int>(std::lround(sc.sim.settle_s / sc.sim.control_period_s));
+  int after = 0;
+  double write_s = 0.0;
+  write();
+  for (;;) {
+    const auto t0 = std::chrono::steady_clock::now();
+    read();
+    if (cycle_work && controller.running()) cycle_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + write_s);
+    ++out.cycles;
+    if (robot.fallen() || (can && can_motors->safeStopped())) break;
+    if (!controller.running() && after >= settle) break;
+    // Table 7-4 form: the encoder after the SYNC against the set-point sent with it, while moving.
+    if (controller.running() && (command.q_target - q_target_prev).cwiseAbs().maxCoeff() > 1e-9) {
+      err_sum += (state.q - command.q_target).cwiseAbs();
+      ++err_n;
+    }
+    q_target_prev = command.q_target;
+    const Eigen::Vector3d p_WCogTrue = robot.world().cog_W();
+    controller.update(state, sensors, command);
+    if (controller.running()) {
+      const control::CycleRecord& r = controller.lastRecord();
+      const double et = (r.p_WCogEstimated - p_WCogTrue).head<2>().norm();
+      cog_t_sum += et;
+      out.cog_est_vs_true_max_m = std::max(out.cog_est_vs_true_max_m, et);
+      ++cog_n;
+      if (r.zmp_measured_valid) {
+        zmp_sum += (r.p_WZmpMeasured - r.p_WZmpRef).head<2>().norm();
+        ++zmp_n;
+      }
+    } else {
+      ++after;
+    }
+    if (controller.failed()) break;
+    const auto w0 = std::chrono::steady_clock::now();
+    write();
+    write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  }
+  out.t_end_s = robot.time();
+  out.fell = robot.fallen();
+  if (out.fell) {
+    const sim::FallReport& f = *robot.fallDetector().report();
+    out.fall_text = std::string(sim::reasonName(f.reason)) + " of " + f.link + " at t = " + std::to_string(f.t_s) + " s";
+  }
+  if (can) {
+    out.safe_stopped = can_motors->safeStopped();
+    out.alarm = can_motors->alarmText();
+  }
+  out.finished = controller.finished();
+  out.controller_failed = controller.failed();
+  out.controller_error = controller.error();
+  out.joint_error_mean_rad = err_n > 0 ? Eigen::VectorXd(err_sum / err_n) : err_sum;
+  for (int j = 0; j < nq; ++j) out.joint_names.push_back(model.bodies[Model::bodyOfQ(j)].joint_name);
+  out.cog_est_vs_true_mean_m = cog_n ? cog_t_sum / cog_n : 0;
+  out.zmp_error_mean_m = zmp_n ? zmp_sum / zmp_n : 0;
+  const gait::GaitSample& last = gait.samples.back();
+  for (int s = 0; s < 2; ++s) {
+    const Leg& leg = model.legs[s];
+    const Pose X_WS = robot.world().bodyPose(leg.foot_body) * model.frames[leg.sole_frame].X_BF;
+    out.final_sole_W[s] = X_WS.p.head<2>();
+    out.final_foot_error_m[s] = (X_WS.p - last.sole(static_cast<Side>(s)).p).head<2>().norm();
+  }
+  return out;
+}
+
+}  // namespace walk::can::test
