@@ -9,3 +9,8 @@ landing_drift_correction: true
 request: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.015, cog_height_m: 0.19}
 # Grid of the optimised-COG-height database (walk-plan cz-database).
 cz_grid: {step_length_m: [0.02, 0.04, 0.06], step_height_m: [0.01, 0.02], step_time_s: [0.6, 0.9, 1.2]}
+# Capability envelope (docs/SCENARIOS.md "Capability envelope"): only what a campaign measured.
+# Overhead bars at 0.40-0.46 m: 10 of 10 walked (walk-sim campaign, 2026-12-22); at 0.367-0.387 m
+# 0 of 5 (the COG at 0.144-0.164 m, a forearm on the ground or the pelvis low). Steps and ramps:
+# derived until a range passes at 95 %.
+envelope: {min_overhead_clearance_m: 0.40}

@@ -63,6 +63,32 @@ TEST(ClosedLoopGait, StepDownSwingsClearTheTreadEdgeWhenTheFootLags) {
   EXPECT_LT(c_without, 0.0);       // the old descent: the lagged heel is inside the tread's edge
 }
 
+// Fastest downward speed of a swing sole over the gait (the step downs' descents).
+double maxDescentSpeed(const gait::GaitTrajectory& g) {
+  double v = 0.0;
+  for (const gait::GaitSample& s : g.samples)
+    for (Side side : {Side::Left, Side::Right}) v = std::max(v, -(side == Side::Left ? s.v_WLeftSole : s.v_WRightSole).z());
+  return v;
+}
+
+TEST(ClosedLoopGait, StepDownSwingsMoveOverTheEdgeEarlierAndDescendSlower) {
+  const Model& model = walk::test::smallRobot();
+  const gait::GaitLimits L = gait::gaitLimitsFromModel(model);
+  const gait::FootstepPlan plan = gait::loadFootstepPlan(planPath("small_stairs.yaml"));
+  gait::GaitOptions o = gait::closedLoopGaitOptions("small");
+  ASSERT_LT(o.swing.min_horizontal_end_fraction, 1.0);
+  const gait::GaitTrajectory earlier = gait::GaitGenerator(L, o).generate(plan);
+  o.swing.min_horizontal_end_fraction = 1.0;
+  const gait::GaitTrajectory whole = gait::GaitGenerator(L, o).generate(plan);
+  const double v_earlier = maxDescentSpeed(earlier), v_whole = maxDescentSpeed(whole);
+  int step = -1;
+  const double c = minEdgeClearance(earlier, L, plan.terrain, 0.04, &step);
+  std::printf("fastest descent: horizontal motion ending early %.3f m/s, over the whole SSP %.3f m/s; lagged heel "
+              "over the higher tread %.1f mm (step %d)\n", v_earlier, v_whole, c * 1e3, step);
+  EXPECT_LT(v_earlier, 0.8 * v_whole);
+  EXPECT_GE(c, 0.9 * 0.005);  // the lagged heel still clears the edge
+}
+
 TEST(ClosedLoopGait, TheEdgeLagLeavesSwingsWithoutAStepDownUnchanged) {
   const Model& model = walk::test::smallRobot();
   const gait::GaitLimits L = gait::gaitLimitsFromModel(model);

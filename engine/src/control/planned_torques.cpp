@@ -19,7 +19,8 @@ double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& 
   return std::clamp((s.p_WZmpRef - p_R).head<2>().dot(d) / len2, 0.0, 1.0);
 }
 
-PlannedTorqueWorkspace::PlannedTorqueWorkspace(const Model& model) : kin(model), ne(model), Jc(3, model.nq()) {}
+PlannedTorqueWorkspace::PlannedTorqueWorkspace(const Model& model)
+    : kin(model), ne(model), Jc(3, model.nq()), zero(Eigen::VectorXd::Zero(model.nq())) {}
 
 void plannedTorqueAt(const Model& model, const gait::GaitLimits& limits, const gait::GaitSample& s,
                      const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& q_dot,
@@ -28,8 +29,14 @@ void plannedTorqueAt(const Model& model, const gait::GaitLimits& limits, const g
   const Side base = s.stance, other = otherSide(base);
   forwardKinematicsFixedFoot(model, q, base, s.sole(base), ws.kin);
   newtonEulerFixedFoot(model, ws.kin, q_dot, q_ddot, base, ws.ne);
+  const double weight_N = model.total_mass_kg * 9.81;
+  const Eigen::Vector3d f_pendulum_W = model.total_mass_kg * (s.a_WCog + Eigen::Vector3d(0.0, 0.0, 9.81));
+  const bool jumped = (ws.ne.ground.f_W - f_pendulum_W).norm() > kMaxGroundForceMismatch * weight_N;
+  if (jumped) newtonEulerFixedFoot(model, ws.kin, ws.zero, ws.zero, base, ws.ne);  // static torques
   tau = ws.ne.tau;
-  if (p_WZmpMultibody != nullptr) {
+  if (p_WZmpMultibody != nullptr && jumped) {
+    *p_WZmpMultibody = s.p_WZmpRef;
+  } else if (p_WZmpMultibody != nullptr) {
     // Ground wrench in the stance sole's axes, moment about the sole origin.
     const Pose& X_WS = s.sole(base);
     const Eigen::Vector3d f_S = X_WS.R.transpose() * ws.ne.ground.f_W;

@@ -65,7 +65,8 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
       toe.end_fraction = hl.end_fraction;
     }
     SwingOptions swing = options_.swing;
-    swing.descent_fraction = swingDescentFraction(plan.terrain, limits_, side, X0, X1, ssp.duration(), top, swing);
+    swing.descent_fraction =
+        swingDescentFraction(plan.terrain, limits_, side, X0, X1, ssp.duration(), top, swing, &swing.horizontal_end_fraction);
     swings.emplace_back(X0, X1, ssp.duration(), top, swing, toe);
   }
 

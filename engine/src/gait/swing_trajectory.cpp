@@ -69,10 +69,20 @@ double swingLiftAboveLine(const terrain::Terrain& terrain, const GaitLimits& lim
   return need + swing_height_m;
 }
 
+namespace {
+
+// Horizontal progress of a swing whose horizontal blend ends at fraction h of the SSP, and its rate
+// per unit of tau.
+double horizontalProgress(double tau, double h) { return tau >= h ? 1.0 : smoothStep9(tau / h); }
+double horizontalRate(double tau, double h) { return tau >= h ? 0.0 : smoothStep9Derivative(tau / h) / h; }
+
+}  // namespace
+
 double swingDescentFraction(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
                             const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
-                            const SwingOptions& options) {
+                            const SwingOptions& options, double* horizontal_end_fraction_out) {
   const double a = options.rise_fraction;
+  if (horizontal_end_fraction_out) *horizontal_end_fraction_out = options.horizontal_end_fraction;
   if (!(options.edge_lag_s > 0.0) || swingFollowsSlope(X_start, X_end, options) || !(duration_s > 0.0)) return a;
   const Eigen::Vector2d m(options.edge_margin_m, options.edge_margin_m);
   const Eigen::Vector2d lo = limits.footMin(side) - m, hi = limits.footMax(side) + m;
@@ -84,30 +94,44 @@ double swingDescentFraction(const terrain::Terrain& terrain, const GaitLimits& l
   const double z1 = X_end.p.z(), z_land_tol = 1e-3;
   const int n = 4 * std::max(2, options.path_samples);
   const double d_min = std::clamp(options.min_descent_fraction, 0.01, a);
-  double d = a;
-  for (;; d -= 0.025) {
-    if (d < d_min) d = d_min;
-    bool clear = true;
-    for (int k = 0; k <= n && clear; ++k) {
-      const double tau = 1.0 - d + d * k / n;
-      const double s = smoothStep9(tau), v = smoothStep9Derivative(tau) / duration_s;
-      // The flat sole's height in the descent (toe-off only raises points behind the toe).
-      const double z = top_z_m + (z1 - top_z_m) * smoothStep9(k / static_cast<double>(n));
-      const Eigen::Vector2d p = X_start.p.head<2>() + (s - options.edge_lag_s * v) * dxy;
-      const double yaw = yaw0 + s * dyaw, c = std::cos(yaw), sn = std::sin(yaw);
-      for (int ix = 0; ix < kNx && clear; ++ix) {
-        for (int iy = 0; iy < kNy; ++iy) {
-          const double qx = lo.x() + (hi.x() - lo.x()) * ix / (kNx - 1), qy = lo.y() + (hi.y() - lo.y()) * iy / (kNy - 1);
-          const double h = terrain.groundHeight(p.x() + c * qx - sn * qy, p.y() + sn * qx + c * qy);
-          if (h > z1 + z_land_tol && z < h + options.edge_clearance_m) {
-            clear = false;
-            break;
+  // The longest descent (from a down to d_min) whose lagged foot clears, with the horizontal
+  // blend ending at h; d_min when none does.
+  auto descentFor = [&](double h) {
+    double d = a;
+    for (;; d -= 0.025) {
+      if (d < d_min) d = d_min;
+      bool clear = true;
+      for (int k = 0; k <= n && clear; ++k) {
+        const double tau = 1.0 - d + d * k / n;
+        const double s = horizontalProgress(tau, h), v = horizontalRate(tau, h) / duration_s;
+        // The flat sole's height in the descent (toe-off only raises points behind the toe).
+        const double z = top_z_m + (z1 - top_z_m) * smoothStep9(k / static_cast<double>(n));
+        const Eigen::Vector2d p = X_start.p.head<2>() + (s - options.edge_lag_s * v) * dxy;
+        const double yaw = yaw0 + s * dyaw, c = std::cos(yaw), sn = std::sin(yaw);
+        for (int ix = 0; ix < kNx && clear; ++ix) {
+          for (int iy = 0; iy < kNy; ++iy) {
+            const double qx = lo.x() + (hi.x() - lo.x()) * ix / (kNx - 1), qy = lo.y() + (hi.y() - lo.y()) * iy / (kNy - 1);
+            const double g = terrain.groundHeight(p.x() + c * qx - sn * qy, p.y() + sn * qx + c * qy);
+            if (g > z1 + z_land_tol && z < g + options.edge_clearance_m) {
+              clear = false;
+              break;
+            }
           }
         }
       }
+      if (clear || d <= d_min) return d;
     }
-    if (clear || d <= d_min) return d;
+  };
+  const double h0 = options.horizontal_end_fraction;
+  double best_d = descentFor(h0), best_h = h0;
+  // Shortened: the horizontal motion ending earlier, while the descent does not overlap the rise.
+  const double h_min = std::max(options.min_horizontal_end_fraction, a + 0.05);
+  for (double h = h0 - 0.05; best_d < a && h >= h_min - 1e-9; h -= 0.05) {
+    const double d = descentFor(h);
+    if (d > best_d + 1e-9) best_d = d, best_h = h;
   }
+  if (horizontal_end_fraction_out) *horizontal_end_fraction_out = best_h;
+  return best_d;
 }
 
 double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
@@ -135,7 +159,8 @@ Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m) {
 SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
                                  const SwingOptions& options, const ToeOff& toe_off)
     : X0_(X_start), X1_(X_end), duration_s_(duration_s), top_z_m_(top_z_m), rise_(options.rise_fraction),
-      descent_(options.descent_fraction > 0.0 ? options.descent_fraction : options.rise_fraction), toe_off_(toe_off) {
+      descent_(options.descent_fraction > 0.0 ? options.descent_fraction : options.rise_fraction),
+      horizontal_end_(options.horizontal_end_fraction), toe_off_(toe_off) {
   if (!(toe_off.start_pitch_rad >= 0.0 && toe_off.pitch_rad >= toe_off.start_pitch_rad && toe_off.pitch_rad < 1.5))
     throw std::invalid_argument("SwingTrajectory: toe-off needs 0 <= start_pitch_rad <= pitch_rad < 1.5, got " +
                                 std::to_string(toe_off.start_pitch_rad) + ", " + std::to_string(toe_off.pitch_rad));
@@ -143,6 +168,8 @@ SwingTrajectory::SwingTrajectory(const Pose& X_start, const Pose& X_end, double 
     throw std::invalid_argument("SwingTrajectory: toe-off needs 0 < peak_fraction < end_fraction <= 1, got " +
                                 std::to_string(toe_off.peak_fraction) + ", " + std::to_string(toe_off.end_fraction));
   if (!(duration_s > 0.0)) throw std::invalid_argument("SwingTrajectory: duration must be > 0");
+  if (!(horizontal_end_ > 0.0 && horizontal_end_ <= 1.0))
+    throw std::invalid_argument("SwingTrajectory: horizontal_end_fraction must be in (0, 1], got " + std::to_string(horizontal_end_));
   if (!(rise_ > 0.0 && rise_ <= 0.5)) throw std::invalid_argument("SwingTrajectory: rise_fraction must be in (0, 0.5]");
   if (!(descent_ > 0.0 && rise_ + descent_ <= 1.0))
     throw std::invalid_argument("SwingTrajectory: descent_fraction " + std::to_string(descent_) +
@@ -181,7 +208,7 @@ SwingTrajectory::State SwingTrajectory::at(double t_s) const {
   const double T = duration_s_;
   const double tau = std::clamp(t_s / T, 0.0, 1.0);
   State st;
-  const double s = smoothStep9(tau), ds = smoothStep9Derivative(tau) / T;
+  const double s = horizontalProgress(tau, horizontal_end_), ds = horizontalRate(tau, horizontal_end_) / T;
   st.X_WSole.p.head<2>() = X0_.p.head<2>() + s * (X1_.p.head<2>() - X0_.p.head<2>());
   st.v_WSole.head<2>() = ds * (X1_.p.head<2>() - X0_.p.head<2>());
   const double a = rise_;

@@ -105,6 +105,10 @@ GaitOptions closedLoopGaitOptions(const std::string& robot_name) {
   // the lagged foot is past the edge (SwingOptions::edge_lag_s).
   o.swing.edge_lag_s = 0.04;
   o.swing.min_descent_fraction = 0.25;
+  // A step down whose descent the lag would shorten moves the foot horizontally over at most 75 %
+  // of the SSP instead (SwingOptions::min_horizontal_end_fraction): the 1.3 cm ledge and the 3 cm
+  // stairs of the campaign landed with the foot still falling fast and fell; with it they walk.
+  o.swing.min_horizontal_end_fraction = 0.75;
   return o;
 }
 
@@ -117,6 +121,7 @@ GaitOptions closedLoopToeRollStairsGaitOptions(const std::string& robot_name) {
   o.heel_lift.flat_lift_off_on_level_ground = base.heel_lift.flat_lift_off_on_level_ground;
   o.swing.edge_lag_s = base.swing.edge_lag_s;
   o.swing.min_descent_fraction = base.swing.min_descent_fraction;
+  o.swing.min_horizontal_end_fraction = base.swing.min_horizontal_end_fraction;
   return o;
 }
 

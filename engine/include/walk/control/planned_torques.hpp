@@ -27,12 +27,17 @@ namespace walk::control {
 // (left / right stance), the position of the ZMP between the foot centres in DSP.
 double leftLoadFraction(const gait::GaitLimits& limits, const gait::GaitSample& s);
 
+// Largest |f_NE - m (g + a_WCog)| of a planned sample, as a fraction of the weight, that is taken
+// as motion (a walk's samples: below 0.01; a COG held off its target at the legs' reach: 0.1-0.2).
+inline constexpr double kMaxGroundForceMismatch = 0.3;
+
 // Scratch of plannedTorqueAt(), sized for one model.
 struct PlannedTorqueWorkspace {
   explicit PlannedTorqueWorkspace(const Model& model);
   KinematicsData kin;
   NewtonEulerData ne;
   Eigen::MatrixXd Jc;  // 3 x nq
+  Eigen::VectorXd zero;  // nq zeros (the static torques of a jumped sample)
 };
 
 // Feed-forward torques of one sample at posture q with joint velocity q_dot and acceleration
@@ -40,6 +45,11 @@ struct PlannedTorqueWorkspace {
 // the point of the stance sole's plane where the Newton-Euler ground wrench has no horizontal
 // moment (p = p_S + (-n_y, n_x) / f_z in sole-plane coordinates, flat sole), which differs from
 // the gait's point-mass ZMP reference by the effect of the links' angular momentum.
+// A sample whose Newton-Euler ground force differs from the pendulum's m (g + a_WCog) by more than
+// kMaxGroundForceMismatch of the weight is not a motion but a jump of the IK between samples (a
+// leg at its reach over a step's edge: forces of 5-90 weights at 5 ms, multibody ZMPs metres
+// off): it gets the static torques of its posture (no velocity, no acceleration) and the
+// reference as its multibody ZMP (no correction).
 // No allocation.
 void plannedTorqueAt(const Model& model, const gait::GaitLimits& limits, const gait::GaitSample& s,
                      const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& q_dot,

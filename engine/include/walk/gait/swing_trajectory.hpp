@@ -54,6 +54,14 @@ struct SwingOptions {
   double edge_clearance_m = 0.005;
   double edge_margin_m = 0.003;
   double min_descent_fraction = 0.15;
+  // Share of the SSP over which the foot moves horizontally (9th-degree blend, then held over its
+  // landing); 1: the whole SSP. Where a step down's descent would be shortened below
+  // rise_fraction (above), swingDescentFraction tries the horizontal motion ending earlier, in
+  // steps of 0.05 down to min_horizontal_end_fraction (1: never), so that the lagged foot is past
+  // the edge sooner and the descent keeps its length: a descent of 0.25 of a 0.4 s SSP from 4.7 cm
+  // above the landing peaks at 1.2 m/s, and the servo-lagged foot hits the lower tread with it.
+  double horizontal_end_fraction = 1.0;
+  double min_horizontal_end_fraction = 1.0;
 };
 
 // True when the swing from X_start to X_end follows the slope line (SwingOptions::follow_slope
@@ -79,9 +87,11 @@ double swingTopHeight(const terrain::Terrain& terrain, const GaitLimits& limits,
 // the slope, else the largest of rise_fraction, rise_fraction - 0.025, ... (>= min_descent_fraction)
 // whose lagged foot clears the terrain above the landing by edge_clearance_m; the smallest
 // when none does. No allocation.
+// With horizontal_end_fraction_out: the horizontal end fraction chosen with it (see
+// SwingOptions::min_horizontal_end_fraction; options.horizontal_end_fraction when it is not tried).
 double swingDescentFraction(const terrain::Terrain& terrain, const GaitLimits& limits, Side side,
                             const Pose& X_start, const Pose& X_end, double duration_s, double top_z_m,
-                            const SwingOptions& options = {});
+                            const SwingOptions& options = {}, double* horizontal_end_fraction_out = nullptr);
 
 // Heel-up pitch of the swing sole about its toe line (see above). pitch_rad = 0: a flat sole.
 struct ToeOff {
@@ -163,7 +173,7 @@ class SwingTrajectory {
 
  private:
   Pose X0_, X1_;
-  double duration_s_, top_z_m_, rise_, descent_;
+  double duration_s_, top_z_m_, rise_, descent_, horizontal_end_ = 1.0;
   bool follow_slope_ = false;
   Eigen::Vector3d axis_R01_;  // rotation R0^T R1 as axis (in the start frame) and angle
   double angle_R01_;
