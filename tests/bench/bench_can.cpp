@@ -19,7 +19,8 @@
 //   WalkingController (tests/can/hil_walk.hpp); per walking cycle the wall time of the motors'
 //   write() + read() - CAN: the master, the hub, the 24 emulated nodes (25 PID ticks each) and the
 //   5 physics steps of BulletJointPlant; sim: SimRunner's 5 physics steps. Counters p50_us,
-//   p99_us, max_us over the walk's cycles (one walk per iteration).
+//   p99_us, max_us (wall) and cpu_p50_us, cpu_p99_us (process CPU time) over the walk's cycles
+//   (one walk per iteration); the argument is the Bullet solver iterations.
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -83,16 +84,18 @@ BENCHMARK(BM_CanMasterCycle24MasterWall)->Name("BM_CanMasterCycle24/master_wall"
 
 namespace {
 
-// Args: solver iterations (0: the backend's default), warm start of the servo rows (0 / 1).
+// Arg: Bullet solver iterations (0: the backend's default).
 void walkCycles(benchmark::State& state, walk::can::test::Motors motors) {
   const int iterations = state.range(0) > 0 ? static_cast<int>(state.range(0)) : 0;
-  const bool warm = state.range(1) != 0;
   walk::can::test::HilResult last;
-  std::vector<double> work;
+  std::vector<double> work, cpu;
   work.reserve(4000);
+  cpu.reserve(4000);
   for (auto _ : state) {
     work.clear();
-    const walk::can::test::HilResult r = walk::can::test::walkScenario("small_flat_10", motors, [&](double s) { work.push_back(s); }, iterations, warm);
+    cpu.clear();
+    const walk::can::test::HilResult r = walk::can::test::walkScenario(
+        "small_flat_10", motors, [&](double wall_s, double cpu_s) { work.push_back(wall_s); cpu.push_back(cpu_s); }, iterations);
     last = r;
     if (!r.finished || r.fell || r.safe_stopped) {
       state.SkipWithError(("the walk did not finish: " + r.fall_text + r.alarm + r.controller_error).c_str());
@@ -101,10 +104,15 @@ void walkCycles(benchmark::State& state, walk::can::test::Motors motors) {
   }
   if (work.empty()) return;
   std::sort(work.begin(), work.end());
-  const auto at = [&](double p) { return 1e6 * work[std::min(work.size() - 1, static_cast<std::size_t>(p * static_cast<double>(work.size())))]; };
-  state.counters["p50_us"] = at(0.5);
-  state.counters["p99_us"] = at(0.99);
+  std::sort(cpu.begin(), cpu.end());
+  const auto at = [](const std::vector<double>& v, double p) { return 1e6 * v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))]; };
+  state.counters["p50_us"] = at(work, 0.5);
+  state.counters["p99_us"] = at(work, 0.99);
   state.counters["max_us"] = 1e6 * work.back();
+  // CPU time of the whole process (master + hub + emulator threads) per cycle: the work itself,
+  // less dependent on how many other builds share the two cores.
+  state.counters["cpu_p50_us"] = at(cpu, 0.5);
+  state.counters["cpu_p99_us"] = at(cpu, 0.99);
   state.counters["cycles"] = static_cast<double>(work.size());
   // What the walk gave: the worst joint's mean tracking error (Table 7-4 form) and the soles' distance
   // from their final footholds.
@@ -114,7 +122,7 @@ void walkCycles(benchmark::State& state, walk::can::test::Motors motors) {
 
 void BM_CanBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Can); }
 void BM_SimBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Sim); }
-BENCHMARK(BM_CanBackendWalkCycle)->ArgNames({"iters", "warm"})->Args({100, 0})->Args({20, 1})->Args({10, 1})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SimBackendWalkCycle)->ArgNames({"iters", "warm"})->Args({0, 0})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CanBackendWalkCycle)->ArgName("iters")->Arg(100)->Arg(30)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SimBackendWalkCycle)->ArgName("iters")->Arg(0)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

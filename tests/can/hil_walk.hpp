@@ -9,6 +9,7 @@
 // simulatedRobotParams, startPelvisPose: what ScenarioRun and the server's session use); only the
 // motors differ, so the final footholds of the two can be compared.
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -38,15 +39,27 @@ struct HilResult {
   double zmp_error_mean_m = 0;
 };
 
+inline double processCpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 inline std::string scenarioPath(const std::string& name) { return std::string(WALK_SOURCE_DIR) + "/scenarios/" + name + ".yaml"; }
 
 // The scenario walked by the WalkingController on the simulated robot, through `motors`.
 // cycle_work (optional): called every walking cycle with the wall time of the motors' write() +
 // read() (CAN: master, hub, emulated nodes and the 5 physics steps; sim: SimRunner's 5 steps).
-// solver_iterations 0: 100 with CAN (the stiff rotor rows), the scenario's own with sim motors;
-// warm_start: WorldParams::warm_start_servos.
-inline HilResult walkScenario(const std::string& scenario_name, Motors motors_kind, const std::function<void(double)>& cycle_work = {},
-                              int solver_iterations = 0, bool warm_start = false) {
+// solver_iterations 0: kCanSolverIterations with CAN (the stiff rotor rows), the scenario's own
+// with sim motors.
+// The Bullet solver iterations of the CAN path (as the server's backend, physicsSolverIterations):
+// 10 do not converge on the stiff rotor-inertia rows, 30 walk both robots as 100 did (docs/CAN.md).
+constexpr int kCanSolverIterations = 30;
+
+// cycle_work (optional): called every walking cycle with the wall time and the process CPU time
+// (all threads: master, hub, emulator) of the motors' write() + read().
+inline HilResult walkScenario(const std::string& scenario_name, Motors motors_kind,
+                              const std::function<void(double wall_s, double cpu_s)>& cycle_work = {}, int solver_iterations = 0) {
   HilResult out;
   const scenario::Scenario sc = scenario::loadScenario(scenarioPath(scenario_name));
   const Model model = loadUrdf(robotUrdfPath(sc.robot));
@@ -58,9 +71,8 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
   const Eigen::VectorXd q0 = control::WalkingController::initialPosture(model, gait, options);
   const bool can = motors_kind == Motors::Can;
   // CAN: every joint carries its gearbox's reflected rotor inertia as a stiff row
-  // (bullet_joint_plant.hpp), which needs 100 solver iterations (the server's CAN backend, too).
-  sim::SimulatedRobotParams params = scenario::simulatedRobotParams(sc, solver_iterations > 0 ? solver_iterations : (can ? 100 : 0));
-  params.world.warm_start_servos = warm_start;
+  // (bullet_joint_plant.hpp), which needs more solver iterations than the default 10.
+  const sim::SimulatedRobotParams params = scenario::simulatedRobotParams(sc, solver_iterations > 0 ? solver_iterations : (can ? kCanSolverIterations : 0));
   sim::SimulatedRobot robot(model, sc.terrain, params, q0, scenario::startPelvisPose(model, q0, gait));
 
   hw::JointState state(nq);
@@ -115,12 +127,14 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
   Eigen::VectorXd q_target_prev = command.q_target;
   const int settle = static_cast<int>(std::lround(sc.sim.settle_s / sc.sim.control_period_s));
   int after = 0;
-  double write_s = 0.0;
+  double write_s = 0.0, write_cpu_s = 0.0;
   write();
   for (;;) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = processCpu_s();
     read();
-    if (cycle_work && controller.running()) cycle_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + write_s);
+    if (cycle_work && controller.running())
+      cycle_work(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + write_s, processCpu_s() - c0 + write_cpu_s);
     ++out.cycles;
     if (robot.fallen() || (can && can_motors->safeStopped())) break;
     if (!controller.running() && after >= settle) break;
@@ -147,8 +161,10 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
     }
     if (controller.failed()) break;
     const auto w0 = std::chrono::steady_clock::now();
+    const double wc0 = processCpu_s();
     write();
     write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+    write_cpu_s = processCpu_s() - wc0;
   }
   out.t_end_s = robot.time();
   out.fell = robot.fallen();

@@ -81,8 +81,8 @@ TEST(CanWalk, SmallRobotTableSevenFourThroughTheCanBackend) { tableSevenFour("sm
 TEST(CanWalk, AdultRobotTableSevenFourThroughTheCanBackend) {
   if (!haveRobot("adult")) GTEST_SKIP() << "no adult robot model";
   // The adult's CAN walk completes with the drives' tracking within Table 7-4, but sways more than
-  // with the simulated motors (docs/CAN.md "Tracking": mean |ZMP measured - ref| about 105 mm
-  // against 28 mm, the COG estimate up to 38 mm from Bullet's).
+  // with the simulated motors (docs/CAN.md "Tracking": mean |ZMP measured - ref| 65 mm against
+  // 28 mm, the COG estimate up to 15 mm from Bullet's).
   tableSevenFour("adult_flat_10", 0.05);
 }
 

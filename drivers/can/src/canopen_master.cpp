@@ -113,6 +113,8 @@ void CanopenMaster::configure(MasterNode& n, double now_s) {
   queueSdoWrite(k, kProducerHeartbeatTime, 0, static_cast<std::uint32_t>(std::lround(config_.heartbeat_period_s * 1e3)), 2);
   const bool ip = config_.mode == DriveMode::InterpolatedPosition;
   queueSdoWrite(k, kModesOfOperation, 0, static_cast<std::uint8_t>(ip ? Mode::InterpolatedPosition : Mode::CyclicSyncPosition), 1);
+  queueSdoWrite(k, kInterpolationSubMode, 0,
+                static_cast<std::uint16_t>(static_cast<std::int16_t>(config_.interpolation == CspInterpolation::Cubic ? -2 : 0)), 2);
   queueSdoWrite(k, kPidGains, 1, sdo::floatBits(static_cast<float>(n.cfg.gains.kp)), 4);
   queueSdoWrite(k, kPidGains, 2, sdo::floatBits(static_cast<float>(n.cfg.gains.ki)), 4);
   queueSdoWrite(k, kPidGains, 3, sdo::floatBits(static_cast<float>(n.cfg.gains.kd)), 4);

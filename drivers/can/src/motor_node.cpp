@@ -40,7 +40,7 @@ MotorNode::MotorNode(const JointCanConfig& joint, const CanConfig& robot, bool l
       counts_per_rad_(joint.motor.countsPerRad()),
       rated_torque_(joint.motor.ratedTorqueNm()),
       cubic_(robot.interpolation == CspInterpolation::Cubic),
-      drive_inertia_(robot.interpolation == CspInterpolation::Cubic ? joint.motor.driveInertiaKgm2() : 0.0),
+      drive_inertia_(joint.motor.driveInertiaKgm2()),
       motor_(joint.motor) {
   ip_buffer_size_ = std::clamp(robot.ip_buffer_size, 1, static_cast<int>(ip_fifo_.size()));
   status_inhibit_s_ = robot.status_event_rate_hz > 0 ? 1.0 / robot.status_event_rate_hz : 0.0;
@@ -482,6 +482,12 @@ bool MotorNode::sdoWrite(std::uint16_t index, std::uint8_t sub, std::uint32_t v,
       updatePrimary();
       return true;
     }
+    case kInterpolationSubMode: {
+      const auto m = static_cast<std::int16_t>(v);
+      if (m != 0 && m != -2) { abort_code = sdo::kAbortValueRange; return false; }
+      cubic_ = m == -2;
+      return true;
+    }
     case kFollowingErrorWindow: following_window_counts_ = v; return true;
     case kFollowingErrorTimeout: following_timeout_ms_ = static_cast<std::uint16_t>(v); return true;
     case kMaxTorque: max_torque_permille_ = static_cast<std::uint16_t>(std::min<std::uint32_t>(v, 1000)); return true;
@@ -515,6 +521,7 @@ bool MotorNode::sdoRead(std::uint16_t index, std::uint8_t sub, std::uint32_t& v,
     case kErrorCode: v = error_code_; size = 2; return true;
     case kStatusword: v = statusword(); size = 2; return true;
     case kModesOfOperationDisplay: v = static_cast<std::uint8_t>(mode_); size = 1; return true;
+    case kInterpolationSubMode: v = static_cast<std::uint16_t>(static_cast<std::int16_t>(cubic_ ? -2 : 0)); size = 2; return true;
     case kPositionActual: v = static_cast<std::uint32_t>(encoderCounts()); return true;
     case kFollowingErrorWindow: v = following_window_counts_; return true;
     case kMaxTorque: v = max_torque_permille_; size = 2; return true;

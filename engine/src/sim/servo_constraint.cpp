@@ -1,7 +1,5 @@
 #include "walk/sim/servo_constraint.hpp"
 
-#include <algorithm>
-
 #include <cmath>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -46,7 +44,6 @@ int ServoConstraint::getIslandIdB() const { return getIslandIdA(); }
 void ServoConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                                            const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
-  const double last_impulse = getAppliedImpulse(0);  // of the last solved step
   internalSetAppliedImpulse(0, 0.0);
   max_dv_ = 0.0;
   const double dt = info.m_timeStep;
@@ -79,17 +76,6 @@ void ServoConstraint::createConstraintRows(btMultiBodyConstraintArray& rows, btM
       c.m_jacDiagABInv = 1.0 / (inv_mass + compliance);
       c.m_rhs = velocity_error * c.m_jacDiagABInv;
       c.m_cfm = compliance * c.m_jacDiagABInv;
-    }
-    // Warm start (setWarmStart): the solver starts from the last step's impulse, applied to the
-    // row's velocity response, as Bullet's articulated warm starting does for contacts. The fixed
-    // point is the same; a stiff row (a motor's reflected rotor inertia, C dt >> the link's
-    // inertia) needs far fewer iterations from there than from zero.
-    if (warm_start_ && last_impulse != 0.0) {
-      const double lambda = std::clamp(last_impulse, -max_impulse, max_impulse);
-      c.m_appliedImpulse = lambda;
-      btScalar* delta = &data.m_deltaVelocitiesUnitImpulse[c.m_jacAindex];
-      m_bodyA->applyDeltaVeeMultiDof2(delta, lambda);
-      applyDeltaVee(data, delta, lambda, c.m_deltaVelAindex, m_bodyA->getNumDofs() + 6);
     }
   }
 

@@ -52,18 +52,6 @@ void validate(const WorldParams& p) {
 
 }  // namespace
 
-void World::setSolver(int solver_iterations, bool warm_start_servos) {
-  check(solver_iterations >= 1, "solver_iterations = " + std::to_string(solver_iterations) + " must be >= 1");
-  params_.solver_iterations = solver_iterations;
-  params_.warm_start_servos = warm_start_servos;
-  btContactSolverInfo& info = world_->getSolverInfo();
-  info.m_numIterations = solver_iterations;
-  if (warm_start_servos) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
-  else info.m_solverMode &= ~SOLVER_USE_ARTICULATED_WARMSTARTING;
-  for (auto& s : servos_)
-    if (s) s->setWarmStart(warm_start_servos);
-}
-
 World::World(const Model& model, const terrain::Terrain& terrain, const WorldParams& params)
     : model_(model), params_(params), terrain_(terrain) {
   validate(params_);
@@ -90,7 +78,6 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
   // Bullet's multibody solver does not implement split impulse: with it on, position errors
   // between -m_splitImpulsePenetrationThreshold and 0 would never be corrected.
   info.m_splitImpulse = false;
-  if (params_.warm_start_servos) info.m_solverMode |= SOLVER_USE_ARTICULATED_WARMSTARTING;
 
   mb_ = params_.fixed_base ? buildFixedRootMultiBody(model) : buildFloatingBaseMultiBody(model);
   btMultiBody& m = *mb_.multibody;
@@ -125,7 +112,6 @@ World::World(const Model& model, const terrain::Terrain& terrain, const WorldPar
   for (int link = 0; link < m.getNumLinks(); ++link) {
     auto servo = std::make_unique<ServoConstraint>(&m, link);
     servo->setSharedResponse(response_.get());
-    servo->setWarmStart(params_.warm_start_servos);
     world_->addMultiBodyConstraint(servo.get());
     servos_[mb_.q_index_of_link[link]] = std::move(servo);
   }

@@ -38,8 +38,6 @@ class ServoConstraint final : public btMultiBodyConstraint {
   // response is a column of the step's shared M^-1 instead of one articulated-body pass; null =
   // Bullet's fillMultiBodyConstraint. The response must outlive this constraint.
   void setSharedResponse(MultiBodyResponse* response) { response_ = response; }
-  // Start the solver from the last step's impulse (WorldParams::warm_start_servos).
-  void setWarmStart(bool on) { warm_start_ = on; }
 
   void finalizeMultiDof() override;
   int getIslandIdA() const override;
@@ -50,7 +48,6 @@ class ServoConstraint final : public btMultiBodyConstraint {
 
  private:
   MultiBodyResponse* response_ = nullptr;
-  bool warm_start_ = false;
   double max_dv_ = 0.0;
   double v_ref_ = 0.0;
   double damping_ = 0.0;

@@ -61,10 +61,6 @@ struct WorldParams {
   // one Bullet articulated-body pass per row. Same rows up to round-off; false = Bullet's own.
   bool shared_mass_matrix_rows = true;
   MassMatrixMethod mass_matrix_method = MassMatrixMethod::CompositeRigidBody;  // how M^-1 is obtained
-  // Warm-started solver: the servo rows (servo_constraint.hpp) and the contacts (Bullet's
-  // articulated warm starting) start from the last step's impulses. For stiff servo rows (the CAN
-  // backend's reflected rotor inertia, bullet_joint_plant.hpp) that converge slowly from zero.
-  bool warm_start_servos = false;
 };
 
 class World {
@@ -78,8 +74,6 @@ class World {
 
   const Model& model() const { return model_; }
   const WorldParams& params() const { return params_; }
-  // Changes the solver between steps: iterations (>= 1) and WorldParams::warm_start_servos.
-  void setSolver(int solver_iterations, bool warm_start_servos);
   double time() const { return t_s_; }
   double dt() const { return params_.physics_dt_s; }
 

@@ -61,6 +61,7 @@ constexpr std::uint16_t kHomingSpeed = 0x6099;            // sub 1: u32 counts/s
 constexpr std::uint16_t kInterpolationData = 0x60C1;      // sub 1: i32 counts
 constexpr std::uint16_t kInterpolationPeriod = 0x60C2;    // sub 1 u8 units, sub 2 i8 exponent (s)
 constexpr std::uint16_t kInterpolationBuffer = 0x60C4;    // sub 2 buffer size (4), sub 3 organisation (0 FIFO), sub 4 position, sub 6 clear
+constexpr std::uint16_t kInterpolationSubMode = 0x60C0;    // i16: 0 linear, -2 cubic (the CSP fine interpolation)
 constexpr std::uint16_t kVelocityOffset = 0x60B1;          // RPDO1: i16, 1e-3 rad/s at the joint
 constexpr std::uint16_t kTorqueOffset = 0x60B2;            // RPDO1: i16, per mille of rated torque
 

@@ -138,7 +138,7 @@ class MotorNode {
   const int substeps_;
   const double counts_per_rad_;
   const double rated_torque_;
-  const bool cubic_;
+  bool cubic_;                  // 0x60C0 interpolation sub mode: -2 cubic, 0 linear
   const double drive_inertia_;  // acceleration feed-forward [kg m^2] (cubic only)
   DcMotorGearbox motor_;
   JointPlant* external_ = nullptr;
