@@ -219,9 +219,7 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
   // The L_z row chosen per walk (ControllerOptions::angular_momentum_from_terrain): a second
   // workspace without it, built here so start() only swaps (no allocation in the control loop).
   if (options_.angular_momentum_from_terrain && options_.angular_momentum_task) {
-    ControllerOptions no_lz = options_;
-    no_lz.angular_momentum_task = false;
-    impl_other_ = makeImpl(model, no_lz);
+    impl_other_ = makeImpl(model, withoutMomentumRow(model, options_));
   }
 }
 
@@ -238,11 +236,30 @@ WalkingController::Impl* WalkingController::makeImpl(const Model& model, const C
   return impl;
 }
 
+// A high riser: a step changing height by more than this x the step-height limit (the default of
+// gait::hasHighRiser, which the scenario's walk uses).
+constexpr double kHighRiserStepFraction = 0.6;
+
 bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait, const ControllerOptions& options) {
   if (!options.angular_momentum_task) return false;
   if (!options.angular_momentum_from_terrain || !model.hasLegs()) return true;
-  const double leg_length_m = gait::gaitLimitsFromModel(model).leg_length_m;
-  return gait::largestStepHeightChange_m(gait.footholds) < options.angular_momentum_off_step_fraction * leg_length_m;
+  const gait::GaitLimits limits = gait::gaitLimitsFromModel(model);
+  const double step_m = gait::largestStepHeightChange_m(gait.footholds);
+  // A robot profile with its own rule (terrain_gait: angular_momentum_row_on_stairs: false): the
+  // row off over high risers only, as the scenario's walk chooses it (gait::hasHighRiser). The
+  // adult keeps the row at its 10 cm step up (adult_first_sim fell without it).
+  if (!model.profile.angular_momentum_row_on_stairs) return !(step_m > kHighRiserStepFraction * limits.max_step_up_m);
+  return step_m < options.angular_momentum_off_step_fraction * limits.leg_length_m;
+}
+
+ControllerOptions withoutMomentumRow(const Model& model, const ControllerOptions& options) {
+  ControllerOptions o = options;
+  o.angular_momentum_task = false;
+  // Where the robot profile has its own rule for the row, a walk without it runs with the stairs
+  // posture too, as the scenario defaults choose it for that profile (scenarioControllerOptions).
+  if (options.angular_momentum_task && options.angular_momentum_from_terrain && !model.profile.angular_momentum_row_on_stairs)
+    o.stairs_posture = true;
+  return o;
 }
 
 WalkingController::~WalkingController() {
@@ -256,8 +273,7 @@ Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait
   gait::GaitTrajectory first;
   first.dt_s = gait.dt_s;
   first.samples.assign(gait.samples.begin(), gait.samples.begin() + 1);
-  ControllerOptions o = options;
-  o.angular_momentum_task = angularMomentumRowFor(model, gait, options);
+  const ControllerOptions o = angularMomentumRowFor(model, gait, options) ? options : withoutMomentumRow(model, options);
   const gait::WalkPlan plan = gait::WalkPlanner(model, plannerOptionsFor(model, o)).plan(first);
   if (!plan.success) throw std::invalid_argument("WalkingController::initialPosture: " + plan.message);
   return plan.q.front();

@@ -101,7 +101,10 @@ struct ControllerOptions {
   // With angular_momentum_task: the row chosen per walk from its footholds (start()): off for a
   // walk with a step that changes the sole height by at least angular_momentum_off_step_fraction
   // of the leg length (stairs, blocks, ledges: with the row the swing heel lags its target at a
-  // tread edge and catches it; docs/CONTROL.md), on elsewhere (flat ground, ramps, turns).
+  // tread edge and catches it; docs/CONTROL.md), on elsewhere (flat ground, ramps, turns). A robot
+  // profile with angular_momentum_row_on_stairs: false has its own rule: off only over a high riser
+  // (0.6 x the step-height limit, gait::hasHighRiser), then with the stairs posture
+  // (withoutMomentumRow).
   bool angular_momentum_from_terrain = true;
   double angular_momentum_off_step_fraction = 0.1;
   // Without the L_z row: fingers locked and the posture objective of the offline stairs plans
@@ -239,5 +242,11 @@ class WalkingController {
 // Whether a walk of `gait` runs with the L_z row (ControllerOptions::angular_momentum_task and
 // angular_momentum_from_terrain): what start() and initialPosture() choose.
 bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait, const ControllerOptions& options);
+
+// The options of a walk the controller runs without the L_z row: the row off and, where the row is
+// chosen per walk (angular_momentum_from_terrain) and the robot profile has its own rule for it
+// (terrain_gait: angular_momentum_row_on_stairs: false), the stairs posture on (fingers locked, the
+// posture objective), as the scenario defaults give that robot's walks without the row.
+ControllerOptions withoutMomentumRow(const Model& model, const ControllerOptions& options);
 
 }  // namespace walk::control
