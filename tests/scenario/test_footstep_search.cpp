@@ -5,6 +5,7 @@
 // "unreachable" naming the object.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <memory>
@@ -303,8 +304,11 @@ TEST(FootstepSearch, BarTooLowToPassUnderIsAvoidedOrUnreachable) {
     for (const auto& s : plan.steps) EXPECT_FALSE(t.objects()[0].contains(s.placement.x_m, s.placement.y_m));
   }
   {
-    terrain::Terrain t;  // high enough: passed under on the straight line
-    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, underside + 0.12}, {0.05, 4.0, 0.1}, 0.0,
+    // High enough: passed under on the straight line. Above what the robot needs and above its
+    // capability envelope's lowest overhead clearance (the profile's measured value, if higher).
+    const double bottom = std::max(underside + 0.07, L.envelope.min_overhead_clearance_m + 0.02);
+    terrain::Terrain t;
+    t.add(terrain::TerrainObject::box("bar", {0.35, 0.0, bottom + 0.05}, {0.05, 4.0, 0.1}, 0.0,
                                       terrain::ObjectType::overhead));
     const gait::FootstepPlan plan = planner.planFootsteps(route, feetAt(0, 0, 0, sep), t, smallTiming(), terrainCog());
     expectValidPlan(plan, L, planner);
