@@ -130,11 +130,11 @@ async function screen(page, p) {
   if (!r.inCanvas) throw new Error(`the point (${p}) is outside the 3D view (${r.x.toFixed(0)}, ${r.y.toFixed(0)})`);
   return r;
 }
-async function replyTo(page, op, from) {
+async function replyTo(page, op, from, timeout_ms = 150000) {
   return waitFor(`the reply to ${op}`, async () => {
     const r = (await stats(page)).replies.slice(from).find((x) => x.op === op);
     return r || null;
-  }, 150000);
+  }, timeout_ms);
 }
 
 let browser;
@@ -321,8 +321,15 @@ try {
     await waitFor('the watching page', async () => (await stats(watcher)).states > 5, 30000);
     await watcher.evaluate(() => window.viewer.lookAt([0.6, 0.1, 0.15], [-0.2, -1.0, 0.7]));
     p = await screen(watcher, [0.2, -0.3, 0]);
-    await watcher.mouse.click(p.x, p.y);
-    const r1 = await replyTo(watcher, 'route', 0);
+    // On a loaded machine (ctest -j2) a click on a freshly opened page was once not taken as a
+    // click (no route sent, no reply in 150 s): click again, up to three times; the check below
+    // still needs the gateway's refusal.
+    let r1 = null;
+    for (let attempt = 0; attempt < 3 && !r1; ++attempt) {
+      await watcher.mouse.click(p.x, p.y);
+      r1 = await replyTo(watcher, 'route', 0, 45000).catch(() => null);
+    }
+    if (!r1) throw new Error(`a page with ${label}: no reply to route after 3 clicks on the ground`);
     await watcher.click('[data-op="reset"]');
     const r2 = await replyTo(watcher, 'reset', 0);
     check(!r1.accepted && r1.by === 'gateway' && /no command token/.test(r1.reason) && !r2.accepted && r2.by === 'gateway',
