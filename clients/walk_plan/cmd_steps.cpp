@@ -56,7 +56,6 @@
 #include "walk/gait/walk_planner.hpp"
 #include "walk/gait/velocity_time_scaling.hpp"
 #include "walk/kinematics/forward_kinematics.hpp"
-#include "walk/kinematics/robot_facts.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/plot/png_plot.hpp"
 

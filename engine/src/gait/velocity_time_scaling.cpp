@@ -17,27 +17,40 @@ std::string JointSpeedPeak::describe(const Model& model) const {
   return buf;
 }
 
+namespace {
+
+// The fastest joint at sample k (from sample k - 1) relative to its rated limit; ratio 0 when no
+// joint with a rated limit moved or the samples have no time between them.
+JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t k) {
+  JointSpeedPeak peak;
+  const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
+  if (!(dt_s > 0.0)) return peak;
+  const Eigen::Index nq = std::min<Eigen::Index>(walk.q[k].size(), walk.q[k - 1].size());
+  for (Eigen::Index j = 0; j < nq && j < model.nq(); ++j) {
+    const double limit =
+        model.bodies[static_cast<std::size_t>(Model::bodyOfQ(static_cast<int>(j)))].limits.velocity_max_rad_s;
+    if (!(limit > 0.0) || velocityLooksLikePlaceholder(limit)) continue;
+    const double speed = std::abs(walk.q[k](j) - walk.q[k - 1](j)) / dt_s;
+    if (speed / limit > peak.ratio) {
+      peak.ratio = speed / limit;
+      peak.q_index = static_cast<int>(j);
+      peak.sample = k;
+      peak.t_s = walk.t_s[k];
+      peak.speed_rad_s = speed;
+      peak.limit_rad_s = limit;
+    }
+  }
+  return peak;
+}
+
+}  // namespace
+
 JointSpeedPeak jointSpeedPeak(const Model& model, const WalkPlan& walk) {
   JointSpeedPeak peak;
   const std::size_t n = std::min(walk.q.size(), walk.t_s.size());
   for (std::size_t k = 1; k < n; ++k) {
-    const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
-    if (!(dt_s > 0.0)) continue;
-    const Eigen::Index nq = std::min<Eigen::Index>(walk.q[k].size(), walk.q[k - 1].size());
-    for (Eigen::Index j = 0; j < nq && j < model.nq(); ++j) {
-      const double limit = model.bodies[static_cast<std::size_t>(Model::bodyOfQ(static_cast<int>(j)))]
-                               .limits.velocity_max_rad_s;
-      if (!(limit > 0.0) || velocityLooksLikePlaceholder(limit)) continue;
-      const double speed = std::abs(walk.q[k](j) - walk.q[k - 1](j)) / dt_s;
-      if (speed / limit > peak.ratio) {
-        peak.ratio = speed / limit;
-        peak.q_index = static_cast<int>(j);
-        peak.sample = k;
-        peak.t_s = walk.t_s[k];
-        peak.speed_rad_s = speed;
-        peak.limit_rad_s = limit;
-      }
-    }
+    const JointSpeedPeak here = samplePeak(model, walk, k);
+    if (here.ratio > peak.ratio) peak = here;
   }
   return peak;
 }
@@ -96,18 +109,10 @@ std::vector<double> phasePeakRatios(const Model& model, const GaitTrajectory& ga
   std::vector<double> out(phases, 0.0);
   const std::size_t n = std::min({walk.q.size(), walk.t_s.size(), gait.samples.size()});
   for (std::size_t k = 1; k < n; ++k) {
-    const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
-    if (!(dt_s > 0.0)) continue;
     const long phase = static_cast<long>(gait.samples[k].step) + 1;
     if (phase < 0 || phase >= static_cast<long>(phases)) continue;
     double& r = out[static_cast<std::size_t>(phase)];
-    const Eigen::Index nq = std::min<Eigen::Index>(walk.q[k].size(), walk.q[k - 1].size());
-    for (Eigen::Index j = 0; j < nq && j < model.nq(); ++j) {
-      const double limit = model.bodies[static_cast<std::size_t>(Model::bodyOfQ(static_cast<int>(j)))]
-                               .limits.velocity_max_rad_s;
-      if (!(limit > 0.0) || velocityLooksLikePlaceholder(limit)) continue;
-      r = std::max(r, std::abs(walk.q[k](j) - walk.q[k - 1](j)) / dt_s / limit);
-    }
+    r = std::max(r, samplePeak(model, walk, k).ratio);
   }
   return out;
 }

@@ -122,27 +122,6 @@ std::vector<std::string> walkProblems(const Model& model) {
   return out;
 }
 
-std::string jointVelocityViolation(const Model& model, const std::vector<Eigen::VectorXd>& q,
-                                   const std::vector<double>& t_s) {
-  const std::size_t n = std::min(q.size(), t_s.size());
-  for (std::size_t k = 1; k < n; ++k) {
-    const double dt = t_s[k] - t_s[k - 1];
-    if (!(dt > 0.0)) continue;
-    for (int j = 0; j < model.nq() && j < q[k].size(); ++j) {
-      const double v = std::abs(q[k](j) - q[k - 1](j)) / dt;
-      const JointLimits& l = model.bodies[static_cast<std::size_t>(Model::bodyOfQ(j))].limits;
-      if (v > l.velocity_max_rad_s) {
-        char buf[240];
-        std::snprintf(buf, sizeof buf, "joint '%s' at sample %zu (t = %.3f s): %.2f rad/s, above its limit %.2f rad/s",
-                      model.bodies[static_cast<std::size_t>(Model::bodyOfQ(j))].joint_name.c_str(), k, t_s[k], v,
-                      l.velocity_max_rad_s);
-        return buf;
-      }
-    }
-  }
-  return {};
-}
-
 RobotFacts computeRobotFacts(const Model& model) {
   RobotFacts facts;
   facts.name = model.name;

@@ -65,13 +65,6 @@ double servoEffortNm(const Model& model, int body);
 // Empty when nothing stands in the way. Loads the feet's meshes.
 std::vector<std::string> walkProblems(const Model& model);
 
-// The first sample of a joint trajectory at which a joint moves faster than its velocity limit,
-// (q_k - q_{k-1}) / (t_k - t_{k-1}): "joint 'l_knee_pitch' at sample 12 (t = 0.060 s): 8.10 rad/s,
-// above its limit 7.00 rad/s"; empty when every sample keeps every limit. q and t_s have one
-// entry per sample.
-std::string jointVelocityViolation(const Model& model, const std::vector<Eigen::VectorXd>& q,
-                                   const std::vector<double>& t_s);
-
 // Loads the model's meshes (to measure the height) and runs forward kinematics at q = 0.
 // Throws ModelError when a mesh cannot be loaded.
 RobotFacts computeRobotFacts(const Model& model);
