@@ -50,20 +50,15 @@ void SimulatedMotors::write(const hw::JointCommand& c) {
       throw std::invalid_argument("SimulatedMotors::write: joint '" + name + "': gains kp = " + std::to_string(c.kp[j]) +
                                   ", kd = " + std::to_string(c.kd[j]) + " must be finite and >= 0");
   }
-  const auto copy = [&c](hw::JointCommand& to) {  // same sizes: no allocation
-    to.q_target = c.q_target;
-    to.q_dot_target = c.q_dot_target;
-    to.tau_ff = c.tau_ff;
-    to.kp = c.kp;
-    to.kd = c.kd;
-  };
-  if (delay_steps_ == 0 || !written_) copy(command_);
+  // JointCommand's vectors all have n_ entries here and in every slot: assigning them copies
+  // in place (Eigen reallocates only on a size change), so write() does not allocate.
+  if (delay_steps_ == 0 || !written_) command_ = c;
   written_ = true;
   if (delay_steps_ == 0) return;
   const int cap = static_cast<int>(pending_.size());
   const int newest = (head_ + pending_count_ - 1) % cap;
   if (pending_count_ > 0 && pending_[newest].step == step_) {
-    copy(pending_[newest].command);  // written twice before a physics step: the later one counts
+    pending_[newest].command = c;  // written twice before a physics step: the later one counts
     return;
   }
   if (pending_count_ == cap) {  // more writes than physics steps: the oldest is superseded
@@ -72,7 +67,7 @@ void SimulatedMotors::write(const hw::JointCommand& c) {
   }
   Pending& slot = pending_[(head_ + pending_count_) % cap];
   slot.step = step_;
-  copy(slot.command);
+  slot.command = c;
   ++pending_count_;
 }
 
@@ -80,12 +75,7 @@ void SimulatedMotors::applyTorques() {
   const double dt = world_.dt();
   // The commands that have aged by the delay; the newest of them is the one applied.
   while (pending_count_ > 0 && pending_[head_].step + delay_steps_ <= step_) {
-    const hw::JointCommand& c = pending_[head_].command;
-    command_.q_target = c.q_target;
-    command_.q_dot_target = c.q_dot_target;
-    command_.tau_ff = c.tau_ff;
-    command_.kp = c.kp;
-    command_.kd = c.kd;
+    command_ = pending_[head_].command;
     head_ = (head_ + 1) % static_cast<int>(pending_.size());
     --pending_count_;
   }
