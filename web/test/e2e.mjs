@@ -124,10 +124,21 @@ function cli(args) {
 async function screen(page, p) {
   const r = await page.evaluate((p) => {
     const s = window.viewer.worldToScreen(p);
-    const c = document.querySelector('#view canvas').getBoundingClientRect();
-    return { ...s, inCanvas: s.inside && s.x > c.left && s.x < c.right && s.y > c.top && s.y < c.bottom };
+    const canvas = document.querySelector('#view canvas');
+    const c = canvas.getBoundingClientRect();
+    const inCanvas = s.inside && s.x > c.left && s.x < c.right && s.y > c.top && s.y < c.bottom;
+    // What a click there would reach: the canvas, or an element drawn over it (a panel, the banner).
+    const top = inCanvas ? document.elementFromPoint(s.x, s.y) : null;
+    const over = top && top !== canvas ? (top.id || top.tagName.toLowerCase()) : '';
+    return { ...s, inCanvas, over };
   }, p);
   if (!r.inCanvas) throw new Error(`the point (${p}) is outside the 3D view (${r.x.toFixed(0)}, ${r.y.toFixed(0)})`);
+  return r;
+}
+// The screen position of a world point that is to be clicked: the 3D view must be what is under it.
+async function clickPoint(page, p) {
+  const r = await screen(page, p);
+  if (r.over) throw new Error(`the point (${p}) at (${r.x.toFixed(0)}, ${r.y.toFixed(0)}) is covered by the page's "${r.over}": a click there would not reach the 3D view`);
   return r;
 }
 async function replyTo(page, op, from, timeout_ms = 150000) {
@@ -185,7 +196,7 @@ try {
   // 2. A click on the ground sends a route; the robot walks there (the state over DDS confirms).
   const goal = [0.3, 0.1];
   let from = (await stats(page)).replies.length;
-  let p = await screen(page, [goal[0], goal[1], 0]);
+  let p = await clickPoint(page, [goal[0], goal[1], 0]);
   await page.mouse.click(p.x, p.y);
   const routeReply = await replyTo(page, 'route', from);
   check(routeReply.accepted, `a click on the ground at (${goal}) sends a route: ${routeReply.accepted ? 'accepted' : routeReply.reason}`);
@@ -241,7 +252,7 @@ try {
   await page.click('[data-tool="add"]');
   from = (await stats(page)).replies.length;
   const blockAt = [0.55, 0.45];
-  p = await screen(page, [blockAt[0], blockAt[1], 0]);
+  p = await clickPoint(page, [blockAt[0], blockAt[1], 0]);
   await page.mouse.click(p.x, p.y);
   const addReply = await replyTo(page, 'add_box', from);
   check(addReply.accepted, `add block (click with the add tool): ${addReply.accepted ? 'accepted' : addReply.reason}`);
@@ -251,7 +262,7 @@ try {
   const goal2 = [3.0, 0.1];
   const walksBefore = (await stats(page)).walking.length;
   from = (await stats(page)).replies.length;
-  p = await screen(page, [goal2[0], goal2[1], 0]);
+  p = await clickPoint(page, [goal2[0], goal2[1], 0]);
   await page.mouse.click(p.x, p.y);
   const route2 = await replyTo(page, 'route', from);
   check(route2.accepted, `second route (click) to (${goal2}): ${route2.accepted ? 'accepted' : route2.reason}`);
@@ -259,8 +270,8 @@ try {
   // Onto the path ahead of the robot (the remaining path: the server re-plans around it).
   const now = await page.evaluate(() => window.viewer.state().pelvis.p);
   const target = [Math.round((now[0] + 1.0) * 100) / 100, 0.1];
-  const a = await screen(page, [block.center[0], block.center[1], block.top]);
-  const b = await screen(page, [target[0], target[1], block.top]);
+  const a = await clickPoint(page, [block.center[0], block.center[1], block.top]);
+  const b = await clickPoint(page, [target[0], target[1], block.top]);
   from = (await stats(page)).replies.length;
   await page.mouse.move(a.x, a.y);
   await page.mouse.down();
@@ -320,12 +331,14 @@ try {
     const watcher = await openPage(browser, url);
     await waitFor('the watching page', async () => (await stats(watcher)).states > 5, 30000);
     await watcher.evaluate(() => window.viewer.lookAt([0.6, 0.1, 0.15], [-0.2, -1.0, 0.7]));
-    p = await screen(watcher, [0.2, -0.3, 0]);
-    // On a loaded machine (ctest -j2) a click on a freshly opened page was once not taken as a
-    // click (no route sent, no reply in 150 s): click again, up to three times; the check below
-    // still needs the gateway's refusal.
+    p = await clickPoint(watcher, [0.2, -0.3, 0]);
+    // The click point is low in the view, where the alarm banner is drawn: the banner takes no
+    // pointer events (CI once failed here when a fall alarm's banner caught all three clicks), and
+    // clickPoint() fails naming any element over the point. A click that still sends nothing is
+    // repeated (up to three) and said; the check below still needs the gateway's refusal.
     let r1 = null;
     for (let attempt = 0; attempt < 3 && !r1; ++attempt) {
+      if (attempt > 0) console.log(`info a page with ${label}: click ${attempt + 1} on the ground (no reply to the one before)`);
       await watcher.mouse.click(p.x, p.y);
       r1 = await replyTo(watcher, 'route', 0, 45000).catch(() => null);
     }
