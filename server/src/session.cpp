@@ -18,6 +18,7 @@
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/scenario_run.hpp"
 #include "walk/scenario/mass_error.hpp"
+#include "walk/scenario/terrain_generator.hpp"
 #include "walk/server/session_scenario.hpp"
 #include "walk/server/validation.hpp"
 
@@ -69,20 +70,11 @@ void Session::build(const scenario::Scenario& s) {
 
   // Defaults of footstep and route requests: the scenario's timing and COG height, else the robot
   // profile's request defaults, else derived from the robot's leg (derivedWalkDefaults).
-  const DerivedWalkDefaults derived = derivedWalkDefaults(limits_.leg_length_m, limits_.zero_posture_cog_height_m);
-  const RobotRequestDefaults& profile = model_.profile.request;
-  auto pick = [](double from_profile, double derived_value) {
-    return std::isfinite(from_profile) ? from_profile : derived_value;
-  };
-  request_defaults_ = gait::PlanDefaults{};
-  request_defaults_.step_time_s = pick(profile.step_time_s, derived.step_time_s);
-  request_defaults_.dsp_time_s = pick(profile.dsp_time_s, derived.dsp_time_s);
-  request_defaults_.swing_height_m = pick(profile.swing_height_m, derived.swing_height_m);
-  request_defaults_.initial_dsp_s = pick(profile.initial_dsp_s, request_defaults_.initial_dsp_s);
-  request_defaults_.final_dsp_s = pick(profile.final_dsp_s, request_defaults_.final_dsp_s);
+  const scenario::GeneratorWalk defaults = scenario::requestWalkDefaults(model_, limits_);
+  request_defaults_ = defaults.timing;
   request_cog_height_ = gait::CogHeightSpec{};
   request_cog_height_.mode = gait::CogHeightMode::terrain;
-  request_cog_height_.height_m = pick(profile.cog_height_m, derived.cog_height_m);
+  request_cog_height_.height_m = defaults.cog_height_m;
   if (s.timing) request_defaults_ = *s.timing;
   if (s.plan) request_defaults_ = s.plan->defaults;
   if (s.cog_height && s.cog_height->mode != gait::CogHeightMode::profile) request_cog_height_.height_m = s.cog_height->height_m;

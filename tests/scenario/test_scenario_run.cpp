@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "walk/scenario/scenario_run.hpp"
+#include "walk/scenario/terrain_generator.hpp"
 
 namespace walk::scenario {
 namespace {
@@ -55,6 +56,25 @@ cog_height: {mode: terrain, height_m: 0.19}
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("wall.yaml: route: waypoint 1"), std::string::npos) << e.what();
   }
+}
+
+// A route scenario with neither 'timing' nor 'cog_height' walks with the robot's request
+// defaults (the profile's, else those derived from the leg), as a route request to the server
+// does, and reaches its goal in Bullet.
+TEST(ScenarioRun, RouteWithoutTimingWalksWithTheRobotsRequestDefaults) {
+  const Scenario s = parseScenario("robot: small\nroute: {waypoints: [{x: 0.3, y: 0.0, yaw: 0.0}]}\n", "bare_route.yaml");
+  EXPECT_FALSE(s.timing.has_value());
+  EXPECT_FALSE(s.cog_height.has_value());
+  ScenarioRun run(s);
+  const GeneratorWalk d = requestWalkDefaults(run.trueModel(), scenarioGaitLimits(s, run.trueModel()));
+  ASSERT_FALSE(run.plan().steps.empty());
+  EXPECT_DOUBLE_EQ(run.plan().timing(0).step_time_s, d.timing.step_time_s);
+  EXPECT_DOUBLE_EQ(run.plan().timing(0).swing_height_m, d.timing.swing_height_m);
+  EXPECT_EQ(run.plan().cog_height.mode, gait::CogHeightMode::terrain);
+  EXPECT_DOUBLE_EQ(run.plan().cog_height.height_m, d.cog_height_m);
+  run.runToEnd();
+  const Verdict v = run.verdict();
+  EXPECT_TRUE(v.passed) << v.summary();
 }
 
 // The acceptance check of issue 5 for the small robot on flat ground: it walks the 10 steps

@@ -118,8 +118,8 @@ timing: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.02}
 cog_height: {mode: constant, height_m: 0.19}
 )");
   EXPECT_NE(e.find("bad.yaml: route: waypoint 1: field 'yaw' is NaN"), std::string::npos) << e;
-  EXPECT_NE(errorOf("robot: small\nroute: {waypoints: [{x: 1, y: 0, yaw: 0}]}\n").find("a route needs 'timing'"),
-            std::string::npos);
+  // Neither 'timing' nor 'cog_height' is needed: the robot's request defaults fill them (ScenarioRun).
+  EXPECT_EQ(errorOf("robot: small\nroute: {waypoints: [{x: 1, y: 0, yaw: 0}]}\n"), "(accepted)");
   EXPECT_NE(errorOf("robot: small\nroute: {waypoints: []}\n").find("'waypoints' must be a non-empty list"),
             std::string::npos);
 }

@@ -17,6 +17,7 @@
 #include "walk/scenario/envelope.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/terrain_generator.hpp"
 #include "walk/scenario/walk_context.hpp"
 
 namespace walk::scenario {
@@ -126,8 +127,19 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
   try {
     if (scenario.route) {
       const auto feet = feetAtStart(scenario.start, limits, scenario.terrain);
-      plan = RoutePlanner(limits).planFootsteps(*scenario.route, feet, scenario.terrain, *scenario.timing,
-                                                *scenario.cog_height);
+      // A route without 'timing' or 'cog_height' walks with the robot's request defaults, as a
+      // route request to the server does (requestWalkDefaults: profile, else derived from the leg).
+      gait::PlanDefaults timing;
+      gait::CogHeightSpec cog_height;
+      if (!scenario.timing || !scenario.cog_height) {
+        const GeneratorWalk d = requestWalkDefaults(scenarioRobotProfile(scenario).request, limits);
+        timing = d.timing;
+        cog_height.mode = gait::CogHeightMode::terrain;
+        cog_height.height_m = d.cog_height_m;
+      }
+      if (scenario.timing) timing = *scenario.timing;
+      if (scenario.cog_height) cog_height = *scenario.cog_height;
+      plan = RoutePlanner(limits).planFootsteps(*scenario.route, feet, scenario.terrain, timing, cog_height);
       w.goal = scenario.route->waypoints.back();
     } else {
       plan = *scenario.plan;

@@ -420,8 +420,6 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
   }
   if (has(doc, "route")) {
     s.route = parseRoute(doc["route"], where + ": route");
-    if (!has(doc, "timing")) throw ScenarioError(where + ": a route needs 'timing' (step_time_s, dsp_time_s, swing_height_m)");
-    if (!has(doc, "cog_height")) throw ScenarioError(where + ": a route needs 'cog_height' (mode, height_m)");
   } else {
     s.plan = parsePlan(doc, s.robot, where, base_dir);
     if (has_terrain || has_terrain_file) s.plan->terrain = s.terrain;

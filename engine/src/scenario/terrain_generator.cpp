@@ -213,8 +213,11 @@ std::uint64_t runSeed(std::uint64_t seed, std::uint64_t index) {
 }
 
 GeneratorWalk requestWalkDefaults(const Model& model, const gait::GaitLimits& limits) {
+  return requestWalkDefaults(model.profile.request, limits);
+}
+
+GeneratorWalk requestWalkDefaults(const RobotRequestDefaults& p, const gait::GaitLimits& limits) {
   const DerivedWalkDefaults derived = derivedWalkDefaults(limits.leg_length_m, limits.zero_posture_cog_height_m);
-  const RobotRequestDefaults& p = model.profile.request;
   auto pick = [](double from_profile, double derived_value) {
     return std::isfinite(from_profile) ? from_profile : derived_value;
   };

@@ -77,7 +77,9 @@ struct GeneratorWalk {
   gait::PlanDefaults timing;
   double cog_height_m = 0.0;
 };
-// The robot profile's request defaults, else derivedWalkDefaults (as the server's session).
+// The robot profile's request defaults, else derivedWalkDefaults: the timing and COG height of a
+// route or footstep request that gives none (the server's session, a scenario's route, campaigns).
+GeneratorWalk requestWalkDefaults(const RobotRequestDefaults& profile, const gait::GaitLimits& limits);
 GeneratorWalk requestWalkDefaults(const Model& model, const gait::GaitLimits& limits);
 
 // Scenario `index` of a campaign: robot (name or URDF path, written as `robot:`), the robot's
