@@ -57,11 +57,18 @@ std::int32_t MotorNode::encoderCounts() const {
 void MotorNode::setExternalPlant(JointPlant* plant) {
   external_ = plant;
   sync_pending_ = false;
+  restartFromMeasured();
+  q_dot_filtered_ = 0.0;
+  integral_ = 0.0;
+}
+
+// The set-point interpolation restarts from where the joint is (no jump when the drive is enabled,
+// homed, powered on or given another mechanism): reference, cubic segment ends and the previous
+// measurement all at the measured position, at rest.
+void MotorNode::restartFromMeasured() {
   q_ref_ = q_from_ = q_to_ = measuredPosition();
   v_from_ = v_to_ = 0.0;
   q_meas_prev_ = q_ref_;
-  q_dot_filtered_ = 0.0;
-  integral_ = 0.0;
 }
 
 void MotorNode::drivePlant(double voltage_V, double dt_s) {
@@ -75,9 +82,7 @@ void MotorNode::drivePlant(double voltage_V, double dt_s) {
 void MotorNode::setMechanismPosition(double q_rad, double encoder_error_rad) {
   if (!external_) motor_.reset(q_rad);  // an external mechanism is placed by its owner
   encoder_offset_rad_ = encoder_error_rad;
-  q_ref_ = q_from_ = q_to_ = measuredPosition();
-  v_from_ = v_to_ = 0.0;
-  q_meas_prev_ = q_ref_;
+  restartFromMeasured();
   q_dot_filtered_ = 0.0;
   integral_ = 0.0;
 }
@@ -169,8 +174,7 @@ void MotorNode::powerOn(std::vector<CanFrame>& out) {
   error_code_ = 0;
   last_cw_ = 0;
   last_status_sent_ = last_error_sent_ = 0xFFFF;
-  q_ref_ = q_from_ = q_to_ = measuredPosition();
-  v_from_ = v_to_ = 0.0;
+  restartFromMeasured();
   nmt_ = NmtState::PreOperational;
   emit(makeFrame(kHeartbeatBase + static_cast<std::uint32_t>(cfg_.node), {static_cast<std::uint8_t>(NmtState::BootUp)}), out);
 }
@@ -216,9 +220,7 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
   } else {
     auto enable = [&] {
       drive_ = DriveState::OperationEnabled;
-      q_ref_ = q_from_ = q_to_ = measuredPosition();
-      v_from_ = v_to_ = 0.0;
-      q_meas_prev_ = q_ref_;
+      restartFromMeasured();
       integral_ = 0.0;
       have_pending_target_ = false;
       ip_head_ = ip_count_ = 0;
@@ -256,9 +258,7 @@ void MotorNode::controlword(std::uint16_t cw, std::vector<CanFrame>& out) {
       encoder_offset_rad_ = home_offset_counts_ / counts_per_rad_ - plantQ();
       homing_active_ = false;
       homing_attained_ = homed_ = true;
-      q_ref_ = q_from_ = q_to_ = measuredPosition();
-      v_from_ = v_to_ = 0.0;
-      q_meas_prev_ = q_ref_;
+      restartFromMeasured();
     }
   }
   last_cw_ = cw;
@@ -368,9 +368,7 @@ void MotorNode::homing(double dt, std::vector<CanFrame>& out) {
     encoder_offset_rad_ = home_offset_counts_ / counts_per_rad_ - cfg_.home_switch_rad;
     homing_active_ = false;
     homing_attained_ = homed_ = true;
-    q_ref_ = q_from_ = q_to_ = measuredPosition();
-    v_from_ = v_to_ = 0.0;
-    q_meas_prev_ = q_ref_;
+    restartFromMeasured();
     integral_ = 0.0;
     updatePrimary();
   }
@@ -384,9 +382,7 @@ void MotorNode::tick(std::vector<CanFrame>& out) {
     case PrimaryState::Idle:
       // H-bridge off: no current, the joint moves under its load and friction.
       drivePlant(motor_.voltageFor(0.0, velocity()), pid_dt_);
-      q_ref_ = q_from_ = q_to_ = measuredPosition();
-      v_from_ = v_to_ = 0.0;
-      q_meas_prev_ = q_ref_;
+      restartFromMeasured();
       break;
   }
   t_s_ += pid_dt_;
@@ -470,9 +466,7 @@ bool MotorNode::sdoWrite(std::uint16_t index, std::uint8_t sub, std::uint32_t v,
     case kSetEncoder:
       runSecondary(SecondaryState::SetEncoder);
       encoder_offset_rad_ = i32 / counts_per_rad_ - plantQ();
-      q_ref_ = q_from_ = q_to_ = measuredPosition();
-      v_from_ = v_to_ = 0.0;
-      q_meas_prev_ = q_ref_;
+      restartFromMeasured();
       return true;
     case kModesOfOperation: {
       const auto m = static_cast<std::int8_t>(v);

@@ -128,6 +128,7 @@ class MotorNode {
   void latchSetpoint(std::int32_t target_counts);
   void updatePrimary();
   double plantQ() const { return external_ ? external_->position() : motor_.q(); }
+  void restartFromMeasured();
   void drivePlant(double voltage_V, double dt_s);
   bool transmitting() const { return fault_ != NodeFault::LostNode && fault_ != NodeFault::Silence; }
 
