@@ -58,9 +58,9 @@ CanFaultSpec parseCanFault(const std::string& spec) {
 }
 
 // CAN: the joints' reflected rotor inertia is a stiff solver row (bullet_joint_plant.hpp); 10
-// iterations do not converge on it. The HIL tests walk both robots with 30 (a third of the cost,
-// docs/CAN.md); the server's CAN tests (tests/server/test_can_backend.cpp) are verified with 100.
-int physicsSolverIterations(const MotorBackendOptions& options) { return options.kind == MotorBackendKind::can ? 100 : 10; }
+// iterations do not converge on it, 30 walk both robots as 100 did at a third of the cost (the HIL
+// tests and the server's CAN tests, tests/server/test_can_backend.cpp; docs/CAN.md).
+int physicsSolverIterations(const MotorBackendOptions& options) { return options.kind == MotorBackendKind::can ? 30 : 10; }
 
 void writeTrackingCsv(const std::string& path, const TrackingStats& s) {
   std::ofstream out(path);
@@ -198,6 +198,8 @@ void CanRobot::start(const hw::JointCommand& hold) {
   plant_->setRunning(true);
   have_prev_ = false;
 }
+
+Eigen::VectorXd CanRobot::ownServoStiffness() const { return motors_->ownServoStiffness(); }
 
 void CanRobot::read(hw::JointState& state, hw::SensorReadings& sensors) {
   if (state.size() != state_.size() || state.fault.size() != state_.fault.size())

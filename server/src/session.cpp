@@ -165,6 +165,9 @@ void Session::build(const scenario::Scenario& s) {
   rig_->command.kp = controllers_[0]->kp();
   rig_->command.kd = controllers_[0]->kd();
   rig_->hardware = motorBackendRobot(options_.motor_backend, model_, rig_->sim, options_.control_period_s, rig_->command);
+  // Drives that keep their own gains: the stabiliser's plant gains from their stiffness.
+  if (rig_->hardware)
+    for (auto& c : controllers_) c->setServoStiffness(rig_->hardware->ownServoStiffness());
   // A robot with hardware behind it cannot be set up again for "run" (run()); the simulation can.
   robot_resettable_ = rig_->hardware == nullptr;
 

@@ -37,6 +37,24 @@ struct HilResult {
   std::vector<std::string> joint_names;
   double cog_est_vs_true_mean_m = 0, cog_est_vs_true_max_m = 0;  // horizontal, true = Bullet
   double zmp_error_mean_m = 0;
+  // Per plan step (the cycles whose controller record carries that step, the initial and final DSP
+  // included): what the two runs of a route are compared by, step by step.
+  struct Step {
+    int step = -1;
+    int cycles = 0;
+    double t_end_s = 0.0;
+    std::array<Eigen::Vector2d, 2> sole_W{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // at the step's end
+    std::array<double, 2> sole_vs_plan_m{0.0, 0.0};  // horizontal, against the gait's soles at that sample
+    double t_gait_s = 0.0;                          // the gait time of the step's last cycle
+    double zmp_error_mean_m = 0.0;           // |measured - reference|, horizontal
+    double zmp_measured_vs_desired_mean_m = 0.0;
+    double cog_true_vs_planned_mean_m = 0.0;  // Bullet's COG against the gait's, horizontal
+    double cog_est_vs_true_mean_m = 0.0;
+    double ankle_correction_max_rad = 0.0;   // the stabiliser's foot damping, either foot
+    double foot_height_correction_max_m = 0.0;
+    double leg_joint_error_mean_rad = 0.0;   // |encoder - previous set-point|, mean over the leg joints
+  };
+  std::vector<Step> steps;
 };
 
 inline double processCpu_s() {
@@ -97,6 +115,8 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
     plant = std::make_unique<BulletJointPlant>(robot.world(), config, &robot.sensors(), &robot.fallDetector());
     rig = std::make_unique<Rig>(config, EmulatorOptions{}, plant.get());
     can_motors = rig->motors(nq);
+    // The drives keep their own gains: the stabiliser's plant gains from them (as the server's session).
+    controller.setServoStiffness(can_motors->ownServoStiffness());
     out.started = can_motors->start(400);
     if (!out.started) return out;
     // Drives up, robot held: 60 cycles (0.3 s) for the SDO traffic of the bring-up to end.
@@ -125,6 +145,33 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
   int err_n = 0, cog_n = 0, zmp_n = 0;
   double cog_t_sum = 0, zmp_sum = 0;
   Eigen::VectorXd q_target_prev = command.q_target;
+  std::vector<int> leg_q;
+  for (const Leg& leg : model.legs)
+    for (int b : leg.body) leg_q.push_back(Model::qIndex(b));
+  HilResult::Step cur;
+  int cur_zmp_n = 0;
+  auto soleXY = [&](int s) {
+    const Leg& leg = model.legs[static_cast<std::size_t>(s)];
+    return Eigen::Vector2d((robot.world().bodyPose(leg.foot_body) * model.frames[leg.sole_frame].X_BF).p.head<2>());
+  };
+  auto closeStep = [&] {
+    if (cur.cycles == 0) return;
+    const double n = cur.cycles;
+    cur.cog_true_vs_planned_mean_m /= n;
+    cur.cog_est_vs_true_mean_m /= n;
+    cur.leg_joint_error_mean_rad /= n * static_cast<double>(leg_q.size());
+    if (cur_zmp_n > 0) {
+      cur.zmp_error_mean_m /= cur_zmp_n;
+      cur.zmp_measured_vs_desired_mean_m /= cur_zmp_n;
+    }
+    cur.t_end_s = robot.time();
+    const std::size_t k = std::min(gait.samples.size() - 1, static_cast<std::size_t>(std::lround(cur.t_gait_s / gait.dt_s)));
+    for (int s = 0; s < 2; ++s) {
+      cur.sole_W[static_cast<std::size_t>(s)] = soleXY(s);
+      cur.sole_vs_plan_m[static_cast<std::size_t>(s)] = (soleXY(s) - gait.samples[k].sole(static_cast<Side>(s)).p.head<2>()).norm();
+    }
+    out.steps.push_back(cur);
+  };
   const int settle = static_cast<int>(std::lround(sc.sim.settle_s / sc.sim.control_period_s));
   int after = 0;
   double write_s = 0.0, write_cpu_s = 0.0;
@@ -148,6 +195,26 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
     controller.update(state, sensors, command);
     if (controller.running()) {
       const control::CycleRecord& r = controller.lastRecord();
+      if (r.step != cur.step || cur.cycles == 0) {
+        closeStep();
+        cur = HilResult::Step{};
+        cur.step = r.step;
+        cur_zmp_n = 0;
+      }
+      ++cur.cycles;
+      cur.t_gait_s = r.t_s;
+      cur.cog_true_vs_planned_mean_m += (p_WCogTrue - r.p_WCogPlanned).head<2>().norm();
+      cur.cog_est_vs_true_mean_m += (r.p_WCogEstimated - p_WCogTrue).head<2>().norm();
+      for (int s = 0; s < 2; ++s) {
+        cur.ankle_correction_max_rad = std::max(cur.ankle_correction_max_rad, r.ankle_correction_rad[s].cwiseAbs().maxCoeff());
+        cur.foot_height_correction_max_m = std::max(cur.foot_height_correction_max_m, std::abs(r.foot_height_correction_m[s]));
+      }
+      for (int qi : leg_q) cur.leg_joint_error_mean_rad += std::abs(state.q[qi] - q_target_prev[qi]);
+      if (r.zmp_measured_valid) {
+        cur.zmp_error_mean_m += (r.p_WZmpMeasured - r.p_WZmpRef).head<2>().norm();
+        cur.zmp_measured_vs_desired_mean_m += (r.p_WZmpMeasured - r.p_WZmpDesired).head<2>().norm();
+        ++cur_zmp_n;
+      }
       const double et = (r.p_WCogEstimated - p_WCogTrue).head<2>().norm();
       cog_t_sum += et;
       out.cog_est_vs_true_max_m = std::max(out.cog_est_vs_true_max_m, et);
@@ -166,6 +233,7 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
     write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     write_cpu_s = processCpu_s() - wc0;
   }
+  closeStep();
   out.t_end_s = robot.time();
   out.fell = robot.fallen();
   if (out.fell) {

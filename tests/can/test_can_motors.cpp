@@ -282,5 +282,52 @@ TEST(CanMotorsLog, WritesACandumpLogOfTheTraffic) {
   EXPECT_GE(tpdo, 24 * 10);
 }
 
+// Drives that keep the configuration's gains report them, so that the controller's stabiliser
+// knows how stiff the joints are (WalkingController::setServoStiffness); with command_gains the
+// joints get the command's kp and nothing is reported.
+TEST(CanMotorsGains, OwnServoStiffnessIsTheDrivesKpUnlessTheCommandsGainsAreSent) {
+  CanConfig config = test::smallConfig();
+  config.command_gains = false;
+  {
+    Rig rig(config);
+    const Eigen::VectorXd kp = rig.motors(24)->ownServoStiffness();
+    ASSERT_EQ(kp.size(), 24);
+    for (const BusConfig& b : config.buses)
+      for (const JointCanConfig& j : b.joints) EXPECT_EQ(kp[j.q_index], j.gains.kp) << j.joint;
+  }
+  config.command_gains = true;
+  Rig rig(config);
+  EXPECT_EQ(rig.motors(24)->ownServoStiffness().size(), 0);
+}
+
+// The shipped configurations' leg drives are PD (+ the feed-forward torques): the stabiliser's foot
+// damping and force difference control need legs that yield as springs of kp; with an integral
+// term the two robots' CAN walks oscillated (docs/CAN.md).
+TEST(CanMotorsGains, ShippedLegDrivesHaveNoIntegralTerm) {
+  for (const std::string robot : {"small", "adult"}) {
+    std::string urdf;
+    try {
+      urdf = robotUrdfPath(robot);
+    } catch (const std::exception&) {
+      continue;  // a robot not generated here
+    }
+    const Model model = loadUrdf(urdf);
+    CanConfig config = loadCanConfig(test::configPath(robot));
+    resolveJoints(config, model);
+    EXPECT_FALSE(config.command_gains) << robot;
+    int legs = 0;
+    for (const Leg& leg : model.legs)
+      for (int body : leg.body)
+        for (const BusConfig& b : config.buses)
+          for (const JointCanConfig& j : b.joints)
+            if (j.q_index == Model::qIndex(body)) {
+              ++legs;
+              EXPECT_EQ(j.gains.ki, 0.0) << robot << " " << j.joint;
+              EXPECT_GT(j.gains.kp, 0.0) << robot << " " << j.joint;
+            }
+    EXPECT_EQ(legs, 12) << robot;
+  }
+}
+
 }  // namespace
 }  // namespace walk::can

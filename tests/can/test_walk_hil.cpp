@@ -69,6 +69,20 @@ void sameFootholdsAsSimMotors(const std::string& scenario_name) {
   print(("can backend, " + scenario_name).c_str(), can);
   expectWalked(sim);
   expectWalked(can);
+  // Step by step (the diagnosis of a difference): where each run's soles are at the step's end,
+  // and how it got there.
+  std::printf("  step | soles sim - CAN L / R [mm] | soles vs plan sim L / R, CAN L / R [mm] | ZMP err sim / CAN [mm] | ZMP vs desired sim / CAN [mm] | COG true-planned sim / CAN [mm] | "
+              "ankle corr max sim / CAN [mrad] | dz max sim / CAN [mm] | leg joint err sim / CAN [deg]\n");
+  for (std::size_t i = 0; i < std::min(sim.steps.size(), can.steps.size()); ++i) {
+    const HilResult::Step &a = sim.steps[i], &b = can.steps[i];
+    std::printf("  %4d | %6.2f / %6.2f | %5.2f / %5.2f, %5.2f / %5.2f | %6.1f / %6.1f | %6.1f / %6.1f | %6.1f / %6.1f | %5.1f / %5.1f | %4.2f / %4.2f | %5.3f / %5.3f\n", a.step,
+                1e3 * (a.sole_W[0] - b.sole_W[0]).norm(), 1e3 * (a.sole_W[1] - b.sole_W[1]).norm(), 1e3 * a.sole_vs_plan_m[0], 1e3 * a.sole_vs_plan_m[1],
+                1e3 * b.sole_vs_plan_m[0], 1e3 * b.sole_vs_plan_m[1], 1e3 * a.zmp_error_mean_m,
+                1e3 * b.zmp_error_mean_m, 1e3 * a.zmp_measured_vs_desired_mean_m, 1e3 * b.zmp_measured_vs_desired_mean_m,
+                1e3 * a.cog_true_vs_planned_mean_m, 1e3 * b.cog_true_vs_planned_mean_m, 1e3 * a.ankle_correction_max_rad,
+                1e3 * b.ankle_correction_max_rad, 1e3 * a.foot_height_correction_max_m, 1e3 * b.foot_height_correction_max_m,
+                a.leg_joint_error_mean_rad * 180.0 / M_PI, b.leg_joint_error_mean_rad * 180.0 / M_PI);
+  }
   for (int s = 0; s < 2; ++s) {
     const double d = (sim.final_sole_W[s] - can.final_sole_W[s]).norm();
     std::printf("  %s sole: sim motors vs CAN motors %.2f mm apart\n", s == 0 ? "left" : "right", 1e3 * d);

@@ -175,5 +175,34 @@ TEST(WalkingController, RejectsAGaitOfAnotherPeriodAndWrongSizes) {
   EXPECT_FALSE(c.running());
 }
 
+// Motors that keep their own gains (CAN drives): the stabiliser's force difference plant gain is
+// the legs' vertical stiffness under the stiffness given, not under the command's kp.
+TEST(WalkingController, ServoStiffnessSetsTheForceDifferencePlantGain) {
+  const Model& model = walk::test::smallRobot();
+  const gait::FootstepPlan plan = gait::loadFootstepPlan(planPath("small_flat_10.yaml"));
+  const gait::GaitTrajectory gait = gait::GaitGenerator(gait::gaitLimitsFromModel(model)).generate(plan);
+  const Eigen::VectorXd q0 = WalkingController::initialPosture(model, gait);
+  WalkingController soft(model);
+  soft.start(gait, q0);
+  WalkingController stiff(model);
+  EXPECT_EQ(stiff.servoStiffness(), stiff.kp());
+  stiff.setServoStiffness(4.0 * stiff.kp());
+  stiff.start(gait, q0);
+  EXPECT_NEAR(stiff.forceDifferenceStiffness(), 4.0 * soft.forceDifferenceStiffness(), 1e-6 * soft.forceDifferenceStiffness());
+  EXPECT_EQ(stiff.kp(), soft.kp()) << "the command's gains are not changed";
+  stiff.setServoStiffness(Eigen::VectorXd());  // back to the command's kp
+  stiff.start(gait, q0);
+  EXPECT_NEAR(stiff.forceDifferenceStiffness(), soft.forceDifferenceStiffness(), 1e-6 * soft.forceDifferenceStiffness());
+  EXPECT_THROW(stiff.setServoStiffness(Eigen::VectorXd::Ones(3)), std::invalid_argument);
+  Eigen::VectorXd zero_knee = stiff.kp();
+  zero_knee(Model::qIndex(model.legs[0].body[static_cast<int>(LegJoint::KneePitch)])) = 0.0;
+  try {
+    stiff.setServoStiffness(zero_knee);
+    ADD_FAILURE() << "a leg joint without stiffness was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("knee"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace walk::control::test

@@ -33,7 +33,9 @@ motors:
                          rotor_inertia_kgm2: 5.0e-7, viscous_Nms_per_rad: 0.02, coulomb_Nm: 0.03,
                          encoder_counts_per_rev: 2048, current_limit_A: 10.0, over_current_time_s: 0.01}
 gains:
-  leg: &leg_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
+  # Leg drives without the integral term: the stabiliser's foot damping and force difference
+  # control need legs that yield as springs of the drives' kp (small.yaml; docs/CAN.md).
+  leg: &leg_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.0}
   arm: &arm_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
   finger: &finger_gains {bandwidth_hz: 25.0, damping_ratio: 1.0, integral_ratio: 0.25}
 defaults:

@@ -11,6 +11,13 @@ heartbeat_timeout_factor: 2.0
 max_bus_load: 0.8
 status_event_rate_hz: 10
 sdo_budget_frames_per_s: 200
+# Leg drives without the integral term (integral_ratio 0): the stabiliser's foot damping and force
+# difference control move the ankle and sole targets to change the ground forces, which needs legs
+# that yield as springs of the drives' kp (the controller is told it: WalkingController::
+# setServoStiffness); an integral makes them rigid at low frequency and those loops oscillated
+# (docs/CAN.md, "The same route with the simulated motors and the CAN motors").
+gains:
+  leg: &leg_gains {bandwidth_hz: 40.0, damping_ratio: 1.0, integral_ratio: 0.0}
 defaults:
   # A small geared DC motor on 24 V: stall torque at the joint eta N kt V / R = 9.0 N m, no-load speed
   # V / (kt N) = 15 rad/s (the planned walk moves a knee at up to 6.2 rad/s; on 12 V, 7.5 rad/s no-load,
@@ -28,22 +35,22 @@ buses:
     interface: can0
     bitrate_bps: 1000000
     joints:
-      - {joint: l_hip_yaw, node: 1}
-      - {joint: l_hip_roll, node: 2}
-      - {joint: l_hip_pitch, node: 3}
-      - {joint: l_knee_pitch, node: 4}
-      - {joint: l_ankle_pitch, node: 5}
-      - {joint: l_ankle_roll, node: 6}
+      - {joint: l_hip_yaw, node: 1, gains: *leg_gains}
+      - {joint: l_hip_roll, node: 2, gains: *leg_gains}
+      - {joint: l_hip_pitch, node: 3, gains: *leg_gains}
+      - {joint: l_knee_pitch, node: 4, gains: *leg_gains}
+      - {joint: l_ankle_pitch, node: 5, gains: *leg_gains}
+      - {joint: l_ankle_roll, node: 6, gains: *leg_gains}
   - name: right_leg
     interface: can1
     bitrate_bps: 1000000
     joints:
-      - {joint: r_hip_yaw, node: 1}
-      - {joint: r_hip_roll, node: 2}
-      - {joint: r_hip_pitch, node: 3}
-      - {joint: r_knee_pitch, node: 4}
-      - {joint: r_ankle_pitch, node: 5}
-      - {joint: r_ankle_roll, node: 6}
+      - {joint: r_hip_yaw, node: 1, gains: *leg_gains}
+      - {joint: r_hip_roll, node: 2, gains: *leg_gains}
+      - {joint: r_hip_pitch, node: 3, gains: *leg_gains}
+      - {joint: r_knee_pitch, node: 4, gains: *leg_gains}
+      - {joint: r_ankle_pitch, node: 5, gains: *leg_gains}
+      - {joint: r_ankle_roll, node: 6, gains: *leg_gains}
   - name: upper_body
     interface: can2
     bitrate_bps: 1000000

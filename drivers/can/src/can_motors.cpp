@@ -52,6 +52,16 @@ CanMotors::CanMotors(const CanConfig& config, int n_joints, std::vector<std::uni
   init(std::move(transports));
 }
 
+Eigen::VectorXd CanMotors::ownServoStiffness() const {
+  if (config_.command_gains) return {};
+  Eigen::VectorXd kp(n_);
+  for (int q = 0; q < n_; ++q) {
+    const JointRef r = joints_[static_cast<std::size_t>(q)];
+    kp[q] = config_.buses[static_cast<std::size_t>(r.bus)].joints[static_cast<std::size_t>(r.k)].gains.kp;
+  }
+  return kp;
+}
+
 void CanMotors::init(std::vector<std::unique_ptr<CanTransport>> transports) {
   if (!options_.log_path.empty()) log_ = std::make_unique<CandumpWriter>(options_.log_path, config_.log);
   joints_.assign(static_cast<std::size_t>(n_), JointRef{});

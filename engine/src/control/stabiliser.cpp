@@ -41,6 +41,14 @@ Stabiliser::Stabiliser(const gait::GaitLimits& limits, const StabiliserParams& p
                      : 1.0;
 }
 
+void Stabiliser::setAnkleStiffness(double kp_ankle_pitch, double kp_ankle_roll) {
+  if (!(kp_ankle_pitch > 0.0) || !(kp_ankle_roll > 0.0))
+    throw std::invalid_argument("Stabiliser: ankle stiffness must be positive, got pitch " + std::to_string(kp_ankle_pitch) +
+                                ", roll " + std::to_string(kp_ankle_roll) + " N m/rad");
+  kp_pitch_ = kp_ankle_pitch;
+  kp_roll_ = kp_ankle_roll;
+}
+
 void Stabiliser::setForceStiffness(double K_N_per_m) {
   if (!(K_N_per_m > 0.0))
     throw std::invalid_argument("Stabiliser: force difference stiffness must be positive, got " +

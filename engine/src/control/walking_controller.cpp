@@ -215,6 +215,7 @@ WalkingController::WalkingController(const Model& model, ControllerOptions optio
   const hw::JointGains g = hw::servoGains(model, gp);
   kp_ = g.kp;
   kd_ = g.kd;
+  servo_kp_ = kp_;
   impl_ = makeImpl(model, options_);
   // The L_z row chosen per walk (ControllerOptions::angular_momentum_from_terrain): a second
   // workspace without it, built here so start() only swaps (no allocation in the control loop).
@@ -232,8 +233,23 @@ WalkingController::Impl* WalkingController::makeImpl(const Model& model, const C
   const StabiliserParams sp = resolvedStabiliserParams(options.stabiliser_params, impl->limits);
   impl->stabiliser = std::make_unique<Stabiliser>(
       impl->limits, sp, options.control_period_s, model.total_mass_kg * 9.81, impl->limits.leg_length_m,
-      kp_(impl->ankle_pitch_q[0]), kp_(impl->ankle_roll_q[0]));
+      servo_kp_(impl->ankle_pitch_q[0]), servo_kp_(impl->ankle_roll_q[0]));
   return impl;
+}
+
+void WalkingController::setServoStiffness(const Eigen::VectorXd& kp_Nm_per_rad) {
+  if (kp_Nm_per_rad.size() != 0 && kp_Nm_per_rad.size() != model_.nq())
+    throw std::invalid_argument("WalkingController::setServoStiffness: " + std::to_string(kp_Nm_per_rad.size()) + " entries, robot '" +
+                                model_.name + "' has " + std::to_string(model_.nq()) + " joints");
+  const Eigen::VectorXd kp = kp_Nm_per_rad.size() == 0 ? kp_ : kp_Nm_per_rad;
+  for (const Leg& leg : model_.legs)
+    for (int b : leg.body)
+      if (!(kp(Model::qIndex(b)) > 0.0) || !std::isfinite(kp(Model::qIndex(b))))
+        throw std::invalid_argument("WalkingController::setServoStiffness: leg joint '" + model_.bodies[b].joint_name + "' has stiffness " +
+                                    std::to_string(kp(Model::qIndex(b))) + " N m/rad, must be positive");
+  servo_kp_ = kp;
+  for (Impl* impl : {impl_, impl_other_})
+    if (impl) impl->stabiliser->setAnkleStiffness(servo_kp_(impl->ankle_pitch_q[0]), servo_kp_(impl->ankle_roll_q[0]));
 }
 
 // A high riser: a step changing height by more than this x the step-height limit (the default of
@@ -302,8 +318,8 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   }
   if (options_.force_difference_stiffness_N_m > 0.0) m.stabiliser->setForceStiffness(options_.force_difference_stiffness_N_m);
   else if (options_.force_difference_stiffness_N_m < 0.0)
-    m.stabiliser->setForceStiffness(0.5 * (legVerticalStiffness(model_, q0, kp_, Side::Left) +
-                                           legVerticalStiffness(model_, q0, kp_, Side::Right)));
+    m.stabiliser->setForceStiffness(0.5 * (legVerticalStiffness(model_, q0, servo_kp_, Side::Left) +
+                                           legVerticalStiffness(model_, q0, servo_kp_, Side::Right)));
   {
     // The limbs' offsets from the COG (pelvis-heading frame) at the start posture.
     KinematicsData& kin = m.kin_scratch;

@@ -60,6 +60,8 @@ class Stabiliser {
              double leg_length_m, double kp_ankle_pitch, double kp_ankle_roll);
 
   void reset();
+  // The ankle servo stiffness the foot damping divides by [N m/rad]. Throws std::invalid_argument if <= 0.
+  void setAnkleStiffness(double kp_ankle_pitch, double kp_ankle_roll);
   // Plant gain K of the force difference control [N/m]. Throws std::invalid_argument if <= 0.
   void setForceStiffness(double K_N_per_m);
   double forceStiffness() const { return K_force_; }

@@ -212,6 +212,16 @@ class WalkingController {
   // Joint gains written with every command.
   const Eigen::VectorXd& kp() const { return kp_; }
   const Eigen::VectorXd& kd() const { return kd_; }
+  // The position-servo stiffness the joints really have [N m/rad], when the motors hold gains of
+  // their own instead of the command's kp (drives tuned from their inertia: hw::MotorInterface::
+  // ownServoStiffness). The stabiliser's plant gains come from it: the foot damping's ankle
+  // stiffness and the force difference control's leg vertical stiffness (leg_stiffness.hpp); with
+  // the command's soft kp assumed for drives 3-20x stiffer, the force difference loop's gain per
+  // cycle passed 2 and the feet loaded in turn every 5 ms while standing (docs/CAN.md). An empty
+  // vector returns to the command's kp. Call before start(); allocates. Throws
+  // std::invalid_argument for a wrong size or a leg joint's stiffness <= 0.
+  void setServoStiffness(const Eigen::VectorXd& kp_Nm_per_rad);
+  const Eigen::VectorXd& servoStiffness() const { return servo_kp_; }
   // Plant gain of the foot force difference control in use [N/m] (set in start()).
   double forceDifferenceStiffness() const;
   // Cycles of this gait whose IK missed a task by > 10 mm, and the first of them ("" if none).
@@ -228,6 +238,7 @@ class WalkingController {
   const Model& model_;
   ControllerOptions options_;
   Eigen::VectorXd kp_, kd_;
+  Eigen::VectorXd servo_kp_;    // the stiffness the stabiliser's plant gains assume (kp_ unless set)
   Impl* impl_ = nullptr;        // the workspace of the running walk
   Impl* impl_other_ = nullptr;  // with angular_momentum_from_terrain: the one without the L_z row
   Impl* makeImpl(const Model& model, const ControllerOptions& options) const;

@@ -71,6 +71,11 @@ class MotorInterface {
   // Latches the command for the next control period. Throws std::invalid_argument on a size
   // mismatch or a non-finite / negative gain (naming the joint).
   virtual void write(const JointCommand& command) = 0;
+  // The position stiffness per joint [N m/rad] of motors that hold gains of their own and ignore
+  // the command's kp, kd (drives tuned from their inertia: the CAN configuration's command_gains:
+  // false); empty when the joints get the command's kp (the default). A controller's plant gains
+  // come from it (WalkingController::setServoStiffness).
+  virtual Eigen::VectorXd ownServoStiffness() const { return {}; }
 };
 
 }  // namespace walk::hw

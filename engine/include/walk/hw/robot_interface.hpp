@@ -46,6 +46,9 @@ class RobotInterface {
   // Latches the command and runs one control period with it. Throws std::invalid_argument on a
   // size mismatch or a non-finite / negative gain (naming the joint).
   virtual void write(const JointCommand& command) = 0;
+  // As MotorInterface::ownServoStiffness: the joints' stiffness when the motors keep their own
+  // gains, else empty.
+  virtual Eigen::VectorXd ownServoStiffness() const { return {}; }
 
   // --- the safe stop (robots with motor nodes that can fault) ----------------------------------
   virtual SafeStopChange lastChange() const { return SafeStopChange::none; }

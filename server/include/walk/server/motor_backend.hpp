@@ -124,6 +124,8 @@ class CanRobot final : public hw::RobotInterface {
   // One control period: the command out (RPDO1s + SYNC), the emulator's period of physics, the
   // TPDO1s in; faults of the schedule injected / cleared; the safe stop supervised (lastChange()).
   void write(const hw::JointCommand& command) override;
+  // The drives' own kp when they keep the configuration's gains (command_gains: false), else empty.
+  Eigen::VectorXd ownServoStiffness() const override;
 
   hw::SafeStopChange lastChange() const override { return last_change_; }
   bool safeStopped() const override;

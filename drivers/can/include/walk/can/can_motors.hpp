@@ -63,6 +63,8 @@ class CanMotors final : public hw::MotorInterface {
   int numJoints() const override { return n_; }
   void read(hw::JointState& state) override;
   void write(const hw::JointCommand& command) override;
+  // Without the configuration's command_gains: each drive's kp (the gains it keeps), else empty.
+  Eigen::VectorXd ownServoStiffness() const override;
 
   // Runs hold cycles (write + read) until every node is ready; false after max_cycles cycles
   // once at least min_wall_s of wall time has passed (the master does not wait for boot-up
