@@ -13,6 +13,7 @@
 #include "walk/can/node_emulator.hpp"
 #include "walk/can/user_space_bus.hpp"
 #include "walk/model/data_dir.hpp"
+#include "walk/server/loop_clock.hpp"
 #include "walk/sim/simulated_robot.hpp"
 
 namespace walk::server {
@@ -57,10 +58,24 @@ CanFaultSpec parseCanFault(const std::string& spec) {
   return f;
 }
 
+namespace {
+
+std::string defaultCanConfig(const std::string& model_name) { return walk::dataDir() + "/clients/can_tools/config/" + model_name + ".yaml"; }
+
+}  // namespace
+
 // CAN: the joints' reflected rotor inertia is a stiff solver row (bullet_joint_plant.hpp); 10
-// iterations do not converge on it, 30 walk both robots as 100 did at a third of the cost (the HIL
-// tests and the server's CAN tests, tests/server/test_can_backend.cpp; docs/CAN.md).
-int physicsSolverIterations(const MotorBackendOptions& options) { return options.kind == MotorBackendKind::can ? 30 : 10; }
+// iterations do not converge on it. The CAN configuration says how many the emulated robot needs
+// (plant_solver_iterations: small 15, adult 30; docs/CAN.md).
+int physicsSolverIterations(const MotorBackendOptions& options, const std::string& model_name) {
+  if (options.kind != MotorBackendKind::can) return 10;
+  const std::string path = options.can_config.empty() ? defaultCanConfig(model_name) : options.can_config;
+  try {
+    return can::loadCanConfig(path).plant_solver_iterations;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("CAN configuration '" + path + "': " + e.what());
+  }
+}
 
 void writeTrackingCsv(const std::string& path, const TrackingStats& s) {
   std::ofstream out(path);
@@ -76,12 +91,6 @@ void writeTrackingCsv(const std::string& path, const TrackingStats& s) {
 }
 
 // ---- the `can` backend ------------------------------------------------------------------------
-
-namespace {
-
-std::string defaultCanConfig(const std::string& model_name) { return walk::dataDir() + "/clients/can_tools/config/" + model_name + ".yaml"; }
-
-}  // namespace
 
 std::unique_ptr<hw::RobotInterface> motorBackendRobot(const MotorBackendOptions& options, const Model& model,
                                                       sim::SimulatedRobot& plant, double control_period_s,
@@ -163,8 +172,16 @@ CanRobot::CanRobot(const Model& model, sim::SimulatedRobot& plant, double contro
   mo.log_path = options_.can_log;
   mo.safe_stop_follows_commands = true;  // the session stops the walk, then holds (holdSafeStop)
   motors_ = std::make_unique<can::CanMotors>(config_, nq, std::move(transports), mo);  // throws above the bus-load limit
-  for (auto& h : hubs_) threads_.emplace_back([hub = h.get()](std::stop_token st) { hub->run(st); });
-  threads_.emplace_back([em = emulator_.get()](std::stop_token st) { em->run(st); });
+  const int fifo = options_.thread_fifo_priority;  // 0: the normal scheduler (setThreadFifoPriority)
+  for (auto& h : hubs_)
+    threads_.emplace_back([hub = h.get(), fifo](std::stop_token st) {
+      (void)setThreadFifoPriority(fifo);
+      hub->run(st);
+    });
+  threads_.emplace_back([em = emulator_.get(), fifo](std::stop_token st) {
+    (void)setThreadFifoPriority(fifo);
+    em->run(st);
+  });
   emulator_->powerOn();
   start(hold);
 }

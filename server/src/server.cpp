@@ -1,5 +1,7 @@
 #include "walk/server/server.hpp"
 
+#include "walk/server/loop_clock.hpp"
+
 #include <dds/dds.h>
 
 #include <spdlog/spdlog.h>
@@ -117,6 +119,7 @@ Server::Server(const ServerOptions& options) : options_(options) {
   dds_->identity_ca_pem = std::move(identity_ca_pem);
   SessionOptions so = options_.session;
   so.async_planning = options_.clock == ClockMode::realtime;  // never stall the real-time loop
+  if (options_.clock == ClockMode::realtime) so.motor_backend.thread_fifo_priority = realtimeFifoPriority();
   so.world_bound_m = options_.limits.world_bound_m;
   so.world_bound_z_m = options_.limits.world_bound_z_m;
   session_ = std::make_unique<Session>(so, dds_->events);

@@ -149,7 +149,7 @@ void Session::build(const scenario::Scenario& s) {
   }
 
   rig_.reset();
-  rig_ = std::make_unique<Rig>(model_, s, physicsSolverIterations(options_.motor_backend), q0,
+  rig_ = std::make_unique<Rig>(model_, s, physicsSolverIterations(options_.motor_backend, model_.name), q0,
                                scenario::startPelvisPose(model_, q0, start_gait));
   rig_->command.q_target = q0;
   rig_->command.q_dot_target.setZero();

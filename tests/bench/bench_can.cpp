@@ -122,7 +122,7 @@ void walkCycles(benchmark::State& state, walk::can::test::Motors motors) {
 
 void BM_CanBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Can); }
 void BM_SimBackendWalkCycle(benchmark::State& state) { walkCycles(state, walk::can::test::Motors::Sim); }
-BENCHMARK(BM_CanBackendWalkCycle)->ArgName("iters")->Arg(100)->Arg(30)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CanBackendWalkCycle)->ArgName("iters")->Arg(100)->Arg(30)->Arg(15)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SimBackendWalkCycle)->ArgName("iters")->Arg(0)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -22,7 +22,9 @@
 //                            of wall time (default 5; docs/SERVER.md uses 60). Counters: cycles and
 //                            overruns during the walk (overrun_pct), the wake-up jitter p50 / p99 /
 //                            max and the cycle work p99 over the whole run (loop_clock.hpp), routes,
-//                            falls, load_avg_1min at the end.
+//                            falls, load_avg_1min at the end. Argument `can`: 0 the simulated motors,
+//                            1 the `can` motor backend (CanMotors, hub and emulated drives at the
+//                            loop's SCHED_FIFO priority, BulletJointPlant).
 // p50 / p99 come from --benchmark_repetitions with the aggregates, or from the counters
 // p50_us / p99_us reported per run (percentiles of the iterations' latencies).
 #include <benchmark/benchmark.h>
@@ -288,6 +290,7 @@ void BM_RealtimeWalk(benchmark::State& state) {
     o.robot = uniqueRobotName("rt");
     o.domain_id = testDomainId();
     o.clock = ClockMode::realtime;
+    if (state.range(0) == 1) o.session.motor_backend.kind = MotorBackendKind::can;
     Server server(o);
     server.start();
     ClientOptions c;
@@ -348,6 +351,6 @@ void BM_RealtimeWalk(benchmark::State& state) {
     std::fprintf(stderr, "RealtimeWalk: %.1f s, %s\n", wall_s, all.summary().c_str());
   }
 }
-BENCHMARK(BM_RealtimeWalk)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_RealtimeWalk)->ArgName("can")->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -68,11 +68,8 @@ inline std::string scenarioPath(const std::string& name) { return std::string(WA
 // The scenario walked by the WalkingController on the simulated robot, through `motors`.
 // cycle_work (optional): called every walking cycle with the wall time of the motors' write() +
 // read() (CAN: master, hub, emulated nodes and the 5 physics steps; sim: SimRunner's 5 steps).
-// solver_iterations 0: kCanSolverIterations with CAN (the stiff rotor rows), the scenario's own
-// with sim motors.
-// The Bullet solver iterations of the CAN path (as the server's backend, physicsSolverIterations):
-// 10 do not converge on the stiff rotor-inertia rows, 30 walk both robots as 100 did (docs/CAN.md).
-constexpr int kCanSolverIterations = 30;
+// solver_iterations 0: with CAN the configuration's plant_solver_iterations (the stiff rotor rows;
+// as the server's backend, physicsSolverIterations), the scenario's own with sim motors.
 
 // cycle_work (optional): called every walking cycle with the wall time and the process CPU time
 // (all threads: master, hub, emulator) of the motors' write() + read().
@@ -88,9 +85,15 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
   const gait::GaitTrajectory& gait = walk.gait;
   const Eigen::VectorXd q0 = control::WalkingController::initialPosture(model, gait, options);
   const bool can = motors_kind == Motors::Can;
+  CanConfig config;
+  if (can) {
+    config = loadCanConfig(configPath(sc.robot));
+    resolveJoints(config, model);
+  }
   // CAN: every joint carries its gearbox's reflected rotor inertia as a stiff row
   // (bullet_joint_plant.hpp), which needs more solver iterations than the default 10.
-  const sim::SimulatedRobotParams params = scenario::simulatedRobotParams(sc, solver_iterations > 0 ? solver_iterations : (can ? kCanSolverIterations : 0));
+  const sim::SimulatedRobotParams params =
+      scenario::simulatedRobotParams(sc, solver_iterations > 0 ? solver_iterations : (can ? config.plant_solver_iterations : 0));
   sim::SimulatedRobot robot(model, sc.terrain, params, q0, scenario::startPelvisPose(model, q0, gait));
 
   hw::JointState state(nq);
@@ -110,8 +113,6 @@ inline HilResult walkScenario(const std::string& scenario_name, Motors motors_ki
   std::unique_ptr<Rig> rig;
   std::unique_ptr<CanMotors> can_motors;
   if (can) {
-    CanConfig config = loadCanConfig(configPath(sc.robot));
-    resolveJoints(config, model);
     plant = std::make_unique<BulletJointPlant>(robot.world(), config, &robot.sensors(), &robot.fallDetector());
     rig = std::make_unique<Rig>(config, EmulatorOptions{}, plant.get());
     can_motors = rig->motors(nq);

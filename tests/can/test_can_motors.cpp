@@ -329,5 +329,21 @@ TEST(CanMotorsGains, ShippedLegDrivesHaveNoIntegralTerm) {
   }
 }
 
+// The emulated robot's solver iterations (plant_solver_iterations): default 30, bad values named.
+TEST(CanConfigPlant, SolverIterationsAreParsedAndChecked) {
+  const std::string base = "buses: [{name: b, joints: [{joint: j, node: 1}]}]\n";
+  EXPECT_EQ(parseCanConfig(base).plant_solver_iterations, 30);
+  EXPECT_EQ(parseCanConfig(base + "plant_solver_iterations: 15\n").plant_solver_iterations, 15);
+  for (const std::string bad : {"0", "-3", "many"}) {
+    try {
+      parseCanConfig(base + "plant_solver_iterations: " + bad + "\n");
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("plant_solver_iterations"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(test::smallConfig().plant_solver_iterations, 15);
+}
+
 }  // namespace
 }  // namespace walk::can

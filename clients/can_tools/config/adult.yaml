@@ -20,6 +20,7 @@ ip_buffer_size: 4
 heartbeat_period_s: 0.05
 heartbeat_timeout_factor: 2.0
 max_bus_load: 0.8
+plant_solver_iterations: 30   # the emulated robot's Bullet solver iterations (stiff rotor-inertia rows; docs/CAN.md)
 status_event_rate_hz: 10
 sdo_budget_frames_per_s: 200
 motors:

@@ -9,6 +9,7 @@ ip_buffer_size: 4              # 0x60C4: the FIFO of 4 future set-points (used w
 heartbeat_period_s: 0.05
 heartbeat_timeout_factor: 2.0
 max_bus_load: 0.8
+plant_solver_iterations: 15   # the emulated robot's Bullet solver iterations (stiff rotor-inertia rows; docs/CAN.md)
 status_event_rate_hz: 10
 sdo_budget_frames_per_s: 200
 # Leg drives without the integral term (integral_ratio 0): the stabiliser's foot damping and force

@@ -165,6 +165,15 @@ CanConfig parseCanConfig(const std::string& yaml_text) {
     c.ip_buffer_size = root["ip_buffer_size"].as<int>();
     if (c.ip_buffer_size < 1 || c.ip_buffer_size > 16) fail("ip_buffer_size", "must be 1..16 (got " + std::to_string(c.ip_buffer_size) + ")");
   }
+  if (root["plant_solver_iterations"]) {
+    try {
+      c.plant_solver_iterations = root["plant_solver_iterations"].as<int>();
+    } catch (const YAML::Exception&) {
+      fail("plant_solver_iterations", "not an integer");
+    }
+    if (c.plant_solver_iterations < 1 || c.plant_solver_iterations > 1000)
+      fail("plant_solver_iterations", "must be 1..1000 (got " + std::to_string(c.plant_solver_iterations) + ")");
+  }
   c.heartbeat_period_s = positive(root, "heartbeat_period_s", c.heartbeat_period_s, "heartbeat_period_s");
   c.heartbeat_timeout_factor = positive(root, "heartbeat_timeout_factor", c.heartbeat_timeout_factor, "heartbeat_timeout_factor");
   c.max_bus_load = positive(root, "max_bus_load", c.max_bus_load, "max_bus_load");

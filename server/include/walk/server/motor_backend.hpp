@@ -84,11 +84,18 @@ struct MotorBackendOptions {
   int can_log_walking_only = -1;         // 1: log only while walking (and 1 s after, and in a safe stop)
   std::string can_report;                // per-joint tracking error CSV, written when the backend closes ("" = none)
   std::vector<CanFaultSpec> can_faults;  // injected in lockstep at simulated times
+  // SCHED_FIFO priority of the `can` backend's hub and emulator threads (0: the normal scheduler).
+  // The server gives them its real-time loop's priority on the real-time clock: the emulated drives
+  // stand in for hardware that runs beside the host, and the control thread waits for their
+  // answers every cycle (on the normal scheduler a busy machine delayed them into overruns).
+  int thread_fifo_priority = 0;
 };
 
-// Bullet solver iterations the backend needs: the `can` plant adds a stiff reflected-rotor-inertia
-// row on every joint, which 10 iterations do not converge (docs/CAN.md); 100 do.
-int physicsSolverIterations(const MotorBackendOptions& options);
+// Bullet solver iterations the backend needs: sim 10; can the CAN configuration's
+// plant_solver_iterations (the emulated robot adds a stiff reflected-rotor-inertia row on every
+// joint, which 10 iterations do not converge; docs/CAN.md). Throws std::runtime_error naming the
+// configuration file when it cannot be read.
+int physicsSolverIterations(const MotorBackendOptions& options, const std::string& model_name);
 
 // Per joint: mean and max |encoder after a SYNC - set-point sent with it| over the cycles in which
 // the set-points moved (a walk), in the model's configuration order (Table 7-4).

@@ -12,6 +12,8 @@
 //   heartbeat_period_s: 0.05       # producer time written to 0x1017 of every node
 //   heartbeat_timeout_factor: 2.0  # consumer time = factor x producer time (alarm within 3 periods)
 //   max_bus_load: 0.8
+//   plant_solver_iterations: 15    # the emulated robot (BulletJointPlant): Bullet solver iterations
+//                                  # its stiff reflected-rotor-inertia rows need (10 do not converge)
 //   log: {max_file_bytes: 20000000, max_file_s: 0, keep_files: 4, only_while_walking: false}
 //                                  # candump log limits (candump_log.hpp), when a log path is given
 //   defaults: {motor: {...}, gains: {kp: .., ki: .., kd: ..}, following_error_rad: 0.2}
@@ -98,6 +100,10 @@ struct CanConfig {
   double heartbeat_period_s = 0.05;
   double heartbeat_timeout_factor = 2.0;
   double max_bus_load = 0.8;
+  // Bullet solver iterations of the world the emulated nodes drive (BulletJointPlant: a stiff
+  // reflected-rotor-inertia row per joint; 10 do not converge on them). Used by the server's CAN
+  // backend and the hardware-in-the-loop tests; a real robot's drives ignore it.
+  int plant_solver_iterations = 30;
   double status_event_rate_hz = 10.0;     // budget of event TPDO2 (statusword) per node (inhibit time)
   double sdo_budget_frames_per_s = 200.0; // budget for SDO traffic per bus (request + response = 2)
   CandumpLogLimits log;                   // size / time rotation of the candump log
