@@ -141,7 +141,7 @@ void Session::build(const scenario::Scenario& s) {
   }
 
   rig_.reset();
-  rig_ = std::make_unique<Rig>(model_, s, physicsSolverIterations(options_.motor_backend), q0,
+  rig_ = std::make_unique<Rig>(model_, s, physicsSolverIterations(options_.motor_backend, model_.name), q0,
                                scenario::startPelvisPose(model_, q0, start_gait));
   rig_->command.q_target = q0;
   rig_->command.q_dot_target.setZero();
@@ -157,6 +157,9 @@ void Session::build(const scenario::Scenario& s) {
   rig_->command.kp = controllers_[0]->kp();
   rig_->command.kd = controllers_[0]->kd();
   rig_->hardware = motorBackendRobot(options_.motor_backend, model_, rig_->sim, options_.control_period_s, rig_->command);
+  // Drives that keep their own gains: the stabiliser's plant gains from their stiffness.
+  if (rig_->hardware)
+    for (auto& c : controllers_) c->setServoStiffness(rig_->hardware->ownServoStiffness());
   // A robot with hardware behind it cannot be set up again for "run" (run()); the simulation can.
   robot_resettable_ = rig_->hardware == nullptr;
 
