@@ -231,12 +231,14 @@ TEST(FootstepSearch, GoalBehindAWallIsUnreachableNamingTheWall) {
     const std::string m = e.what();
     EXPECT_NE(m.find("route: waypoint 0 (x 0.700, y 0.000, yaw 0.000): unreachable: 'wall', "), std::string::npos) << m;
     EXPECT_EQ(e.obstacle, "wall");
-    // Stopped by the search's expansion budget, never by the wall-clock guard.
-    EXPECT_TRUE(e.search_budget_spent) << m;
+    // Refused by the coarse reachability check at once: no expansion, neither the budget nor the
+    // wall-clock guard.
+    EXPECT_TRUE(e.search_cut_off) << m;
+    EXPECT_FALSE(e.search_budget_spent) << m;
     EXPECT_FALSE(e.search_wall_guard) << m;
-    EXPECT_EQ(e.search_expansions, planner.options().search_expansion_budget) << m;
-    EXPECT_NE(m.find("no path found within the expansion budget (" +
-                     std::to_string(planner.options().search_expansion_budget) + " footholds expanded"),
+    EXPECT_EQ(e.search_expansions, 0) << m;
+    EXPECT_NE(m.find("'wall', it cuts the goal off from the start: its top (0.500 m) is more than the robot's "
+                     "step-height limit"),
               std::string::npos)
         << m;
   }

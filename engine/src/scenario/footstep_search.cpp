@@ -1,11 +1,14 @@
 // Footstep search: weighted A* over a foothold lattice (footstep_search.hpp).
 #include "footstep_search.hpp"
+#include "reachability.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <queue>
 #include <unordered_map>
@@ -129,6 +132,23 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   const Eigen::Vector2d gxy(goal.x_m, goal.y_m);
   const Eigen::Vector2d lo = m0.cwiseMin(gxy).array() - o.search_margin_m;
   const Eigen::Vector2d hi = m0.cwiseMax(gxy).array() + o.search_margin_m;
+  // Coarse reachability first (reachability.hpp): a goal cut off by objects the feet cannot get
+  // over is refused at once, before any expansion. No foothold leaves the region grown by half
+  // the foot separation and the wiggle.
+  {
+    const double grow = 0.5 * sep + std::max(0, o.search_wiggle_steps) * 0.5 * cell + 1e-6;
+    const gait::FootPlacement& gl = goal_feet[static_cast<std::size_t>(index(Side::Left))];
+    const Reachability reach = coarseReachability(L, o, lim, t, feet, Eigen::Vector2d(gl.x_m, gl.y_m), lo, hi, grow);
+    if (reach.checked && !reach.connected) {
+      res.cut_off = true;
+      res.blocking_object = reach.blocking_object;
+      res.cut_off_top_m = reach.blocking_top_m;
+      res.highest_support_m = reach.highest_support_m;
+      res.reach_cell_m = reach.cell_m;
+      res.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      return res;
+    }
+  }
   // Body-path distance to the goal (IHMC's body path, here as the heuristic): Dijkstra from the
   // goal over a grid of the region, a move into a cell costing its length, x (1 + penalty) where
   // the height changes by more than a step or the head room is too low. Not a pruning: the
@@ -278,41 +298,69 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
            o.search_lateral_weight * std::abs(lat - sep);
   };
 
-  // Steps far from every object are checked against the ground plane alone (the same checks; a
-  // terrain with no objects answers every query there as the full one would): a step's queries
-  // all lie within `reach` of its three soles (stance, lift-off, landing): the sole rectangle
-  // grown by the edge margins, the body-room circle around the feet's middle, the head-room box
-  // around the soles, the swing path between them. Each object's footprint is kept as a box.
-  const terrain::Terrain ground_only(t.groundPlaneZ());
-  const Stepper ground_stepper(L, o, lim, ground_only);
-  double reach = 0.0;
+  // Each expansion's candidates are checked against the objects near its step only (the same
+  // checks and the same answers: an object whose footprint lies farther than `reach` from every
+  // sole of a step, its swing path and its body never meets one of the step's queries): the sole
+  // rectangle grown by the edge margins, the body-room circle around the feet's middle, the swing
+  // path, and, for an object whose underside is above the ground (overhead, floating or stacked),
+  // the head-room box around the soles. The local terrains (the objects in their order, so that
+  // ties resolve as in the whole terrain) are kept per set of objects; a far step gets the ground
+  // plane alone. Object indices in the checks are mapped back to the whole terrain's.
+  double reach_floor = 0.0;
   for (Side sd : {Side::Left, Side::Right}) {
     const Eigen::Vector2d a = L.footMin(sd).cwiseAbs().cwiseMax(L.footMax(sd).cwiseAbs());
-    reach = std::max(reach, a.norm());
+    reach_floor = std::max(reach_floor, a.norm());
   }
-  reach += lim.edge_margin_m + std::max(0.0, o.step_down_edge_margin_foot_lengths) * L.footLength();
-  reach = std::max({reach, stepper.bodyRadius(), o.head_room_reach_hip_widths * L.hip_width_m * std::sqrt(2.0)});
-  reach += 0.01;
-  std::vector<Eigen::Vector4d> object_box;  // x min, y min, x max, y max of each footprint
+  reach_floor += lim.edge_margin_m + std::max(0.0, o.step_down_edge_margin_foot_lengths) * L.footLength();
+  reach_floor = std::max(reach_floor, stepper.bodyRadius()) + 0.01;
+  const double reach_raised =
+      std::max(reach_floor, o.head_room_reach_hip_widths * L.hip_width_m * std::sqrt(2.0) + 0.01);
+  std::vector<Eigen::Vector4d> object_box;  // x min, y min, x max, y max of each footprint, grown by its reach
   object_box.reserve(t.objects().size());
   for (const terrain::TerrainObject& ob : t.objects()) {
     const double cy = std::cos(ob.yaw_rad), sy = std::sin(ob.yaw_rad);
-    const double ex = std::abs(cy) * ob.half_size_m.x() + std::abs(sy) * ob.half_size_m.y();
-    const double ey = std::abs(sy) * ob.half_size_m.x() + std::abs(cy) * ob.half_size_m.y();
+    const double r = ob.bottom_z_m > t.groundPlaneZ() + 1e-3 ? reach_raised : reach_floor;
+    const double ex = std::abs(cy) * ob.half_size_m.x() + std::abs(sy) * ob.half_size_m.y() + r;
+    const double ey = std::abs(sy) * ob.half_size_m.x() + std::abs(cy) * ob.half_size_m.y() + r;
     object_box.emplace_back(ob.center_xy_m.x() - ex, ob.center_xy_m.y() - ey, ob.center_xy_m.x() + ex,
                             ob.center_xy_m.y() + ey);
   }
-  auto clearOfObjects = [&](double x0, double y0, double x1, double y1) {
-    for (const Eigen::Vector4d& b : object_box)
-      if (b[0] <= x1 + reach && b[2] >= x0 - reach && b[1] <= y1 + reach && b[3] >= y0 - reach) return false;
-    return true;
+  struct LocalStepper {
+    terrain::Terrain terrain;
+    Stepper stepper;
+    std::vector<int> global;  // local object index -> the whole terrain's
+    LocalStepper(const gait::GaitLimits& gl, const RoutePlannerOptions& opt, const StepLimits& sl, double ground_z)
+        : terrain(ground_z), stepper(gl, opt, sl, terrain) {}
   };
-  // The stepper for the swing foot from `from` to (x, y) beside G.
-  auto stepperFor = [&](const gait::FootPlacement& G, const gait::FootPlacement& from, double x, double y) -> const Stepper& {
-    const double x0 = std::min({G.x_m, from.x_m, x}), x1 = std::max({G.x_m, from.x_m, x});
-    const double y0 = std::min({G.y_m, from.y_m, y}), y1 = std::max({G.y_m, from.y_m, y});
-    return clearOfObjects(x0, y0, x1, y1) ? ground_stepper : stepper;
+  std::map<std::vector<int>, std::unique_ptr<LocalStepper>> locals;
+  std::vector<int> near_ids;
+  // The local stepper for every step whose soles and swing path lie in [x0, x1] x [y0, y1].
+  auto localFor = [&](double x0, double y0, double x1, double y1) -> const LocalStepper& {
+    near_ids.clear();
+    for (std::size_t i = 0; i < object_box.size(); ++i) {
+      const Eigen::Vector4d& b = object_box[i];
+      if (b[0] <= x1 && b[2] >= x0 && b[1] <= y1 && b[3] >= y0) near_ids.push_back(static_cast<int>(i));
+    }
+    auto it = locals.find(near_ids);
+    if (it == locals.end()) {
+      auto ls = std::make_unique<LocalStepper>(L, o, lim, t.groundPlaneZ());
+      for (int i : near_ids) ls->terrain.add(t.objects()[static_cast<std::size_t>(i)]);
+      ls->global = near_ids;
+      it = locals.emplace(near_ids, std::move(ls)).first;
+    }
+    return *it->second;
   };
+  auto toGlobal = [](Check& c, const LocalStepper& ls) {
+    auto map = [&](int& i) {
+      if (i >= 0) i = ls.global[static_cast<std::size_t>(i)];
+    };
+    map(c.object);
+    map(c.fit.object);
+    map(c.fit.bad_object);
+  };
+  // Candidates land within this distance of the stance foot (the step set's reach and the wiggle).
+  const double candidate_reach = o.search_max_distance_fraction * lim.max_distance_m +
+                                 std::max(0, o.search_wiggle_steps) * 0.5 * cell + 1e-6;
 
   // Rejections: per object, a weight (more near the goal) and the reason at the nearest place.
   std::vector<double> block_weight(t.objects().size() + 1, 0.0);
@@ -474,6 +522,10 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       // support within the step height: on open ground and beside walls the plan keeps to the
       // step length.
       bool straight_off_terrain = false;
+      const LocalStepper& local = localFor(std::min(stance.foot.x_m - candidate_reach, swing_from.x_m),
+                                           std::min(stance.foot.y_m - candidate_reach, swing_from.y_m),
+                                           std::max(stance.foot.x_m + candidate_reach, swing_from.x_m),
+                                           std::max(stance.foot.y_m + candidate_reach, swing_from.y_m));
       for (const Offset& off : offsets) {
         if (off.kind == StepKind::long_step && !straight_off_terrain) continue;
         const double lat = sg * off.dy;
@@ -495,8 +547,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
-        const Stepper& near = stepperFor(stance.foot, swing_from, px, py);
-        Check ch = near.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
+        Check ch = local.stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
         if (off.kind == StepKind::straight && ch.reason == Reason::off_terrain &&
             std::abs(ch.fit.height_mismatch_m) <= L.max_step_up_m + 1e-6)
           straight_off_terrain = true;  // over the edge of something to step onto or off (not a wall)
@@ -514,8 +565,9 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           const double cy = std::cos(yaw), sy = std::sin(yaw), step = 0.5 * cell;
           wx += step * (cy * ux - sy * uy);
           wy += step * (sy * ux + cy * uy);
-          ch = stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
+          ch = local.stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
         }
+        toGlobal(ch, local);
         if (ch.reason != Reason::none) {
           if (ch.reason == Reason::off_terrain && ch.fit.height_mismatch_m > L.max_step_up_m) {
             // The sole on the edge of something higher than a step: reported as what it is (the

@@ -35,6 +35,11 @@ struct SearchOutcome {
   bool budget_spent = false;  // stopped by the expansion budget before a plan was found
   bool wall_guard = false;    // stopped by the wall-clock safety guard
   bool goal_blocked = false;  // the goal's own footholds do not fit (blocking says why)
+  // Cut off by the coarse reachability check (reachability.hpp) before any expansion:
+  // blocking_object is the object in the way, cut_off_top_m its lowest top, highest_support_m the
+  // highest support the feet can reach, reach_cell_m the check's grid cell.
+  bool cut_off = false;
+  double cut_off_top_m = 0.0, highest_support_m = 0.0, reach_cell_m = 0.0;
   Side goal_side = Side::Left;
   double time_s = 0.0;
   int expansions = 0;

@@ -274,6 +274,14 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       if (out.goal_blocked) {
         why = std::string("the goal stance does not fit (the ") + sideName(out.goal_side) + " foot): " +
               describe(out.blocking, terrain);
+      } else if (out.cut_off) {
+        why = "it cuts the goal off from the start" +
+              fmt(": its top (%.3f m) is more than the robot's step-height limit (%.3f m) above the highest support "
+                  "the feet can reach (%.3f m), ",
+                  out.cut_off_top_m, limits_.max_step_up_m, out.highest_support_m) +
+              fmt("and no way around it lies within %.3f m of the route (coarse reachability on %.3f m cells: no "
+                  "foothold expanded)",
+                  options_.search_margin_m, out.reach_cell_m);
       } else if (out.wall_guard) {
         // The safety net, not the budget: this message depends on the machine's speed.
         why = "the search was stopped by its wall-clock safety guard" +
@@ -297,6 +305,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       e.search_expansions = out.expansions;
       e.search_budget_spent = out.budget_spent;
       e.search_wall_guard = out.wall_guard;
+      e.search_cut_off = out.cut_off;
       throw e;
     }
     for (const detail::PlacedStep& ps : searched) {

@@ -47,6 +47,7 @@ struct RouteError : std::runtime_error {
   int search_expansions = 0;   // node expansions it made
   bool search_budget_spent = false;  // stopped by RoutePlannerOptions::search_expansion_budget
   bool search_wall_guard = false;    // stopped by the wall-clock safety guard (search_wall_guard_s)
+  bool search_cut_off = false;       // refused by the coarse reachability check before any expansion
   // Set when the route is outside the robot's capability envelope: the limit's name
   // (EnvelopeViolation::limit, e.g. "max_step_up_m").
   std::string envelope_limit;
