@@ -43,3 +43,6 @@ expect:
   goal_tolerance_m: 0.05
   no_fall: true
   max_mean_zmp_error_m: 0.04
+# The published walk (Tables 7-x, docs/SCENARIOS.md) at its own timing: its knees exceed the URDF
+# velocity limit in the planned motion (r_knee_pitch 8.49 rad/s (limit 6.00) at t = 12.24 s; re-timed, the planned-motion IK missed its L_z row); the report names the joint.
+joint_velocity_limits: report

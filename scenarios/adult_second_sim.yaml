@@ -22,3 +22,6 @@ expect:
   goal_tolerance_m: 0.05
   no_fall: true
   max_mean_zmp_error_m: 0.04
+# The published walk (Tables 7-x, docs/SCENARIOS.md) at its own timing: its knees exceed the URDF
+# velocity limit in the planned motion (re-timed: steps 3-5, 12, 13, 19 x1.07-1.56, the walk x1.079); the report names the joint.
+joint_velocity_limits: report

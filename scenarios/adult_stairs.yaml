@@ -48,3 +48,6 @@ expect:
   goal_tolerance_m: 0.05
   no_fall: true
   max_mean_zmp_error_m: 0.04
+# The published walk (Tables 7-x, docs/SCENARIOS.md) at its own timing: its knees exceed the URDF
+# velocity limit in the planned motion (re-timed: every step x1.05-1.67, the walk x1.298); the report names the joint.
+joint_velocity_limits: report

@@ -8,3 +8,6 @@ expect:
   goal_tolerance_m: 0.05
   no_fall: true
   max_mean_zmp_error_m: 0.02
+# The published walk (Tables 7-x, docs/SCENARIOS.md) at its own timing: its knees exceed the URDF
+# velocity limit in the planned motion (re-timed: every step x1.04-1.09, the walk x1.044); the report names the joint.
+joint_velocity_limits: report

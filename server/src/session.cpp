@@ -96,7 +96,7 @@ void Session::build(const scenario::Scenario& s) {
   scenario_walk_error_.clear();
   if (s.plan || s.route) {
     try {
-      scenario::ScenarioWalk w = scenario::scenarioWalk(s, limits_);
+      scenario::ScenarioWalk w = scenario::scenarioWalk(s, limits_, planner_model_.get());
       start_feet_ = {*w.plan.initial_left, *w.plan.initial_right};
       scenario_steps_ = std::move(w.plan.steps);
       scenario_gait_ = std::make_shared<const gait::GaitTrajectory>(std::move(w.gait));

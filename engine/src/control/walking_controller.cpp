@@ -252,6 +252,11 @@ bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait,
   return step_m < options.angular_momentum_off_step_fraction * limits.leg_length_m;
 }
 
+gait::WalkPlannerOptions plannedMotionOptions(const Model& model, const gait::GaitTrajectory& gait,
+                                              const ControllerOptions& options) {
+  return plannerOptionsFor(model, angularMomentumRowFor(model, gait, options) ? options : withoutMomentumRow(model, options));
+}
+
 ControllerOptions withoutMomentumRow(const Model& model, const ControllerOptions& options) {
   ControllerOptions o = options;
   o.angular_momentum_task = false;

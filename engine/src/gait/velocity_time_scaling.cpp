@@ -21,12 +21,14 @@ namespace {
 
 // The fastest joint at sample k (from sample k - 1) relative to its rated limit; ratio 0 when no
 // joint with a rated limit moved or the samples have no time between them.
-JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t k) {
+// counted: per q index, whether it is measured (empty: every joint).
+JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t k, const std::vector<char>& counted) {
   JointSpeedPeak peak;
   const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
   if (!(dt_s > 0.0)) return peak;
   const Eigen::Index nq = std::min<Eigen::Index>(walk.q[k].size(), walk.q[k - 1].size());
   for (Eigen::Index j = 0; j < nq && j < model.nq(); ++j) {
+    if (!counted.empty() && (static_cast<std::size_t>(j) >= counted.size() || !counted[static_cast<std::size_t>(j)])) continue;
     const double limit =
         model.bodies[static_cast<std::size_t>(Model::bodyOfQ(static_cast<int>(j)))].limits.velocity_max_rad_s;
     if (!(limit > 0.0) || velocityLooksLikePlaceholder(limit)) continue;
@@ -43,16 +45,37 @@ JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t 
   return peak;
 }
 
-}  // namespace
+std::vector<char> countedMask(const Model& model, const std::vector<int>& counted) {
+  std::vector<char> mask;
+  if (counted.empty()) return mask;
+  mask.assign(static_cast<std::size_t>(model.nq()), 0);
+  for (int i : counted)
+    if (i >= 0 && i < model.nq()) mask[static_cast<std::size_t>(i)] = 1;
+  return mask;
+}
 
-JointSpeedPeak jointSpeedPeak(const Model& model, const WalkPlan& walk) {
+JointSpeedPeak walkPeak(const Model& model, const WalkPlan& walk, const std::vector<char>& mask) {
   JointSpeedPeak peak;
   const std::size_t n = std::min(walk.q.size(), walk.t_s.size());
   for (std::size_t k = 1; k < n; ++k) {
-    const JointSpeedPeak here = samplePeak(model, walk, k);
+    const JointSpeedPeak here = samplePeak(model, walk, k, mask);
     if (here.ratio > peak.ratio) peak = here;
   }
   return peak;
+}
+
+}  // namespace
+
+JointSpeedPeak jointSpeedPeak(const Model& model, const WalkPlan& walk, const std::vector<int>& counted) {
+  return walkPeak(model, walk, countedMask(model, counted));
+}
+
+std::vector<int> legJointIndices(const Model& model) {
+  std::vector<int> out;
+  if (!model.hasLegs()) return out;
+  for (const Leg& leg : model.legs)
+    for (int body : leg.body) out.push_back(Model::qIndex(body));
+  return out;
 }
 
 FootstepPlan timeScaledPlan(const FootstepPlan& plan, double factor) {
@@ -105,14 +128,14 @@ double planDuration(const FootstepPlan& p) {
 
 // The largest speed / limit ratio in each phase (phase index = GaitSample::step + 1).
 std::vector<double> phasePeakRatios(const Model& model, const GaitTrajectory& gait, const WalkPlan& walk,
-                                    std::size_t phases) {
+                                    std::size_t phases, const std::vector<char>& mask) {
   std::vector<double> out(phases, 0.0);
   const std::size_t n = std::min({walk.q.size(), walk.t_s.size(), gait.samples.size()});
   for (std::size_t k = 1; k < n; ++k) {
     const long phase = static_cast<long>(gait.samples[k].step) + 1;
     if (phase < 0 || phase >= static_cast<long>(phases)) continue;
     double& r = out[static_cast<std::size_t>(phase)];
-    r = std::max(r, samplePeak(model, walk, k).ratio);
+    r = std::max(r, samplePeak(model, walk, k, mask).ratio);
   }
   return out;
 }
@@ -125,6 +148,7 @@ VelocityTimedWalk planWithinJointVelocityLimits(const Model& model, const Footst
   if (!(options.target_ratio > 0.0 && options.target_ratio <= 1.0))
     throw std::invalid_argument("VelocityTimeScalingOptions::target_ratio must be in (0, 1]");
   const std::size_t phases = plan.steps.size() + 2;
+  const std::vector<char> mask = countedMask(model, options.counted_joints);
   const double requested_s = planDuration(plan);
   VelocityTimedWalk out;
   std::vector<double> scale(phases, 1.0);
@@ -156,7 +180,8 @@ VelocityTimedWalk planWithinJointVelocityLimits(const Model& model, const Footst
     }
     followed = scale;
     backed_off = false;
-    out.peak = jointSpeedPeak(model, out.walk);
+    out.peak = walkPeak(model, out.walk, mask);
+    out.peak.sample *= std::max<std::size_t>(1, options.sample_stride);
     if (pass == 0) first_peak = out.peak.describe(model) + " at the requested timing";
     if (out.peak.ratio <= 1.0) {
       out.within_limits = true;
@@ -170,7 +195,7 @@ VelocityTimedWalk planWithinJointVelocityLimits(const Model& model, const Footst
       out.message = out.peak.describe(model) + buf;
       return out;
     }
-    const std::vector<double> ratio = phasePeakRatios(model, out.gait, out.walk, phases);
+    const std::vector<double> ratio = phasePeakRatios(model, out.gait, out.walk, phases, mask);
     for (std::size_t p = 0; p < phases; ++p) {
       if (ratio[p] <= 1.0) continue;
       const double next = scale[p] * ratio[p] / options.target_ratio;

@@ -52,6 +52,7 @@ nlohmann::json runReport(const ScenarioRun& run, double wall_time_s, double setu
   j["mass_error"] = {{"fraction", s.mass_error.fraction}, {"seed", s.mass_error.seed},
                      {"planner_total_mass_ratio", run.plannerMassRatio()}};
   j["timing"]["gait_duration_s"] = run.gait().duration();
+  j["timing"]["joint_velocity"] = run.timingNote();  // the re-timing for the velocity limits ("" none)
   j["timing"]["setup_s"] = setup_s;
   j["max_cog_z_accel_mps2"] = run.maxCogZAccel_mps2();
   j["joint_tracking_mean_abs_error_rad"] = tracking;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <tuple>
 
 #include "walk/cog_opt/optimised_plan.hpp"
@@ -17,6 +18,7 @@
 #include "walk/scenario/envelope.hpp"
 #include "walk/scenario/mass_error.hpp"
 #include "walk/scenario/route_planner.hpp"
+#include "walk/scenario/velocity_timed_gait.hpp"
 #include "walk/scenario/walk_context.hpp"
 
 namespace walk::scenario {
@@ -117,7 +119,7 @@ control::ControllerOptions scenarioControllerOptions(const Scenario& scenario, s
   return o;
 }
 
-ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits) {
+ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits, const Model* planner_model) {
   const std::string& where = scenario.source.empty() ? scenario.name : scenario.source;
   if (!scenario.plan && !scenario.route) throw ScenarioError(where + ": no plan or route to walk");
   ScenarioWalk w;
@@ -158,9 +160,26 @@ ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limi
   } catch (const gait::PlanError& e) {
     throw ScenarioError(where + ": " + e.what());
   }
-  // Gait.
+  // Gait, within the joint velocity limits (velocity_timed_gait.hpp).
+  std::unique_ptr<Model> loaded;
+  if (planner_model == nullptr) {
+    try {
+      loaded = std::make_unique<Model>(loadRobot(scenario.robot));
+    } catch (const std::exception& e) {
+      throw ScenarioError(where + ": robot '" + scenario.robot + "': " + e.what());
+    }
+    planner_model = loaded.get();
+  }
   try {
-    w.gait = gait::GaitGenerator(limits, scenarioGaitOptions(scenario)).generate(plan);
+    const gait::GaitGenerator generator(limits, scenarioGaitOptions(scenario));
+    VelocityTimedGaitOptions vo;
+    vo.report_only = scenario.joint_velocity_limits == JointVelocityLimits::report;
+    VelocityTimedGait timed =
+        velocityTimedGait(*planner_model, generator, scenarioControllerOptions(scenario, std::nullopt, &plan), plan, vo);
+    plan = std::move(timed.plan);
+    w.gait = std::move(timed.gait);
+    w.time_scale = timed.time_scale;
+    w.timing_note = timed.summary(*planner_model);
   } catch (const gait::PlanError& e) {
     throw ScenarioError(where + ": the footstep plan is rejected: " + e.what());
   }
@@ -215,7 +234,8 @@ ScenarioRun::ScenarioRun(const Scenario& scenario, const RunOptions& options)
 
   // Footsteps, COG height and gait (shared with the server's session).
   {
-    ScenarioWalk w = scenarioWalk(scenario_, limits);
+    ScenarioWalk w = scenarioWalk(scenario_, limits, planner_model_.get());
+    timing_note_ = std::move(w.timing_note);
     plan_ = std::move(w.plan);
     gait_ = std::move(w.gait);
     goal_ = w.goal;

@@ -382,7 +382,7 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
   if (!doc.IsMap()) throw ScenarioError(where + ": expected a scenario (a map of fields)");
   yf::rejectUnknownKeys<ScenarioError>(doc, {"name", "description", "robot", "terrain", "terrain_file", "start",
                                              "plan", "plan_file", "route", "timing", "cog_height", "height_sweep", "gait_limits", "envelope",
-                                             "controller", "sim", "mass_error", "expect"},
+                                             "controller", "sim", "mass_error", "expect", "joint_velocity_limits"},
                                        where);
   Scenario s;
   s.source = where;
@@ -441,6 +441,12 @@ Scenario parseDocument(const YAML::Node& doc, const std::string& where, const st
     s.cog_height->database = (std::filesystem::path(base_dir) / s.cog_height->database).lexically_normal().string();
   }
   if (has(doc, "height_sweep")) s.height_sweep = parseHeightSweep(doc["height_sweep"], where + ": height_sweep");
+  if (has(doc, "joint_velocity_limits")) {
+    const std::string v = yf::requireString<ScenarioError>(doc, "joint_velocity_limits", where);
+    if (v == "retime") s.joint_velocity_limits = JointVelocityLimits::retime;
+    else if (v == "report") s.joint_velocity_limits = JointVelocityLimits::report;
+    else throw ScenarioError(where + ": joint_velocity_limits: '" + v + "': expected retime or report");
+  }
   if (has(doc, "controller")) s.controller = parseController(doc["controller"], where + ": controller");
   if (has(doc, "sim")) s.sim = parseSim(doc["sim"], where + ": sim");
   if (has(doc, "mass_error")) s.mass_error = parseMassError(doc["mass_error"], where + ": mass_error");

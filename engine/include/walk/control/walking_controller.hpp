@@ -45,6 +45,7 @@
 
 #include "walk/control/stabiliser.hpp"
 #include "walk/gait/gait_generator.hpp"
+#include "walk/gait/walk_planner.hpp"
 #include "walk/hw/motor_interface.hpp"
 #include "walk/lqsi/pattern_generator.hpp"
 #include "walk/model/model.hpp"
@@ -242,6 +243,13 @@ class WalkingController {
 // Whether a walk of `gait` runs with the L_z row (ControllerOptions::angular_momentum_task and
 // angular_momentum_from_terrain): what start() and initialPosture() choose.
 bool angularMomentumRowFor(const Model& model, const gait::GaitTrajectory& gait, const ControllerOptions& options);
+
+// The whole-body IK options of the planned motion of a walk of `gait` (the L_z row as
+// angularMomentumRowFor chooses it, the stairs posture, the profile's hand frames and WLN rule):
+// the IK the controller's feed-forward plan solves, for measuring the walk's joint speeds before
+// it is walked (scenario::velocityTimedGait).
+gait::WalkPlannerOptions plannedMotionOptions(const Model& model, const gait::GaitTrajectory& gait,
+                                              const ControllerOptions& options);
 
 // The options of a walk the controller runs without the L_z row: the row off and, where the row is
 // chosen per walk (angular_momentum_from_terrain) and the robot profile has its own rule for it

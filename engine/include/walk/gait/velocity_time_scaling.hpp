@@ -34,7 +34,11 @@ struct JointSpeedPeak {
   std::string describe(const Model& model) const;
 };
 
-JointSpeedPeak jointSpeedPeak(const Model& model, const WalkPlan& walk);
+// counted: the q indices measured (empty: every joint).
+JointSpeedPeak jointSpeedPeak(const Model& model, const WalkPlan& walk, const std::vector<int>& counted = {});
+
+// The q indices of the twelve leg joints (the joints whose speed the gait's timing sets).
+std::vector<int> legJointIndices(const Model& model);
 
 // The plan with every duration multiplied by factor (> 1 slows it down): step and DSP times (the
 // defaults and each step's own), the initial and final DSP, the COG-height smoothing and the COG
@@ -56,6 +60,13 @@ struct VelocityTimeScalingOptions {
   // The slowest a step may become relative to the request; beyond it the plan is refused.
   double max_time_scale = 3.0;
   int max_passes = 6;  // plans made at most (the first at the requested timing)
+  // make_walk's walk holds every sample_stride-th sample of the gait (a decimated check): the
+  // sample numbers reported (JointSpeedPeak::sample, the messages) are multiplied by it.
+  std::size_t sample_stride = 1;
+  // The q indices measured (empty: every joint with a rated limit). The closed loop counts the leg
+  // joints only (scenario::velocityTimedGait): their speeds follow the feet and the COG, so the
+  // timing sets them; the upper body's are the IK's null-space choice.
+  std::vector<int> counted_joints;
 };
 
 struct VelocityTimedWalk {

@@ -4,6 +4,7 @@
 // Format: docs/SCENARIOS.md; files: scenarios/*.yaml.
 #pragma once
 
+#include <cstdint>
 #include <array>
 #include <optional>
 #include <stdexcept>
@@ -132,6 +133,11 @@ struct Expectations {
 // ScenarioRun applies them; the server's session uses the robot's envelope.
 using EnvelopeOverride = RobotEnvelopeProfile;
 
+// What a walk does when a leg joint would move faster than its URDF velocity limit
+// (velocity_timed_gait.hpp): `retime` the steps (or refuse the walk naming the joint), or `report`
+// it (measured once, named in the report's timing.joint_velocity, walked as requested).
+enum class JointVelocityLimits : std::uint8_t { retime, report };
+
 struct Scenario {
   std::string name;          // `name:` or the file's stem
   std::string description;
@@ -161,6 +167,7 @@ struct Scenario {
   EnvelopeOverride envelope;
   bool envelope_given = false;
   Expectations expect;
+  JointVelocityLimits joint_velocity_limits = JointVelocityLimits::retime;  // `joint_velocity_limits:`
 };
 
 // Parses scenario YAML. `where` names the source in errors (a path or "<inline>"); base_dir

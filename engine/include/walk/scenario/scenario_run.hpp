@@ -39,13 +39,21 @@ std::array<gait::FootPlacement, 2> feetAtStart(const StartPose& start, const gai
 //   - a height sweep's c_z profile (4-59) and the 'optimised' COG height resolved;
 //   - the gait: GaitGenerator with scenarioGaitOptions();
 //   - the goal: the last waypoint, the middle of the gait's final footholds, or expect.goal.
+//   - the joint velocity limits: the gait planned through velocityTimedGait with the
+//     controller's planned-motion IK on `planner_model` (loaded from scenario.robot when null):
+//     the steps in which a joint would be too fast are slowed (plan holds their new timing), or
+//     the scenario is refused naming the joint and the sample.
 struct ScenarioWalk {
   gait::FootstepPlan plan;
   gait::GaitTrajectory gait;
   Waypoint goal;
+  // The velocity check: "" when walked as requested; the re-timing (VelocityTimedGait::summary)
+  // or why the speeds were not measured.
+  std::string timing_note;
+  double time_scale = 1.0;  // the walk's duration over the requested one
 };
-// Throws ScenarioError naming the scenario (route, footstep plan or gait rejected).
-ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits);
+// Throws ScenarioError naming the scenario (route, footstep plan or gait rejected, a joint too fast).
+ScenarioWalk scenarioWalk(const Scenario& scenario, const gait::GaitLimits& limits, const Model* planner_model = nullptr);
 // The planner's gait limits of a scenario (its `gait_limits:` factors applied).
 gait::GaitLimits scenarioGaitLimits(const Scenario& scenario, const Model& planner_model);
 // The gait options of a closed-loop walk: the scenario's preset (`controller: {gait: ...}`,
@@ -121,6 +129,8 @@ class ScenarioRun {
   const Scenario& scenario() const { return scenario_; }
   const gait::FootstepPlan& plan() const { return plan_; }
   const gait::GaitTrajectory& gait() const { return gait_; }
+  // The joint velocity check before the walk (ScenarioWalk::timing_note): "" when walked as requested.
+  const std::string& timingNote() const { return timing_note_; }
   const std::vector<CycleLog>& log() const { return log_; }
   JointTracking jointTracking() const;
   KneeTorque kneeTorque() const;
@@ -145,6 +155,7 @@ class ScenarioRun {
   std::unique_ptr<Model> true_model_, planner_model_;
   gait::FootstepPlan plan_;
   gait::GaitTrajectory gait_;
+  std::string timing_note_;
   gait::GaitLimits limits_;  // the planner model's (fall and stop reasons)
   Waypoint goal_;
   std::unique_ptr<sim::SimulatedRobot> robot_;
