@@ -102,16 +102,17 @@ INSTANTIATE_TEST_SUITE_P(Walks, SmallTerrainGrid,
                                            stepDown(0.02, 0.23), stepDown(0.03, 0.20), stepDown(0.03, 0.23),
                                            stepDown(0.03, 0.26), platform(0.02, 0.20), platform(0.03, 0.20),
                                            platform(0.03, 0.24), rampUpDown(12), rampDown(12), blockUnderOneFoot(0.02),
-                                           plank()),
+                                           plank(),
+                                           // Out of NotYet on 2026-12-22 (s8-small: they pass on main f77ce61).
+                                           stepUp(0.04, 0.20), platform(0.02, 0.24), rampDown(6)),
                          caseName);
 
 // Measured to fail (docs/SCENARIOS.md "Terrain grid"): not yet in the envelope; kept so that they
 // are run when the controller changes.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, SmallTerrainGrid,
                          ::testing::Values(stepDown(0.04, 0.20), stepDown(0.04, 0.23), stepDown(0.04, 0.26),
-                                           stepUp(0.04, 0.20), stepUp(0.04, 0.26), platform(0.02, 0.24),
-                                           platform(0.04, 0.20), platform(0.04, 0.24), stairs(0.03), stairs(0.035),
-                                           stairs(0.04), rampDown(6), blockUnderOneFoot(0.03)),
+                                           stepUp(0.04, 0.26), platform(0.04, 0.20), platform(0.04, 0.24),
+                                           stairs(0.03), stairs(0.035), stairs(0.04), blockUnderOneFoot(0.03)),
                          caseName);
 
 }  // namespace
