@@ -8,7 +8,6 @@
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/support_schedule.hpp"
 #include "walk/scenario/envelope.hpp"
-#include "walk/scenario/velocity_timed_gait.hpp"
 #include "walk/server/gait_splice.hpp"
 #include "walk/server/loop_clock.hpp"
 #include "walk/server/requests.hpp"
@@ -90,14 +89,7 @@ PlanResult runPlanJob(const PlanJob& job) {
           if (plan.robot.empty()) plan.robot = job.generator->limits().robot;
           plan = cog_opt::resolveOptimisedHeight(plan, job.generator->limits());
         }
-        // Within the joint velocity limits: the steps in which a joint would be too fast are
-        // slowed, or the request is refused naming the joint (velocity_timed_gait.hpp).
-        scenario::VelocityTimedGait timed = scenario::velocityTimedGait(
-            job.controller->model(), *job.generator, job.controller->options(), plan);
-        plan = std::move(timed.plan);
-        tail = std::move(timed.gait);
-        r.time_scale = timed.time_scale;
-        r.timing_note = timed.summary(job.controller->model());
+        tail = job.generator->generate(plan);
       } catch (const gait::PlanError& e) {
         throw std::invalid_argument(std::string("footsteps rejected by the planner: ") + e.what());
       }

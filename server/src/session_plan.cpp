@@ -265,10 +265,9 @@ void Session::handOver() {
   walked_since_load_ = true;
   last_gait_latency_s_ = r.gait_ready_s - r.arrival_s;
   last_plan_latency_s_ = r.ready_s - r.arrival_s;
-  char detail[480];
-  std::snprintf(detail, sizeof detail, "plan ready %.2f ms after the request (gait %.2f ms, controller start %.2f ms)%s%s",
-                1e3 * last_plan_latency_s_, 1e3 * last_gait_latency_s_, 1e3 * (r.ready_s - r.gait_ready_s),
-                r.timing_note.empty() ? "" : "; ", r.timing_note.c_str());
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "plan ready %.2f ms after the request (gait %.2f ms, controller start %.2f ms)",
+                1e3 * last_plan_latency_s_, 1e3 * last_gait_latency_s_, 1e3 * (r.ready_s - r.gait_ready_s));
   if (r.kind == PlanKind::stop) {
     if (!it.abort) {
       paused_steps_ = std::move(it.steps);

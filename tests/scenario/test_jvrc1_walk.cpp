@@ -1,6 +1,6 @@
 // JVRC-1 (<repo root>/../shared/robots/jvrc_description, BSD-2; not part of this repository) walks
 // in Bullet, closed loop, unedited and with no profile: flat 10 steps, a 90-degree turn, a route
-// with two waypoints (tests/scenario/data/jvrc1/; jvrc1_stairs.yaml does not pass yet). Skipped
+// with two waypoints and 3 stairs of 10 cm up and down (tests/scenario/data/jvrc1/). Skipped
 // with a message naming the path when the shared robots are absent.
 #include <gtest/gtest.h>
 
@@ -32,6 +32,6 @@ TEST_P(Jvrc1Walk, MeetsItsExpectations) {
   EXPECT_TRUE(run.verdict().passed) << run.verdict().summary();
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, Jvrc1Walk, ::testing::Values("jvrc1_flat_10", "jvrc1_turn_90", "jvrc1_route"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, Jvrc1Walk, ::testing::Values("jvrc1_flat_10", "jvrc1_turn_90", "jvrc1_route", "jvrc1_stairs"));
 
 }  // namespace

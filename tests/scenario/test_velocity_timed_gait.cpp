@@ -37,6 +37,7 @@ TEST(VelocityTimedGait, AFastClosedLoopWalkIsSlowedUntilEveryLegJointKeepsItsLim
   const gait::FootstepPlan plan = smallPlan(0.35, 0.07);
   VelocityTimedGaitOptions keep;
   keep.scaling.max_passes = 1;
+  keep.refuse = true;
   EXPECT_THROW(
       {
         try {
@@ -73,6 +74,12 @@ TEST(VelocityTimedGait, AWalkTooFastToReTimeIsRefusedNamingTheJoint) {
   const gait::GaitGenerator generator(gait::gaitLimitsFromModel(model), gait::GaitOptions{});
   VelocityTimedGaitOptions o;
   o.scaling.max_time_scale = 1.05;  // the 0.35 s steps need about 1.3x
+  // The closed loop's default: walked as requested, the joint named.
+  const VelocityTimedGait as_is = velocityTimedGait(model, generator, control::ControllerOptions{}, smallPlan(0.35, 0.07), o);
+  EXPECT_EQ(as_is.time_scale, 1.0);
+  EXPECT_NE(as_is.note.find("walked as requested, not re-timed: joint '"), std::string::npos) << as_is.note;
+  EXPECT_NE(as_is.note.find("beyond the allowed 1.05x"), std::string::npos) << as_is.note;
+  o.refuse = true;
   try {
     velocityTimedGait(model, generator, control::ControllerOptions{}, smallPlan(0.35, 0.07), o);
     FAIL() << "expected a refusal";

@@ -22,13 +22,26 @@ namespace {
 // The fastest joint at sample k (from sample k - 1) relative to its rated limit; ratio 0 when no
 // joint with a rated limit moved or the samples have no time between them.
 // counted: per q index, whether it is measured (empty: every joint).
-JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t k, const std::vector<char>& counted) {
+// |q_k(j) - q_{k-1}(j)| / dt; 0 outside the walk or without time between the samples.
+double jointSpeed(const WalkPlan& walk, std::size_t k, Eigen::Index j) {
+  if (k == 0 || k >= std::min(walk.q.size(), walk.t_s.size())) return 0.0;
+  const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
+  if (!(dt_s > 0.0) || j >= walk.q[k].size() || j >= walk.q[k - 1].size()) return 0.0;
+  return std::abs(walk.q[k](j) - walk.q[k - 1](j)) / dt_s;
+}
+
+JointSpeedPeak samplePeak(const Model& model, const WalkPlan& walk, std::size_t k, const std::vector<char>& counted,
+                          double jump_factor = 0.0) {
   JointSpeedPeak peak;
   const double dt_s = walk.t_s[k] - walk.t_s[k - 1];
   if (!(dt_s > 0.0)) return peak;
   const Eigen::Index nq = std::min<Eigen::Index>(walk.q[k].size(), walk.q[k - 1].size());
   for (Eigen::Index j = 0; j < nq && j < model.nq(); ++j) {
     if (!counted.empty() && (static_cast<std::size_t>(j) >= counted.size() || !counted[static_cast<std::size_t>(j)])) continue;
+    if (jump_factor > 0.0) {
+      const double v = jointSpeed(walk, k, j);
+      if (v > jump_factor * std::max(jointSpeed(walk, k - 1, j), jointSpeed(walk, k + 1, j))) continue;  // a jump
+    }
     const double limit =
         model.bodies[static_cast<std::size_t>(Model::bodyOfQ(static_cast<int>(j)))].limits.velocity_max_rad_s;
     if (!(limit > 0.0) || velocityLooksLikePlaceholder(limit)) continue;
@@ -54,11 +67,11 @@ std::vector<char> countedMask(const Model& model, const std::vector<int>& counte
   return mask;
 }
 
-JointSpeedPeak walkPeak(const Model& model, const WalkPlan& walk, const std::vector<char>& mask) {
+JointSpeedPeak walkPeak(const Model& model, const WalkPlan& walk, const std::vector<char>& mask, double jump_factor = 0.0) {
   JointSpeedPeak peak;
   const std::size_t n = std::min(walk.q.size(), walk.t_s.size());
   for (std::size_t k = 1; k < n; ++k) {
-    const JointSpeedPeak here = samplePeak(model, walk, k, mask);
+    const JointSpeedPeak here = samplePeak(model, walk, k, mask, jump_factor);
     if (here.ratio > peak.ratio) peak = here;
   }
   return peak;
@@ -128,14 +141,14 @@ double planDuration(const FootstepPlan& p) {
 
 // The largest speed / limit ratio in each phase (phase index = GaitSample::step + 1).
 std::vector<double> phasePeakRatios(const Model& model, const GaitTrajectory& gait, const WalkPlan& walk,
-                                    std::size_t phases, const std::vector<char>& mask) {
+                                    std::size_t phases, const std::vector<char>& mask, double jump_factor) {
   std::vector<double> out(phases, 0.0);
   const std::size_t n = std::min({walk.q.size(), walk.t_s.size(), gait.samples.size()});
   for (std::size_t k = 1; k < n; ++k) {
     const long phase = static_cast<long>(gait.samples[k].step) + 1;
     if (phase < 0 || phase >= static_cast<long>(phases)) continue;
     double& r = out[static_cast<std::size_t>(phase)];
-    r = std::max(r, samplePeak(model, walk, k, mask).ratio);
+    r = std::max(r, samplePeak(model, walk, k, mask, jump_factor).ratio);
   }
   return out;
 }
@@ -180,7 +193,7 @@ VelocityTimedWalk planWithinJointVelocityLimits(const Model& model, const Footst
     }
     followed = scale;
     backed_off = false;
-    out.peak = walkPeak(model, out.walk, mask);
+    out.peak = walkPeak(model, out.walk, mask, options.jump_factor);
     out.peak.sample *= std::max<std::size_t>(1, options.sample_stride);
     if (pass == 0) first_peak = out.peak.describe(model) + " at the requested timing";
     if (out.peak.ratio <= 1.0) {
@@ -195,7 +208,7 @@ VelocityTimedWalk planWithinJointVelocityLimits(const Model& model, const Footst
       out.message = out.peak.describe(model) + buf;
       return out;
     }
-    const std::vector<double> ratio = phasePeakRatios(model, out.gait, out.walk, phases, mask);
+    const std::vector<double> ratio = phasePeakRatios(model, out.gait, out.walk, phases, mask, options.jump_factor);
     for (std::size_t p = 0; p < phases; ++p) {
       if (ratio[p] <= 1.0) continue;
       const double next = scale[p] * ratio[p] / options.target_ratio;

@@ -61,8 +61,8 @@ std::vector<std::string> placeholderLimits(const Model& model) {
   char buf[200];
   if (effortLimitsAreUniform(model)) {
     std::snprintf(buf, sizeof buf,
-                  "every joint has the effort limit %g N m, which looks like a placeholder (servo gains use the "
-                  "robot's weight on half a leg length, %.0f N m, instead)",
+                  "every joint has the effort limit %g N m, which looks like a placeholder (servo gains and the "
+                  "simulated motors' torque limit use the robot's weight on half a leg length, %.0f N m, instead)",
                   model.bodies[1].limits.effort_max_Nm, servoEffortNm(model, 1));
     out.push_back(buf);
   }

@@ -1,5 +1,7 @@
 #include "walk/sim/simulated_motors.hpp"
 
+#include "walk/kinematics/robot_facts.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -13,7 +15,11 @@ SimulatedMotors::SimulatedMotors(World& world, const MotorParams& params)
     throw std::invalid_argument("SimulatedMotors: encoder resolution and noise must be >= 0");
   for (int j = 0; j < n_; ++j) {
     const JointLimits& l = world.model().bodies[Model::bodyOfQ(j)].limits;
-    effort_max_[j] = l.effort_max_Nm;
+    // The torque a motor can give: its URDF effort limit, or, where the model's effort limits look
+    // like an author's placeholder (the same value on every joint), the derived servo effort the
+    // gains use (walk::servoEffortNm): JVRC-1's uniform 100 N m held its stance knee 0.1-0.15 rad
+    // below its command on a 10 cm step up (the COG 0.13 m behind the plan, a fall backwards).
+    effort_max_[j] = servoEffortNm(world.model(), Model::bodyOfQ(j));
     q_min_[j] = l.q_min_rad;
     q_max_[j] = l.q_max_rad;
   }

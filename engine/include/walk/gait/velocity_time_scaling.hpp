@@ -67,6 +67,10 @@ struct VelocityTimeScalingOptions {
   // joints only (scenario::velocityTimedGait): their speeds follow the feet and the COG, so the
   // timing sets them; the upper body's are the IK's null-space choice.
   std::vector<int> counted_joints;
+  // > 0: a joint's speed at a sample more than this many times its speed at both neighbouring
+  // samples is a jump of the IK's solution (a leg at its reach over a step's edge), not a fast
+  // gait: slowing the walk does not shrink it, so it is not counted (0: every sample counts).
+  double jump_factor = 0.0;
 };
 
 struct VelocityTimedWalk {

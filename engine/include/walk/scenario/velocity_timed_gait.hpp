@@ -28,6 +28,10 @@ struct VelocityTimedGaitOptions {
   // Measure once and walk as requested: a joint over its limit is named in the note, not
   // re-timed or refused (a scenario's `joint_velocity_limits: report`).
   bool report_only = false;
+  // Where re-timing cannot bring the leg joints within their limits (beyond max_time_scale, or the
+  // re-timed walk's IK fails): true throws the refusal (PlanError naming the joint); false (the
+  // closed loop's default) walks the request as it is and names the joint in the note.
+  bool refuse = false;
 };
 
 struct VelocityTimedGait {
@@ -48,8 +52,8 @@ struct VelocityTimedGait {
 
 // Generates the gait of `plan` with `generator` and keeps its joints within their velocity limits
 // as planWithinJointVelocityLimits does, with the controller's planned-motion IK for this walk
-// (plannedMotionOptions(model, gait, controller_options)). Throws gait::PlanError (step -1) when a
-// joint cannot be kept within its limit ("joint velocity limit: joint 'l_knee_pitch' at sample 551
+// (plannedMotionOptions(model, gait, controller_options)). With options.refuse, throws
+// gait::PlanError (step -1) when a joint cannot be kept within its limit ("joint velocity limit: joint 'l_knee_pitch' at sample 551
 // (t = 2.755 s): 17.07 rad/s, limit 7.00 rad/s ...; keeping it would slow step 3 by 3.20x, beyond
 // the allowed 3.00x"); PlanError of the generator is passed on.
 VelocityTimedGait velocityTimedGait(const Model& model, const gait::GaitGenerator& generator,

@@ -66,10 +66,6 @@ struct PlanResult {
   int k_splice = 0;
   bool spliced = false;
   double arrival_s = 0.0, gait_ready_s = 0.0, ready_s = 0.0;  // monotonic
-  // The joint velocity check of the new steps (scenario::velocityTimedGait): the walk's duration
-  // over the requested one, and "" or the re-timing / why it was not measured.
-  double time_scale = 1.0;
-  std::string timing_note;
 };
 
 PlanResult runPlanJob(const PlanJob& job);
