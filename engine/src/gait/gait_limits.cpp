@@ -61,6 +61,28 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.foot_min_S = lo;
   g.foot_max_S = hi;
 
+  // The shank: ankle and knee axes at the zero posture, the shank body's collision geometry in
+  // front of the line between them (the knee body carries the shank).
+  {
+    const Eigen::Vector3d p_WAnkle = data.X_WB[left.body[static_cast<int>(LegJoint::AnklePitch)]].p;
+    const int knee_body = left.body[static_cast<int>(LegJoint::KneePitch)];
+    const Eigen::Vector3d p_WKnee = data.X_WB[knee_body].p;
+    const Eigen::Vector3d fwd_W = X_WLs.R.col(0);
+    g.ankle_height_m = p_WAnkle.z() - X_WLs.p.z();
+    g.ankle_ahead_of_sole_m = fwd_W.dot(p_WAnkle - X_WLs.p);
+    g.shank_length_m = (p_WKnee - p_WAnkle).norm();
+    double front = 0.0;
+    const Body& shank = model.bodies[static_cast<std::size_t>(knee_body)];
+    for (const Geometry& geom : shank.collisions) {
+      const TriangleMesh mesh = loadTriangleMesh(geom.mesh_path);
+      for (const Eigen::Vector3d& v : mesh.vertices) {
+        const Eigen::Vector3d p_W = data.X_WB[knee_body] * (geom.X_BG * v.cwiseProduct(geom.scale));
+        front = std::max(front, fwd_W.dot(p_W - p_WAnkle));
+      }
+    }
+    g.shank_front_m = front;
+  }
+
   // Head room: standing height (meshes) minus the COG height; without meshes, twice the COG.
   bool has_meshes = false;
   for (const Body& b : model.bodies) has_meshes = has_meshes || !b.visuals.empty() || !b.collisions.empty();

@@ -86,6 +86,10 @@ void RoutePlanner::stepDownTiming(const RouteRequest& req, const gait::FootPlace
     ext = stance.z_m - z > high_riser_m ? ext_high : options_.step_down_dsp_extension_s;
   } else if (from.z_m - z > high_riser_m) {
     ext = 0.5 * ext_high;  // the trailing foot down onto the leading foot's tread
+  } else if (z - stance.z_m > high_riser_m && options_.step_up_pendulum_times > 0.0) {
+    // The leading foot up a high riser: the COG rises onto it before the trailing foot lifts.
+    ext = std::max(options_.step_down_dsp_extension_s,
+                   options_.step_up_pendulum_times * std::sqrt(limits_.leg_length_m / 9.81));
   }
   if (ext <= 0.0) return;
   st.step_time_s = req.timing->step_time_s + ext;

@@ -59,7 +59,8 @@ int blockingObject(const Check& c) {
     case Reason::step_up_from_behind:
     case Reason::head_room:
     case Reason::body:
-    case Reason::swing: return c.object;
+    case Reason::swing:
+    case Reason::shank_room: return c.object;
     default: return -1;
   }
 }
@@ -107,6 +108,10 @@ std::string describe(const Check& c, const terrain::Terrain& t) {
       return fmt("the swing foot would pass over it %.3f m above the higher foothold, beyond the robot's "
                  "step-height limit of %.3f m",
                  c.value, c.limit);
+    case Reason::shank_room:
+      return fmt("it rises ahead of the foot: the stance shank leaning %.0f degrees would pass %.3f m from its edge, "
+                 "less than the %.3f m the shank needs in front of its axis (place the foot farther from the riser, or a deeper tread)",
+                 c.limit2_deg, c.value, c.limit);
   }
   return "?";
 }
@@ -172,6 +177,60 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
   return c;
 }
 
+Check Stepper::shankRoom(Side side, const gait::FootPlacement& F) const {
+  Check c;
+  const double lean = o_.stance_shank_lean_rad;
+  if (!(lean > 0.0) || !(L_.shank_length_m > 0.0)) return c;
+  const double cl = std::cos(lean), sl = std::sin(lean);
+  const double a = L_.ankle_height_m, r = (1.0 + o_.stance_shank_margin_fraction) * L_.shank_front_m;
+  const double knee_h = L_.shank_length_m * cl;  // the knee above the ankle at the lean
+  const double cy = std::cos(F.yaw_rad), sy = std::sin(F.yaw_rad);
+  const Eigen::Vector2d fwd(cy, sy), left(-sy, cy);
+  const Eigen::Vector2d ankle = Eigen::Vector2d(F.x_m, F.y_m) + L_.ankle_ahead_of_sole_m * fwd;
+  const Eigen::Vector2d lo = L_.footMin(side), hi = L_.footMax(side);
+  const double toe_u = hi.x() - L_.ankle_ahead_of_sole_m;  // the toe ahead of the ankle
+  const double reach_u = r / cl + L_.shank_length_m * sl;   // the shank's farthest point ahead
+  // Terrain above the ankle at u ahead of it (lat: across the foot), and its support.
+  auto above = [&](double u, double lat, terrain::Terrain::Support& sup) {
+    const Eigen::Vector2d p = ankle + u * fwd + lat * left;
+    sup = t_.supportUnder(p.x(), p.y());
+    return sup.z_m - F.z_m - a;
+  };
+  constexpr double kStep_m = 0.005, kEdgeTol_m = 5e-4;
+  for (double lat : {lo.y(), 0.5 * (lo.y() + hi.y()), hi.y()}) {
+    double u_prev = toe_u;
+    for (double u = toe_u; u <= reach_u + 1e-9; u += kStep_m) {
+      terrain::Terrain::Support sup;
+      const double h = above(u, lat, sup);
+      if (h <= 0.0) {
+        u_prev = u;
+        continue;
+      }
+      // The edge of what rises here lies in (u_prev, u]: found to 0.5 mm (the shank's distance
+      // from an edge grows with u, so the edge itself is the nearest point).
+      double u_lo = u_prev, u_hi = u;
+      while (u_hi - u_lo > kEdgeTol_m) {
+        const double mid = 0.5 * (u_lo + u_hi);
+        terrain::Terrain::Support s_mid;
+        if (above(mid, lat, s_mid) > 0.0) u_hi = mid;
+        else u_lo = mid;
+      }
+      // Distance of the edge (u_lo, h) from the leaning shank's axis (below the knee).
+      const double clearance = u_lo * cl - std::min(h, knee_h) * sl;
+      if (clearance < r) {
+        c.reason = Reason::shank_room;
+        c.value = clearance;
+        c.limit = r;
+        c.limit2_deg = lean * 180.0 / std::numbers::pi;
+        c.object = sup.object;
+        return c;
+      }
+      break;  // farther along the shank the clearance only grows for this riser
+    }
+  }
+  return c;
+}
+
 Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
                      const gait::FootPlacement* from, double cog_margin_m) const {
   Check c;
@@ -192,6 +251,16 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
       c.fit = wide;
       c.reason = Reason::off_terrain;
       return c;
+    }
+  }
+  // The shank of a foot standing here, leaning forward, clear of the terrain rising ahead of it.
+  {
+    const Check shank = shankRoom(swing, F);
+    if (shank.reason != Reason::none) {
+      Check r = shank;
+      r.fit = c.fit;
+      r.placement = c.placement;
+      return r;
     }
   }
   const double dz = F.z_m - G.z_m;

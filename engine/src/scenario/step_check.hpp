@@ -15,11 +15,12 @@
 
 namespace walk::scenario::detail {
 
-enum class Reason { none, off_terrain, step_height, swing_rise, step_up_from_behind, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing };
+enum class Reason { none, off_terrain, step_height, swing_rise, step_up_from_behind, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing, shank_room };
 
 struct Check {
   Reason reason = Reason::none;
   double value = 0.0, limit = 0.0;
+  double limit2_deg = 0.0;  // shank_room: the shank's lean
   FootholdFit fit;
   Side leg = Side::Left;  // leg_reach: the leg that does not reach
   int object = -1;        // head_room / body / swing / step_height: the terrain object in the way
@@ -47,6 +48,10 @@ class Stepper {
 
   // Head room and sideways room of the body standing with the feet at a and b.
   Check bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const;
+
+  // The shank of a foot at F (its side), leaning forward by RoutePlannerOptions::stance_shank_lean_rad
+  // about the ankle, clear of the terrain rising ahead of the foot (Reason::shank_room).
+  Check shankRoom(Side side, const gait::FootPlacement& F) const;
 
   double headRoomNeeded() const { return head_room_m_; }
   double bodyRadius() const { return body_radius_m_; }

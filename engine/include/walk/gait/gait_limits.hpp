@@ -40,6 +40,11 @@ struct GaitLimits {
   // mirrored in y).
   Eigen::Vector2d foot_min_S = Eigen::Vector2d::Zero(), foot_max_S = Eigen::Vector2d::Zero();
   double zero_posture_cog_height_m = 0.0;  // COG above the soles, straight legs
+  // The shank at the zero posture (left leg): ankle-pitch axis above the sole and ahead of the
+  // sole frame (x), knee-pitch axis to ankle-pitch axis, and how far the shank's collision geometry
+  // reaches in front of the knee-ankle line (0 without meshes). The route planner keeps a stance
+  // shank clear of a riser ahead of the foot (RoutePlannerOptions::stance_shank_lean_rad).
+  double ankle_height_m = 0.0, ankle_ahead_of_sole_m = 0.0, shank_length_m = 0.0, shank_front_m = 0.0;
   double top_above_cog_m = 0.0;            // top of the robot above its COG (head room)
   // Hip-pitch axes relative to the COG at the zero posture (pelvis heading frame): where the
   // hips are for a COG target (the pelvis upright, the COG carried with it).

@@ -95,6 +95,23 @@ struct RoutePlannerOptions {
   double step_down_edge_margin_foot_lengths = 0.08;
   double step_down_pendulum_times = 1.75;
   double step_down_dsp_extension_s = 0.25;
+  // A high step up (more than step_up_from_beside_fraction x the step-height limit) gets the
+  // same longer double support as a high step down (step_down_pendulum_times): the COG rises
+  // onto the upper tread (its blend starts at touch-down, gait::buildCogHeight) before the trailing
+  // foot rolls over its toe and lifts off. With the DSP of 0.25 s and the 0.6 s rise, the adult's
+  // COG was still at the lower tread's height when its trailing heel rose on 18 cm stairs, the
+  // trailing knee bent 1.05 rad and its shank leaned 46 degrees onto the riser's edge. 0: off.
+  double step_up_pendulum_times = 1.75;
+  // A foot keeps its shank clear of the terrain ahead of it (a riser higher than its ankle) with
+  // the shank leaning forward by stance_shank_lean_rad about the ankle of the flat foot, by
+  // (1 + stance_shank_margin_fraction) x the shank's reach in front of its axis
+  // (GaitLimits::shank_front_m; adult 5 cm): the trailing leg while the other foot steps up and then as it
+  // rolls over its toe. Measured (adult, 18 cm stairs, Bullet): the trailing shank leaned 47
+  // degrees with the heel up 21 degrees (the ankle 4 cm forward, 5 cm up), as close to the riser's
+  // edge as a 45-degree lean about the flat ankle; with 5 mm to spare it touched the edge (Bullet's
+  // contact margin), with the toe 8 mm and 25 mm before the riser. 0: no check.
+  double stance_shank_lean_rad = 0.7854;
+  double stance_shank_margin_fraction = 0.3;
   // Room for the body (step_check.hpp): the robot passes under an overhead underside at least
   // min COG height + top above COG + head_margin_m above the feet; nothing taller than a step
   // within half the foot separation + half the foot width + body_margin_m of the feet's middle.
