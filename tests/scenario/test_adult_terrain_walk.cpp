@@ -76,7 +76,7 @@ TEST(AdultTerrainWalk, StairsRoutePlacesBothFeetOnEveryTread) {
 
 // The route over the 18 cm stairs: every foot that waits below a riser keeps its leaning shank
 // clear of the riser's edge (RoutePlannerOptions::stance_shank_lean_rad, 45 degrees about the
-// ankle, 1.3 x the shank's front), and each step up a high riser gets the longer double support.
+// ankle, 1.3 x the shank's front); one step up each riser (the feet meet on every tread).
 TEST(AdultTerrainWalk, EighteenCentimetreStairsKeepTheStanceShankClearOfTheRiser) {
   const Scenario s = adultScenario("adult_stairs_route_18cm");
   const Model model = loadRobot(s.robot);
@@ -105,10 +105,7 @@ TEST(AdultTerrainWalk, EighteenCentimetreStairsKeepTheStanceShankClearOfTheRiser
           << riser_x[k] - ankle_x - toe_ahead_of_ankle << " m before the riser at " << riser_x[k];
     }
     const std::size_t i = static_cast<std::size_t>(index(st.side));
-    if (st.placement.z_m - z[1 - i] > o.step_up_from_beside_fraction * limits.max_step_up_m) {
-      ++high_step_ups;
-      EXPECT_GT(st.dsp_time_s, s.timing->dsp_time_s + 0.2) << "a step up a high riser gets the longer DSP";
-    }
+    if (st.placement.z_m - z[1 - i] > o.step_up_from_beside_fraction * limits.max_step_up_m) ++high_step_ups;
     z[i] = st.placement.z_m;
   }
   EXPECT_GE(waiting, 3);

@@ -95,13 +95,14 @@ struct RoutePlannerOptions {
   double step_down_edge_margin_foot_lengths = 0.08;
   double step_down_pendulum_times = 1.75;
   double step_down_dsp_extension_s = 0.25;
-  // A high step up (more than step_up_from_beside_fraction x the step-height limit) gets the
-  // same longer double support as a high step down (step_down_pendulum_times): the COG rises
-  // onto the upper tread (its blend starts at touch-down, gait::buildCogHeight) before the trailing
-  // foot rolls over its toe and lifts off. With the DSP of 0.25 s and the 0.6 s rise, the adult's
-  // COG was still at the lower tread's height when its trailing heel rose on 18 cm stairs, the
-  // trailing knee bent 1.05 rad and its shank leaned 46 degrees onto the riser's edge. 0: off.
-  double step_up_pendulum_times = 1.75;
+  // > 0: a high step up (more than step_up_from_beside_fraction x the step-height limit) gets a
+  // double support longer by max(step_down_dsp_extension_s, this x sqrt(leg length / g)), so that
+  // the COG's rise onto the upper tread (its blend starts at touch-down, gait::buildCogHeight) is
+  // done before the trailing foot rolls over its toe. Off by default: at 1.75 the adult's 15 cm
+  // route still walked (goal 3.1 mm, mean ZMP 21.9 mm) but the small robot's 4 cm step up at
+  // x 0.20 m missed its mean-ZMP bound (22.7 > 20 mm), and on 18 cm stairs the COG stayed low all
+  // the same (the trailing leg's reach caps it, docs/SCENARIOS.md "18 cm stairs").
+  double step_up_pendulum_times = 0.0;
   // A foot keeps its shank clear of the terrain ahead of it (a riser higher than its ankle) with
   // the shank leaning forward by stance_shank_lean_rad about the ankle of the flat foot, by
   // (1 + stance_shank_margin_fraction) x the shank's reach in front of its axis
