@@ -42,9 +42,8 @@ TEST_P(AdultTerrainWalk, FromARouteWithDefaultOptions) {
 
 INSTANTIATE_TEST_SUITE_P(Routes, AdultTerrainWalk,
                          ::testing::Values("adult_stairs_route_15cm", "adult_ramps_route_10deg"));
-// Not walking yet (docs/SCENARIOS.md "Adult terrain from routes"): on the 18 cm stairs the
-// trailing shank now clears the riser, but the leading leg, bent 1.8 rad with the COG held low by
-// the trailing leg's reach, touches the next riser with its shank at the end of the step-up DSP.
+// Not walking yet (docs/SCENARIOS.md "18 cm stairs"): the trailing shank now clears each riser and
+// the route climbs two of the three, then the pelvis drops at the step up onto the top tread.
 //   build/tests/test_scenario --gtest_filter='DISABLED_NotYet/AdultTerrainWalk.*' --gtest_also_run_disabled_tests
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, AdultTerrainWalk, ::testing::Values("adult_stairs_route_18cm"));
 
