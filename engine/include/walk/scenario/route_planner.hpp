@@ -96,6 +96,24 @@ struct RoutePlannerOptions {
   double step_down_edge_margin_foot_lengths = 0.08;
   double step_down_pendulum_times = 1.75;
   double step_down_dsp_extension_s = 0.25;
+  // > 0: a high step up (more than step_up_from_beside_fraction x the step-height limit) gets a
+  // double support longer by max(step_down_dsp_extension_s, this x sqrt(leg length / g)), so that
+  // the COG's rise onto the upper tread (its blend starts at touch-down, gait::buildCogHeight) is
+  // done before the trailing foot rolls over its toe. Off by default: at 1.75 the adult's 15 cm
+  // route still walked (goal 3.1 mm, mean ZMP 21.9 mm) but the small robot's 4 cm step up at
+  // x 0.20 m missed its mean-ZMP bound (22.7 > 20 mm), and on 18 cm stairs the COG stayed low all
+  // the same (the trailing leg's reach caps it, docs/SCENARIOS.md "18 cm stairs").
+  double step_up_pendulum_times = 0.0;
+  // A foot keeps its shank clear of the terrain ahead of it (a riser higher than its ankle) with
+  // the shank leaning forward by stance_shank_lean_rad about the ankle of the flat foot, by
+  // (1 + stance_shank_margin_fraction) x the shank's reach in front of its axis
+  // (GaitLimits::shank_front_m; adult 5 cm): the trailing leg while the other foot steps up and then as it
+  // rolls over its toe. Measured (adult, 18 cm stairs, Bullet): the trailing shank leaned 47
+  // degrees with the heel up 21 degrees (the ankle 4 cm forward, 5 cm up), as close to the riser's
+  // edge as a 45-degree lean about the flat ankle; with 5 mm to spare it touched the edge (Bullet's
+  // contact margin), with the toe 8 mm and 25 mm before the riser. 0: no check.
+  double stance_shank_lean_rad = 0.7854;
+  double stance_shank_margin_fraction = 0.3;
   // Room for the body (step_check.hpp): the robot passes under an overhead underside at least
   // min COG height + top above COG + head_margin_m above the feet; nothing taller than a step
   // within half the foot separation + half the foot width + body_margin_m of the feet's middle.
