@@ -104,7 +104,10 @@ INSTANTIATE_TEST_SUITE_P(Walks, SmallTerrainGrid,
                                            platform(0.03, 0.24), rampUpDown(12), rampDown(12), blockUnderOneFoot(0.02),
                                            plank(),
                                            // Out of NotYet on 2026-12-22 (s8-small: they pass on main f77ce61).
-                                           stepUp(0.04, 0.20), platform(0.02, 0.24), rampDown(6)),
+                                           stepUp(0.04, 0.20), platform(0.02, 0.24), rampDown(6),
+                                           // The trailing foot meets the landed one after a step down
+                                           // (RoutePlannerOptions::meet_after_step_down_fraction).
+                                           stairs(0.03)),
                          caseName);
 
 // Measured to fail (docs/SCENARIOS.md "Terrain grid"): not yet in the envelope; kept so that they
@@ -112,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(Walks, SmallTerrainGrid,
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, SmallTerrainGrid,
                          ::testing::Values(stepDown(0.04, 0.20), stepDown(0.04, 0.23), stepDown(0.04, 0.26),
                                            stepUp(0.04, 0.26), platform(0.04, 0.20), platform(0.04, 0.24),
-                                           stairs(0.03), stairs(0.035), stairs(0.04), blockUnderOneFoot(0.03)),
+                                           stairs(0.035), stairs(0.04), blockUnderOneFoot(0.03)),
                          caseName);
 
 }  // namespace

@@ -132,7 +132,16 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       const int si = index(swing), ti = index(stance);
       const double lam_stance = feet.lambda[static_cast<std::size_t>(ti)];
       const bool closing = lam_stance >= 1.0 - 1e-12;
-      const double target = closing ? 1.0 : std::min(1.0, lam_stance + inc);
+      const gait::FootPlacement& cur0 = feet.place[static_cast<std::size_t>(si)];
+      const gait::FootPlacement& G0 = feet.place[static_cast<std::size_t>(ti)];
+      // The trailing foot leaving a higher support than the stance foot's (a step down just
+      // crossed, up to a high riser, which has its own rules) lands beside the stance foot instead
+      // of passing it (RoutePlannerOptions::meet_after_step_down_fraction).
+      const double drop = cur0.z_m - G0.z_m;
+      const bool meet = !closing && options_.meet_after_step_down_fraction > 0.0 &&
+                        drop > options_.meet_after_step_down_fraction * limits_.leg_length_m &&
+                        drop <= options_.step_up_from_beside_fraction * limits_.max_step_up_m;
+      const double target = closing ? 1.0 : meet ? lam_stance : std::min(1.0, lam_stance + inc);
       const Pose2 bt{S.x + target * dx, S.y + target * dy, S.yaw + target * dyaw};
       const Eigen::Vector2d nominal = nominalFoot(bt, swing, lim.foot_separation_m);
       const gait::FootPlacement& cur = feet.place[static_cast<std::size_t>(si)];
@@ -154,7 +163,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       for (int j = 0; j <= 2 * max_shifts && !placed; ++j) {
         const double o = (j == 0) ? 0.0 : ((j % 2 == 1) ? -1.0 : 1.0) * ((j + 1) / 2) * options_.shift_resolution_m;
         const double lam = len > 1e-12 ? target + o / len : target;
-        if (j > 0 && !closing && lam < lam_stance + options_.min_progress_fraction * inc) continue;
+        if (j > 0 && !closing && !meet && lam < lam_stance + options_.min_progress_fraction * inc) continue;
         const Eigen::Vector2d p = nominal + o * u;
         const Check c = stepper.check(swing, p.x(), p.y(), bt.yaw, G, &cur);
         if (j == 0) first = c;

@@ -95,6 +95,15 @@ struct RoutePlannerOptions {
   double step_down_edge_margin_foot_lengths = 0.08;
   double step_down_pendulum_times = 1.75;
   double step_down_dsp_extension_s = 0.25;
+  // A trailing foot leaving a support higher than the stance foot's by more than this x the leg
+  // length (small 2 cm, adult 7 cm: the step down over an edge just made), and by no more than a
+  // high riser (step_up_from_beside_fraction x the step-height limit: small 3.7 cm, adult 13 cm;
+  // high risers have the rules below), lands beside the stance foot instead of passing it: the
+  // feet meet on the lower support (step-to) before the walk goes on. Passing it, the small
+  // robot's trailing foot swung 0.175 m and 3-4 cm down while the COG was still behind the landed
+  // foot (3 cm stairs from a route fell going down; with it they walk). Over the adult's 15 cm
+  // stairs the rule made its stance shank touch the lower tread. <= 0: off.
+  double meet_after_step_down_fraction = 0.1;
   // Room for the body (step_check.hpp): the robot passes under an overhead underside at least
   // min COG height + top above COG + head_margin_m above the feet; nothing taller than a step
   // within half the foot separation + half the foot width + body_margin_m of the feet's middle.
