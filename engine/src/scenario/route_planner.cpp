@@ -137,11 +137,45 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       // The trailing foot leaving a higher support than the stance foot's (a step down just
       // crossed, up to a high riser, which has its own rules) lands beside the stance foot instead
       // of passing it (RoutePlannerOptions::meet_after_step_down_fraction).
+      // Only onto the stance foot's level (not beside a block under one foot) and never behind
+      // the stance foot; where no such place fits, the step goes on as usual.
       const double drop = cur0.z_m - G0.z_m;
-      const bool meet = !closing && options_.meet_after_step_down_fraction > 0.0 &&
-                        drop > options_.meet_after_step_down_fraction * limits_.leg_length_m &&
-                        drop <= options_.step_up_from_beside_fraction * limits_.max_step_up_m;
-      const double target = closing ? 1.0 : meet ? lam_stance : std::min(1.0, lam_stance + inc);
+      const double meet_min_drop_m = options_.meet_after_step_down_fraction * limits_.leg_length_m;
+      if (!closing && options_.meet_after_step_down_fraction > 0.0 && drop > meet_min_drop_m &&
+          drop <= options_.step_up_from_beside_fraction * limits_.max_step_up_m) {
+        const Pose2 bm{S.x + lam_stance * dx, S.y + lam_stance * dy, S.yaw + lam_stance * dyaw};
+        const Eigen::Vector2d nm = nominalFoot(bm, swing, lim.foot_separation_m);
+        bool met = false;
+        for (int j = 0; j <= 2 * max_shifts && !met; ++j) {
+          if (j % 2 == 1) continue;  // forward shifts only (j even: 0, +1, +2, ... resolutions)
+          const double o = 0.5 * j * options_.shift_resolution_m;
+          if (j > 0 && !(len > 1e-12)) break;
+          const Eigen::Vector2d p = nm + o * u;
+          const Check c = stepper.check(swing, p.x(), p.y(), bm.yaw, G0, &cur0);
+          if (c.reason != Reason::none || c.placement.z_m > G0.z_m + 0.5 * meet_min_drop_m) continue;
+          gait::FootstepPlanStep st;
+          st.side = swing;
+          st.placement = c.placement;
+          stepDownTiming(req, G0, cur0, st);
+          if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
+            fail.failed = true;
+            fail.too_many_steps = true;
+            fail.side = swing;
+            fail.where = p;
+            return false;
+          }
+          steps.push_back(st);
+          feet.place[static_cast<std::size_t>(si)] = c.placement;
+          feet.lambda[static_cast<std::size_t>(si)] = len > 1e-12 ? lam_stance + o / len : lam_stance;
+          feet.last_moved = si;
+          met = true;
+        }
+        if (met) {
+          swing = stance;
+          continue;
+        }
+      }
+      const double target = closing ? 1.0 : std::min(1.0, lam_stance + inc);
       const Pose2 bt{S.x + target * dx, S.y + target * dy, S.yaw + target * dyaw};
       const Eigen::Vector2d nominal = nominalFoot(bt, swing, lim.foot_separation_m);
       const gait::FootPlacement& cur = feet.place[static_cast<std::size_t>(si)];
@@ -163,7 +197,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       for (int j = 0; j <= 2 * max_shifts && !placed; ++j) {
         const double o = (j == 0) ? 0.0 : ((j % 2 == 1) ? -1.0 : 1.0) * ((j + 1) / 2) * options_.shift_resolution_m;
         const double lam = len > 1e-12 ? target + o / len : target;
-        if (j > 0 && !closing && !meet && lam < lam_stance + options_.min_progress_fraction * inc) continue;
+        if (j > 0 && !closing && lam < lam_stance + options_.min_progress_fraction * inc) continue;
         const Eigen::Vector2d p = nominal + o * u;
         const Check c = stepper.check(swing, p.x(), p.y(), bt.yaw, G, &cur);
         if (j == 0) first = c;

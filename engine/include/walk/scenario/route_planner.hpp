@@ -99,7 +99,9 @@ struct RoutePlannerOptions {
   // length (small 2 cm, adult 7 cm: the step down over an edge just made), and by no more than a
   // high riser (step_up_from_beside_fraction x the step-height limit: small 3.7 cm, adult 13 cm;
   // high risers have the rules below), lands beside the stance foot instead of passing it: the
-  // feet meet on the lower support (step-to) before the walk goes on. Passing it, the small
+  // feet meet on the lower support (step-to) before the walk goes on; only where a place beside
+  // or up to the shift range ahead of it is on the stance foot's level (not beside a block under
+  // one foot), else the step goes on as usual. Passing it, the small
   // robot's trailing foot swung 0.175 m and 3-4 cm down while the COG was still behind the landed
   // foot (3 cm stairs from a route fell going down; with it they walk). Over the adult's 15 cm
   // stairs the rule made its stance shank touch the lower tread. <= 0: off.
