@@ -138,6 +138,25 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
       const bool closing = lam_stance >= 1.0 - 1e-12;
       const gait::FootPlacement& cur0 = feet.place[static_cast<std::size_t>(si)];
       const gait::FootPlacement& G0 = feet.place[static_cast<std::size_t>(ti)];
+      // The step of `swing` onto c.placement, from `cur` with the stance foot on G (its step-down
+      // timing); false (and `fail`) beyond the most footsteps of a route.
+      auto appendStep = [&](const Check& c, const gait::FootPlacement& G, const gait::FootPlacement& cur,
+                            const Eigen::Vector2d& p) -> bool {
+        gait::FootstepPlanStep st;
+        st.side = swing;
+        st.placement = c.placement;
+        stepDownTiming(req, G, cur, st);
+        if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
+          fail.failed = true;
+          fail.too_many_steps = true;
+          fail.side = swing;
+          fail.where = p;
+          return false;
+        }
+        steps.push_back(st);
+        feet.place[static_cast<std::size_t>(si)] = c.placement;
+        return true;
+      };
       // The trailing foot leaving a higher support than the stance foot's (a step down just
       // crossed, up to a high riser, which has its own rules) lands beside the stance foot instead
       // of passing it (RoutePlannerOptions::meet_after_step_down_fraction).
@@ -157,19 +176,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
           const Eigen::Vector2d p = nm + o * u;
           const Check c = stepper.check(swing, p.x(), p.y(), bm.yaw, G0, &cur0);
           if (c.reason != Reason::none || c.placement.z_m > G0.z_m + 0.5 * meet_min_drop_m) continue;
-          gait::FootstepPlanStep st;
-          st.side = swing;
-          st.placement = c.placement;
-          stepDownTiming(req, G0, cur0, st);
-          if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
-            fail.failed = true;
-            fail.too_many_steps = true;
-            fail.side = swing;
-            fail.where = p;
-            return false;
-          }
-          steps.push_back(st);
-          feet.place[static_cast<std::size_t>(si)] = c.placement;
+          if (!appendStep(c, G0, cur0, p)) return false;
           feet.lambda[static_cast<std::size_t>(si)] = len > 1e-12 ? lam_stance + o / len : lam_stance;
           feet.last_moved = si;
           met = true;
@@ -210,19 +217,7 @@ void RoutePlanner::plan(const RouteRequest& req, const terrain::Terrain& terrain
           have_on_terrain = true;
         }
         if (c.reason == Reason::none) {
-          gait::FootstepPlanStep st;
-          st.side = swing;
-          st.placement = c.placement;
-          stepDownTiming(req, G, cur, st);
-          if (steps.size() >= static_cast<std::size_t>(options_.max_steps)) {
-            fail.failed = true;
-            fail.too_many_steps = true;
-            fail.side = swing;
-            fail.where = p;
-            return false;
-          }
-          steps.push_back(st);
-          feet.place[static_cast<std::size_t>(si)] = c.placement;
+          if (!appendStep(c, G, cur, p)) return false;
           lam_placed = lam;
           placed = true;
         }
