@@ -294,8 +294,7 @@ Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait
   gait::GaitTrajectory first;
   first.dt_s = gait.dt_s;
   first.samples.assign(gait.samples.begin(), gait.samples.begin() + 1);
-  const ControllerOptions o = angularMomentumRowFor(model, gait, options) ? options : withoutMomentumRow(model, options);
-  const gait::WalkPlan plan = gait::WalkPlanner(model, plannerOptionsFor(model, o)).plan(first);
+  const gait::WalkPlan plan = gait::WalkPlanner(model, plannedMotionOptions(model, gait, options)).plan(first);
   if (!plan.success) throw std::invalid_argument("WalkingController::initialPosture: " + plan.message);
   return plan.q.front();
 }
