@@ -8,6 +8,7 @@
 #include "walk/gait/foot_pose.hpp"
 #include "walk/gait/support_schedule.hpp"
 #include "walk/scenario/envelope.hpp"
+#include "walk/scenario/velocity_timed_gait.hpp"
 #include "walk/server/gait_splice.hpp"
 #include "walk/server/loop_clock.hpp"
 #include "walk/server/requests.hpp"
@@ -89,7 +90,25 @@ PlanResult runPlanJob(const PlanJob& job) {
           if (plan.robot.empty()) plan.robot = job.generator->limits().robot;
           plan = cog_opt::resolveOptimisedHeight(plan, job.generator->limits());
         }
-        tail = job.generator->generate(plan);
+        if (!job.timing_check) {
+          tail = job.generator->generate(plan);
+          r.timing_check_due = true;
+        } else {
+          // Within the joint velocity limits: the steps in which a joint would be too fast are
+          // slowed (velocity_timed_gait.hpp); where that cannot help the walk goes on as it is.
+          scenario::VelocityTimedGait timed = scenario::velocityTimedGait(
+              job.controller->model(), *job.generator, job.controller->options(), plan);
+          r.time_scale = timed.time_scale;
+          r.timing_note = timed.summary(job.controller->model());
+          if (timed.steps_re_timed == 0) {
+            r.unchanged = true;
+            r.ok = true;
+            r.gait_ready_s = r.ready_s = monotonicSeconds();
+            return r;
+          }
+          plan = std::move(timed.plan);
+          tail = std::move(timed.gait);
+        }
       } catch (const gait::PlanError& e) {
         throw std::invalid_argument(std::string("footsteps rejected by the planner: ") + e.what());
       }

@@ -314,7 +314,14 @@ void Server::controlLoop() {
     // A request is taken only while its reply (and the session's events of a cycle) fit in the
     // event queue: the rest wait in the request queue, and when that is full the request thread
     // refuses new ones as busy. No reply is ever dropped for a full event queue.
-    while (d.events.size() + kEventReserve < d.events.capacity() && d.requests.pop(r)) handle(r);
+    bool handled = false;
+    while (d.events.size() + kEventReserve < d.events.capacity() && d.requests.pop(r)) {
+      handle(r);
+      handled = true;
+    }
+    // Replies go out now, not after the cycle (whose beginCycle may run a lockstep follow-up job:
+    // the joint velocity check of a walk just handed over).
+    if (handled) wakeWriter();
     d.holder_publication.store(d.authority.holderWriter().publication, std::memory_order_relaxed);
     d.holder_participant.store(d.authority.holderWriter().participant, std::memory_order_relaxed);
     session_->beginCycle();

@@ -62,6 +62,8 @@ HandlerResult Session::submit(Intent intent) {
     return {sync_error_, false};
   }
   if (pending_) replyTo(pending_->reply, std::string("superseded by a newer request before it was planned"));
+  // A joint velocity check under way gives way to any request (a stop too); the new walk is checked in turn.
+  if (inPlanning() && plan_->timing_check && plan_->cancelled.empty()) plan_->cancelled = "superseded by a request";
   // A newer walk (not queued) preempts the plan waiting or planned: its result is dropped when it comes.
   if (inPlanning() && intent.kind != PlanKind::stop && !intent.queue && plan_->kind != PlanKind::stop && plan_->cancelled.empty())
     plan_->cancelled = "superseded by a newer request while it was planned";
@@ -137,6 +139,7 @@ bool Session::dispatch() {
   job.controller = controllers_[1 - active_].get();
   job.generator = generator_.get();
   job.route_planner = route_planner_.get();
+  job.timing_check = it.timing_check;
   enter(PlanState::planning);
   if (!planner_) {
     sync_error_ = take(runPlanJob(job));
@@ -172,6 +175,8 @@ std::optional<std::string> Session::take(PlanResult&& r) {
                   "terrain edit: re-plan failed, stopping in double support: " + r.error);
       stop_after_failed_replan_ = true;  // the old plan runs into the edited terrain: abort it
     }
+  } else if (r.unchanged) {
+    timing_note_ = std::move(r.timing_note);  // the checked walk stays as it is
   } else if (r.spliced && (!walking() || walk_->gait != it.base)) {
     // The walk changed while this was planned: plan again from the current state.
     if (it.attempts + 1 > 4) {
@@ -240,8 +245,11 @@ void Session::handOver() {
   active_ = 1 - active_;
   controller_started_ = true;
   auto w = std::make_unique<Walk>();
-  w->id = r.id;
-  w->kind = r.kind;
+  // A walk re-timed by its joint velocity check stays the walk the user asked for: same plan id,
+  // same kind (a route stays a route), status "replanned" only.
+  const bool re_timed = it.timing_check && walk_;
+  w->id = re_timed ? walk_->id : r.id;
+  w->kind = re_timed ? walk_->kind : r.kind;
   w->abort = it.abort;
   w->gait = r.gait;
   w->contexts = r.contexts;
@@ -265,9 +273,12 @@ void Session::handOver() {
   walked_since_load_ = true;
   last_gait_latency_s_ = r.gait_ready_s - r.arrival_s;
   last_plan_latency_s_ = r.ready_s - r.arrival_s;
-  char detail[160];
-  std::snprintf(detail, sizeof detail, "plan ready %.2f ms after the request (gait %.2f ms, controller start %.2f ms)",
-                1e3 * last_plan_latency_s_, 1e3 * last_gait_latency_s_, 1e3 * (r.ready_s - r.gait_ready_s));
+  timing_check_due_ = r.timing_check_due && r.kind != PlanKind::stop;
+  if (it.timing_check) timing_note_ = r.timing_note;
+  char detail[400];
+  std::snprintf(detail, sizeof detail, "plan ready %.2f ms after the request (gait %.2f ms, controller start %.2f ms)%s%s",
+                1e3 * last_plan_latency_s_, 1e3 * last_gait_latency_s_, 1e3 * (r.ready_s - r.gait_ready_s),
+                r.timing_note.empty() ? "" : "; ", r.timing_note.c_str());
   if (r.kind == PlanKind::stop) {
     if (!it.abort) {
       paused_steps_ = std::move(it.steps);
@@ -284,7 +295,7 @@ void Session::handOver() {
     ++replans_;
     emitWalking(walking_status::kReplanned, walk_->id, last_plan_latency_s_, detail);
   }
-  if (r.kind != PlanKind::stop) emitWalking(walking_status::kStarted, walk_->id, last_plan_latency_s_, detail);
+  if (r.kind != PlanKind::stop && !re_timed) emitWalking(walking_status::kStarted, walk_->id, last_plan_latency_s_, detail);
   ready_.reset();
   enter(PlanState::idle);
 }
@@ -327,7 +338,24 @@ void Session::beginCycle() {
       dispatch();
     }
   }
+  dispatchTimingCheck();
   handOver();
+}
+
+void Session::dispatchTimingCheck() {
+  if (!timing_check_due_ || plan_state_ != PlanState::idle || pending_) return;
+  timing_check_due_ = false;
+  if (!walking() || walk_->kind == PlanKind::stop || rig_->sim.fallen() || rig_->robot().safeStopped()) return;
+  Intent it;
+  it.kind = PlanKind::steps;
+  it.timing_check = true;
+  it.queue = true;  // the steps: the walk's remaining steps at the take-over (dispatch)
+  it.route = walk_->route;
+  it.defaults = walk_->defaults;
+  it.cog_height = walk_->cog_height;
+  it.arrival_s = monotonicSeconds();
+  plan_ = std::move(it);
+  dispatch();
 }
 
 }  // namespace walk::server

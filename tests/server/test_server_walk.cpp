@@ -293,6 +293,72 @@ void newWalkAfterAnAbortStartsWithoutAJump(MotorBackendKind motors) {
   for (const std::string& a : alarms) ADD_FAILURE() << "alarm: " << a;
 }
 
+// Issue 15, "planned joint speeds above the velocity limit pass silently": a footstep request is
+// planned as asked (the re-plan latency is kept), then its joint speeds are checked by a follow-up
+// job (scenario::velocityTimedGait); 0.35 s steps of the small robot drive its knees about 1.3x
+// over their 7 rad/s, so the walk is re-planned slower before its first step and says so; the same
+// steps at the default timing are left as they are. Lockstep Session without DDS.
+struct TimingRun {
+  std::vector<std::string> replanned, started;
+  bool completed = false, fell = false;
+  int cycles = 0;
+  std::string note;
+};
+
+TimingRun walkFourSteps(double swing_s, double transfer_s) {
+  EventQueue events(1 << 16);
+  SessionOptions so;
+  Session session(so, events);
+  StateSample st(session.model().nq());
+  session.fillState(st);
+  FootstepRequest r;
+  r.default_swing_time_s = swing_s;
+  r.default_transfer_time_s = transfer_s;
+  for (int k = 0; k < 4; ++k) {
+    Footstep f;
+    f.side = k % 2 == 0 ? robot_side::kRight : robot_side::kLeft;
+    const Pose& X = st.X_WSole[f.side == robot_side::kLeft ? 0 : 1];
+    f.p_WSole = {X.p.x() + 0.05 * std::min(k + 1, 3), X.p.y(), X.p.z()};
+    r.steps.push_back(f);
+  }
+  ReplyTo none;
+  TimingRun out;
+  const HandlerResult h = session.footsteps(r, monotonicSeconds(), none);
+  if (h.reason) {
+    ADD_FAILURE() << "footsteps rejected: " << *h.reason;
+    return out;
+  }
+  Event e;
+  for (; out.cycles < 6000 && !out.completed && !out.fell; ++out.cycles) {
+    session.beginCycle();
+    session.step();
+    while (events.pop(e)) {
+      if (e.type != Event::Type::walking) continue;
+      if (e.status == walking_status::kReplanned) out.replanned.emplace_back(e.text.c_str());
+      if (e.status == walking_status::kStarted) out.started.emplace_back(e.text.c_str());
+      out.completed = out.completed || e.status == walking_status::kCompleted;
+      out.fell = out.fell || e.status == walking_status::kFell || e.status == walking_status::kFailed;
+    }
+  }
+  out.note = session.timingNote();
+  return out;
+}
+
+TEST(ServerWalkSession, FootstepsFasterThanTheJointVelocityLimitsAreReTimedBeforeTheyAreWalked) {
+  const TimingRun fast = walkFourSteps(0.28, 0.07);
+  ASSERT_EQ(fast.replanned.size(), 1u) << "notes: " << fast.note;
+  EXPECT_THAT(fast.replanned[0], HasSubstr("re-timed for the joint velocity limits: steps "));
+  EXPECT_THAT(fast.note, HasSubstr("re-timed for the joint velocity limits"));
+  EXPECT_TRUE(fast.completed);
+  EXPECT_FALSE(fast.fell);
+  const TimingRun usual = walkFourSteps(0.0, 0.0);  // the robot's request defaults
+  EXPECT_TRUE(usual.replanned.empty()) << usual.replanned.front();
+  EXPECT_EQ(usual.note, "");
+  EXPECT_TRUE(usual.completed);
+  EXPECT_FALSE(usual.fell);
+  std::printf("fast: %d cycles (%s); usual: %d cycles\n", fast.cycles, fast.replanned[0].c_str(), usual.cycles);
+}
+
 TEST(ServerWalkSession, NewWalkAfterAnAbortStartsFromTheHeldPostureWithoutAJump) {
   newWalkAfterAnAbortStartsWithoutAJump(MotorBackendKind::sim);
 }

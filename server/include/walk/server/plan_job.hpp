@@ -44,6 +44,10 @@ struct PlanJob {
   // A gait generated already for the standing robot (the scenario's own walk, scenario::scenarioWalk)
   // with its steps in plan.steps: no footsteps are planned and no gait generated.
   std::shared_ptr<const gait::GaitTrajectory> prepared;
+  // The joint velocity check of a walk already handed over (steps: its remaining steps): the
+  // steps are planned through scenario::velocityTimedGait; within the limits (or not re-timeable)
+  // the result is `unchanged` and carries the note, else the re-timed walk is spliced on.
+  bool timing_check = false;
   double stop_ramp_s = 0.3, stop_hold_s = 1.0;
   Eigen::VectorXd q_now;  // joint targets expected at the take-over (the controller's warm start)
   // Shared with the control thread only through this job (the spare controller is not in use).
@@ -66,6 +70,15 @@ struct PlanResult {
   int k_splice = 0;
   bool spliced = false;
   double arrival_s = 0.0, gait_ready_s = 0.0, ready_s = 0.0;  // monotonic
+  // The joint velocity limits (docs/SERVER.md, "Joint velocity limits"). A walk is planned as
+  // requested, so that a re-plan is ready within its latency budget; timing_check_due: its joint
+  // speeds are checked by a follow-up job (PlanJob::timing_check) once it is walked. The follow-up's
+  // result: unchanged (the walk stays as it is) or the re-timed walk; time_scale, the walk's
+  // duration over the requested one, and timing_note, "" or the re-timing / the joint over its limit.
+  bool timing_check_due = false;
+  bool unchanged = false;
+  double time_scale = 1.0;
+  std::string timing_note;
 };
 
 PlanResult runPlanJob(const PlanJob& job);

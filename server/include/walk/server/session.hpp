@@ -114,6 +114,9 @@ class Session {
   // the gait generated, and to the controller started on it (plan ready).
   double lastGaitLatency_s() const { return last_gait_latency_s_; }
   double lastPlanLatency_s() const { return last_plan_latency_s_; }
+  // The last joint velocity check's note: "" (within the limits), the re-timing, or the joint over
+  // its limit where re-timing could not help (the walk then goes on as requested).
+  const std::string& timingNote() const { return timing_note_; }
   int replans() const { return replans_; }
   // A plan is waiting, planned or ready, or a request waits for one (docs/SERVER.md "Plan states").
   bool planning() const { return plan_state_ != PlanState::idle || pending_.has_value(); }
@@ -143,6 +146,7 @@ class Session {
     int attempts = 0;
     bool from_scenario_start = false;
     bool queue = false;  // steps: appended to the remaining steps of the walk
+    bool timing_check = false;  // the joint velocity check of the walk handed over (PlanJob::timing_check)
     std::shared_ptr<const gait::GaitTrajectory> base;  // the running gait the job spliced onto
     int dispatch_cycle = 0;     // the running controller's cycle when the job was made
     int wait_until_cycle = -1;  // async: dispatched once the running controller reaches this cycle
@@ -159,6 +163,7 @@ class Session {
   bool dispatch();                        // plan_'s job made and run / queued (or plan_ waits for its cycle)
   std::optional<std::string> take(PlanResult&& result);  // a finished job; the reason of a rejection
   void handOver();                        // swaps in the ready plan at its take-over sample
+  void dispatchTimingCheck();             // the joint velocity check of the walk handed over, when due
   void replyTo(const ReplyTo& to, const std::optional<std::string>& reason);
   void notePlan(bool replanned);          // plan_snapshot_ of walk_ (none without a walk)
   std::vector<gait::FootstepPlanStep> remainingSteps(int k) const;
@@ -223,6 +228,10 @@ class Session {
   std::uint64_t load_cycle_ = 0;  // cycle_ when the scenario was set up (build)
   scenario::ZmpErrorStats zmp_error_;
   std::optional<std::string> sync_error_;
+  // The walk handed over was planned as requested: its joint velocity check is dispatched next
+  // (beginCycle, once no other plan is under way). timing_note_: the last check's note.
+  bool timing_check_due_ = false;
+  std::string timing_note_;
   bool stop_after_failed_replan_ = false;
   bool robot_resettable_ = true;  // the robot is the simulation alone (run() may set the scenario up again)
 };
