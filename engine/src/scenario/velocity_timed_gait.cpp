@@ -73,39 +73,35 @@ VelocityTimedGait velocityTimedGait(const Model& model, const gait::GaitGenerato
 
   VelocityTimedGait out;
   out.passes = timed.passes;
-  if (!timed.walk.success && timed.passes == 1) {
-    // The check's IK did not follow the requested walk: walk it as requested, unmeasured (the
-    // controller's own IK solves each cycle from the robot's posture and may still follow it).
+  // The walk as requested (not re-timed), with the note saying why.
+  auto asRequested = [&](gait::GaitTrajectory g, bool measured, std::string note) {
     out.plan = plan;
-    out.gait = std::move(last_full);
+    out.gait = std::move(g);
     out.phase_scale.assign(plan.steps.size() + 2, 1.0);
-    out.measured = false;
-    out.note = "joint speeds not measured: the planned-motion IK failed at " + timed.walk.message;
+    if (measured) out.peak = timed.peak;
+    out.measured = measured;
+    out.note = std::move(note);
+  };
+  // The check's IK did not follow the requested walk: walk it as requested, unmeasured (the
+  // controller's own IK solves each cycle from the robot's posture and may still follow it).
+  if (!timed.walk.success && timed.passes == 1) {
+    asRequested(std::move(last_full), false, "joint speeds not measured: the planned-motion IK failed at " + timed.walk.message);
     return out;
   }
   if (!timed.within_limits && options.report_only) {
-    out.plan = plan;
-    out.gait = std::move(last_full);
-    out.phase_scale.assign(plan.steps.size() + 2, 1.0);
-    out.peak = timed.peak;
-    out.measured = true;
-    out.note = "walked as requested (joint_velocity_limits: report), over a limit: " + timed.peak.describe(model);
+    asRequested(std::move(last_full), true,
+                "walked as requested (joint_velocity_limits: report), over a limit: " + timed.peak.describe(model));
     return out;
   }
   if (!timed.within_limits && options.refuse) throw gait::PlanError(-1, "joint velocity limit: " + timed.message);
+  // Re-timing did not bring the leg joints within their limits (a phase would be slowed beyond
+  // max_time_scale, or the re-timed walk's check IK did not follow it): such a peak is the IK's
+  // jump at a leg's reach rather than a fast gait (the small robot's knee 12-22 rad/s over 20 ms
+  // at 2-3 cm edges and 12-degree ramps, walks that pass in Bullet), so the walk is walked as
+  // requested and the joint named.
   if (!timed.within_limits) {
-    // Re-timing did not bring the leg joints within their limits (a phase would be slowed beyond
-    // max_time_scale, or the re-timed walk's check IK did not follow it): such a peak is the
-    // IK's jump at a leg's reach rather than a fast gait (the small robot's knee 12-22 rad/s over
-    // 20 ms at 2-3 cm edges and 12-degree ramps, walks that pass in Bullet), so the walk is
-    // walked as requested and the joint named.
-    out.plan = plan;
-    out.gait = generator.generate(plan);
-    out.phase_scale.assign(plan.steps.size() + 2, 1.0);
-    out.peak = timed.peak;
-    out.measured = true;
-    out.note = "walked as requested, not re-timed: " +
-               (timed.message.empty() ? timed.peak.describe(model) : timed.message);
+    asRequested(generator.generate(plan), true,
+                "walked as requested, not re-timed: " + (timed.message.empty() ? timed.peak.describe(model) : timed.message));
     return out;
   }
   out.plan = std::move(timed.plan);
