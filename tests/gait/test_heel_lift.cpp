@@ -1,6 +1,8 @@
 // The trailing heel lift tied to the ZMP reference (heel_lift.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gait_test_helpers.hpp"
 #include "walk/gait/heel_lift.hpp"
 #include "walk/lqsi/zmp_reference.hpp"
@@ -52,6 +54,45 @@ TEST(HeelLift, StartsOnlyOnceTheReferenceZmpHasPassedTheTrailingToeLine) {
   lqsi::ZmpReference stays(c_trail);
   stays.hold(3.0);
   EXPECT_EQ(zmpPassesToeLine(stays, dsp, X_trail, toe), 1.0);
+}
+
+// The step-up toe roll (HeelLiftOptions::step_up_rise_fraction): a far-trailing foot below the
+// stance sole rolls until its sole origin has risen by the fraction of the riser, never less than
+// lift_off_pitch_rad nor more than max_lift_off_pitch_rad; level ground and steps down keep the
+// fixed pitch, and the swing's peak keeps its margin over the lift-off pitch.
+TEST(HeelLift, AStepUpRollsTheTrailingFootUntilItsSoleHasRisenByAShareOfTheRiser) {
+  const GaitLimits& L = smallLimits();
+  const double toe_x = L.foot_max_S.x();
+  HeelLiftOptions o;
+  o.enabled = true;
+  o.min_behind_fraction = 0.5;
+  o.lift_off_pitch_rad = 0.3;
+  o.peak_pitch_rad = 0.4;
+  o.max_lift_off_pitch_rad = 0.8;
+  Pose X_trail, X_stance;
+  X_trail.p = Eigen::Vector3d(0.0, -0.04, 0.0);
+  auto stanceAt = [&](double z) {
+    X_stance.p = Eigen::Vector3d(L.footLength(), 0.04, z);
+    return X_stance;
+  };
+  // Off (the default): the fixed pitch whatever the riser.
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(0.8 * toe_x)), 0.3);
+  o.step_up_rise_fraction = 0.5;
+  // A riser of 1.2 toe_x: the sole origin rises by 0.6 toe_x.
+  const double pitch = liftOffHeelPitch(o, L, X_trail, stanceAt(1.2 * toe_x));
+  EXPECT_NEAR(pitch, std::asin(0.6), 1e-12);
+  EXPECT_NEAR(heelLiftPose(X_trail, pitch, toe_x).p.z(), 0.6 * toe_x, 1e-12);
+  EXPECT_NEAR(swingPeakHeelPitch(o, pitch), pitch + 0.1, 1e-12);
+  // A low riser: at least the fixed pitch; a very high one: at most the maximum.
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(0.1 * toe_x)), 0.3);
+  EXPECT_EQ(swingPeakHeelPitch(o, 0.3), 0.4);
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(5.0 * toe_x)), 0.8);
+  // Level ground and a step down: the fixed pitch.
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(0.0)), 0.3);
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(-1.2 * toe_x)), 0.3);
+  // Not far enough behind: flat.
+  X_trail.p.x() = 0.9 * L.footLength();
+  EXPECT_EQ(liftOffHeelPitch(o, L, X_trail, stanceAt(1.2 * toe_x)), 0.0);
 }
 
 }  // namespace

@@ -40,12 +40,12 @@ TEST_P(AdultTerrainWalk, FromARouteWithDefaultOptions) {
   EXPECT_TRUE(run.verdict().passed) << run.verdict().summary();
 }
 
+// The 18 cm stairs walk with the step-up toe roll (HeelLiftOptions::step_up_rise_fraction): the
+// trailing foot below a high riser rolls further over its toe line before it lifts off, so the COG
+// stands higher above the upper foot (docs/SCENARIOS.md "18 cm stairs").
 INSTANTIATE_TEST_SUITE_P(Routes, AdultTerrainWalk,
-                         ::testing::Values("adult_stairs_route_15cm", "adult_ramps_route_10deg"));
-// Not walking yet (docs/SCENARIOS.md "18 cm stairs"): the trailing shank now clears each riser and
-// the route climbs two of the three, then the pelvis drops at the step up onto the top tread.
-//   build/tests/test_scenario --gtest_filter='DISABLED_NotYet/AdultTerrainWalk.*' --gtest_also_run_disabled_tests
-INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, AdultTerrainWalk, ::testing::Values("adult_stairs_route_18cm"));
+                         ::testing::Values("adult_stairs_route_15cm", "adult_ramps_route_10deg",
+                                           "adult_stairs_route_18cm"));
 
 // The route over the 15 cm stairs: the feet meet on every tread (no swing rises two risers), and
 // the walk has high risers, so the profile's terrain gait switches the L_z row off for it.

@@ -60,7 +60,7 @@ GaitTrajectory GaitGenerator::generate(const FootstepPlan& plan) const {
       lift_u0[i] = lift.start_fraction;
       toe.pitch_rad = hl.after_zmp_passes_toe && lift.lift_off_pitch_rad <= 0.0 && !hl.swing_lift_after_flat_lift_off
                           ? 0.0
-                          : hl.peak_pitch_rad;
+                          : swingPeakHeelPitch(hl, lift.lift_off_pitch_rad);
       toe.peak_fraction = hl.peak_fraction;
       toe.end_fraction = hl.end_fraction;
     }

@@ -144,7 +144,21 @@ double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits
       return 0.0;
   }
   const double behind = -(X_stance.inverse() * X_lift.p).x();
-  return behind > options.min_behind_fraction * limits.footLength() ? options.lift_off_pitch_rad : 0.0;
+  if (!(behind > options.min_behind_fraction * limits.footLength())) return 0.0;
+  double pitch = options.lift_off_pitch_rad;
+  const double riser_m = X_stance.p.z() - X_lift.p.z();
+  const double toe_x = limits.foot_max_S.x();
+  if (options.step_up_rise_fraction > 0.0 && riser_m > 0.0 && toe_x > 0.0) {
+    const double rise_m = options.step_up_rise_fraction * riser_m;
+    const double roll = std::asin(std::min(1.0, rise_m / toe_x));
+    pitch = std::max(pitch, std::min(roll, options.max_lift_off_pitch_rad));
+  }
+  return pitch;
+}
+
+double swingPeakHeelPitch(const HeelLiftOptions& options, double lift_off_pitch_rad) {
+  if (lift_off_pitch_rad <= options.lift_off_pitch_rad) return options.peak_pitch_rad;
+  return lift_off_pitch_rad + std::max(0.0, options.peak_pitch_rad - options.lift_off_pitch_rad);
 }
 
 Pose heelLiftPose(const Pose& X_W, double pitch_rad, double toe_x_m) {

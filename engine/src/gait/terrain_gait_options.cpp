@@ -72,6 +72,7 @@ GaitOptions toeRollStairsGaitOptions(const std::string& robot_name) {
   o.heel_lift.min_dsp_lift_s = 0.1;
   o.heel_lift.lift_off_pitch_rad = 0.4;
   o.heel_lift.peak_pitch_rad = 0.5;
+  o.heel_lift.step_up_rise_fraction = 0.5;
   return o;
 }
 

@@ -139,12 +139,27 @@ struct HeelLiftOptions {
   bool flat_lift_off_on_level_ground = false;
   double level_height_tolerance_m = 0.005;
   double level_tilt_tolerance_rad = 0.02;
+  // Toe roll for a step up: a foot that lifts off below the stance sole (by a riser dz) rolls
+  // over its toe line until its sole origin has risen by step_up_rise_fraction x dz (pitch
+  // asin(f dz / toe_x)), at least lift_off_pitch_rad and at most max_lift_off_pitch_rad; the peak
+  // pitch in the swing keeps its margin over the lift-off pitch (peak_pitch_rad - lift_off_pitch_rad).
+  // The rolled foot is what the COG-height reach cap checks (cog_height.hpp), so over a high riser
+  // the COG can stand higher above the upper foot at the trailing lift-off. 0: off (the fixed
+  // lift_off_pitch_rad).
+  double step_up_rise_fraction = 0.0;
+  double max_lift_off_pitch_rad = 0.8;
 };
 
 // Heel-up pitch at lift-off of a foot lifting from X_lift while the stance foot is at X_stance
-// (HeelLiftOptions): lift_off_pitch_rad, or 0 when disabled or not far enough behind.
+// (HeelLiftOptions): lift_off_pitch_rad (more for a step up, step_up_rise_fraction), or 0 when
+// disabled or not far enough behind.
 double liftOffHeelPitch(const HeelLiftOptions& options, const GaitLimits& limits, const Pose& X_lift,
                         const Pose& X_stance);
+
+// The heel-up pitch peak in the swing of a foot that lifts off at lift_off_pitch_rad (> 0):
+// peak_pitch_rad, or the lift-off pitch plus the options' margin when the step-up toe roll
+// raised it above options.lift_off_pitch_rad.
+double swingPeakHeelPitch(const HeelLiftOptions& options, double lift_off_pitch_rad);
 
 // The sole pose X_W with its heel lifted by pitch_rad about the toe line x = toe_x_m of the
 // sole frame (the toe line stays where it is): X_W Ry(pitch) with the origin raised and moved.
