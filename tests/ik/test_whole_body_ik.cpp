@@ -350,6 +350,57 @@ TEST(WholeBodyIk, PostureObjectiveMovesTheRedundantJointsWithoutDisturbingTheTas
   }
 }
 
+// With the L_z row (velocity-level: the momentum of each sample's step from q_prev is 0), a yaw
+// left in the waist cannot come back through the posture objective projected on every row: the
+// row conserves the upper body's yaw against the legs, so the pull can only turn another joint the
+// other way. With posture_moves_momentum the pull is projected on the other tasks only and the
+// waist returns (docs/CAN.md "Repeated routes": chained walks left the waist, neck and arms where
+// the L_z row had pushed them until a drive tripped). Every other task stays on its target.
+TEST(WholeBodyIk, PostureObjectiveWithTheMomentumRowReturnsAYawedWaistOnlyWhenItMovesMomentum) {
+  const Model& model = smallRobot();
+  const test::Standing s = test::standing(model);
+  const TaskSet tasks = makeBipedTaskSet(model, {});  // with the L_z row (the last task)
+  int waist = -1;
+  for (int i = 0; i < model.nq(); ++i)
+    if (model.bodies[Model::bodyOfQ(i)].joint_name == "waist_yaw") waist = i;
+  ASSERT_GE(waist, 0);
+  const std::vector<IkTaskTarget> targets = test::targetsAt(model, tasks, s.posture.q, Side::Left, s.posture.X_WSole[0]);
+  Eigen::VectorXd q_yawed = s.posture.q;
+  q_yawed(waist) += 0.3;
+  {
+    WholeBodyIk ik(model, tasks, optionsFor(IkMethod::Rwln));
+    const IkResult& r = ik.solve(s.request(targets), q_yawed);  // no q_prev: the L_z row off
+    ASSERT_TRUE(r.success()) << r.message;
+  }
+  ASSERT_GT(q_yawed(waist) - s.posture.q(waist), 0.25);
+  for (const bool moves : {false, true}) {
+    SCOPED_TRACE(moves ? "posture_moves_momentum" : "projected on every row");
+    IkOptions o = optionsFor(IkMethod::Rwln);
+    o.min_iterations = 1;
+    o.max_iterations = 1;  // one step per sample, as the controller
+    o.posture_gain = 0.05;
+    o.posture_moves_momentum = moves;
+    WholeBodyIk ik(model, tasks, o);
+    IkRequest req = s.request(targets);
+    req.q_posture = &s.posture.q;
+    req.dt_s = 0.005;
+    Eigen::VectorXd q = q_yawed, q_prev = q_yawed;
+    req.q_prev = &q_prev;
+    for (int k = 0; k < 200; ++k) {
+      q_prev = q;
+      ik.solve(req, q);
+    }
+    TaskSet positional = tasks;
+    positional.tasks.pop_back();
+    IkRequest check = s.request(targets);
+    expectAtTargets(model, positional, q, check, 2e-4, 1e-3);
+    expectInsideLimits(model, q);
+    const double left = std::abs(q(waist) - s.posture.q(waist));
+    if (moves) EXPECT_LT(left, 0.03) << "the waist yaw returns to the reference posture";
+    else EXPECT_GT(left, 0.1) << "the L_z row keeps the waist's yaw (or moves it to another joint)";
+  }
+}
+
 TEST(WholeBodyIk, NotConvergedMessageNamesTheStanceAndTheJointsAtALimit) {
   const Model& model = smallRobot();
   const test::Standing s = test::standing(model);

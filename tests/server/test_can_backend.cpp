@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,7 @@
 #include <unistd.h>
 
 #include "server_test_helpers.hpp"
+#include "walk/model/urdf_loader.hpp"
 #include "walk/server/motor_backend.hpp"
 
 namespace walk::server::test {
@@ -265,6 +267,86 @@ void expectSafeStopEndsInDoubleSupport(const std::string& prefix, const std::str
 TEST(CanBackend, HeartbeatLossInSingleSupportEndsInDoubleSupportHoldsAndRecovers) {
   expectSafeStopEndsInDoubleSupport("canfault_ssp", "r_ankle_roll", "lost", 2.10, 3.50);
 }
+
+// Routes to x = 0.5 m and back (the walk of clients/can_tools/can_soak.sh), one after the other
+// from where the last one ended, in lockstep. Every real-time run of session 8 ended in a
+// following-error fault of one joint after 3-11 such routes (docs/CAN.md, "Repeated routes").
+struct RoutesResult {
+  int completed = 0;
+  std::string describe;
+  // Per route: the largest |command - standing posture| of a redundant upper-body joint at the
+  // route's end, and which.
+  std::vector<double> drift_rad;
+  std::vector<std::string> drift_joint;
+};
+
+bool legJoint(const Model& model, int q) {
+  for (const Leg& leg : model.legs)
+    for (int b : leg.body)
+      if (Model::qIndex(b) == q) return true;
+  return false;
+}
+
+RoutesResult walkRoutesBackAndForth(MotorBackendKind kind, const std::string& prefix, int routes) {
+  ServerOptions o = testServerOptions(prefix);
+  o.session.motor_backend.kind = kind;
+  auto server = std::make_unique<Server>(o);
+  server->start();
+  auto client = connect(o, "router");
+  const Model model = loadUrdf(robotUrdfPath("small"));
+  RoutesResult out;
+  auto s0 = client->latestState(10.0);
+  EXPECT_TRUE(s0);
+  if (!s0) return out;
+  const std::vector<double> q_stand = s0->q_command;
+  for (int r = 0; r < routes; ++r) {
+    RouteRequest route;
+    route.waypoints.push_back({r % 2 == 0 ? 0.5 : 0.0, 0.0, 0.0});
+    WalkWatch seen;
+    const auto reply = client->request(route, 30.0);
+    if (!reply || !reply->accepted) {
+      out.describe = "route " + std::to_string(r) + " refused: " + (reply ? reply->reason : "no reply");
+      break;
+    }
+    seen.until(*client, [&] { return seen.ended(); }, 600.0);
+    const auto s = client->latestState(5.0);
+    double worst = 0.0;
+    std::string which;
+    if (s)
+      for (int q = 0; q < model.nq(); ++q) {
+        if (legJoint(model, q)) continue;  // the upper body: the joints the feet do not pin
+        const double d = std::abs(s->q_command[static_cast<std::size_t>(q)] - q_stand[static_cast<std::size_t>(q)]);
+        if (d > worst) { worst = d; which = model.bodies[Model::bodyOfQ(q)].joint_name; }
+      }
+    out.drift_rad.push_back(worst);
+    out.drift_joint.push_back(which);
+    std::printf("  route %d (%s): %s; upper body %.3f rad from standing (%s)\n", r, motorBackendName(kind),
+                seen.saw(walking_status::kCompleted) ? "completed" : seen.describe().c_str(), worst, which.c_str());
+    if (!seen.saw(walking_status::kCompleted) || !seen.alarms.empty()) {
+      out.describe = seen.describe();
+      break;
+    }
+    ++out.completed;
+  }
+  client.reset();
+  server->stop();
+  return out;
+}
+
+// Six routes, every one completed without an alarm, the upper body back within 0.15 rad of the
+// standing posture at each route's end. Before the session's posture reference
+// (SessionOptions::posture_gain) the routes ended 0.8-1.2 rad from it (waist pitch +0.78 from the
+// first route on, the waist's and the neck's yaw and the elbows' swivel growing route by route), and
+// the CAN drives tripped a following error (neck_yaw, once the waist pitch reached its limit) after
+// 3-5 routes.
+void expectRoutesKeepTheUpperBodyNearStanding(MotorBackendKind kind) {
+  const int routes = 6;
+  const RoutesResult r = walkRoutesBackAndForth(kind, std::string("routes_") + motorBackendName(kind), routes);
+  EXPECT_EQ(r.completed, routes) << r.describe;
+  for (std::size_t i = 0; i < r.drift_rad.size(); ++i) EXPECT_LT(r.drift_rad[i], 0.15) << "route " << i << ": " << r.drift_joint[i];
+}
+
+TEST(CanBackend, RoutesBackAndForthWithSimMotorsKeepTheUpperBodyNearStanding) { expectRoutesKeepTheUpperBodyNearStanding(MotorBackendKind::sim); }
 
 TEST(CanBackend, FaultSpecsAreParsedAndBadOnesNamed) {
   const CanFaultSpec f = parseCanFault("l_knee_pitch=lost@1.5:2.0");

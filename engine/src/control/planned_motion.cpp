@@ -45,7 +45,7 @@ PlannedMotion::PlannedMotion(const Model& model, const gait::GaitLimits& limits,
 PlannedMotion::~PlannedMotion() = default;
 
 void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_start,
-                          const std::vector<Eigen::Vector3d>& limb_offset_P) {
+                          const std::vector<Eigen::Vector3d>& limb_offset_P, const Eigen::VectorXd* q_posture) {
   if (gait.samples.size() < 3)
     throw std::invalid_argument("PlannedMotion::begin: the gait has " + std::to_string(gait.samples.size()) +
                                 " samples, need at least 3");
@@ -55,6 +55,9 @@ void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorX
   if (static_cast<int>(limb_offset_P.size()) != n_limbs_)
     throw std::invalid_argument("PlannedMotion::begin: " + std::to_string(limb_offset_P.size()) + " limb offsets for " +
                                 std::to_string(n_limbs_) + " limb tasks");
+  if (q_posture && q_posture->size() != model_.nq())
+    throw std::invalid_argument("PlannedMotion::begin: q_posture has " + std::to_string(q_posture->size()) +
+                                " entries, robot '" + model_.name + "' has " + std::to_string(model_.nq()));
   gait_ = &gait;
   n_ = static_cast<int>(gait.samples.size());
   solved_ = -1;
@@ -70,7 +73,7 @@ void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorX
   }
   ik_->resetJointWeightHistory();
   solveSample(0);
-  q_first_ = q_;
+  q_first_ = q_posture ? *q_posture : q_;
 }
 
 void PlannedMotion::solveSample(int j) {

@@ -43,6 +43,7 @@ gait::WalkPlannerOptions plannerOptionsFor(const Model& model, const ControllerO
   // by a little (small_turn_90 at 1.765 s: 0.005 kg m^2/s) is good enough.
   p.ik.momentum_tolerance = 2e-2;  // the L_z row's tolerance in the planned motion
   p.ik.posture_gain = o.posture_gain;
+  p.ik.posture_moves_momentum = o.posture_moves_momentum;
   p.angular_momentum_task = o.angular_momentum_task;
   // Fingers locked and the posture objective, as the stairs are planned offline.
   if (o.stairs_posture) {
@@ -252,6 +253,21 @@ void WalkingController::setServoStiffness(const Eigen::VectorXd& kp_Nm_per_rad) 
     if (impl) impl->stabiliser->setAnkleStiffness(servo_kp_(impl->ankle_pitch_q[0]), servo_kp_(impl->ankle_roll_q[0]));
 }
 
+void WalkingController::setPostureReference(const Eigen::VectorXd& q_rad) {
+  if (q_rad.size() != 0 && q_rad.size() != model_.nq())
+    throw std::invalid_argument("WalkingController::setPostureReference: " + std::to_string(q_rad.size()) + " entries, robot '" +
+                                model_.name + "' has " + std::to_string(model_.nq()) + " joints");
+  for (int i = 0; i < q_rad.size(); ++i) {
+    const int b = Model::bodyOfQ(i);
+    const JointLimits& lim = model_.bodies[b].limits;
+    if (!std::isfinite(q_rad(i)) || q_rad(i) < lim.q_min_rad || q_rad(i) > lim.q_max_rad)
+      throw std::invalid_argument("WalkingController::setPostureReference: joint '" + model_.bodies[b].joint_name + "' at " +
+                                  std::to_string(q_rad(i)) + " rad, outside its limits [" + std::to_string(lim.q_min_rad) + ", " +
+                                  std::to_string(lim.q_max_rad) + "]");
+  }
+  posture_ref_ = q_rad;
+}
+
 // A high riser: a step changing height by more than this x the step-height limit (the default of
 // gait::hasHighRiser, which the scenario's walk uses).
 constexpr double kHighRiserStepFraction = 0.6;
@@ -403,7 +419,7 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.correction_gain = options_.multibody_zmp_correction_gain;
   m.max_correction_m = 2.0 * m.limits.footLength();
   m.corrected = -1;
-  m.planned->begin(m.gait, q0, m.limb_offset_P);
+  m.planned->begin(m.gait, q0, m.limb_offset_P, posture_ref_.size() ? &posture_ref_ : nullptr);
   m.advancePlan(1, 3);  // samples 0 and 1 (their differences need sample 2)
   m.max_zmp_offset_m = 0.25 * m.limits.footLength();
   const gait::GaitSample& s0 = gait.samples[0];

@@ -61,6 +61,8 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
       Jw_(m_, nq_),
       A_(m_, m_),
       llt_(m_),
+      A_free_(m_, m_),
+      llt_free_(m_),
       row_scale_(m_),
       e_(m_),
       y_(m_),
@@ -75,7 +77,8 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
       q_mid_(nq_),
       u_null_(nq_),
       y_null_(m_),
-      row_active_(m_, 1) {
+      row_active_(m_, 1),
+      momentum_row_(m_, 0) {
   for (int i = 0; i < nq_; ++i) {
     const JointLimits& lim = model.bodies[Model::bodyOfQ(i)].limits;
     const bool bounded = std::isfinite(lim.q_min_rad) && std::isfinite(lim.q_max_rad);
@@ -90,6 +93,7 @@ WholeBodyIk::WholeBodyIk(const Model& model, TaskSet tasks, IkOptions options)
   int row = 0;
   for (const Task& t : tasks_.tasks) {
     task_row_.push_back(row);
+    for (int r = 0; r < taskRows(t.kind); ++r) momentum_row_[static_cast<std::size_t>(row + r)] = isMomentumTask(t.kind) ? 1 : 0;
     row += taskRows(t.kind);
   }
   result_.residuals.resize(tasks_.tasks.size());
@@ -214,7 +218,21 @@ void WholeBodyIk::solveStep(const Eigen::Ref<const Eigen::VectorXd>& q) {
     y_null_.noalias() = Jw_ * u_null_;
     for (int r = 0; r < m_; ++r)
       if (!row_active_[r]) y_null_(r) = 0.0;
-    llt_.solveInPlace(y_null_);
+    if (options_.posture_moves_momentum) {
+      // Projected on the null space of the other tasks only: the momentum rows decoupled.
+      A_free_ = A_;
+      for (int r = 0; r < m_; ++r)
+        if (momentum_row_[static_cast<std::size_t>(r)]) {
+          A_free_.row(r).setZero();
+          A_free_.col(r).setZero();
+          A_free_(r, r) = 1.0;
+          y_null_(r) = 0.0;
+        }
+      llt_free_.compute(A_free_);
+      llt_free_.solveInPlace(y_null_);
+    } else {
+      llt_.solveInPlace(y_null_);
+    }
     u_null_.noalias() -= Jw_.transpose() * y_null_;
     dq_ += u_null_;
   }

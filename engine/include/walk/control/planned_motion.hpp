@@ -55,9 +55,11 @@ class PlannedMotion {
 
   // Begins `gait` (kept by reference: it must outlive the use) from posture q_start (clamped into
   // the joint limits); limb_offset_P: each limb's offset from the COG in the pelvis-heading frame.
-  // Sizes the per-gait arrays (allocates) and solves sample 0.
+  // Sizes the per-gait arrays (allocates) and solves sample 0. q_posture: the reference of the IK's
+  // null-space objective (IkOptions::posture_gain) for the later samples; nullptr: the solved
+  // sample 0.
   void begin(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_start,
-             const std::vector<Eigen::Vector3d>& limb_offset_P);
+             const std::vector<Eigen::Vector3d>& limb_offset_P, const Eigen::VectorXd* q_posture = nullptr);
   // Solves further samples (at most max_new IK solves) until the torques of sample `through` are
   // ready. The ring holds window_samples samples: the caller keeps `through` less than
   // window_samples ahead of the oldest sample it still reads. Returns the number of IK solves.
@@ -69,6 +71,7 @@ class PlannedMotion {
   // Valid for k in (readyThrough() - window_samples, readyThrough()].
   Eigen::Ref<const Eigen::VectorXd> torque(int k) const;
   const Eigen::Vector3d& multibodyZmp(int k) const { return p_mb_[static_cast<std::size_t>(k)]; }
+  // The null-space reference of this gait (begin()'s q_posture, else the solved sample 0).
   const Eigen::VectorXd& firstPosture() const { return q_first_; }
   int failures() const { return failures_; }      // samples whose IK missed a tolerance
   const char* failureText() const { return failure_text_; }  // the first of them ("" if none)

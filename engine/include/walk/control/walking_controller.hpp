@@ -113,6 +113,7 @@ struct ControllerOptions {
   // angular_momentum_task = false (WalkingController throws otherwise).
   bool stairs_posture = false;
   double posture_gain = 0.0;         // IK null-space pull towards the first posture (IkOptions::posture_gain)
+  bool posture_moves_momentum = false;  // that pull keeps its own L_z (IkOptions::posture_moves_momentum)
   bool feedforward_torque = true;    // Newton-Euler of the planned motion
   // Planned motion (planned_motion.hpp): how far ahead of the cycle it is solved (the multibody
   // ZMP correction covers this much of the LQSI horizon) and how many of its samples update()
@@ -223,6 +224,16 @@ class WalkingController {
   // std::invalid_argument for a wrong size or a leg joint's stiffness <= 0.
   void setServoStiffness(const Eigen::VectorXd& kp_Nm_per_rad);
   const Eigen::VectorXd& servoStiffness() const { return servo_kp_; }
+  // The reference of the IK's null-space objective (ControllerOptions::posture_gain) for every
+  // later walk, in the controller's IK and in the planned motion: a posture that stays the same
+  // from walk to walk (the server's standing posture). Without it each walk takes its own first
+  // posture, which is where the last walk ended: walks chained one after the other then leave the
+  // redundant joints (waist, neck, the arms' swivel) where the L_z row and the COG rows pushed them,
+  // and they wander further with every walk (docs/CAN.md, "Repeated routes"). An empty vector
+  // returns to the first posture. Call before start(); allocates. Throws std::invalid_argument for a
+  // wrong size or a joint outside its limits.
+  void setPostureReference(const Eigen::VectorXd& q_rad);
+  const Eigen::VectorXd& postureReference() const { return posture_ref_; }
   // Plant gain of the foot force difference control in use [N/m] (set in start()).
   double forceDifferenceStiffness() const;
   // Cycles of this gait whose IK missed a task by > 10 mm, and the first of them ("" if none).
@@ -240,6 +251,7 @@ class WalkingController {
   ControllerOptions options_;
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd servo_kp_;    // the stiffness the stabiliser's plant gains assume (kp_ unless set)
+  Eigen::VectorXd posture_ref_;  // the null-space reference of every walk (empty: each walk's first posture)
   Impl* impl_ = nullptr;        // the workspace of the running walk
   Impl* impl_other_ = nullptr;  // with angular_momentum_from_terrain: the one without the L_z row
   Impl* makeImpl(const Model& model, const ControllerOptions& options) const;

@@ -76,6 +76,14 @@ struct IkOptions {
   // Per-joint weight of that objective (size nq, each >= 0; empty: every joint 1): e.g. only the
   // waist pulled back towards q_ref, the other joints left free.
   Eigen::VectorXd posture_weights;
+  // With momentum rows (the L_z row): the posture objective is projected on the null space of the
+  // other tasks only (the momentum rows decoupled), so its motion keeps its own angular momentum.
+  // Projected on every row, a yaw the L_z row left in the waist can only return by turning another
+  // upper-body joint the other way (the neck, the arms): the row conserves the upper body's yaw
+  // against the legs, so the pull moves the drift around instead of removing it. Let through, the
+  // return adds J_Lz dq_N (small: k of the posture error per iteration) to the sample's L_z. No
+  // effect without posture_gain or momentum rows.
+  bool posture_moves_momentum = false;
   // Joints (q indices) the IK never moves: their columns are left out of every step, e.g. the
   // adult's fingers, which no walking task needs and which the COG and L_z rows would otherwise
   // swing about at their tiny masses.

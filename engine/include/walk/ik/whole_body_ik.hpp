@@ -91,11 +91,14 @@ class WholeBodyIk {
   GlobalJacobianWorkspace ws_;
   Eigen::MatrixXd J_, J_floating_, Jw_, A_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::MatrixXd A_free_;                 // A without the momentum rows (posture_moves_momentum)
+  Eigen::LLT<Eigen::MatrixXd> llt_free_;
   Eigen::VectorXd row_scale_, e_, y_, dq_, dq_sample_, sqrt_winv_, w_, abs_dH_, abs_dH_prev_, q_try_;
   Eigen::VectorXd velocity_box_;  // per joint: the largest |q - q_prev| of this solve (velocity guard)
   Eigen::VectorXd q_mid_, u_null_, y_null_;  // null-space objective: range middles, scratch
   const Eigen::VectorXd* q_posture_ = nullptr;
   std::vector<char> row_active_;
+  std::vector<char> momentum_row_;  // rows of momentum tasks (IkOptions::posture_moves_momentum)
   IkResult result_;
   Side stance_ = Side::Left;
   double dt_s_ = 0.005;

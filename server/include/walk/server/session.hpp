@@ -60,6 +60,12 @@ struct SessionOptions {
   MotorBackendOptions motor_backend;  // sim | can (motor_backend.hpp)
   double world_bound_m = 100.0;       // a terrain move keeps the object inside (ValidationLimits)
   double world_bound_z_m = 10.0;
+  // The IK's null-space pull towards the standing posture of the scenario's load, the same for
+  // every walk of the session (WalkingController::setPostureReference; share of the posture error
+  // removed per IK iteration, ControllerOptions::posture_gain). Walks start where the last ended:
+  // without it the redundant joints wandered from walk to walk until one tripped its drive's
+  // following-error window (docs/CAN.md, "Repeated routes"). 0: each walk free from its own start.
+  double posture_gain = 0.02;
 };
 
 // Where a deferred reply goes.
