@@ -104,8 +104,9 @@ bool Session::touchesPath(const terrain::Terrain& before, const terrain::Terrain
     }
   }
   // The swept volume of the robot (overhead and sideways): an added, removed or changed object
-  // whose footprint comes within the body's reach of a remaining foothold or of the feet's middle,
-  // between the soles and the top of the robot.
+  // whose footprint comes within the body's reach (a sole's length beyond the feet, the body's
+  // half width from its collision geometry, arms included) of a remaining foothold or of the
+  // feet's middle, between the soles and the top of the robot.
   std::vector<const terrain::TerrainObject*> edited;
   for (const auto& o : after.objects()) {
     const terrain::TerrainObject* b = before.find(o.id);
@@ -120,8 +121,10 @@ bool Session::touchesPath(const terrain::Terrain& before, const terrain::Terrain
       edited.push_back(&o);
   }
   if (edited.empty()) return false;
-  const double reach = 0.5 * std::abs(limits_.p_PelvisLeftSole_xy.y() - limits_.p_PelvisRightSole_xy.y()) +
-                       limits_.footLength() + 0.05;
+  const double reach = std::max(0.5 * std::abs(limits_.p_PelvisLeftSole_xy.y() - limits_.p_PelvisRightSole_xy.y()) +
+                                     limits_.footLength(),
+                                 limits_.body_half_width_m) +
+                       0.05;
   const double robot_top = limits_.max_cog_height_m + limits_.top_above_cog_m + 0.05;
   auto near = [&](const terrain::TerrainObject& o, const Eigen::Vector3d& p) {
     if (o.bottom_z_m > p.z() + robot_top || o.top_z_m + std::abs(o.top_slope) * o.half_size_m.x() < p.z() - 0.01)

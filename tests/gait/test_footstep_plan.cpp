@@ -24,6 +24,9 @@ TEST(GaitLimits, SmallRobotGeometryAtTheZeroPosture) {
   EXPECT_NEAR(L.top_above_cog_m, 0.43 - 0.2126, 1e-3);
   EXPECT_GT(L.max_step_reach_m, L.hip_width_m);
   EXPECT_LT(L.max_step_reach_m, 2.0 * L.leg_length_m);
+  // The collision geometry's farthest point across (the arms at the zero posture), beyond the hips.
+  EXPECT_NEAR(L.body_half_width_m, 0.0875, 1e-3);
+  EXPECT_GT(L.body_half_width_m, 0.5 * L.hip_width_m + 0.5 * L.footWidth());
 }
 
 TEST(GaitLimits, AdultRobotGeometryAtTheZeroPosture) {
@@ -33,6 +36,7 @@ TEST(GaitLimits, AdultRobotGeometryAtTheZeroPosture) {
   EXPECT_NEAR(L.footLength(), 0.24, 1e-6);
   EXPECT_NEAR(L.footWidth(), 0.12, 1e-6);
   EXPECT_GT(L.max_step_up_m, 0.15);  // 15 cm stairs are within reach
+  EXPECT_NEAR(L.body_half_width_m, 0.26, 1e-3);  // the arms' collision geometry at the zero posture
 }
 
 TEST(FootstepPlan, ParsesAllFieldsWithDefaultsAndOverrides) {

@@ -89,9 +89,11 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   if (has_meshes) {
     const RobotFacts facts = computeRobotFacts(model);
     g.top_above_cog_m = facts.standing_height_m - facts.p_FCog.z();
+    g.body_half_width_m = facts.collision_half_width_m;
   } else {
     g.top_above_cog_m = g.zero_posture_cog_height_m;
   }
+  if (!(g.body_half_width_m > 0.0)) g.body_half_width_m = g.hip_width_m;
 
   const double L = g.leg_length_m;
   const double h = f.min_hip_height_fraction * L;

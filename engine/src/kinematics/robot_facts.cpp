@@ -142,16 +142,24 @@ RobotFacts computeRobotFacts(const Model& model) {
   std::map<std::string, TriangleMesh> meshes;
   double top_z = -std::numeric_limits<double>::infinity();
   double bottom_z = std::numeric_limits<double>::infinity();
+  // Across (y) extent of the collision geometry only.
+  double collision_y_min = std::numeric_limits<double>::infinity();
+  double collision_y_max = -std::numeric_limits<double>::infinity();
   for (size_t b = 0; b < model.bodies.size(); ++b) {
     for (const auto* list : {&model.bodies[b].visuals, &model.bodies[b].collisions}) {
+      const bool collision = list == &model.bodies[b].collisions;
       for (const Geometry& g : *list) {
         auto it = meshes.find(g.mesh_path);
         if (it == meshes.end()) it = meshes.emplace(g.mesh_path, loadTriangleMesh(g.mesh_path)).first;
         const Pose X_RG = data.X_WB[b] * g.X_BG;
         for (const Eigen::Vector3d& v : it->second.vertices) {
-          const double z = (X_RG * v.cwiseProduct(g.scale)).z();
-          top_z = std::max(top_z, z);
-          bottom_z = std::min(bottom_z, z);
+          const Eigen::Vector3d p_R = X_RG * v.cwiseProduct(g.scale);
+          top_z = std::max(top_z, p_R.z());
+          bottom_z = std::min(bottom_z, p_R.z());
+          if (collision) {
+            collision_y_min = std::min(collision_y_min, p_R.y());
+            collision_y_max = std::max(collision_y_max, p_R.y());
+          }
         }
       }
     }
@@ -170,6 +178,9 @@ RobotFacts computeRobotFacts(const Model& model) {
   }
   facts.standing_height_m = meshes.empty() ? std::numeric_limits<double>::quiet_NaN() : top_z - bottom_z;
   facts.p_FCog = data.p_WCog - p_RF;
+  facts.collision_half_width_m = collision_y_max >= collision_y_min
+                                     ? std::max(collision_y_max - p_RF.y(), p_RF.y() - collision_y_min)
+                                     : std::numeric_limits<double>::quiet_NaN();
   return facts;
 }
 

@@ -168,7 +168,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         low_roof[k] = t.overheadClearance(x, y, height[k] + 1e-3) - height[k] < stepper.headRoomNeeded();
         // The head-room check looks this far around the soles: a cell that near a low underside
         // is as bad as one under it (the body path then keeps the robot's reach away from a bar).
-        const double grow = o.head_room_reach_hip_widths * L.hip_width_m;
+        const double grow = stepper.headRoomReach();
         for (const terrain::TerrainObject& ob : t.objects()) {
           if (low_roof[k] || ob.bottom_z_m <= height[k] + 1e-3 || ob.bottom_z_m - height[k] >= stepper.headRoomNeeded())
             continue;
@@ -314,7 +314,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   reach_floor += lim.edge_margin_m + std::max(0.0, o.step_down_edge_margin_foot_lengths) * L.footLength();
   reach_floor = std::max(reach_floor, stepper.bodyRadius()) + 0.01;
   const double reach_raised =
-      std::max(reach_floor, o.head_room_reach_hip_widths * L.hip_width_m * std::sqrt(2.0) + 0.01);
+      std::max(reach_floor, stepper.headRoomReach() * std::sqrt(2.0) + 0.01);
   std::vector<Eigen::Vector4d> object_box;  // x min, y min, x max, y max of each footprint, grown by its reach
   object_box.reserve(t.objects().size());
   for (const terrain::TerrainObject& ob : t.objects()) {

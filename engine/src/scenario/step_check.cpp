@@ -121,6 +121,7 @@ Stepper::Stepper(const gait::GaitLimits& L, const RoutePlannerOptions& o, const 
     : L_(L), o_(o), lim_(lim), t_(t) {
   head_room_m_ = L.min_cog_height_m + L.top_above_cog_m + o.head_margin_m;
   body_radius_m_ = 0.5 * lim.foot_separation_m + 0.5 * L.footWidth() + o.body_margin_m;
+  head_room_reach_m_ = L.body_half_width_m + o.head_room_reach_margin_m;
 }
 
 Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const {
@@ -138,10 +139,11 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
   }
   pts[9] = {a.x_m, a.y_m};
   pts[10] = {b.x_m, b.y_m};
-  // Head room around the soles: the box around both grown by head_room_reach_hip_widths x the hip
-  // width (the gait looks one hip width around the ZMP, gait::CogHeightOptions::body_radius_m; the
-  // arms reach further: at one hip width the small robot's upper arm touched a bar it walked past).
-  const double grow = o_.head_room_reach_hip_widths * L_.hip_width_m;
+  // Head room around the soles: the box around both grown by the body's half width (its collision
+  // geometry, arms included) + head_room_reach_margin_m (the gait looks one hip width around the
+  // ZMP, gait::CogHeightOptions::body_radius_m; the arms reach further: at one hip width the small
+  // robot's upper arm touched a bar it walked past).
+  const double grow = head_room_reach_m_;
   const Eigen::Vector2d head_lo(std::min(a.x_m, b.x_m) - grow, std::min(a.y_m, b.y_m) - grow);
   const Eigen::Vector2d head_hi(std::max(a.x_m, b.x_m) + grow, std::max(a.y_m, b.y_m) + grow);
   const auto& objs = t_.objects();
@@ -156,7 +158,7 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
       return c;
     }
     for (const Eigen::Vector2d& p : pts) {
-      if (!o.contains(p.x(), p.y())) continue;
+      if (!t_.objectContains(i, p.x(), p.y())) continue;
       const double top = o.topAt(p.x(), p.y());
       const bool support = o.type != terrain::ObjectType::overhead;
       if (support && top - z_ref <= L_.max_step_up_m + kTol_m) continue;  // low enough to stand or step on

@@ -55,6 +55,8 @@ class Stepper {
 
   double headRoomNeeded() const { return head_room_m_; }
   double bodyRadius() const { return body_radius_m_; }
+  // The head-room box: the box around both soles grown by this (the body's half width + margin).
+  double headRoomReach() const { return head_room_reach_m_; }
 
  private:
   const gait::GaitLimits& L_;
@@ -63,6 +65,7 @@ class Stepper {
   const terrain::Terrain& t_;
   double head_room_m_ = 0.0;    // lowest overhead underside above the feet the robot fits under
   double body_radius_m_ = 0.0;  // around the feet's middle: nothing taller than a step within it
+  double head_room_reach_m_ = 0.0;
 };
 
 }  // namespace walk::scenario::detail

@@ -76,9 +76,31 @@ double TerrainObject::topAt(double x_m, double y_m) const {
 }
 
 Eigen::Vector3d TerrainObject::topNormal() const {
+  if (top_slope == 0.0) return Eigen::Vector3d::UnitZ();  // the value of the formula below, no trigonometry
   // z = top + k u, u = c x + s y  ->  grad z = k (c, s); n ~ (-k c, -k s, 1)
   const Eigen::Vector3d n(-top_slope * std::cos(yaw_rad), -top_slope * std::sin(yaw_rad), 1.0);
   return n.normalized();
+}
+
+Terrain::Footprint Terrain::Footprint::of(const TerrainObject& o) {
+  Footprint f;
+  f.cx = o.center_xy_m.x();
+  f.cy = o.center_xy_m.y();
+  f.c = std::cos(o.yaw_rad);
+  f.s = std::sin(o.yaw_rad);
+  f.hx = o.half_size_m.x();
+  f.hy = o.half_size_m.y();
+  return f;
+}
+
+bool Terrain::Footprint::contains(double x_m, double y_m) const {
+  // As TerrainObject::contains, with the object's cosine and sine kept.
+  const double dx = x_m - cx, dy = y_m - cy;
+  const double reach = hx + hy + 1e-9;
+  if (std::abs(dx) > reach || std::abs(dy) > reach) return false;
+  const double u = c * dx + s * dy, v = -s * dx + c * dy;
+  constexpr double eps = 1e-12;
+  return std::abs(u) <= hx + eps && std::abs(v) <= hy + eps;
 }
 
 Terrain::Terrain(double ground_z_m) : ground_z_m_(ground_z_m) {
@@ -120,6 +142,7 @@ void Terrain::add(const TerrainObject& o) {
                        " m): the " + objectTypeName(o.type) + " would be hidden below the ground");
   }
   objects_.push_back(o);
+  footprints_.push_back(Footprint::of(o));
 }
 
 void Terrain::replace(const TerrainObject& o) {
@@ -128,6 +151,7 @@ void Terrain::replace(const TerrainObject& o) {
   Terrain check(ground_z_m_);
   check.add(o);  // the same validation as add()
   objects_[static_cast<std::size_t>(i)] = o;
+  footprints_[static_cast<std::size_t>(i)] = Footprint::of(o);
 }
 
 namespace {
@@ -223,7 +247,10 @@ TerrainObject Terrain::resized(std::string_view id, const Eigen::Vector3d& size_
   }
   Terrain others(ground_z_m_);
   for (const TerrainObject& other : objects_) {
-    if (other.id != o.id) others.objects_.push_back(other);
+    if (other.id != o.id) {
+      others.objects_.push_back(other);
+      others.footprints_.push_back(Footprint::of(other));
+    }
   }
   return others.rested(o);
 }
@@ -239,12 +266,14 @@ void Terrain::move(std::string_view id, const Eigen::Vector3d& delta_W, double d
   o.bottom_z_m += delta_W.z();
   o.top_z_m += delta_W.z();
   o.yaw_rad += delta_yaw_rad;
+  footprints_[static_cast<std::size_t>(i)] = Footprint::of(o);
 }
 
 void Terrain::remove(std::string_view id) {
   const int i = indexOf(id);
   if (i < 0) throw TerrainError("terrain: no object with id '" + std::string(id) + "' to remove");
   objects_.erase(objects_.begin() + i);
+  footprints_.erase(footprints_.begin() + i);
 }
 
 Terrain::Support Terrain::supportUnder(double x_m, double y_m, double z_max_m) const {
@@ -252,7 +281,7 @@ Terrain::Support Terrain::supportUnder(double x_m, double y_m, double z_max_m) c
   best.z_m = ground_z_m_;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const TerrainObject& o = objects_[i];
-    if (o.type == ObjectType::overhead || !o.contains(x_m, y_m)) continue;
+    if (o.type == ObjectType::overhead || !footprints_[i].contains(x_m, y_m)) continue;
     const double top = o.topAt(x_m, y_m);
     if (top > z_max_m + kHeightTolerance_m || top <= best.z_m) continue;
     best.z_m = top;
@@ -266,8 +295,9 @@ Terrain::Support Terrain::supportUnder(double x_m, double y_m, double z_max_m) c
 double Terrain::overheadClearance(double x_m, double y_m, double z_max_m) const {
   const double ground = groundHeight(x_m, y_m, z_max_m);
   double lowest = std::numeric_limits<double>::infinity();
-  for (const TerrainObject& o : objects_) {
-    if (!o.contains(x_m, y_m)) continue;
+  for (std::size_t i = 0; i < objects_.size(); ++i) {
+    const TerrainObject& o = objects_[i];
+    if (!footprints_[i].contains(x_m, y_m)) continue;
     if (o.bottom_z_m > ground + kOverheadTolerance_m && o.bottom_z_m < lowest) lowest = o.bottom_z_m;
   }
   return lowest;

@@ -46,6 +46,10 @@ struct GaitLimits {
   // shank clear of a riser ahead of the foot (RoutePlannerOptions::stance_shank_lean_rad).
   double ankle_height_m = 0.0, ankle_ahead_of_sole_m = 0.0, shank_length_m = 0.0, shank_front_m = 0.0;
   double top_above_cog_m = 0.0;            // top of the robot above its COG (head room)
+  // Half the body's width: its collision geometry's farthest point from the middle of the feet,
+  // across (|y|, arms included) at the zero posture (RobotFacts::collision_half_width_m); without
+  // collision geometry, the hip width (half a hip width beyond the hips).
+  double body_half_width_m = 0.0;
   // Hip-pitch axes relative to the COG at the zero posture (pelvis heading frame): where the
   // hips are for a COG target (the pelvis upright, the COG carried with it).
   Eigen::Vector3d p_CogLeftHip = Eigen::Vector3d::Zero(), p_CogRightHip = Eigen::Vector3d::Zero();

@@ -32,6 +32,9 @@ struct RobotFacts {
   // COG at the zero posture in the floor frame F: origin on the floor (the lowest sole) midway
   // between the soles, axes of the pelvis (x forward, y left, z up). Without soles: the root frame.
   Eigen::Vector3d p_FCog = Eigen::Vector3d::Zero();
+  // Farthest point of the collision geometry (what the physics touches: arms and hands included)
+  // from the floor frame's x-z plane at the zero posture, |y_F|. NaN without collision geometry.
+  double collision_half_width_m = 0.0;
   std::vector<std::string> mesh_files;                  // every resolved mesh file, once, sorted
 };
 

@@ -131,7 +131,9 @@ struct RoutePlannerOptions {
   bool check_body_room = true;
   double head_margin_m = 0.01;  // as gait::CogHeightOptions::head_margin_m
   double body_margin_m = 0.02;
-  double head_room_reach_hip_widths = 2.0;  // overhead objects within this x hip width of the soles
+  // Overhead objects within the body's half width (GaitLimits::body_half_width_m, from the
+  // collision geometry: the arms' span) + this of the soles are checked for head room.
+  double head_room_reach_margin_m = 0.02;
   // Footstep search (footstep_search.hpp), used for a waypoint the motion primitives cannot reach.
   // It stops on counts of node expansions, not on the clock: the same request gives the same plan
   // (or the same refusal) on any machine and under any load.
@@ -162,6 +164,7 @@ struct RoutePlannerOptions {
   double search_cog_margin_fraction = 0.1;
   double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
+  double search_rough_penalty = 2.0;      // body-path map: x cost of a cell where the height changes within a sole's reach
 };
 
 struct RouteRequest {

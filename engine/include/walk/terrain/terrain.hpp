@@ -123,11 +123,21 @@ class Terrain {
   // among the objects containing (x, y); +inf when nothing is overhead.
   double overheadClearance(double x_m, double y_m,
                            double z_max_m = std::numeric_limits<double>::infinity()) const;
+  // objects()[i].contains(x, y), without its trigonometry (the queries above loop over every
+  // object; the footstep search makes millions).
+  bool objectContains(std::size_t i, double x_m, double y_m) const { return footprints_[i].contains(x_m, y_m); }
 
  private:
   int indexOf(std::string_view id) const;
+  // Each object's footprint with its cosine and sine (kept with objects_ by every edit).
+  struct Footprint {
+    double cx = 0, cy = 0, c = 1, s = 0, hx = 0, hy = 0;
+    static Footprint of(const TerrainObject& o);
+    bool contains(double x_m, double y_m) const;
+  };
   double ground_z_m_;
   std::vector<TerrainObject> objects_;
+  std::vector<Footprint> footprints_;
 };
 
 }  // namespace walk::terrain
