@@ -16,6 +16,15 @@
 //                            the gait ready (GaitGenerator + splice + LQSI re-plan) only;
 //                            cpu_p50_us / cpu_p99_us: the handler's thread CPU time (what is left
 //                            of the latency when preemption by other processes is taken out).
+//   SessionRouteReplan5m     live re-planning of the footstep benchmark's 5 m route (scaled by the
+//                            small robot's leg length: 1.42 m) over 20 seeded random obstacles
+//                            (bench_random_layout.hpp, FootstepPlan5mRandom20's layouts 1000...):
+//                            the layout added by terrain edits, the route started, then every 30
+//                            cycles the same route requested again while it is walked (a re-plan
+//                            from the step in progress: the route planner and, where the
+//                            primitives fail, the footstep search, then the gait as above); the
+//                            next layout when the walk ends. Counters as SessionReplanWhileWalking,
+//                            refused (re-plans rejected), layouts.
 //   RealtimeWalk             the real-time loop over a long walk: a Server on the wall clock (planner
 //                            thread) in this process, a client walking the small robot back and
 //                            forth (routes to x = 0.5 m and back) for WALK_REALTIME_WALK_S seconds
@@ -51,6 +60,9 @@
 #include "walk/server/server.hpp"
 #include "walk/server/server_process.hpp"
 #include "walk/server/session.hpp"
+
+#include "bench_gait_limits.hpp"
+#include "bench_random_layout.hpp"
 
 #include <csignal>
 
@@ -277,6 +289,110 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_SessionReplanWhileWalking)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
+
+// Arg as SessionReplanWhileWalking (1: SCHED_FIFO at the planner thread's priority).
+void BM_SessionRouteReplan5m(benchmark::State& state) {
+  const int fifo = state.range(0) ? setThreadFifoPriority(LoopClock::kDefaultFifoPriority - 1) : 0;
+  if (state.range(0) && fifo == 0) {
+    state.SkipWithError("SCHED_FIFO refused on this system");
+    return;
+  }
+  EventQueue events(1 << 16);
+  SessionOptions so;  // the small robot
+  Session session(so, events);
+  const walk::gait::GaitLimits& L = walk::bench::limitsOf(so.model);
+  const double scale = L.leg_length_m / 0.72;  // the benchmark's corridor for the leg length
+  RouteRequest route;
+  route.waypoints = {{5.0 * scale, 0.0, 0.0}};
+  ReplyTo none;
+  Event e;
+  auto cycles = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      session.beginCycle();
+      session.step();
+      while (events.pop(e)) {
+      }
+    }
+  };
+  unsigned layout = 0;
+  int layouts = 0;
+  // The next layout whose route plans from standing at the origin, walked for 2 s.
+  auto startLayout = [&] {
+    for (int tries = 0; tries < 32; ++tries, ++layout) {
+      LoadScenarioRequest reset;
+      reset.reset = true;
+      session.loadScenario(reset);
+      cycles(10);
+      const walk::terrain::Terrain t = walk::bench::randomLayout(1000 + layout % 32, L, scale);
+      bool added = true;
+      for (const walk::terrain::TerrainObject& o : t.objects()) {
+        TerrainEditRequest add;
+        add.object_id = o.id;
+        add.center_m = {o.center_xy_m.x(), o.center_xy_m.y(), 0.5 * (o.bottom_z_m + o.top_z_m)};
+        add.size_m = {2.0 * o.half_size_m.x(), 2.0 * o.half_size_m.y(), o.top_z_m - o.bottom_z_m};
+        add.yaw_rad = o.yaw_rad;
+        added = added && !session.terrainEdit(add, monotonicSeconds()).reason;
+      }
+      if (added && !session.route(route, monotonicSeconds(), none).reason) {
+        cycles(400);
+        if (session.mode() == robot_mode::kWalking) {
+          ++layout;
+          ++layouts;
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  if (!startLayout()) {
+    state.SkipWithError("no layout's route plans");
+    return;
+  }
+  std::vector<double> plan_us, gait_us, cpu_us;
+  int refused = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    cycles(30);
+    if (session.mode() != robot_mode::kWalking && !startLayout()) {
+      state.SkipWithError("no layout's route plans");
+      break;
+    }
+    state.ResumeTiming();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    const auto h = session.route(route, monotonicSeconds(), none);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    state.PauseTiming();
+    if (h.reason) {
+      ++refused;
+    } else {
+      plan_us.push_back(1e6 * session.lastPlanLatency_s());
+      gait_us.push_back(1e6 * session.lastGaitLatency_s());
+      cpu_us.push_back(1e6 * (double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec)));
+    }
+    state.ResumeTiming();
+  }
+  auto pct = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+  };
+  state.counters["plan_p50_us"] = pct(plan_us, 0.5);
+  state.counters["plan_p99_us"] = pct(plan_us, 0.99);
+  state.counters["gait_p50_us"] = pct(gait_us, 0.5);
+  state.counters["gait_p99_us"] = pct(gait_us, 0.99);
+  state.counters["cpu_p50_us"] = pct(cpu_us, 0.5);
+  state.counters["cpu_p99_us"] = pct(cpu_us, 0.99);
+  state.counters["replans"] = static_cast<double>(plan_us.size());
+  state.counters["refused"] = refused;
+  state.counters["layouts"] = layouts;
+  state.counters["fifo_priority"] = fifo;
+  state.counters["load_avg_1min"] = loadAverage1min();
+  if (fifo > 0) {
+    sched_param sp{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
+  }
+}
+BENCHMARK(BM_SessionRouteReplan5m)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
 
 void BM_RealtimeWalk(benchmark::State& state) {
   const char* env = std::getenv("WALK_REALTIME_WALK_S");

@@ -69,11 +69,13 @@ TEST_F(ServerReplanTerrain, OverheadBarLoweredWhileWalkingIsAvoidedOrStopsSafely
   EXPECT_LT(std::max(s->X_WSole[0].p.x(), s->X_WSole[1].p.x()), 0.40) << watch.describe();  // short of the bar
 }
 
-// Not reliable yet (DISABLED_): passed once, and in the full test_server run (loaded machine) the
-// re-planned path around the 0.16 m bar let l_shoulder_roll_link touch it at t = 5.545 s (a fall).
-// The search's time budget makes the re-plan depend on the machine's load, and the head-room
-// region (two hip widths around the soles) is not the robot's arm span.
-TEST_F(ServerReplanTerrain, DISABLED_ShortBarLoweredWhileWalkingIsWalkedAround) {
+// A bar short enough to walk around (0.16 m across the way), lowered to 0.30 m after two steps:
+// re-planned around it (the head room kept within the body's half width from its collision
+// geometry, GaitLimits::body_half_width_m, of the soles), or stopped safely naming it. DISABLED_
+// before (passed once; in a full test_server run on a loaded machine the
+// path around let l_shoulder_roll_link touch the bar, when the search still stopped on the clock);
+// 4 of 4 runs passed at load 11 on s9-route.
+TEST_F(ServerReplanTerrain, ShortBarLoweredWhileWalkingIsWalkedAround) {
   TerrainEditRequest add;
   add.object_id = "bar";
   add.object_type = terrain_type::kOverhead;

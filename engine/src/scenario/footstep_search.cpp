@@ -485,7 +485,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (!at(swing_from, A)) {
           const Check ca = std::abs(wrapAngle(A.yaw_rad - stance.foot.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(A.yaw_rad - stance.foot.yaw_rad))
-                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from, cog_margin);
+                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
           ok = ca.reason == Reason::none;
           if (ok) {
             a_place = ca.placement;
@@ -498,7 +498,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (ok && !at(stance.foot, B)) {
           const Check cb = std::abs(wrapAngle(B.yaw_rad - a_place.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(B.yaw_rad - a_place.yaw_rad))
-                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot, cog_margin);
+                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot, cog_margin, o.search_lift_off_cog_fraction);
           ok = cb.reason == Reason::none;
           if (ok) {
             fin[static_cast<std::size_t>(nf++)] = {stance.side, cb.placement};
@@ -547,7 +547,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
-        Check ch = local.stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
+        Check ch = local.stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
         if (off.kind == StepKind::straight && ch.reason == Reason::off_terrain &&
             std::abs(ch.fit.height_mismatch_m) <= L.max_step_up_m + 1e-6)
           straight_off_terrain = true;  // over the edge of something to step onto or off (not a wall)
@@ -565,7 +565,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           const double cy = std::cos(yaw), sy = std::sin(yaw), step = 0.5 * cell;
           wx += step * (cy * ux - sy * uy);
           wy += step * (sy * ux + cy * uy);
-          ch = local.stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
+          ch = local.stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
         }
         toGlobal(ch, local);
         if (ch.reason != Reason::none) {

@@ -96,6 +96,11 @@ std::string describe(const Check& c, const terrain::Terrain& t) {
              fmt(" leg would not reach its sole with the COG midway between the feet at the robot's minimum "
                  "height (highest reachable COG %.3f m, needed %.3f m)",
                  c.value, c.limit);
+    case Reason::lift_off_reach:
+      return std::string("the ") + sideName(c.leg) +
+             fmt(" leg, lifting off behind, would not reach its sole with the COG on its way to the stance foot "
+                 "as high as the landing needs (highest reachable COG %.3f m, needed %.3f m)",
+                 c.value, c.limit);
     case Reason::head_room:
       return fmt("its underside is %.3f m above the feet, less than the %.3f m the robot needs to pass under it "
                  "(minimum COG height + head room)",
@@ -234,7 +239,7 @@ Check Stepper::shankRoom(Side side, const gait::FootPlacement& F) const {
 }
 
 Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
-                     const gait::FootPlacement* from, double cog_margin_m) const {
+                     const gait::FootPlacement* from, double cog_margin_m, double lift_off_cog_fraction) const {
   Check c;
   c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
   c.placement = {x, y, c.fit.z_m, yaw};
@@ -331,6 +336,26 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
       if (cap < need) {
         c.reason = Reason::leg_reach;
         c.leg = leg;
+        c.value = cap;
+        c.limit = need;
+        return c;
+      }
+    }
+    // The trailing leg at lift-off (the gait caps the swing's support phase by it,
+    // gait::terrainCogTargets): the COG on its way from the lift-off sole to the stance foot must
+    // already be as high as the landing needs. The COG's rise onto a higher landing starts at
+    // touch-down while the ZMP (p_z) moves onto it in the double support: a support phase capped
+    // lower by a trailing foot far behind and below left c_z - p_z under the minimum there (two
+    // treads per swing on 3 cm stairs: 0.126 m < 0.128 m).
+    if (from != nullptr && lift_off_cog_fraction >= 0.0) {
+      const Eigen::Vector3d pA(from->x_m, from->y_m, from->z_m);
+      const Eigen::Vector2d cog = pA.head<2>() + lift_off_cog_fraction * (pG.head<2>() - pA.head<2>());
+      const double yaw_lift = G.yaw_rad + 0.5 * wrapAngle(from->yaw_rad - G.yaw_rad);
+      const double need = std::max({F.z_m, G.z_m, from->z_m}) + L_.min_cog_height_m + cog_margin_m;
+      const double cap = gait::maxCogHeightForReach(L_, swing, pA, cog, yaw_lift);
+      if (cap < need) {
+        c.reason = Reason::lift_off_reach;
+        c.leg = swing;
         c.value = cap;
         c.limit = need;
         return c;

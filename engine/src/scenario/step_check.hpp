@@ -15,7 +15,7 @@
 
 namespace walk::scenario::detail {
 
-enum class Reason { none, off_terrain, step_height, swing_rise, step_up_from_behind, yaw, crossing, overlap, distance, leg_reach, head_room, body, swing, shank_room };
+enum class Reason { none, off_terrain, step_height, swing_rise, step_up_from_behind, yaw, crossing, overlap, distance, leg_reach, lift_off_reach, head_room, body, swing, shank_room };
 
 struct Check {
   Reason reason = Reason::none;
@@ -43,8 +43,12 @@ class Stepper {
   // The swing foot to (x, y, yaw) with G the stance foot. from: where the swing foot lifts off
   // (for the swing-path check; nullptr: not checked).
   // cog_margin_m: both legs must reach with the COG this much above the robot's minimum height.
+  // lift_off_cog_fraction >= 0 (with from): the trailing leg reaches its lift-off sole with the
+  // COG this fraction of the way from it to the stance foot, as high as the landing needs
+  // (Reason::lift_off_reach; RoutePlannerOptions::search_lift_off_cog_fraction); < 0: not checked.
   Check check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
-              const gait::FootPlacement* from = nullptr, double cog_margin_m = 0.0) const;
+              const gait::FootPlacement* from = nullptr, double cog_margin_m = 0.0,
+              double lift_off_cog_fraction = -1.0) const;
 
   // Head room and sideways room of the body standing with the feet at a and b.
   Check bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const;

@@ -162,9 +162,13 @@ struct RoutePlannerOptions {
   // smoothed between the capped instants and dipped under the minimum (0.127 m < 0.128 m) on a
   // 90-degree stairs route at 0.
   double search_cog_margin_fraction = 0.1;
+  // Searched steps: the trailing leg reaches its lift-off sole with the COG this fraction of the way
+  // from it to the stance foot, as high as the landing needs (the minimum above the higher foot +
+  // the margin above): the gait caps the support phase by the trailing leg at lift-off and the COG's
+  // rise starts at touch-down (step_check.hpp). < 0: not checked.
+  double search_lift_off_cog_fraction = 0.5;
   double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
-  double search_rough_penalty = 2.0;      // body-path map: x cost of a cell where the height changes within a sole's reach
 };
 
 struct RouteRequest {
