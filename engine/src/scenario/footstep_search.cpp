@@ -168,7 +168,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         low_roof[k] = t.overheadClearance(x, y, height[k] + 1e-3) - height[k] < stepper.headRoomNeeded();
         // The head-room check looks this far around the soles: a cell that near a low underside
         // is as bad as one under it (the body path then keeps the robot's reach away from a bar).
-        const double grow = o.head_room_reach_hip_widths * L.hip_width_m;
+        const double grow = stepper.headRoomReach();
         for (const terrain::TerrainObject& ob : t.objects()) {
           if (low_roof[k] || ob.bottom_z_m <= height[k] + 1e-3 || ob.bottom_z_m - height[k] >= stepper.headRoomNeeded())
             continue;
@@ -314,7 +314,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   reach_floor += lim.edge_margin_m + std::max(0.0, o.step_down_edge_margin_foot_lengths) * L.footLength();
   reach_floor = std::max(reach_floor, stepper.bodyRadius()) + 0.01;
   const double reach_raised =
-      std::max(reach_floor, o.head_room_reach_hip_widths * L.hip_width_m * std::sqrt(2.0) + 0.01);
+      std::max(reach_floor, stepper.headRoomReach() * std::sqrt(2.0) + 0.01);
   std::vector<Eigen::Vector4d> object_box;  // x min, y min, x max, y max of each footprint, grown by its reach
   object_box.reserve(t.objects().size());
   for (const terrain::TerrainObject& ob : t.objects()) {
@@ -485,7 +485,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (!at(swing_from, A)) {
           const Check ca = std::abs(wrapAngle(A.yaw_rad - stance.foot.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(A.yaw_rad - stance.foot.yaw_rad))
-                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from, cog_margin);
+                               : stepper.check(swing, A.x_m, A.y_m, A.yaw_rad, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
           ok = ca.reason == Reason::none;
           if (ok) {
             a_place = ca.placement;
@@ -498,7 +498,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         if (ok && !at(stance.foot, B)) {
           const Check cb = std::abs(wrapAngle(B.yaw_rad - a_place.yaw_rad)) > Ts + 1e-9
                                ? yawFail(wrapAngle(B.yaw_rad - a_place.yaw_rad))
-                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot, cog_margin);
+                               : stepper.check(stance.side, B.x_m, B.y_m, B.yaw_rad, a_place, &stance.foot, cog_margin, o.search_lift_off_cog_fraction);
           ok = cb.reason == Reason::none;
           if (ok) {
             fin[static_cast<std::size_t>(nf++)] = {stance.side, cb.placement};
@@ -547,7 +547,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         gait::FootPlacement probe{px, py, 0.0, yaw};
         const Eigen::Vector2d cmid = nominalMiddle(probe, swing, sep);
         if ((cmid.array() < lo.array()).any() || (cmid.array() > hi.array()).any()) continue;
-        Check ch = local.stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin);
+        Check ch = local.stepper.check(swing, px, py, yaw, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
         if (off.kind == StepKind::straight && ch.reason == Reason::off_terrain &&
             std::abs(ch.fit.height_mismatch_m) <= L.max_step_up_m + 1e-6)
           straight_off_terrain = true;  // over the edge of something to step onto or off (not a wall)
@@ -565,7 +565,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           const double cy = std::cos(yaw), sy = std::sin(yaw), step = 0.5 * cell;
           wx += step * (cy * ux - sy * uy);
           wy += step * (sy * ux + cy * uy);
-          ch = local.stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin);
+          ch = local.stepper.check(swing, wx, wy, yaw, stance.foot, &swing_from, cog_margin, o.search_lift_off_cog_fraction);
         }
         toGlobal(ch, local);
         if (ch.reason != Reason::none) {

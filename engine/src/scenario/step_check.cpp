@@ -96,6 +96,11 @@ std::string describe(const Check& c, const terrain::Terrain& t) {
              fmt(" leg would not reach its sole with the COG midway between the feet at the robot's minimum "
                  "height (highest reachable COG %.3f m, needed %.3f m)",
                  c.value, c.limit);
+    case Reason::lift_off_reach:
+      return std::string("the ") + sideName(c.leg) +
+             fmt(" leg, lifting off behind, would not reach its sole with the COG on its way to the stance foot "
+                 "as high as the landing needs (highest reachable COG %.3f m, needed %.3f m)",
+                 c.value, c.limit);
     case Reason::head_room:
       return fmt("its underside is %.3f m above the feet, less than the %.3f m the robot needs to pass under it "
                  "(minimum COG height + head room)",
@@ -121,6 +126,7 @@ Stepper::Stepper(const gait::GaitLimits& L, const RoutePlannerOptions& o, const 
     : L_(L), o_(o), lim_(lim), t_(t) {
   head_room_m_ = L.min_cog_height_m + L.top_above_cog_m + o.head_margin_m;
   body_radius_m_ = 0.5 * lim.foot_separation_m + 0.5 * L.footWidth() + o.body_margin_m;
+  head_room_reach_m_ = L.body_half_width_m + o.head_room_reach_margin_m;
 }
 
 Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement& b) const {
@@ -138,10 +144,11 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
   }
   pts[9] = {a.x_m, a.y_m};
   pts[10] = {b.x_m, b.y_m};
-  // Head room around the soles: the box around both grown by head_room_reach_hip_widths x the hip
-  // width (the gait looks one hip width around the ZMP, gait::CogHeightOptions::body_radius_m; the
-  // arms reach further: at one hip width the small robot's upper arm touched a bar it walked past).
-  const double grow = o_.head_room_reach_hip_widths * L_.hip_width_m;
+  // Head room around the soles: the box around both grown by the body's half width (its collision
+  // geometry, arms included) + head_room_reach_margin_m (the gait looks one hip width around the
+  // ZMP, gait::CogHeightOptions::body_radius_m; the arms reach further: at one hip width the small
+  // robot's upper arm touched a bar it walked past).
+  const double grow = head_room_reach_m_;
   const Eigen::Vector2d head_lo(std::min(a.x_m, b.x_m) - grow, std::min(a.y_m, b.y_m) - grow);
   const Eigen::Vector2d head_hi(std::max(a.x_m, b.x_m) + grow, std::max(a.y_m, b.y_m) + grow);
   const auto& objs = t_.objects();
@@ -156,7 +163,7 @@ Check Stepper::bodyRoom(const gait::FootPlacement& a, const gait::FootPlacement&
       return c;
     }
     for (const Eigen::Vector2d& p : pts) {
-      if (!o.contains(p.x(), p.y())) continue;
+      if (!t_.objectContains(i, p.x(), p.y())) continue;
       const double top = o.topAt(p.x(), p.y());
       const bool support = o.type != terrain::ObjectType::overhead;
       if (support && top - z_ref <= L_.max_step_up_m + kTol_m) continue;  // low enough to stand or step on
@@ -232,7 +239,7 @@ Check Stepper::shankRoom(Side side, const gait::FootPlacement& F) const {
 }
 
 Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
-                     const gait::FootPlacement* from, double cog_margin_m) const {
+                     const gait::FootPlacement* from, double cog_margin_m, double lift_off_cog_fraction) const {
   Check c;
   c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
   c.placement = {x, y, c.fit.z_m, yaw};
@@ -329,6 +336,26 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
       if (cap < need) {
         c.reason = Reason::leg_reach;
         c.leg = leg;
+        c.value = cap;
+        c.limit = need;
+        return c;
+      }
+    }
+    // The trailing leg at lift-off (the gait caps the swing's support phase by it,
+    // gait::terrainCogTargets): the COG on its way from the lift-off sole to the stance foot must
+    // already be as high as the landing needs. The COG's rise onto a higher landing starts at
+    // touch-down while the ZMP (p_z) moves onto it in the double support: a support phase capped
+    // lower by a trailing foot far behind and below left c_z - p_z under the minimum there (two
+    // treads per swing on 3 cm stairs: 0.126 m < 0.128 m).
+    if (from != nullptr && lift_off_cog_fraction >= 0.0) {
+      const Eigen::Vector3d pA(from->x_m, from->y_m, from->z_m);
+      const Eigen::Vector2d cog = pA.head<2>() + lift_off_cog_fraction * (pG.head<2>() - pA.head<2>());
+      const double yaw_lift = G.yaw_rad + 0.5 * wrapAngle(from->yaw_rad - G.yaw_rad);
+      const double need = std::max({F.z_m, G.z_m, from->z_m}) + L_.min_cog_height_m + cog_margin_m;
+      const double cap = gait::maxCogHeightForReach(L_, swing, pA, cog, yaw_lift);
+      if (cap < need) {
+        c.reason = Reason::lift_off_reach;
+        c.leg = swing;
         c.value = cap;
         c.limit = need;
         return c;

@@ -131,7 +131,9 @@ struct RoutePlannerOptions {
   bool check_body_room = true;
   double head_margin_m = 0.01;  // as gait::CogHeightOptions::head_margin_m
   double body_margin_m = 0.02;
-  double head_room_reach_hip_widths = 2.0;  // overhead objects within this x hip width of the soles
+  // Overhead objects within the body's half width (GaitLimits::body_half_width_m, from the
+  // collision geometry: the arms' span) + this of the soles are checked for head room.
+  double head_room_reach_margin_m = 0.02;
   // Footstep search (footstep_search.hpp), used for a waypoint the motion primitives cannot reach.
   // It stops on counts of node expansions, not on the clock: the same request gives the same plan
   // (or the same refusal) on any machine and under any load.
@@ -160,6 +162,11 @@ struct RoutePlannerOptions {
   // smoothed between the capped instants and dipped under the minimum (0.127 m < 0.128 m) on a
   // 90-degree stairs route at 0.
   double search_cog_margin_fraction = 0.1;
+  // Searched steps: the trailing leg reaches its lift-off sole with the COG this fraction of the way
+  // from it to the stance foot, as high as the landing needs (the minimum above the higher foot +
+  // the margin above): the gait caps the support phase by the trailing leg at lift-off and the COG's
+  // rise starts at touch-down (step_check.hpp). < 0: not checked.
+  double search_lift_off_cog_fraction = 0.5;
   double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
 };
