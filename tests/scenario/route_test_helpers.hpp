@@ -30,7 +30,8 @@ inline std::array<gait::FootPlacement, 2> feetAt(double x, double y, double yaw,
 }
 
 // Every step of a planned route against the planner's limits: the sole fits its foothold (kept
-// edge_margin_m clear of edges), lies on the ground height, is within reach, turn and step height
+// edge_margin_m clear of edges, the toe at most GaitLimits::max_toe_overhang_m beyond an edge over a
+// drop deeper than toe_overhang_min_drop_m), lies on the ground height, is within reach, turn and step height
 // of the stance foot.
 inline void expectStepsWithinLimits(const gait::FootstepPlan& plan, const gait::GaitLimits& L, const StepLimits& lim,
                                     double edge_margin_m = 0.0) {
@@ -40,7 +41,7 @@ inline void expectStepsWithinLimits(const gait::FootstepPlan& plan, const gait::
     const auto& s = plan.steps[i];
     const gait::FootPlacement& stance = feet[index(otherSide(s.side))];
     const FootholdFit fit = fitFoothold(plan.terrain, L, s.side, s.placement.x_m, s.placement.y_m, s.placement.yaw_rad,
-                                        1e-3, edge_margin_m);
+                                        1e-3, edge_margin_m, L.max_toe_overhang_m, L.toe_overhang_min_drop_m);
     EXPECT_TRUE(fit.ok) << footSampleName(fit.bad_sample);
     EXPECT_NEAR(s.placement.z_m, plan.terrain.groundHeight(s.placement.x_m, s.placement.y_m), 1e-9);
     const double d = std::hypot(s.placement.x_m - stance.x_m, s.placement.y_m - stance.y_m);

@@ -244,6 +244,47 @@ TEST(Foothold, StraddlingAnEdgeIsReportedWithTheCorner) {
   EXPECT_NEAR(on.z_m, 0.03, 1e-12);
 }
 
+// The toe may reach GaitLimits::max_toe_overhang_m beyond an edge over a drop deeper than
+// toe_overhang_min_drop_m (small: 0.02 m over more than 3.7 cm), never farther, never over a
+// shallower drop and never into a higher object; the plan validation accepts the same foothold.
+TEST(Foothold, TheToeReachesOverAHighDropOnly) {
+  const auto& L = smallLimits();
+  ASSERT_NEAR(L.max_toe_overhang_m, 0.2 * L.footLength(), 1e-12);
+  ASSERT_NEAR(L.toe_overhang_min_drop_m, 0.6 * L.max_step_up_m, 1e-12);
+  const double toe = L.foot_max_S.x();
+  auto ledge = [](double h) {
+    terrain::Terrain t;
+    t.add(terrain::TerrainObject::box("ledge", {-0.25, 0.0, 0.5 * h}, {0.5, 0.4, h}));  // edge at x = 0
+    return t;
+  };
+  const terrain::Terrain high = ledge(0.045), low = ledge(0.03);
+  const double ov = L.max_toe_overhang_m, drop = L.toe_overhang_min_drop_m;
+  // The toe 15 mm beyond the edge of a 4.5 cm ledge: fits with the overhang, not without.
+  const double x = 0.015 - toe;
+  EXPECT_TRUE(fitFoothold(high, L, Side::Left, x, 0.04, 0.0, 1e-3, 0.005, ov, drop).ok);
+  EXPECT_FALSE(fitFoothold(high, L, Side::Left, x, 0.04, 0.0, 1e-3, 0.005).ok);
+  // Beyond the overhang, or over a 3 cm ledge: the front corner straddles the edge.
+  const FootholdFit far = fitFoothold(high, L, Side::Left, ov + 0.003 - toe, 0.04, 0.0, 1e-3, 0.005, ov, drop);
+  EXPECT_FALSE(far.ok);
+  EXPECT_NE(std::string(footSampleName(far.bad_sample)).find("front"), std::string::npos);
+  EXPECT_FALSE(fitFoothold(low, L, Side::Left, x, 0.04, 0.0, 1e-3, 0.005, ov, drop).ok);
+  // Never into a higher object: a riser ahead of the toe.
+  terrain::Terrain up;
+  up.add(terrain::TerrainObject::box("riser", {0.25, 0.0, 0.0225}, {0.5, 0.4, 0.045}));  // from x = 0
+  EXPECT_FALSE(fitFoothold(up, L, Side::Left, x, 0.04, 0.0, 1e-3, 0.005, ov, drop).ok);
+  // The gait's plan validation takes the same foothold on the ledge, and refuses it 3 mm farther.
+  gait::FootstepPlan plan;
+  plan.robot = L.robot;
+  plan.terrain = high;
+  plan.initial_left = gait::FootPlacement{x, 0.04, 0.045, 0.0};
+  plan.initial_right = gait::FootPlacement{x - 0.05, -0.04, 0.045, 0.0};
+  plan.cog_height = cog(gait::CogHeightMode::terrain, 0.19);
+  plan.steps.push_back({Side::Right, gait::FootPlacement{x, -0.04, 0.045, 0.0}});
+  EXPECT_NO_THROW(gait::validatePlan(plan, L));
+  plan.steps.back().placement.x_m = ov + 0.003 - toe;
+  EXPECT_THROW(gait::validatePlan(plan, L), gait::PlanError);
+}
+
 }  // namespace
 }  // namespace walk::scenario
 

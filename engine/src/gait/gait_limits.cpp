@@ -104,6 +104,8 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.max_cog_height_m = g.zero_posture_cog_height_m;
   g.max_hip_to_sole_m = f.max_leg_extension_fraction * L;
   g.reject_hip_to_sole_m = f.reject_leg_extension_fraction * L;
+  g.max_toe_overhang_m = std::max(0.0, f.max_toe_overhang_foot_lengths) * g.footLength();
+  g.toe_overhang_min_drop_m = f.toe_overhang_min_drop_fraction * g.max_step_up_m;
 
   // Capability envelope: derived, then the profile's measured values.
   CapabilityEnvelope& e = g.envelope;

@@ -72,7 +72,13 @@ void checkOnTerrain(const FootstepPlan& plan, const GaitLimits& L, Side side, co
   for (const auto& c : corners) {
     const Eigen::Vector3d q = X_WS * Eigen::Vector3d(c.x, c.y, 0.0);
     const double g = T.groundHeight(q.x(), q.y(), q.z() + kTerrainTolerance_m);
-    if (q.z() - g > kTerrainTolerance_m) {
+    // A toe may reach GaitLimits::max_toe_overhang_m beyond an edge, over a drop.
+    const bool toe_on_support = [&] {
+      if (c.x != hi.x() || !(L.max_toe_overhang_m > 0.0) || q.z() - g <= L.toe_overhang_min_drop_m) return false;
+      const Eigen::Vector3d b = X_WS * Eigen::Vector3d(c.x - L.max_toe_overhang_m, c.y, 0.0);
+      return b.z() - T.groundHeight(b.x(), b.y(), b.z() + kTerrainTolerance_m) <= kTerrainTolerance_m;
+    }();
+    if (q.z() - g > kTerrainTolerance_m && !toe_on_support) {
       throw PlanError(step, who + ": the foot's " + c.name + " corner is " + fmt(q.z() - g) +
                                 " m above the terrain (the foot hangs over an edge)");
     }

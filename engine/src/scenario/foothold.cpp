@@ -19,7 +19,8 @@ const char* footSampleName(int sample) {
 }
 
 FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits& limits, Side side, double x_m,
-                        double y_m, double yaw_rad, double tolerance_m, double edge_margin_m) {
+                        double y_m, double yaw_rad, double tolerance_m, double edge_margin_m,
+                        double toe_overhang_m, double overhang_min_drop_m) {
   FootholdFit fit;
   const terrain::Terrain::Support centre = terrain.supportUnder(x_m, y_m);
   fit.z_m = centre.z_m;
@@ -46,14 +47,24 @@ FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits&
         else if (q[a] == hi[a]) q[a] += edge_margin_m;
       }
     }
-    const Eigen::Vector2d d(c * q.x() - s * q.y(), s * q.x() + c * q.y());
-    const double px = x_m + d.x(), py = y_m + d.y();
-    const terrain::Terrain::Support sup = terrain.supportUnder(px, py);
-    const double plane_z = centre.z_m + grad.dot(d);
-    const double mismatch = sup.z_m - plane_z;
+    auto mismatchAt = [&](const Eigen::Vector2d& q_S, int& object) {
+      const Eigen::Vector2d d(c * q_S.x() - s * q_S.y(), s * q_S.x() + c * q_S.y());
+      const terrain::Terrain::Support sup = terrain.supportUnder(x_m + d.x(), y_m + d.y());
+      object = sup.object;
+      return sup.z_m - (centre.z_m + grad.dot(d));
+    };
+    int object = -1;
+    double mismatch = mismatchAt(q, object);
+    // A toe over a drop: the sole toe_overhang_m behind the sample bears on the plane instead.
+    const bool front = local[k < 9 ? k : k - 9].x() == hi.x();
+    if (front && toe_overhang_m > 0.0 && mismatch < -std::max(tolerance_m, overhang_min_drop_m)) {
+      int back_object = -1;
+      const double back = mismatchAt(Eigen::Vector2d(hi.x() - toe_overhang_m, q.y()), back_object);
+      if (std::abs(back) <= tolerance_m) continue;
+    }
     if (std::abs(mismatch) > tolerance_m) {
       fit.bad_sample = k;
-      fit.bad_object = sup.object;
+      fit.bad_object = object;
       fit.height_mismatch_m = mismatch;
       return fit;
     }

@@ -68,7 +68,8 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   std::array<gait::FootPlacement, 2> goal_feet;
   for (Side s : {Side::Left, Side::Right}) {
     const Eigen::Vector2d p = nominalFootAt(goal, s, sep);
-    const FootholdFit fit = fitFoothold(t, L, s, p.x(), p.y(), goal.yaw_rad, o.height_tolerance_m, lim.edge_margin_m);
+    const FootholdFit fit = fitFoothold(t, L, s, p.x(), p.y(), goal.yaw_rad, o.height_tolerance_m, lim.edge_margin_m,
+                                        L.max_toe_overhang_m, L.toe_overhang_min_drop_m);
     goal_feet[static_cast<std::size_t>(index(s))] = {p.x(), p.y(), fit.z_m, goal.yaw_rad};
     if (!fit.ok) {
       res.goal_blocked = true;

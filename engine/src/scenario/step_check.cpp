@@ -234,7 +234,8 @@ Check Stepper::shankRoom(Side side, const gait::FootPlacement& F) const {
 Check Stepper::check(Side swing, double x, double y, double yaw, const gait::FootPlacement& G,
                      const gait::FootPlacement* from, double cog_margin_m) const {
   Check c;
-  c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m);
+  c.fit = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m, lim_.edge_margin_m, L_.max_toe_overhang_m,
+                      L_.toe_overhang_min_drop_m);
   c.placement = {x, y, c.fit.z_m, yaw};
   const gait::FootPlacement& F = c.placement;
   if (!c.fit.ok) {
@@ -246,7 +247,8 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
   const double drop_m = std::max(G.z_m, from != nullptr ? from->z_m : G.z_m) - F.z_m;
   if (drop_m > high_riser_m && o_.step_down_edge_margin_foot_lengths > 0.0) {
     const FootholdFit wide = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m,
-                                         lim_.edge_margin_m + o_.step_down_edge_margin_foot_lengths * L_.footLength());
+                                         lim_.edge_margin_m + o_.step_down_edge_margin_foot_lengths * L_.footLength(),
+                                         L_.max_toe_overhang_m, L_.toe_overhang_min_drop_m);
     if (!wide.ok) {
       c.fit = wide;
       c.reason = Reason::off_terrain;

@@ -26,6 +26,17 @@ struct GaitLimitFactors {
   // A gait whose supporting leg needs more than this x leg length at any sample is rejected
   // (the IK cannot hold both feet and the COG there).
   double reject_leg_extension_fraction = 0.97;
+  // How far a foot's toe may reach beyond the edge of its support, over a drop, as a fraction of
+  // the foot length: the part of the sole that bears weight still holds the centre and the sole
+  // frame, and the step down from it is shorter by as much. The small robot's foot is half its leg
+  // long: with the toe held back of a 4 cm ledge the step over it was 0.12 m (0.58 L) and the
+  // landing leg straightened, the trailing ankle on its limit (docs/SCENARIOS.md "Toe over the edge").
+  double max_toe_overhang_foot_lengths = 0.2;
+  // ... only over a drop deeper than this x the step-height limit (the route planner's high risers,
+  // RoutePlannerOptions::step_up_from_beside_fraction): over shallower drops the step with the toe
+  // held back is short enough, and with the toe over the edge 7 of the 19 grid walks of the small
+  // robot fell (3 cm steps down, a plank, a 12-degree ramp's crest).
+  double toe_overhang_min_drop_fraction = 0.6;
   // Foot rectangle (sole frame) when the foot has no collision mesh.
   double fallback_foot_length_m = 0.10, fallback_foot_width_m = 0.06;
 };
@@ -59,6 +70,8 @@ struct GaitLimits {
   double max_cog_height_m = 0.0;           // upper bound of c_z - p_z (zero-posture COG height)
   double max_hip_to_sole_m = 0.0;          // max_leg_extension_fraction x leg length (0: no reach cap)
   double reject_hip_to_sole_m = 0.0;       // reject_leg_extension_fraction x leg length (0: no check)
+  double max_toe_overhang_m = 0.0;         // max_toe_overhang_foot_lengths x foot length (0: none)
+  double toe_overhang_min_drop_m = 0.0;    // toe_overhang_min_drop_fraction x max_step_up_m
   // The terrain the robot is known to walk (capability_envelope.hpp): the profile's `envelope:`,
   // else derived: steps up and down max_step_up_m, ramps 15 degrees (at most half the smaller
   // ankle-pitch limit), treads 1.1 foot lengths, overhead clearance min COG height + top above

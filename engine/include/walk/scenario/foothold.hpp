@@ -30,7 +30,13 @@ const char* footSampleName(int sample);
 // tolerance_m: allowed height difference between a sample's support and the foot's plane.
 // edge_margin_m > 0: the same 8 outer samples of the rectangle grown by this on every side must be
 // on the plane too (the foot keeps that distance from an edge; bad_sample then is 9 + k).
+// toe_overhang_m > 0: a front sample (a toe corner, the front edge's middle, and their margin
+// samples) over a drop deeper than overhang_min_drop_m (its support that much lower than the
+// plane) passes when the same sample moved toe_overhang_m back is on the plane: the toe may reach
+// that far beyond an edge ahead, never into anything higher (GaitLimits::max_toe_overhang_m,
+// toe_overhang_min_drop_m).
 FootholdFit fitFoothold(const terrain::Terrain& terrain, const gait::GaitLimits& limits, Side side, double x_m,
-                        double y_m, double yaw_rad, double tolerance_m = 1e-3, double edge_margin_m = 0.0);
+                        double y_m, double yaw_rad, double tolerance_m = 1e-3, double edge_margin_m = 0.0,
+                        double toe_overhang_m = 0.0, double overhang_min_drop_m = 0.0);
 
 }  // namespace walk::scenario
