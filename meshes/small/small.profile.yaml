@@ -7,6 +7,10 @@ wln_direction_rule: true
 landing_drift_correction: true
 # Defaults of the server's footstep and route requests (as scenarios/small_route.yaml).
 request: {step_time_s: 0.5, dsp_time_s: 0.1, swing_height_m: 0.015, cog_height_m: 0.19}
+# The toe may reach 0.2 foot lengths beyond an edge over a drop deeper than 0.6 x the step-height
+# limit: the foot is half the leg long, and with the toe held back of a 4 cm ledge the step over it
+# was 0.12 m and the landing knee straight (docs/SCENARIOS.md "Toe over the edge").
+toe_overhang: {max_foot_lengths: 0.2, min_drop_fraction: 0.6}
 # Grid of the optimised-COG-height database (walk-plan cz-database).
 cz_grid: {step_length_m: [0.02, 0.04, 0.06], step_height_m: [0.01, 0.02], step_time_s: [0.6, 0.9, 1.2]}
 # Capability envelope (docs/SCENARIOS.md "Capability envelope"): only what a campaign measured.

@@ -290,6 +290,7 @@ bool legJoint(const Model& model, int q) {
 RoutesResult walkRoutesBackAndForth(MotorBackendKind kind, const std::string& prefix, int routes) {
   ServerOptions o = testServerOptions(prefix);
   o.session.motor_backend.kind = kind;
+  o.session.posture_gain = 0.02;  // walk-server --posture-gain 0.02 (off by default)
   auto server = std::make_unique<Server>(o);
   server->start();
   auto client = connect(o, "router");

@@ -106,8 +106,14 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
   g.max_cog_height_m = g.zero_posture_cog_height_m;
   g.max_hip_to_sole_m = f.max_leg_extension_fraction * L;
   g.reject_hip_to_sole_m = f.reject_leg_extension_fraction * L;
-  g.max_toe_overhang_m = std::max(0.0, f.max_toe_overhang_foot_lengths) * g.footLength();
-  g.toe_overhang_min_drop_m = f.toe_overhang_min_drop_fraction * g.max_step_up_m;
+  // The robot profile's toe overhang, else the factors'.
+  const RobotProfile& prof = model.profile;
+  const double toe_lengths = std::isfinite(prof.toe_overhang_max_foot_lengths) ? prof.toe_overhang_max_foot_lengths
+                                                                               : f.max_toe_overhang_foot_lengths;
+  const double toe_drop = std::isfinite(prof.toe_overhang_min_drop_fraction) ? prof.toe_overhang_min_drop_fraction
+                                                                            : f.toe_overhang_min_drop_fraction;
+  g.max_toe_overhang_m = std::max(0.0, toe_lengths) * g.footLength();
+  g.toe_overhang_min_drop_m = toe_drop * g.max_step_up_m;
 
   // Capability envelope: derived, then the profile's measured values.
   CapabilityEnvelope& e = g.envelope;

@@ -107,7 +107,7 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
   if (root.IsNull()) return profile;
   r.rejectUnknown(root, "",
                   {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "terrain_gait", "request",
-                   "cz_grid", "envelope"});
+                   "cz_grid", "envelope", "toe_overhang"});
   if (const YAML::Node hands = root["hand_frames"]) {
     if (!hands.IsSequence()) r.fail("hand_frames", "must be a list of frame names");
     for (const YAML::Node& h : hands) {
@@ -127,6 +127,15 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
     profile.toe_roll = r.flag(tg, "toe_roll", profile.toe_roll, "terrain_gait");
     profile.angular_momentum_row_on_stairs =
         r.flag(tg, "angular_momentum_row_on_stairs", profile.angular_momentum_row_on_stairs, "terrain_gait");
+  }
+  if (const YAML::Node toe = root["toe_overhang"]) {
+    r.rejectUnknown(toe, "toe_overhang", {"max_foot_lengths", "min_drop_fraction"});
+    profile.toe_overhang_max_foot_lengths =
+        r.positive(toe, "max_foot_lengths", "toe_overhang", profile.toe_overhang_max_foot_lengths);
+    profile.toe_overhang_min_drop_fraction =
+        r.positive(toe, "min_drop_fraction", "toe_overhang", profile.toe_overhang_min_drop_fraction);
+    if (std::isfinite(profile.toe_overhang_max_foot_lengths) && !(profile.toe_overhang_max_foot_lengths < 0.5))
+      r.fail("toe_overhang.max_foot_lengths", "must be below 0.5 (the sole's centre stays on its support)");
   }
   if (const YAML::Node req = root["request"]) {
     r.rejectUnknown(req, "request",

@@ -31,7 +31,9 @@ struct GaitLimitFactors {
   // frame, and the step down from it is shorter by as much. The small robot's foot is half its leg
   // long: with the toe held back of a 4 cm ledge the step over it was 0.12 m (0.58 L) and the
   // landing leg straightened, the trailing ankle on its limit (docs/SCENARIOS.md "Toe over the edge").
-  double max_toe_overhang_foot_lengths = 0.2;
+  // 0: the toe stays on its support; a robot profile's toe_overhang sets both factors (the small
+  // robot's: 0.2 and 0.6).
+  double max_toe_overhang_foot_lengths = 0.0;
   // ... only over a drop deeper than this x the step-height limit (the route planner's high risers,
   // RoutePlannerOptions::step_up_from_beside_fraction): over shallower drops the step with the toe
   // held back is short enough, and with the toe over the edge 7 of the 19 grid walks of the small

@@ -42,6 +42,13 @@ struct RobotProfile {
   // L_z row of (3-39), the finger joints locked and the null-space posture objective
   // (gait::noMomentumRowPlannerOptions); every other walk keeps the row.
   bool angular_momentum_row_on_stairs = true;
+  // How far a foot's toe may reach beyond an edge over a high drop (gait::GaitLimitFactors
+  // max_toe_overhang_foot_lengths / toe_overhang_min_drop_fraction, toe_overhang in the YAML);
+  // NaN: the factors' (no overhang). Whether a foot bears the robot with its toe in the air is the
+  // foot's and the ankle's: the small robot's foot is half its leg long and walks its 4 cm steps down
+  // only so; the adult's toe-roll stairs gait falls with it (docs/SCENARIOS.md "Toe over the edge").
+  double toe_overhang_max_foot_lengths = std::numeric_limits<double>::quiet_NaN();
+  double toe_overhang_min_drop_fraction = std::numeric_limits<double>::quiet_NaN();
   RobotRequestDefaults request;
   // Grid of the optimised-COG-height database (walk-plan cz-database): step length [m], step
   // (swing) height [m], step time [s]; empty: derived from the leg.
