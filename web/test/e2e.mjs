@@ -179,13 +179,24 @@ try {
   await sleep(300);
   const pelvis = await page.evaluate(() => window.viewer.state().pelvis.p);
   const shown = path.join(out, 'robot.png'), hidden = path.join(out, 'robot_hidden.png');
-  await page.evaluate(() => window.viewer.setOverlaysVisible(false));
-  await page.screenshot({ path: shown });
-  await page.evaluate(() => window.viewer.setRobotVisible(false));
-  await page.screenshot({ path: hidden });
-  await page.evaluate(() => { window.viewer.setRobotVisible(true); window.viewer.setOverlaysVisible(true); });
   const canvas = await page.evaluate(() => { const r = document.querySelector('#view canvas').getBoundingClientRect(); return { left: Math.round(r.left), top: Math.round(r.top), right: Math.round(r.right), bottom: Math.round(r.bottom) }; });
-  const box = diffBox(decode(shown), decode(hidden), canvas);
+  // Each screenshot after two animation frames, so that the frame drawn with (without) the robot
+  // is the one presented: on a loaded machine (CI: two ctest jobs beside the software renderer) a
+  // screenshot once caught the frame before the change and both images were the same. Taken
+  // again (at most 3 times) while no pixel differs at all.
+  const frames = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  let box = { n: 0 };
+  for (let attempt = 0; attempt < 3 && box.n === 0; ++attempt) {
+    await page.evaluate(() => window.viewer.setOverlaysVisible(false));
+    await frames();
+    await page.screenshot({ path: shown });
+    await page.evaluate(() => window.viewer.setRobotVisible(false));
+    await frames();
+    await page.screenshot({ path: hidden });
+    await page.evaluate(() => { window.viewer.setRobotVisible(true); window.viewer.setOverlaysVisible(true); });
+    box = diffBox(decode(shown), decode(hidden), canvas);
+    if (box.n === 0) console.log(`info robot pixels: the two screenshots were the same (attempt ${attempt + 1})`);
+  }
   const pp = await screen(page, pelvis);
   const near = differsNear(decode(shown), decode(hidden), pp.x, pp.y, 6);
   check(box.n > 2000 && pp.x >= box.x0 && pp.x <= box.x1 && pp.y >= box.y0 && pp.y <= box.y1 && near > 20,
