@@ -26,7 +26,7 @@ DOMAIN=$(( (RANDOM % 150) + 50 ))
 ROBOT="routes$$"
 rm -rf "$OUT_DIR"
 mkdir -p "$OUT_DIR"
-"$SERVER" --robot "$ROBOT" --domain "$DOMAIN" --model "$MODEL" --clock "$CLOCK" --motors can --posture-gain 0.02 \
+"$SERVER" --robot "$ROBOT" --domain "$DOMAIN" --model "$MODEL" --clock "$CLOCK" --motors can \
   --can-log "$OUT_DIR/bus.log" --can-log-max-bytes 50000000 --can-log-keep 10 "$@" > "$OUT_DIR/server.out" 2>&1 &
 server_pid=$!
 trap 'kill "$server_pid" 2>/dev/null' EXIT

@@ -38,7 +38,7 @@ BUDGET=$(( (KEEP + 1) * MAX_BYTES ))
 extra=()
 [ "$WALKING_ONLY" = 1 ] && extra+=(--can-log-walking-only)
 
-"$SERVER" --robot "$ROBOT" --domain "$DOMAIN" --model "$MODEL" --clock realtime --motors can --posture-gain 0.02 \
+"$SERVER" --robot "$ROBOT" --domain "$DOMAIN" --model "$MODEL" --clock realtime --motors can \
   --can-log "$LOG" --can-log-max-bytes "$MAX_BYTES" --can-log-keep "$KEEP" "${extra[@]}" \
   --duration "$DURATION_S" > "$OUT_DIR/server.out" 2>&1 &
 server_pid=$!

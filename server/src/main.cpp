@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
   app.add_option("--can-report", o.session.motor_backend.can_report, "per-joint tracking error CSV written at exit (--motors can)");
   app.add_option("--can-fault", can_faults, "JOINT=KIND@START[:END]: fault of the emulated node (over-current, following-error, lost, silence), seconds after the first walk began (simulated time)");
   app.add_option("--posture-gain", o.session.posture_gain,
-                 "IK null-space pull towards the standing posture for every walk (share per IK iteration; 0: off; "
-                 "0.02 keeps chained routes' upper body near standing, docs/CAN.md \"Repeated routes\")")
+                 "IK null-space pull towards the standing posture for every request walk (share per IK iteration; 0: off; "
+                 "keeps chained routes' upper body near standing, docs/CAN.md \"Repeated routes\"; the scenario's own walk keeps its own)")
       ->capture_default_str();
   app.add_option("--duration", duration_s, "stop after this many seconds of wall time (0: until SIGINT/SIGTERM)");
   CLI11_PARSE(app, argc, argv);

@@ -34,6 +34,7 @@ PlanResult runPlanJob(const PlanJob& job) {
   r.kind = job.kind;
   r.arrival_s = job.arrival_s;
   r.k_splice = job.k_splice;
+  r.posture_reference = job.posture_reference;
   try {
     std::array<gait::FootPlacement, 2> feet = job.standing_feet;
     if (job.running) {
@@ -135,7 +136,7 @@ PlanResult runPlanJob(const PlanJob& job) {
     r.steps = std::move(plan.steps);
     r.gait_ready_s = monotonicSeconds();
     try {
-      job.controller->start(*g, job.q_now);
+      job.controller->start(*g, job.q_now, job.posture_reference);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("controller: ") + e.what());
     }

@@ -105,10 +105,6 @@ void Session::build(const scenario::Scenario& s) {
     own_walk.steps = scenario_steps_;
   }
   control::ControllerOptions copts = scenario::scenarioControllerOptions(s, std::nullopt, scenario_gait_ ? &own_walk : nullptr);
-  if (copts.posture_gain == 0.0) {
-    copts.posture_gain = options_.posture_gain;
-    copts.posture_moves_momentum = true;
-  }
   for (auto& c : controllers_) c = std::make_unique<control::WalkingController>(*planner_model_, copts);
   gait::GaitTrajectory posture_gait;
   if (!scenario_gait_) {
@@ -143,8 +139,9 @@ void Session::build(const scenario::Scenario& s) {
     throw std::runtime_error("scenario '" + s.name + "': no standing posture: " + e.what());
   }
 
-  if (copts.posture_gain > 0.0)
-    for (auto& c : controllers_) c->setPostureReference(q0);  // the same for every walk of the session
+  // The request walks' posture pull (SessionOptions::posture_gain): towards the standing posture,
+  // the same for every walk of the session; the scenario's own walk keeps its own (PlanJob).
+  for (auto& c : controllers_) c->setPostureReference(options_.posture_gain > 0.0 ? q0 : Eigen::VectorXd(), options_.posture_gain);
   rig_.reset();
   rig_ = std::make_unique<Rig>(model_, s, physicsSolverIterations(options_.motor_backend, model_.name), q0,
                                scenario::startPelvisPose(model_, q0, start_gait));

@@ -140,6 +140,7 @@ bool Session::dispatch() {
   job.generator = generator_.get();
   job.route_planner = route_planner_.get();
   job.timing_check = it.timing_check;
+  job.posture_reference = !job.prepared;
   enter(PlanState::planning);
   if (!planner_) {
     sync_error_ = take(runPlanJob(job));
@@ -234,7 +235,7 @@ void Session::handOver() {
     // Lockstep: planned at the request, taking over at the landing; start the controller again
     // from the posture it takes over (between cycles, the clock waits).
     try {
-      controllers_[1 - active_]->start(*r.gait, rig_->command.q_target);
+      controllers_[1 - active_]->start(*r.gait, rig_->command.q_target, r.posture_reference);
     } catch (const std::exception& e) {
       emitWalking(walking_status::kFailed, walk_->id, 0.0, std::string("re-plan: controller: ") + e.what());
       ready_.reset();

@@ -204,5 +204,67 @@ TEST(WalkingController, ServoStiffnessSetsTheForceDifferencePlantGain) {
   }
 }
 
+// The posture pull of one walk (WalkingController::setPostureReference, start()'s
+// posture_reference): a walk started without it runs exactly as with no reference at all (the
+// scenario's own walk in the server, as ScenarioRun walks it); started with it, the redundant joints
+// move towards the reference. Kinematic loop: the joints follow their targets exactly.
+TEST(WalkingController, PostureReferenceActsOnlyOnTheWalksStartedWithIt) {
+  const Model& model = walk::test::smallRobot();
+  const gait::FootstepPlan plan = gait::loadFootstepPlan(planPath("small_flat_10.yaml"));
+  const gait::GaitTrajectory gait = gait::GaitGenerator(gait::gaitLimitsFromModel(model)).generate(plan);
+  const Eigen::VectorXd q0 = WalkingController::initialPosture(model, gait);
+  // The reference: the standing posture with every joint outside the legs moved 0.1 rad into its range.
+  std::vector<int> upper;
+  Eigen::VectorXd q_ref = q0;
+  for (int q = 0; q < model.nq(); ++q) {
+    bool leg = false;
+    for (const Leg& l : model.legs)
+      for (int b : l.body) leg = leg || Model::qIndex(b) == q;
+    if (leg) continue;
+    const JointLimits& lim = model.bodies[Model::bodyOfQ(q)].limits;
+    q_ref(q) = q0(q) + 0.1 < lim.q_max_rad ? q0(q) + 0.1 : q0(q) - 0.1;
+    upper.push_back(q);
+  }
+  ASSERT_FALSE(upper.empty());
+  auto walk = [&](WalkingController& c, bool posture_reference) {
+    c.start(gait, q0, posture_reference);
+    hw::JointState state(model.nq());
+    hw::JointCommand command(model.nq());
+    state.q = q0;
+    hw::SensorReadings readings;
+    std::vector<Eigen::VectorXd> out;
+    for (int k = 0; k < 300 && c.running(); ++k) {
+      c.update(state, readings, command);
+      state.q = command.q_target;
+      out.push_back(command.q_target);
+    }
+    return out;
+  };
+  auto distance = [&](const Eigen::VectorXd& q) {
+    double d = 0.0;
+    for (int i : upper) d += std::abs(q(i) - q_ref(i));
+    return d;
+  };
+  WalkingController plain(model);
+  const std::vector<Eigen::VectorXd> free_walk = walk(plain, true);
+  WalkingController with_ref(model);
+  with_ref.setPostureReference(q_ref, 0.05);
+  EXPECT_EQ(with_ref.postureReferenceGain(), 0.05);
+  const std::vector<Eigen::VectorXd> own_walk = walk(with_ref, false);
+  ASSERT_EQ(own_walk.size(), free_walk.size());
+  for (std::size_t k = 0; k < free_walk.size(); ++k)
+    ASSERT_EQ(own_walk[k], free_walk[k]) << "cycle " << k << ": a walk started without the reference differs";
+  const std::vector<Eigen::VectorXd> pulled = walk(with_ref, true);
+  ASSERT_EQ(pulled.size(), free_walk.size());
+  const double d_free = distance(free_walk.back()), d_pulled = distance(pulled.back());
+  std::printf("upper body from the reference after %zu cycles: %.3f rad free, %.3f rad pulled\n", free_walk.size(), d_free, d_pulled);
+  EXPECT_LT(d_pulled, 0.5 * d_free);
+  // And back: the same controller's next walk without the reference is the free walk again.
+  const std::vector<Eigen::VectorXd> again = walk(with_ref, false);
+  ASSERT_EQ(again.size(), free_walk.size());
+  EXPECT_EQ(again.back(), free_walk.back());
+  EXPECT_THROW(with_ref.setPostureReference(q_ref, 1.5), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace walk::control::test

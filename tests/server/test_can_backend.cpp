@@ -290,7 +290,7 @@ bool legJoint(const Model& model, int q) {
 RoutesResult walkRoutesBackAndForth(MotorBackendKind kind, const std::string& prefix, int routes) {
   ServerOptions o = testServerOptions(prefix);
   o.session.motor_backend.kind = kind;
-  o.session.posture_gain = 0.02;  // walk-server --posture-gain 0.02 (off by default)
+  // The session's posture pull on the request walks (SessionOptions::posture_gain, 0.02 by default).
   auto server = std::make_unique<Server>(o);
   server->start();
   auto client = connect(o, "router");

@@ -44,6 +44,15 @@ PlannedMotion::PlannedMotion(const Model& model, const gait::GaitLimits& limits,
 
 PlannedMotion::~PlannedMotion() = default;
 
+void PlannedMotion::setPosturePull(double posture_gain, bool moves_momentum) {
+  if (ik_options_.posture_gain == posture_gain && ik_options_.posture_moves_momentum == moves_momentum) return;
+  for (ik::IkOptions* o : {&ik_options_, &first_options_}) {
+    o->posture_gain = posture_gain;
+    o->posture_moves_momentum = moves_momentum;
+  }
+  ik_->setOptions(ik_options_);
+}
+
 void PlannedMotion::begin(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_start,
                           const std::vector<Eigen::Vector3d>& limb_offset_P, const Eigen::VectorXd* q_posture) {
   if (gait.samples.size() < 3)

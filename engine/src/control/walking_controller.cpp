@@ -253,7 +253,9 @@ void WalkingController::setServoStiffness(const Eigen::VectorXd& kp_Nm_per_rad) 
     if (impl) impl->stabiliser->setAnkleStiffness(servo_kp_(impl->ankle_pitch_q[0]), servo_kp_(impl->ankle_roll_q[0]));
 }
 
-void WalkingController::setPostureReference(const Eigen::VectorXd& q_rad) {
+void WalkingController::setPostureReference(const Eigen::VectorXd& q_rad, double gain) {
+  if (!(gain >= 0.0 && gain <= 1.0))
+    throw std::invalid_argument("WalkingController::setPostureReference: gain " + std::to_string(gain) + " is outside [0, 1]");
   if (q_rad.size() != 0 && q_rad.size() != model_.nq())
     throw std::invalid_argument("WalkingController::setPostureReference: " + std::to_string(q_rad.size()) + " entries, robot '" +
                                 model_.name + "' has " + std::to_string(model_.nq()) + " joints");
@@ -266,6 +268,7 @@ void WalkingController::setPostureReference(const Eigen::VectorXd& q_rad) {
                                   std::to_string(lim.q_max_rad) + "]");
   }
   posture_ref_ = q_rad;
+  posture_ref_gain_ = gain;
 }
 
 // A high riser: a step changing height by more than this x the step-height limit (the default of
@@ -315,7 +318,7 @@ Eigen::VectorXd WalkingController::initialPosture(const Model& model, const gait
   return plan.q.front();
 }
 
-void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now) {
+void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now, bool posture_reference) {
   // The workspace with or without the L_z row, as this walk's terrain asks (angularMomentumRowFor).
   if (impl_other_ && impl_other_->planner_options.angular_momentum_task == angularMomentumRowFor(model_, gait, options_))
     std::swap(impl_, impl_other_);
@@ -419,7 +422,22 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.correction_gain = options_.multibody_zmp_correction_gain;
   m.max_correction_m = 2.0 * m.limits.footLength();
   m.corrected = -1;
-  m.planned->begin(m.gait, q0, m.limb_offset_P, posture_ref_.size() ? &posture_ref_ : nullptr);
+  // The posture pull of this walk: towards the reference, or the options' own (the first posture).
+  const bool to_reference = posture_reference && posture_ref_.size() != 0;
+  // Else the workspace's own (its planner options': the options' posture_gain, or the stairs
+  // posture's objective of gait::noMomentumRowPlannerOptions).
+  // With the reference, the larger of the two gains.
+  const double own_gain = m.planner_options.ik.posture_gain;
+  const double posture_gain = to_reference ? std::max(posture_ref_gain_, own_gain) : own_gain;
+  const bool moves_momentum = to_reference ? true : m.planner_options.ik.posture_moves_momentum;
+  if (m.ik->options().posture_gain != posture_gain || m.ik->options().posture_moves_momentum != moves_momentum) {
+    ik::IkOptions io = m.ik->options();
+    io.posture_gain = posture_gain;
+    io.posture_moves_momentum = moves_momentum;
+    m.ik->setOptions(io);
+  }
+  m.planned->setPosturePull(posture_gain, moves_momentum);
+  m.planned->begin(m.gait, q0, m.limb_offset_P, to_reference ? &posture_ref_ : nullptr);
   m.advancePlan(1, 3);  // samples 0 and 1 (their differences need sample 2)
   m.max_zmp_offset_m = 0.25 * m.limits.footLength();
   const gait::GaitSample& s0 = gait.samples[0];

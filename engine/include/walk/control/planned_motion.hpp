@@ -60,6 +60,9 @@ class PlannedMotion {
   // sample 0.
   void begin(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_start,
              const std::vector<Eigen::Vector3d>& limb_offset_P, const Eigen::VectorXd* q_posture = nullptr);
+  // The null-space posture objective of the later walks (begin()): IkOptions::posture_gain and
+  // posture_moves_momentum of its IK. Call between walks.
+  void setPosturePull(double posture_gain, bool moves_momentum);
   // Solves further samples (at most max_new IK solves) until the torques of sample `through` are
   // ready. The ring holds window_samples samples: the caller keeps `through` less than
   // window_samples ahead of the oldest sample it still reads. Returns the number of IK solves.

@@ -193,7 +193,10 @@ class WalkingController {
   // planned motion's first 3 samples from q_now (clamped into the joint limits); no whole-walk IK.
   // Throws std::invalid_argument when the gait's dt is not the control period, it has fewer than
   // 3 samples or q_now has the wrong size.
-  void start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now);
+  // posture_reference: the walk pulls its redundant joints towards postureReference() with the
+  // reference's gain (setPostureReference); false, or no reference set: with the options' own
+  // posture_gain towards the walk's first posture (as ScenarioRun walks it).
+  void start(const gait::GaitTrajectory& gait, const Eigen::VectorXd& q_now, bool posture_reference = true);
   // One control cycle.
   void update(const hw::JointState& joints, const hw::SensorReadings& sensors, hw::JointCommand& command);
 
@@ -230,10 +233,15 @@ class WalkingController {
   // posture, which is where the last walk ended: walks chained one after the other then leave the
   // redundant joints (waist, neck, the arms' swivel) where the L_z row and the COG rows pushed them,
   // and they wander further with every walk (docs/CAN.md, "Repeated routes"). An empty vector
-  // returns to the first posture. Call before start(); allocates. Throws std::invalid_argument for a
-  // wrong size or a joint outside its limits.
-  void setPostureReference(const Eigen::VectorXd& q_rad);
+  // returns to the first posture. gain: the pull's share of the posture error removed per IK
+  // iteration (ControllerOptions::posture_gain's meaning, in [0, 1]; a walk whose own objective is
+  // stronger, the stairs posture's, keeps its gain); the pull keeps its own L_z
+  // (IkOptions::posture_moves_momentum). It applies to the walks started with posture_reference
+  // (start()); the others keep the options' own pull. Call before start(); allocates. Throws
+  // std::invalid_argument for a wrong size, a joint outside its limits or a gain outside [0, 1].
+  void setPostureReference(const Eigen::VectorXd& q_rad, double gain);
   const Eigen::VectorXd& postureReference() const { return posture_ref_; }
+  double postureReferenceGain() const { return posture_ref_gain_; }
   // Plant gain of the foot force difference control in use [N/m] (set in start()).
   double forceDifferenceStiffness() const;
   // Cycles of this gait whose IK missed a task by > 10 mm, and the first of them ("" if none).
@@ -252,6 +260,7 @@ class WalkingController {
   Eigen::VectorXd kp_, kd_;
   Eigen::VectorXd servo_kp_;    // the stiffness the stabiliser's plant gains assume (kp_ unless set)
   Eigen::VectorXd posture_ref_;  // the null-space reference of every walk (empty: each walk's first posture)
+  double posture_ref_gain_ = 0.0;  // its pull (IkOptions::posture_gain)
   Impl* impl_ = nullptr;        // the workspace of the running walk
   Impl* impl_other_ = nullptr;  // with angular_momentum_from_terrain: the one without the L_z row
   Impl* makeImpl(const Model& model, const ControllerOptions& options) const;

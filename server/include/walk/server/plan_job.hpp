@@ -48,6 +48,10 @@ struct PlanJob {
   // steps are planned through scenario::velocityTimedGait; within the limits (or not re-timeable)
   // the result is `unchanged` and carries the note, else the re-timed walk is spliced on.
   bool timing_check = false;
+  // The walk pulls its redundant joints towards the session's standing posture
+  // (WalkingController::setPostureReference): every walk but the scenario's own, which walks as
+  // ScenarioRun walks it.
+  bool posture_reference = true;
   double stop_ramp_s = 0.3, stop_hold_s = 1.0;
   Eigen::VectorXd q_now;  // joint targets expected at the take-over (the controller's warm start)
   // Shared with the control thread only through this job (the spare controller is not in use).
@@ -75,6 +79,7 @@ struct PlanResult {
   // speeds are checked by a follow-up job (PlanJob::timing_check) once it is walked. The follow-up's
   // result: unchanged (the walk stays as it is) or the re-timed walk; time_scale, the walk's
   // duration over the requested one, and timing_note, "" or the re-timing / the joint over its limit.
+  bool posture_reference = true;  // the job's (PlanJob::posture_reference)
   bool timing_check_due = false;
   bool unchanged = false;
   double time_scale = 1.0;

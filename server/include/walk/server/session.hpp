@@ -64,11 +64,11 @@ struct SessionOptions {
   // every walk of the session (WalkingController::setPostureReference; share of the posture error
   // removed per IK iteration, ControllerOptions::posture_gain). Walks start where the last ended:
   // without it the redundant joints wandered from walk to walk until one tripped its drive's
-  // following-error window (docs/CAN.md, "Repeated routes"). 0 (the default): each walk free from
-  // its own start, as ScenarioRun walks it. It applies to the scenario's own walk too, which then no
-  // longer matches ScenarioRun (small_second_sim over DDS fell at step 22 of 24 with 0.02), so it
-  // is off unless asked for (walk-server --posture-gain 0.02; the CAN route and soak scripts).
-  double posture_gain = 0.0;
+  // following-error window (docs/CAN.md, "Repeated routes"). It applies to the request walks (routes,
+  // footsteps, re-plans, stops), not to the scenario's own walk, which walks as ScenarioRun walks it
+  // (PlanJob::posture_reference; with it small_second_sim over DDS fell at step 22 of 24). 0: every
+  // walk free from its own start (walk-server --posture-gain 0).
+  double posture_gain = 0.02;
 };
 
 // Where a deferred reply goes.
