@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "walk/gait/leg_reach.hpp"
@@ -35,6 +36,34 @@ bool footprintOverlaps(const terrain::TerrainObject& o, const Eigen::Vector2d& l
     if (std::abs(d.dot(a)) > r + o.half_size_m[k]) return false;
   }
   return true;
+}
+// Whether any support object (not overhead) whose top rises above z_m somewhere has a footprint
+// meeting the axis-aligned box [lo, hi] (footprints taken by their own bounding boxes): when none
+// does, no supportUnder() query inside the box returns more than z_m, the ground plane aside.
+bool anyRisesOver(const terrain::Terrain& t, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double z_m) {
+  if (t.groundPlaneZ() > z_m) return true;
+  for (const terrain::TerrainObject& o : t.objects()) {
+    if (o.type == terrain::ObjectType::overhead) continue;
+    if (o.top_z_m + std::abs(o.top_slope) * o.half_size_m.x() <= z_m) continue;
+    const double c = std::abs(std::cos(o.yaw_rad)), s = std::abs(std::sin(o.yaw_rad));
+    const double ex = c * o.half_size_m.x() + s * o.half_size_m.y(), ey = s * o.half_size_m.x() + c * o.half_size_m.y();
+    if (o.center_xy_m.x() + ex < lo.x() || o.center_xy_m.x() - ex > hi.x() || o.center_xy_m.y() + ey < lo.y() ||
+        o.center_xy_m.y() - ey > hi.y())
+      continue;
+    return true;
+  }
+  return false;
+}
+
+// The highest top of any support object (not overhead) in the terrain; the ground plane when
+// there is none. A query that looks for terrain more than h above z finds nothing when this is not
+// above z + h (the shank and swing-path checks skip their samples then: the same answers).
+double highestSupportTop(const terrain::Terrain& t) {
+  double top = t.groundPlaneZ();
+  for (const terrain::TerrainObject& o : t.objects())
+    if (o.type != terrain::ObjectType::overhead)
+      top = std::max(top, o.top_z_m + std::abs(o.top_slope) * o.half_size_m.x());
+  return top;
 }
 }  // namespace
 
@@ -197,6 +226,18 @@ Check Stepper::shankRoom(Side side, const gait::FootPlacement& F) const {
   const Eigen::Vector2d lo = L_.footMin(side), hi = L_.footMax(side);
   const double toe_u = hi.x() - L_.ankle_ahead_of_sole_m;  // the toe ahead of the ankle
   const double reach_u = r / cl + L_.shank_length_m * sl;   // the shank's farthest point ahead
+  {
+    // Only an object rising above the ankle whose footprint meets the box of the samples below can
+    // fail the check: none, and the samples are skipped (the same answer).
+    Eigen::Vector2d box_lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), box_hi = -box_lo;
+    for (double u : {toe_u, reach_u})
+      for (double lat : {lo.y(), hi.y()}) {
+        const Eigen::Vector2d p = ankle + u * fwd + lat * left;
+        box_lo = box_lo.cwiseMin(p);
+        box_hi = box_hi.cwiseMax(p);
+      }
+    if (!anyRisesOver(t_, box_lo, box_hi, F.z_m + a)) return c;
+  }
   // Terrain above the ankle at u ahead of it (lat: across the foot), and its support.
   auto above = [&](double u, double lat, terrain::Terrain::Support& sup) {
     const Eigen::Vector2d p = ankle + u * fwd + lat * left;
@@ -368,7 +409,8 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
     // The swing foot's centre line from lift-off to touch-down: nothing under it higher than a
     // step above the higher of the two footholds (the swing rises over what it passes).
     const double z_hi = std::max(from->z_m, F.z_m);
-    for (int k = 1; k < 8; ++k) {
+    const bool any_higher = highestSupportTop(t_) - z_hi > L_.max_step_up_m;
+    for (int k = 1; k < 8 && any_higher; ++k) {
       const double s = k / 8.0;
       const double px = from->x_m + s * (F.x_m - from->x_m), py = from->y_m + s * (F.y_m - from->y_m);
       const terrain::Terrain::Support sup = t_.supportUnder(px, py);
