@@ -1,6 +1,7 @@
 #include "walk/sim/joint_coordinate_row.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 namespace walk::sim {
 
@@ -45,6 +46,13 @@ void fillJointCoordinateRow(btMultiBodySolverConstraint& row, btMultiBodyJacobia
   row.m_cfm = 0.0;
   row.m_lowerLimit = lower_limit;
   row.m_upperLimit = upper_limit;
+}
+
+const btCollisionObject* jointIslandCollider(const btMultiBody& body, int link) {
+  if (const btMultiBodyLinkCollider* col = body.getLink(link).m_collider) return col;
+  for (int i = 0; i < body.getNumLinks(); ++i)
+    if (const btMultiBodyLinkCollider* col = body.getLink(i).m_collider) return col;
+  return body.getBaseCollider();
 }
 
 }  // namespace walk::sim

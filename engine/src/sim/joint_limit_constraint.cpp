@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 
 #include "walk/sim/joint_coordinate_row.hpp"
 
@@ -34,11 +34,9 @@ void JointLimitConstraint::finalizeMultiDof() {
 }
 
 int JointLimitConstraint::getIslandIdA() const {
-  if (const btMultiBodyLinkCollider* col = m_bodyA->getLink(m_linkA).m_collider) return col->getIslandTag();
-  for (int i = 0; i < m_bodyA->getNumLinks(); ++i)
-    if (m_bodyA->getLink(i).m_collider) return m_bodyA->getLink(i).m_collider->getIslandTag();
-  if (const btMultiBodyLinkCollider* col = m_bodyA->getBaseCollider()) return col->getIslandTag();
-  return -1;
+  // The island of the joint's own link (a fixed base's collider is static, in no island).
+  if (island_collider_ == nullptr) island_collider_ = jointIslandCollider(*m_bodyA, m_linkA);
+  return island_collider_ != nullptr ? island_collider_->getIslandTag() : -1;
 }
 
 void JointLimitConstraint::addRow(int row, double distance_rad, btMultiBodyConstraintArray& rows,

@@ -7,6 +7,13 @@
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+// Bullet (Debian's, portable x86-64) multiplies and adds separately; with -march=native
+// (WALK_NATIVE) the compiler could fuse this file's copies of its sums into FMAs and round
+// differently. Keep them unfused.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("fp-contract=off")
+#endif
+
 namespace walk::sim {
 
 bool SharedResponseSolver::sharedEligible(const btPersistentManifold& manifold) {
@@ -305,6 +312,239 @@ void SharedResponseSolver::verifyResponses() {
   check(m_multiBodyNormalContactConstraints);
   check(m_multiBodyFrictionContactConstraints);
   check(m_multiBodyNonContactConstraints);
+}
+
+}  // namespace walk::sim
+
+namespace walk::sim {
+
+btScalar SharedResponseSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
+                                                            btPersistentManifold** manifolds, int num_manifolds,
+                                                            btTypedConstraint** constraints, int num_constraints,
+                                                            const btContactSolverInfo& info,
+                                                            btIDebugDraw* debug_drawer) {
+  const btScalar out = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_drawer);
+  // Every row of the group exists now, with its final Jacobian.
+  nz_.clear();
+  listEntries(m_multiBodyNonContactConstraints, non_contact_entries_);
+  listEntries(m_multiBodyNormalContactConstraints, normal_entries_);
+  listEntries(m_multiBodyFrictionContactConstraints, friction_entries_);
+  return out;
+}
+
+void SharedResponseSolver::listEntries(const btMultiBodyConstraintArray& rows, std::vector<RowEntries>& out) {
+  out.resize(rows.size());
+  const auto list = [&](const btMultiBody* mb, int jac_index, int& begin, int& count) {
+    begin = static_cast<int>(nz_.size());
+    count = 0;
+    if (mb == nullptr) return;
+    const int ndof = mb->getNumDofs() + 6;
+    const btScalar* jac = &m_data.m_jacobians[jac_index];
+    for (int i = 0; i < ndof; ++i)
+      if (jac[i] != 0.0) {
+        nz_.push_back(i);
+        ++count;
+      }
+  };
+  for (int r = 0; r < rows.size(); ++r) {
+    const btMultiBodySolverConstraint& c = rows[r];
+    list(c.m_multiBodyA, c.m_jacAindex, out[r].a_begin, out[r].a_count);
+    list(c.m_multiBodyB, c.m_jacBindex, out[r].b_begin, out[r].b_count);
+  }
+}
+
+void SharedResponseSolver::rowVelocity(const btMultiBodySolverConstraint& c, const RowEntries& e, double& dot_a,
+                                       double& dot_b, btSolverBody*& body_a, btSolverBody*& body_b) {
+  // J dv of the row, each side as Bullet's resolveSingleConstraintRowGeneric sums it, in the same
+  // order, leaving out the products with the Jacobian's exact zeros.
+  dot_a = 0.0;
+  dot_b = 0.0;
+  body_a = nullptr;
+  body_b = nullptr;
+  const int* nz = nz_.data();
+  if (c.m_multiBodyA != nullptr) {
+    const btScalar* jac = &m_data.m_jacobians[c.m_jacAindex];
+    const btScalar* dv = &m_data.m_deltaVelocities[c.m_deltaVelAindex];
+    for (int k = e.a_begin; k < e.a_begin + e.a_count; ++k) dot_a += jac[nz[k]] * dv[nz[k]];
+  } else if (c.m_solverBodyIdA >= 0) {
+    body_a = &m_tmpSolverBodyPool[c.m_solverBodyIdA];
+    dot_a += c.m_contactNormal1.dot(body_a->internalGetDeltaLinearVelocity()) +
+             c.m_relpos1CrossNormal.dot(body_a->internalGetDeltaAngularVelocity());
+  }
+  if (c.m_multiBodyB != nullptr) {
+    const btScalar* jac = &m_data.m_jacobians[c.m_jacBindex];
+    const btScalar* dv = &m_data.m_deltaVelocities[c.m_deltaVelBindex];
+    for (int k = e.b_begin; k < e.b_begin + e.b_count; ++k) dot_b += jac[nz[k]] * dv[nz[k]];
+  } else if (c.m_solverBodyIdB >= 0) {
+    body_b = &m_tmpSolverBodyPool[c.m_solverBodyIdB];
+    dot_b += c.m_contactNormal2.dot(body_b->internalGetDeltaLinearVelocity()) +
+             c.m_relpos2CrossNormal.dot(body_b->internalGetDeltaAngularVelocity());
+  }
+}
+
+void SharedResponseSolver::applyRowImpulse(const btMultiBodySolverConstraint& c, double delta_impulse,
+                                           btSolverBody* body_a, btSolverBody* body_b) {
+  // Bullet's applyDeltaVee on the solver's delta velocities and, as Bullet 3.24 is built
+  // (DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS), btMultiBody::applyDeltaVeeMultiDof2 on
+  // the multibody's own: the same products, element by element, in one pass.
+  const auto axpy = [&](btMultiBody* mb, int unit_index, int velocity_index) {
+    const int ndof = mb->getNumDofs() + 6;
+    const btScalar* __restrict d = &m_data.m_deltaVelocitiesUnitImpulse[unit_index];
+    btScalar* __restrict v = &m_data.m_deltaVelocities[velocity_index];
+    for (int i = 0; i < ndof; ++i) v[i] += d[i] * delta_impulse;
+#ifdef DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS
+    mb->applyDeltaVeeMultiDof2(d, delta_impulse);
+#endif
+  };
+  if (c.m_multiBodyA != nullptr)
+    axpy(c.m_multiBodyA, c.m_jacAindex, c.m_deltaVelAindex);
+  else if (c.m_solverBodyIdA >= 0)
+    body_a->internalApplyImpulse(c.m_contactNormal1 * body_a->internalGetInvMass(), c.m_angularComponentA, delta_impulse);
+  if (c.m_multiBodyB != nullptr)
+    axpy(c.m_multiBodyB, c.m_jacBindex, c.m_deltaVelBindex);
+  else if (c.m_solverBodyIdB >= 0)
+    body_b->internalApplyImpulse(c.m_contactNormal2 * body_b->internalGetInvMass(), c.m_angularComponentB, delta_impulse);
+}
+
+double SharedResponseSolver::resolveRow(const btMultiBodySolverConstraint& c, const RowEntries& e) {
+  double delta_impulse = c.m_rhs - double(c.m_appliedImpulse) * c.m_cfm;
+  btSolverBody *body_a, *body_b;
+  double dot_a, dot_b;
+  rowVelocity(c, e, dot_a, dot_b, body_a, body_b);
+  delta_impulse -= dot_a * c.m_jacDiagABInv;  // the two sides one after the other, as Bullet
+  delta_impulse -= dot_b * c.m_jacDiagABInv;
+  const double sum = double(c.m_appliedImpulse) + delta_impulse;
+  if (sum < c.m_lowerLimit) {
+    delta_impulse = c.m_lowerLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_lowerLimit;
+  } else if (sum > c.m_upperLimit) {
+    delta_impulse = c.m_upperLimit - c.m_appliedImpulse;
+    c.m_appliedImpulse = c.m_upperLimit;
+  } else {
+    c.m_appliedImpulse = sum;
+  }
+  applyRowImpulse(c, delta_impulse, body_a, body_b);
+  return delta_impulse / c.m_jacDiagABInv;
+}
+
+double SharedResponseSolver::resolveConeRows(const btMultiBodySolverConstraint& c_a, const RowEntries& e_a,
+                                             const btMultiBodySolverConstraint& c_b, const RowEntries& e_b) {
+  // Bullet's resolveConeFrictionConstraintRows: both rows' unclamped impulses, then the pair
+  // clipped to the friction circle of radius |lower limit|.
+  btSolverBody *body_a, *body_b, *unused_a, *unused_b;
+  double delta_b = c_b.m_rhs - double(c_b.m_appliedImpulse) * c_b.m_cfm;
+  double dot_a, dot_b;
+  rowVelocity(c_b, e_b, dot_a, dot_b, unused_a, unused_b);
+  delta_b -= dot_a * c_b.m_jacDiagABInv;
+  delta_b -= dot_b * c_b.m_jacDiagABInv;
+  const double sum_b = double(c_b.m_appliedImpulse) + delta_b;
+  double delta_a = c_a.m_rhs - double(c_a.m_appliedImpulse) * c_a.m_cfm;
+  rowVelocity(c_a, e_a, dot_a, dot_b, body_a, body_b);
+  delta_a -= dot_a * c_a.m_jacDiagABInv;
+  delta_a -= dot_b * c_a.m_jacDiagABInv;
+  const double sum_a = double(c_a.m_appliedImpulse) + delta_a;
+  if (sum_a * sum_a + sum_b * sum_b >= c_a.m_lowerLimit * c_b.m_lowerLimit) {
+    const double angle = btAtan2(sum_a, sum_b);
+    const double clip_a = btFabs(c_a.m_lowerLimit * btSin(angle));
+    const double clip_b = btFabs(c_b.m_lowerLimit * btCos(angle));
+    if (sum_a < -clip_a) {
+      delta_a = -clip_a - c_a.m_appliedImpulse;
+      c_a.m_appliedImpulse = -clip_a;
+    } else if (sum_a > clip_a) {
+      delta_a = clip_a - c_a.m_appliedImpulse;
+      c_a.m_appliedImpulse = clip_a;
+    } else {
+      c_a.m_appliedImpulse = sum_a;
+    }
+    if (sum_b < -clip_b) {
+      delta_b = -clip_b - c_b.m_appliedImpulse;
+      c_b.m_appliedImpulse = -clip_b;
+    } else if (sum_b > clip_b) {
+      delta_b = clip_b - c_b.m_appliedImpulse;
+      c_b.m_appliedImpulse = clip_b;
+    } else {
+      c_b.m_appliedImpulse = sum_b;
+    }
+  } else {
+    c_a.m_appliedImpulse = sum_a;
+    c_b.m_appliedImpulse = sum_b;
+  }
+  // Bullet applies both with the solver bodies found for the rows; a friction pair shares its
+  // two sides (one contact point), so the bodies of row a serve both.
+  applyRowImpulse(c_a, delta_a, body_a, body_b);
+  applyRowImpulse(c_b, delta_b, body_a, body_b);
+  return delta_a / c_a.m_jacDiagABInv + delta_b / c_b.m_jacDiagABInv;
+}
+
+btScalar SharedResponseSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                                    btPersistentManifold** manifolds, int num_manifolds,
+                                                    btTypedConstraint** constraints, int num_constraints,
+                                                    const btContactSolverInfo& info, btIDebugDraw* debug_drawer) {
+  if (m_multiBodySpinningFrictionContactConstraints.size() > 0 || m_multiBodyTorsionalFrictionContactConstraints.size() > 0)
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds, num_manifolds,
+                                                             constraints, num_constraints, info, debug_drawer);
+  double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug_drawer);
+  const auto pos_updated = [](const btMultiBodySolverConstraint& c) {
+    if (c.m_multiBodyA) c.m_multiBodyA->setPosUpdated(false);
+    if (c.m_multiBodyB) c.m_multiBodyB->setPosUpdated(false);
+  };
+  // Non-contact rows (servos, limits), alternating direction per iteration.
+  double non_contact = 0.0;
+  const int n_nc = m_multiBodyNonContactConstraints.size();
+  for (int inner = 0; inner < info.m_numNonContactInnerIterations; ++inner) {
+    non_contact = 0.0;
+    for (int j = 0; j < n_nc; ++j) {
+      const int index = (iteration & 1) ? j : n_nc - 1 - j;
+      const btMultiBodySolverConstraint& c = m_multiBodyNonContactConstraints[index];
+      const double r = resolveRow(c, non_contact_entries_[index]);
+      non_contact = btMax(non_contact, r * r);
+      pos_updated(c);
+    }
+  }
+  residual = btMax(residual, non_contact);
+  // Normal contact rows.
+  for (int j = 0; j < m_multiBodyNormalContactConstraints.size(); ++j) {
+    const btMultiBodySolverConstraint& c = m_multiBodyNormalContactConstraints[j];
+    double r = 0.0;
+    if (iteration < info.m_numIterations) r = resolveRow(c, normal_entries_[j]);
+    residual = btMax(residual, r * r);
+    pos_updated(c);
+  }
+  // Friction rows.
+  const int n_f = m_multiBodyFrictionContactConstraints.size();
+  if ((info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) && (info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION) == 0) {
+    for (int j = 0; j < n_f; ++j) {
+      if (iteration >= info.m_numIterations) continue;
+      btMultiBodySolverConstraint& c = m_multiBodyFrictionContactConstraints[j];
+      const double total = m_multiBodyNormalContactConstraints[c.m_frictionIndex].m_appliedImpulse;
+      ++j;
+      btMultiBodySolverConstraint& c_b = m_multiBodyFrictionContactConstraints[j];
+      if (c.m_frictionIndex != c_b.m_frictionIndex) continue;
+      c.m_lowerLimit = -(c.m_friction * total);
+      c.m_upperLimit = c.m_friction * total;
+      c_b.m_lowerLimit = -(c_b.m_friction * total);
+      c_b.m_upperLimit = c_b.m_friction * total;
+      const double r = resolveConeRows(c, friction_entries_[j - 1], c_b, friction_entries_[j]);
+      residual = btMax(residual, r * r);
+      pos_updated(c_b);
+      pos_updated(c);
+    }
+  } else {
+    for (int j = 0; j < n_f; ++j) {
+      if (iteration >= info.m_numIterations) continue;
+      btMultiBodySolverConstraint& c = m_multiBodyFrictionContactConstraints[j];
+      const double total = m_multiBodyNormalContactConstraints[c.m_frictionIndex].m_appliedImpulse;
+      if (!(total > 0.0)) continue;
+      c.m_lowerLimit = -(c.m_friction * total);
+      c.m_upperLimit = c.m_friction * total;
+      const double r = resolveRow(c, friction_entries_[j]);
+      residual = btMax(residual, r * r);
+      pos_updated(c);
+    }
+  }
+  return residual;
 }
 
 }  // namespace walk::sim

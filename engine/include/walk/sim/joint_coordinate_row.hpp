@@ -15,4 +15,10 @@ void fillJointCoordinateRow(btMultiBodySolverConstraint& row, btMultiBodyJacobia
                             const btScalar* jacobian, int k, double sign, const MultiBodyResponse& response,
                             double lower_limit, double upper_limit, double desired_velocity);
 
+// The collider whose simulation island a joint row of `link` belongs to: the link's own, else the
+// first link's that has one, else the base's (null if none). Bullet asks a constraint for its
+// island many times per step (sorting the constraints); the rows keep this pointer and read the
+// island tag, which changes, from it.
+const btCollisionObject* jointIslandCollider(const btMultiBody& body, int link);
+
 }  // namespace walk::sim

@@ -31,6 +31,7 @@ class JointLimitConstraint final : public btMultiBodyConstraint {
   void debugDraw(class btIDebugDraw*) override {}
 
  private:
+  mutable const btCollisionObject* island_collider_ = nullptr;  // jointIslandCollider, found once
   void addRow(int row, double distance_rad, btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
               const btContactSolverInfo& info);
   double q_min_, q_max_;

@@ -47,6 +47,7 @@ class ServoConstraint final : public btMultiBodyConstraint {
   void debugDraw(class btIDebugDraw*) override {}
 
  private:
+  mutable const btCollisionObject* island_collider_ = nullptr;  // jointIslandCollider, found once
   MultiBodyResponse* response_ = nullptr;
   double max_dv_ = 0.0;
   double v_ref_ = 0.0;

@@ -12,6 +12,16 @@
 // does not move in the solver (static or fixed terrain: no btRigidBody in the solver body) and no
 // point has rolling or spinning friction; any other manifold (robot against a free box, two
 // multibodies, rigid bodies only) goes through Bullet's own code, in the same order.
+//
+// The solver iterations are Bullet's (btMultiBodyConstraintSolver::solveSingleIteration of 3.24:
+// the same rows, order, limits, cone friction and residual), with each row's J dv taken over the
+// non-zero entries of its Jacobian only (listed once per step after the rows are built): a servo
+// or limit row's Jacobian is one unit entry, a contact row's the base and the link's ancestors.
+// The terms left out are exact zeros, so every sum, and so every step, is the same to the last
+// bit. Rows of spinning or torsional friction (never built the fast way) take Bullet's own
+// iteration.
+#include <vector>
+
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include "walk/sim/multibody_response.hpp"
@@ -43,6 +53,13 @@ ATTRIBUTE_ALIGNED16(class) SharedResponseSolver : public btMultiBodyConstraintSo
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds, const btContactSolverInfo& info) override;
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+                                        int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+                                        const btContactSolverInfo& info, btIDebugDraw* debug_drawer) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                btPersistentManifold** manifolds, int num_manifolds, btTypedConstraint** constraints,
+                                int num_constraints, const btContactSolverInfo& info,
+                                btIDebugDraw* debug_drawer) override;
 
  private:
   bool sharedEligible(const btPersistentManifold& manifold);
@@ -55,12 +72,29 @@ ATTRIBUTE_ALIGNED16(class) SharedResponseSolver : public btMultiBodyConstraintSo
   void createNonContactRows(const btContactSolverInfo& info);
   void verifyResponses();
 
+  // The non-zero Jacobian entries of one row, per multibody side: nz_[begin, begin + count).
+  struct RowEntries {
+    int a_begin = 0, a_count = 0, b_begin = 0, b_count = 0;
+  };
+  void listEntries(const btMultiBodyConstraintArray& rows, std::vector<RowEntries>& out);
+  void rowVelocity(const btMultiBodySolverConstraint& c, const RowEntries& e, double& dot_a, double& dot_b,
+                   btSolverBody*& body_a, btSolverBody*& body_b);
+  void applyRowImpulse(const btMultiBodySolverConstraint& c, double delta_impulse, btSolverBody* body_a,
+                       btSolverBody* body_b);
+  double resolveRow(const btMultiBodySolverConstraint& c, const RowEntries& e);
+  double resolveConeRows(const btMultiBodySolverConstraint& c_a, const RowEntries& e_a,
+                         const btMultiBodySolverConstraint& c_b, const RowEntries& e_b);
+
   MultiBodyResponse* response_;
   bool verify_ = false;
   double max_response_error_ = 0.0;
   long verified_rows_ = 0;
   long shared_contact_rows_ = 0;
   btAlignedObjectArray<btScalar> verify_delta_;
+  // Filled per step after the rows are built; they keep their capacity, so no allocation once
+  // the largest step has been seen.
+  std::vector<int> nz_;
+  std::vector<RowEntries> non_contact_entries_, normal_entries_, friction_entries_;
 };
 
 }  // namespace walk::sim
