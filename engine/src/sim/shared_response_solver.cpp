@@ -392,9 +392,16 @@ void SharedResponseSolver::applyRowImpulse(const btMultiBodySolverConstraint& c,
     const int ndof = mb->getNumDofs() + 6;
     const btScalar* __restrict d = &m_data.m_deltaVelocitiesUnitImpulse[unit_index];
     btScalar* __restrict v = &m_data.m_deltaVelocities[velocity_index];
-    for (int i = 0; i < ndof; ++i) v[i] += d[i] * delta_impulse;
 #ifdef DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS
-    mb->applyDeltaVeeMultiDof2(d, delta_impulse);
+    // applyDeltaVeeMultiDof2's own buffer (m_deltaV, exposed read-only by Bullet).
+    btScalar* __restrict w = const_cast<btScalar*>(mb->getDeltaVelocityVector());
+    for (int i = 0; i < ndof; ++i) {
+      const btScalar dv = d[i] * delta_impulse;
+      v[i] += dv;
+      w[i] += dv;
+    }
+#else
+    for (int i = 0; i < ndof; ++i) v[i] += d[i] * delta_impulse;
 #endif
   };
   if (c.m_multiBodyA != nullptr)
