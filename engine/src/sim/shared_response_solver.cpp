@@ -318,6 +318,24 @@ void SharedResponseSolver::verifyResponses() {
 
 namespace walk::sim {
 
+namespace {
+
+// v += d s and w += d s, element by element (a product, then a sum, as Bullet's loops: packed or
+// not, AVX or SSE2, every element is rounded the same). An AVX2 copy is picked at load time on
+// CPUs that have it; the binaries stay portable.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void addScaledTwice(const double* __restrict d, double s, double* __restrict v, double* __restrict w, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double dv = d[i] * s;
+    v[i] += dv;
+    w[i] += dv;
+  }
+}
+
+}  // namespace
+
 btScalar SharedResponseSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
                                                             btPersistentManifold** manifolds, int num_manifolds,
                                                             btTypedConstraint** constraints, int num_constraints,
@@ -394,12 +412,7 @@ void SharedResponseSolver::applyRowImpulse(const btMultiBodySolverConstraint& c,
     btScalar* __restrict v = &m_data.m_deltaVelocities[velocity_index];
 #ifdef DIRECTLY_UPDATE_VELOCITY_DURING_SOLVER_ITERATIONS
     // applyDeltaVeeMultiDof2's own buffer (m_deltaV, exposed read-only by Bullet).
-    btScalar* __restrict w = const_cast<btScalar*>(mb->getDeltaVelocityVector());
-    for (int i = 0; i < ndof; ++i) {
-      const btScalar dv = d[i] * delta_impulse;
-      v[i] += dv;
-      w[i] += dv;
-    }
+    addScaledTwice(d, delta_impulse, v, const_cast<btScalar*>(mb->getDeltaVelocityVector()), ndof);
 #else
     for (int i = 0; i < ndof; ++i) v[i] += d[i] * delta_impulse;
 #endif
