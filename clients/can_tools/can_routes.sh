@@ -35,7 +35,14 @@ ok=1
 for i in $(seq 1 "$ROUTES"); do
   x=0.5
   [ $(( i % 2 )) = 0 ] && x=0
-  "$CLI" --robot "$ROBOT" --domain "$DOMAIN" --client-id "router-$$" --timeout 30 route "$x,0,0" --watch 2>&1 | tr '\r' '\n' | grep -v '^t ' | grep -v '^$' >> "$OUT_DIR/walks.out"
+  # The last route's walk-cli held control until the server saw its writers go (the liveliness
+  # lease, docs/DDS.md): a refusal "not in control" is sent again, at most 10 times a second apart.
+  for try in $(seq 1 10); do
+    out=$("$CLI" --robot "$ROBOT" --domain "$DOMAIN" --client-id "router-$$" --timeout 30 route "$x,0,0" --watch 2>&1 | tr '\r' '\n' | grep -v '^t ' | grep -v '^$')
+    if ! grep -q 'is not in control' <<< "$out"; then break; fi
+    sleep 1
+  done
+  echo "$out" >> "$OUT_DIR/walks.out"
   if grep -q -E 'ALARM|rejected|failed|fell' "$OUT_DIR/walks.out"; then ok=0; break; fi
 done
 echo "can_routes: $(grep -c '^completed' "$OUT_DIR/walks.out") of $ROUTES routes completed ($CLOCK clock)"

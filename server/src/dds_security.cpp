@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -34,9 +35,20 @@ std::string fileUri(const std::string& dir, const char* name) {
   return "file:" + p;
 }
 
-std::string library(const std::string& dir, const char* name, const char* init, const char* fini) {
-  const std::string path = dir.empty() ? std::string(name) : dir + "/lib" + name + ".so";
-  return "<Library path=\"" + path + "\" initFunction=\"" + init + "\" finalizeFunction=\"" + fini + "\"/>";
+// One plugin element of Cyclone's <Security> (Authentication, AccessControl, Cryptographic): its
+// library (libNAME.so in dir, initialisation functions init_/finalize_FUNCTIONS) and the files of
+// the identity it reads, each an element of its own.
+struct IdentityFile {
+  const char* element;
+  const char* file;
+};
+std::string plugin(const std::string& lib_dir, const std::string& id_dir, const char* element, const char* name,
+                   const char* functions, std::initializer_list<IdentityFile> files) {
+  const std::string path = lib_dir.empty() ? std::string(name) : lib_dir + "/lib" + name + ".so";
+  std::string x = std::string("<") + element + "><Library path=\"" + path + "\" initFunction=\"init_" + functions +
+                  "\" finalizeFunction=\"finalize_" + functions + "\"/>";
+  for (const IdentityFile& f : files) x += std::string("<") + f.element + ">" + fileUri(id_dir, f.file) + "</" + f.element + ">";
+  return x + "</" + element + ">";
 }
 
 }  // namespace
@@ -70,24 +82,12 @@ std::string securityPluginDir() {
 std::string securityDdsConfig(const SecurityIdentity& id) {
   const std::string lib = securityPluginDir();
   const std::string& d = id.dir;
-  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><Security>"
-         "<Authentication>" +
-         library(lib, "dds_security_auth", "init_authentication", "finalize_authentication") +
-         "<IdentityCA>" + fileUri(d, "identity_ca.pem") + "</IdentityCA>"
-         "<IdentityCertificate>" + fileUri(d, "cert.pem") + "</IdentityCertificate>"
-         "<PrivateKey>" + fileUri(d, "key.pem") + "</PrivateKey>"
-         "<CRL>" + fileUri(d, "crl.pem") + "</CRL>"
-         "</Authentication>"
-         "<AccessControl>" +
-         library(lib, "dds_security_ac", "init_access_control", "finalize_access_control") +
-         "<PermissionsCA>" + fileUri(d, "permissions_ca.pem") + "</PermissionsCA>"
-         "<Governance>" + fileUri(d, "governance.p7s") + "</Governance>"
-         "<Permissions>" + fileUri(d, "permissions.p7s") + "</Permissions>"
-         "</AccessControl>"
-         "<Cryptographic>" +
-         library(lib, "dds_security_crypto", "init_crypto", "finalize_crypto") +
-         "</Cryptographic>"
-         "</Security></Domain></CycloneDDS>";
+  return "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><Security>" +
+         plugin(lib, d, "Authentication", "dds_security_auth", "authentication",
+                {{"IdentityCA", "identity_ca.pem"}, {"IdentityCertificate", "cert.pem"}, {"PrivateKey", "key.pem"}, {"CRL", "crl.pem"}}) +
+         plugin(lib, d, "AccessControl", "dds_security_ac", "access_control",
+                {{"PermissionsCA", "permissions_ca.pem"}, {"Governance", "governance.p7s"}, {"Permissions", "permissions.p7s"}}) +
+         plugin(lib, d, "Cryptographic", "dds_security_crypto", "crypto", {}) + "</Security></Domain></CycloneDDS>";
 }
 
 std::string composeDdsConfig(const std::string& base, const SecurityIdentity* identity) {
