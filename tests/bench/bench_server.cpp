@@ -8,6 +8,9 @@
 //   ServerInvalidReply       a malformed footstep list: rejected by the DDS thread's validation
 //   ServerFootstepPlanReply  a valid 4-step plan from standing: planned by the control loop (gait,
 //                            controller start), replied after the plan is ready (then reset)
+//   ServerTerrainEditReplan  a terrain edit touching the walked path (a stair raised 1 cm ahead of the
+//                            robot) -> the new plan's walking status `replanned` at the client
+//                            (the re-plan latency over DDS; see the function)
 //   SessionReplanWhileWalking  live re-planning without DDS: while a route is walked, every 30
 //                            cycles a new 6-step plan overrides it (Session in lockstep mode: the
 //                            job runs in the handler). Counters: plan_p50_us / plan_p99_us from the
@@ -199,18 +202,181 @@ void BM_ServerFootstepPlanReply(benchmark::State& state) {
 }
 BENCHMARK(BM_ServerFootstepPlanReply)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(20);
 
-// Arg 1: the benchmark thread (which runs the job, as the planner thread does in real time) at
-// SCHED_FIFO LoopClock::kDefaultFifoPriority - 1, the planner thread's priority; 0: normal.
-void BM_SessionReplanWhileWalking(benchmark::State& state) {
-  const int fifo = state.range(0) ? setThreadFifoPriority(LoopClock::kDefaultFifoPriority - 1) : 0;
-  if (state.range(0) && fifo == 0) {
-    state.SkipWithError("SCHED_FIFO refused on this system");
-    return;
+// A terrain edit that touches the walked path, over DDS: per iteration (untimed) the robot is
+// reset, a 2 cm stair added at x = 0.30..0.60 m and a route to its top (0.48, 0) started; after two
+// completed steps the client sends `terrain move` dz = +0.01 m on the stair (timed from here), and
+// the time is taken when its walking status `replanned` (the new plan's) arrives. Counters:
+// p50_us / p99_us of that edit -> status latency, server_p50_us / server_p99_us the server's own
+// part (request arrival -> plan ready, WalkingStatus::replan_latency_s), reply_p50_us the edit's
+// reply, missed (edits with no re-plan status within 10 s).
+void BM_ServerTerrainEditReplan(benchmark::State& state) {
+  Rig rig;
+  std::vector<double> us, server_us, reply_us;
+  int missed = 0;
+  auto untilSeen = [&](auto pred, double timeout_s) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < end) {
+      if (pred()) return true;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    return pred();
+  };
+  for (auto _ : state) {
+    state.PauseTiming();
+    LoadScenarioRequest reset;
+    reset.reset = true;
+    rig.client->request(reset, 10.0);
+    TerrainEditRequest add;
+    add.object_id = "stair";
+    add.center_m = {0.45, 0.0, 0.01};
+    add.size_m = {0.30, 0.50, 0.02};
+    auto added = rig.client->request(add, 10.0);
+    RouteRequest route;
+    route.waypoints = {{0.48, 0.0, 0.0}};
+    auto started = rig.client->request(route, 10.0);
+    if (!added || !added->accepted || !started || !started->accepted) {
+      state.SkipWithError(started ? ("route refused: " + started->reason).c_str() : "no reply to the route");
+      break;
+    }
+    rig.client->takeWalkingStatus();
+    int completed = 0;
+    if (!untilSeen(
+            [&] {
+              for (const auto& f : rig.client->takeFootstepStatus()) completed += f.status == footstep_status::kCompleted;
+              return completed >= 2;
+            },
+            30.0)) {
+      state.SkipWithError("the route did not complete two steps within 30 s");
+      break;
+    }
+    TerrainEditRequest raise;
+    raise.action = terrain_action::kMove;
+    raise.object_id = "stair";
+    raise.delta_m = {0.0, 0.0, 0.01};
+    state.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    auto reply = rig.client->request(raise, 10.0);
+    const auto t_reply = std::chrono::steady_clock::now();
+    double server_s = -1.0;
+    const bool seen = reply && reply->accepted && untilSeen(
+                                                      [&] {
+                                                        for (const auto& w : rig.client->takeWalkingStatus())
+                                                          if (w.status == walking_status::kReplanned && server_s < 0.0)
+                                                            server_s = w.replan_latency_s;
+                                                        return server_s >= 0.0;
+                                                      },
+                                                      10.0);
+    const auto t1 = std::chrono::steady_clock::now();
+    state.PauseTiming();
+    if (!reply || !reply->accepted) {
+      state.SkipWithError(reply ? ("edit refused: " + reply->reason).c_str() : "no reply to the edit");
+      break;
+    }
+    if (seen) {
+      us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      server_us.push_back(1e6 * server_s);
+      reply_us.push_back(std::chrono::duration<double, std::micro>(t_reply - t0).count());
+    } else {
+      ++missed;
+    }
+    rig.client->request(CommandRequest{{}, command::kAbort}, 10.0);
+    state.ResumeTiming();
   }
-  EventQueue events(1 << 16);
-  SessionOptions so;
-  Session session(so, events);
-  std::vector<double> plan_us, gait_us, cpu_us;
+  auto pct = [](std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+  };
+  state.counters["p50_us"] = pct(us, 0.5);
+  state.counters["p99_us"] = pct(us, 0.99);
+  state.counters["server_p50_us"] = pct(server_us, 0.5);
+  state.counters["server_p99_us"] = pct(server_us, 0.99);
+  state.counters["reply_p50_us"] = pct(reply_us, 0.5);
+  state.counters["missed"] = missed;
+  state.counters["load_avg_1min"] = loadAverage1min();
+}
+BENCHMARK(BM_ServerTerrainEditReplan)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// The set-up the two in-process re-plan benchmarks share: the benchmark thread at the planner
+// thread's priority (Arg 1: SCHED_FIFO LoopClock::kDefaultFifoPriority - 1; 0: normal, the
+// scheduler as it was restored at the end), a Session in lockstep, cycles with the events drained,
+// and the re-plans' latencies and thread CPU time as counters.
+class SessionReplanRig {
+ public:
+  explicit SessionReplanRig(benchmark::State& state)
+      : state_(state),
+        fifo_(state.range(0) ? setThreadFifoPriority(LoopClock::kDefaultFifoPriority - 1) : 0),
+        events_(1 << 16),
+        session_(SessionOptions{}, events_) {}
+  ~SessionReplanRig() {
+    if (fifo_ > 0) {
+      sched_param sp{};
+      pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
+    }
+  }
+  // False (and the benchmark skipped) when Arg 1 asked for SCHED_FIFO and the system refused it.
+  bool ready() {
+    if (state_.range(0) && fifo_ == 0) {
+      state_.SkipWithError("SCHED_FIFO refused on this system");
+      return false;
+    }
+    return true;
+  }
+  Session& session() { return session_; }
+  void cycles(int n) {
+    Event e;
+    for (int i = 0; i < n; ++i) {
+      session_.beginCycle();
+      session_.step();
+      while (events_.pop(e)) {
+      }
+    }
+  }
+  // One timed request (the benchmark's timing resumed around it); its latencies are kept when
+  // accepted. Returns the handler's result.
+  template <typename Submit>
+  HandlerResult replan(Submit submit) {
+    state_.ResumeTiming();
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
+    HandlerResult h = submit();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+    state_.PauseTiming();
+    if (!h.reason) {
+      plan_us_.push_back(1e6 * session_.lastPlanLatency_s());
+      gait_us_.push_back(1e6 * session_.lastGaitLatency_s());
+      cpu_us_.push_back(1e6 * (double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec)));
+    }
+    return h;
+  }
+  void report() {
+    auto pct = [](std::vector<double> v, double q) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+    };
+    state_.counters["plan_p50_us"] = pct(plan_us_, 0.5);
+    state_.counters["plan_p99_us"] = pct(plan_us_, 0.99);
+    state_.counters["plan_max_us"] = pct(plan_us_, 1.0);
+    state_.counters["gait_p50_us"] = pct(gait_us_, 0.5);
+    state_.counters["gait_p99_us"] = pct(gait_us_, 0.99);
+    state_.counters["cpu_p50_us"] = pct(cpu_us_, 0.5);
+    state_.counters["cpu_p99_us"] = pct(cpu_us_, 0.99);
+    state_.counters["replans"] = static_cast<double>(plan_us_.size());
+    state_.counters["fifo_priority"] = fifo_;
+    state_.counters["load_avg_1min"] = loadAverage1min();
+  }
+
+ private:
+  benchmark::State& state_;
+  int fifo_;
+  EventQueue events_;
+  Session session_;
+  std::vector<double> plan_us_, gait_us_, cpu_us_;
+};
+
+void BM_SessionReplanWhileWalking(benchmark::State& state) {
+  SessionReplanRig rig(state);
+  if (!rig.ready()) return;
+  Session& session = rig.session();
   ReplyTo none;
   auto startRoute = [&] {
     RouteRequest r;
@@ -221,28 +387,16 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
     state.SkipWithError("the route does not plan");
     return;
   }
-  for (int i = 0; i < 400; ++i) {
-    session.beginCycle();
-    session.step();
-  }
-  Event e;
+  rig.cycles(400);
   for (auto _ : state) {
     state.PauseTiming();
-    for (int i = 0; i < 30; ++i) {
-      session.beginCycle();
-      session.step();
-      while (events.pop(e)) {
-      }
-    }
+    rig.cycles(30);
     if (session.mode() != robot_mode::kWalking) {
       LoadScenarioRequest reset;
       reset.reset = true;
       session.loadScenario(reset);
       startRoute();
-      for (int i = 0; i < 400; ++i) {
-        session.beginCycle();
-        session.step();
-      }
+      rig.cycles(400);
     }
     StateSample st(session.model().nq());
     session.fillState(st);
@@ -254,66 +408,28 @@ void BM_SessionReplanWhileWalking(benchmark::State& state) {
       f.p_WSole = {x + 0.03 * std::min(k, 4), f.side == robot_side::kLeft ? 0.0433 : -0.0433, 0.0};
       r.steps.push_back(f);
     }
+    const auto h = rig.replan([&] { return session.footsteps(r, monotonicSeconds(), none); });
     state.ResumeTiming();
-    timespec c0{}, c1{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-    const auto h = session.footsteps(r, monotonicSeconds(), none);
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-    state.PauseTiming();
     if (h.reason) {
       state.SkipWithError(("re-plan rejected: " + *h.reason).c_str());
       break;
     }
-    plan_us.push_back(1e6 * session.lastPlanLatency_s());
-    gait_us.push_back(1e6 * session.lastGaitLatency_s());
-    cpu_us.push_back(1e6 * (double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec)));
-    state.ResumeTiming();
   }
-  auto pct = [](std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-  };
-  state.counters["plan_p50_us"] = pct(plan_us, 0.5);
-  state.counters["plan_p99_us"] = pct(plan_us, 0.99);
-  state.counters["gait_p50_us"] = pct(gait_us, 0.5);
-  state.counters["gait_p99_us"] = pct(gait_us, 0.99);
-  state.counters["cpu_p50_us"] = pct(cpu_us, 0.5);
-  state.counters["cpu_p99_us"] = pct(cpu_us, 0.99);
-  state.counters["plan_max_us"] = pct(plan_us, 1.0);
-  state.counters["replans"] = static_cast<double>(plan_us.size());
-  state.counters["fifo_priority"] = fifo;
-  state.counters["load_avg_1min"] = loadAverage1min();
-  if (fifo > 0) {
-    sched_param sp{};
-    pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
-  }
+  rig.report();
 }
 BENCHMARK(BM_SessionReplanWhileWalking)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
 
 // Arg as SessionReplanWhileWalking (1: SCHED_FIFO at the planner thread's priority).
 void BM_SessionRouteReplan5m(benchmark::State& state) {
-  const int fifo = state.range(0) ? setThreadFifoPriority(LoopClock::kDefaultFifoPriority - 1) : 0;
-  if (state.range(0) && fifo == 0) {
-    state.SkipWithError("SCHED_FIFO refused on this system");
-    return;
-  }
-  EventQueue events(1 << 16);
-  SessionOptions so;  // the small robot
-  Session session(so, events);
-  const walk::gait::GaitLimits& L = walk::bench::limitsOf(so.model);
+  SessionReplanRig rig(state);  // the small robot
+  if (!rig.ready()) return;
+  Session& session = rig.session();
+  const walk::gait::GaitLimits& L = walk::bench::limitsOf(SessionOptions{}.model);
   const double scale = L.leg_length_m / 0.72;  // the benchmark's corridor for the leg length
   RouteRequest route;
   route.waypoints = {{5.0 * scale, 0.0, 0.0}};
   ReplyTo none;
-  Event e;
-  auto cycles = [&](int n) {
-    for (int i = 0; i < n; ++i) {
-      session.beginCycle();
-      session.step();
-      while (events.pop(e)) {
-      }
-    }
-  };
+  auto cycles = [&](int n) { rig.cycles(n); };
   unsigned layout = 0;
   int layouts = 0;
   // The next layout whose route plans from standing at the origin, walked for 2 s.
@@ -348,7 +464,6 @@ void BM_SessionRouteReplan5m(benchmark::State& state) {
     state.SkipWithError("no layout's route plans");
     return;
   }
-  std::vector<double> plan_us, gait_us, cpu_us;
   int refused = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -357,40 +472,13 @@ void BM_SessionRouteReplan5m(benchmark::State& state) {
       state.SkipWithError("no layout's route plans");
       break;
     }
+    const auto h = rig.replan([&] { return session.route(route, monotonicSeconds(), none); });
     state.ResumeTiming();
-    timespec c0{}, c1{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
-    const auto h = session.route(route, monotonicSeconds(), none);
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-    state.PauseTiming();
-    if (h.reason) {
-      ++refused;
-    } else {
-      plan_us.push_back(1e6 * session.lastPlanLatency_s());
-      gait_us.push_back(1e6 * session.lastGaitLatency_s());
-      cpu_us.push_back(1e6 * (double(c1.tv_sec - c0.tv_sec) + 1e-9 * double(c1.tv_nsec - c0.tv_nsec)));
-    }
-    state.ResumeTiming();
+    if (h.reason) ++refused;
   }
-  auto pct = [](std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-  };
-  state.counters["plan_p50_us"] = pct(plan_us, 0.5);
-  state.counters["plan_p99_us"] = pct(plan_us, 0.99);
-  state.counters["gait_p50_us"] = pct(gait_us, 0.5);
-  state.counters["gait_p99_us"] = pct(gait_us, 0.99);
-  state.counters["cpu_p50_us"] = pct(cpu_us, 0.5);
-  state.counters["cpu_p99_us"] = pct(cpu_us, 0.99);
-  state.counters["replans"] = static_cast<double>(plan_us.size());
+  rig.report();
   state.counters["refused"] = refused;
   state.counters["layouts"] = layouts;
-  state.counters["fifo_priority"] = fifo;
-  state.counters["load_avg_1min"] = loadAverage1min();
-  if (fifo > 0) {
-    sched_param sp{};
-    pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
-  }
 }
 BENCHMARK(BM_SessionRouteReplan5m)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(100);
 

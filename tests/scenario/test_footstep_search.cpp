@@ -173,23 +173,15 @@ TEST(FootstepSearch, RoutesAtAnyAngleOntoAndOverBlocksMatsStairsAndPlatforms) {
           Route route;
           route.waypoints = {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}};
           gait::FootstepPlan plan;
-          // Known: onto the stairs' landing from a start walking along their edges (90 degrees),
-          // the search does not find the turn to face the treads within its budget (the 1 cm
-          // window of each 0.12 m tread for both feet side by side). Asserted, so a fix shows up.
-          const bool known_unplanned = sc.name == "stairs" && deg == 90.0 && !over;
+          // Every case is planned (onto the stairs' landing at 90 degrees too, since the second
+          // open list: it was not found within the budget before).
           try {
             plan = planner.planFootsteps(route, feetAt(tr.start.x(), tr.start.y(), tr.start_yaw, sep), t, smallTiming(),
                                          terrainCog());
           } catch (const RouteError& e) {
-            if (known_unplanned) {
-              EXPECT_TRUE(e.search_budget_spent) << e.what();
-              EXPECT_NE(std::string(e.what()).find("within the expansion budget"), std::string::npos) << e.what();
-            } else {
-              ADD_FAILURE() << e.what();
-            }
+            ADD_FAILURE() << e.what();
             continue;
           }
-          EXPECT_FALSE(known_unplanned) << "now planned: drop it from the known cases";
           expectValidPlan(plan, smallLimits(), planner);
           EXPECT_LT((finalMiddle(plan) - tr.goal).norm(), 1e-6);
           if (!over) {

@@ -157,7 +157,13 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   const double hc = std::max(0.02, 0.5 * Ls);
   const int nx = static_cast<int>(std::ceil((hi.x() - lo.x()) / hc)) + 1;
   const int ny = static_cast<int>(std::ceil((hi.y() - lo.y()) / hc)) + 1;
+  // Two maps: dmap (the anchor) as above, and rough_map, the same path where the height changes
+  // within a sole's reach of a cell (an edge, a cluster of blocks: a foot may not fit there) cost
+  // x (1 + search_rough_penalty) and a height change what the footsteps pay for it (see the open
+  // lists below).
   std::vector<double> dmap(static_cast<std::size_t>(nx * ny), std::numeric_limits<double>::infinity());
+  std::vector<double> rough_map;
+  const bool two_heuristics = o.search_rough_penalty > 0.0;
   {
     std::vector<double> height(dmap.size());
     std::vector<char> low_roof(dmap.size());
@@ -187,34 +193,79 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       const int iy = std::clamp(static_cast<int>(std::lround((p.y() - lo.y()) / hc)), 0, ny - 1);
       return iy * nx + ix;
     };
-    using QE = std::pair<double, int>;
-    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
-    const int g0 = cellOf(gxy);
-    dmap[static_cast<std::size_t>(g0)] = 0.0;
-    q.push({0.0, g0});
-    while (!q.empty()) {
-      const auto [d, k] = q.top();
-      q.pop();
-      if (d > dmap[static_cast<std::size_t>(k)]) continue;
-      const int ix = k % nx, iy = k / nx;
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (dx == 0 && dy == 0) continue;
-          const int jx = ix + dx, jy = iy + dy;
-          if (jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
-          const int j = jy * nx + jx;
-          const bool bad = std::abs(height[static_cast<std::size_t>(j)] - height[static_cast<std::size_t>(k)]) >
-                               L.max_step_up_m ||
-                           low_roof[static_cast<std::size_t>(j)];
-          const double nd = d + hc * std::hypot(dx, dy) * (bad ? 1.0 + o.search_obstacle_penalty : 1.0);
-          if (nd < dmap[static_cast<std::size_t>(j)]) {
-            dmap[static_cast<std::size_t>(j)] = nd;
-            q.push({nd, j});
+    // Rough cells: the heights within a sole's reach (+ the edge margin) of the cell differ by more
+    // than the foothold tolerance (separable min / max filters over the window).
+    std::vector<char> rough;
+    if (two_heuristics) {
+      rough.assign(dmap.size(), 0);
+      double sole_reach = 0.0;
+      for (Side sd : {Side::Left, Side::Right})
+        sole_reach = std::max(sole_reach, L.footMin(sd).cwiseAbs().cwiseMax(L.footMax(sd).cwiseAbs()).norm());
+      const int rw = static_cast<int>(std::ceil((sole_reach + lim.edge_margin_m) / hc));
+      std::vector<double> row_min(dmap.size()), row_max(dmap.size());
+      for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix) {
+          double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+          for (int jx = std::max(0, ix - rw); jx <= std::min(nx - 1, ix + rw); ++jx) {
+            const double h = height[static_cast<std::size_t>(iy * nx + jx)];
+            mn = std::min(mn, h);
+            mx = std::max(mx, h);
           }
+          row_min[static_cast<std::size_t>(iy * nx + ix)] = mn;
+          row_max[static_cast<std::size_t>(iy * nx + ix)] = mx;
+        }
+      for (int iy = 0; iy < ny; ++iy)
+        for (int ix = 0; ix < nx; ++ix) {
+          double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+          for (int jy = std::max(0, iy - rw); jy <= std::min(ny - 1, iy + rw); ++jy) {
+            mn = std::min(mn, row_min[static_cast<std::size_t>(jy * nx + ix)]);
+            mx = std::max(mx, row_max[static_cast<std::size_t>(jy * nx + ix)]);
+          }
+          rough[static_cast<std::size_t>(iy * nx + ix)] = mx - mn > o.height_tolerance_m;
         }
     }
+    // A height change within a step costs what the footsteps pay for it (both feet, in the map's
+    // units: the heuristic is (2 + search_step_cost) x the map distance).
+    const double H = std::max(L.max_step_up_m, 1e-3);
+    const double dz_cost = 2.0 * o.search_height_weight * Ls / ((2.0 + o.search_step_cost) * H * H);
+    using QE = std::pair<double, int>;
+    const int g0 = cellOf(gxy);
+    auto bodyPath = [&](std::vector<double>& map, bool with_rough) {
+      std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+      map[static_cast<std::size_t>(g0)] = 0.0;
+      q.push({0.0, g0});
+      while (!q.empty()) {
+        const auto [d, k] = q.top();
+        q.pop();
+        if (d > map[static_cast<std::size_t>(k)]) continue;
+        const int ix = k % nx, iy = k / nx;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            if (dx == 0 && dy == 0) continue;
+            const int jx = ix + dx, jy = iy + dy;
+            if (jx < 0 || jy < 0 || jx >= nx || jy >= ny) continue;
+            const int j = jy * nx + jx;
+            const double dz = height[static_cast<std::size_t>(j)] - height[static_cast<std::size_t>(k)];
+            const bool bad = std::abs(dz) > L.max_step_up_m || low_roof[static_cast<std::size_t>(j)];
+            double nd = d + hc * std::hypot(dx, dy) * (bad ? 1.0 + o.search_obstacle_penalty : 1.0);
+            if (with_rough && !bad) {
+              if (rough[static_cast<std::size_t>(j)]) nd += hc * std::hypot(dx, dy) * o.search_rough_penalty;
+              nd += dz_cost * dz * dz;
+            }
+            if (nd < map[static_cast<std::size_t>(j)]) {
+              map[static_cast<std::size_t>(j)] = nd;
+              q.push({nd, j});
+            }
+          }
+      }
+    };
+    bodyPath(dmap, false);
+    if (two_heuristics) {
+      rough_map.assign(dmap.size(), std::numeric_limits<double>::infinity());
+      bodyPath(rough_map, true);
+    }
   }
-  auto mapDistance = [&](const Eigen::Vector2d& p, double& dir) {
+  auto mapDistance = [&](const std::vector<double>& dmap, const Eigen::Vector2d& p, double& dir) {
     const int ix = std::clamp(static_cast<int>(std::lround((p.x() - lo.x()) / hc)), 0, nx - 1);
     const int iy = std::clamp(static_cast<int>(std::lround((p.y() - lo.y()) / hc)), 0, ny - 1);
     const double here = dmap[static_cast<std::size_t>(iy * nx + ix)];
@@ -240,10 +291,10 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   // profile smooths height changes and may dip below the midway point).
   const double cog_margin = o.search_cog_margin_fraction * std::max(0.0, L.max_cog_height_m - L.min_cog_height_m);
 
-  auto heuristic = [&](const Eigen::Vector2d& mid, double yaw) {
+  auto heuristic = [&](const Eigen::Vector2d& mid, double yaw, int which = 0) {
     const double straight = (gxy - mid).norm();
     double dir = 0.0;
-    const double dist = std::max(straight, mapDistance(mid, dir));
+    const double dist = std::max(straight, mapDistance(which == 0 ? dmap : rough_map, mid, dir));
     double h = 2.0 * dist + (dist / std::max(Ls, 1e-3)) * step_cost;
     const double turn_goal = std::abs(wrapAngle(goal_yaw - yaw));
     if (straight > 2.0 * Ls) {
@@ -400,9 +451,27 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
   for (int pass = 0; pass < o.search_max_passes && !budget_spent && !wall_guard; ++pass) {
     nodes.clear();
     index_of.clear();
-    std::vector<Open> open_store;
-    open_store.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 8);
-    std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open(std::greater<Open>{}, std::move(open_store));
+    // Two open lists over the same nodes (shared multi-heuristic A*): list 0 ordered by the anchor
+    // heuristic, list 1 by the rough one; expanded in turn, a node expanded from either is closed
+    // for both. Every node generated goes into both lists, so the search stays complete (list 0
+    // alone is the one-list search) and a plan is found when either heuristic leads to it.
+    using OpenList = std::priority_queue<Open, std::vector<Open>, std::greater<Open>>;
+    std::array<OpenList, 2> opens;
+    {
+      std::vector<Open> store;
+      store.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 8);
+      opens[0] = OpenList(std::greater<Open>{}, std::move(store));
+      if (two_heuristics) {
+        std::vector<Open> store1;
+        store1.reserve(static_cast<std::size_t>(std::min(budget, 20000)) * 8);
+        opens[1] = OpenList(std::greater<Open>{}, std::move(store1));
+      }
+    }
+    const int n_lists = two_heuristics ? 2 : 1;
+    auto pushOpen = [&](double g, const Eigen::Vector2d& mid, double yaw, int node) {
+      for (int l = 0; l < n_lists; ++l) opens[static_cast<std::size_t>(l)].push({g + weight * heuristic(mid, yaw, l), node});
+    };
+    int turn = 0;
     // Roots: the last-placed foot of either side (next swing the other), unless the first swing is given.
     for (Side s : {Side::Left, Side::Right}) {
       if (next_swing >= 0 && index(otherSide(s)) != next_swing) continue;
@@ -416,15 +485,19 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       root.parent = static_cast<int>(nodes.size()) - 1;
       root.root = true;
       nodes.push_back(root);
-      open.push({weight * heuristic(nominalMiddle(root.foot, s, sep), root.foot.yaw_rad),
-                 static_cast<int>(nodes.size()) - 1});
+      pushOpen(0.0, nominalMiddle(root.foot, s, sep), root.foot.yaw_rad, static_cast<int>(nodes.size()) - 1);
     }
     int expansions = 0;
     int found_node = -1;
     std::array<PlacedStep, 2> finish{};
     int n_finish = 0;
     double found_cost = 0.0;
-    while (!open.empty()) {
+    for (;;) {
+      // The next list in turn that has an entry (the other when it is empty).
+      int l = turn;
+      if (opens[static_cast<std::size_t>(l)].empty()) l = (l + 1) % n_lists;
+      if (opens[static_cast<std::size_t>(l)].empty()) break;
+      OpenList& open = opens[static_cast<std::size_t>(l)];
       const Open top = open.top();
       open.pop();
       Node& n = nodes[static_cast<std::size_t>(top.node)];
@@ -438,6 +511,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
       }
       ++expansions;
       ++total_expansions;
+      turn = (l + 1) % n_lists;  // the other list's turn after an expansion
       // The safety net only: the budget above is what stops a search.
       if ((total_expansions & 63) == 0 &&
           std::chrono::duration<double>(Clock::now() - t0).count() > o.search_wall_guard_s) {
@@ -596,7 +670,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
           old.g = g;
           old.foot = ch.placement;
           old.parent = top.node;
-          open.push({g + weight * heuristic(cmid, yaw), it->second});
+          pushOpen(g, cmid, yaw, it->second);
           continue;
         }
         Node child;
@@ -607,7 +681,7 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
         nodes.push_back(child);
         const int id = static_cast<int>(nodes.size()) - 1;
         index_of.emplace(key, id);
-        open.push({g + weight * heuristic(cmid, yaw), id});
+        pushOpen(g, cmid, yaw, id);
       }
     }
     ++res.passes;

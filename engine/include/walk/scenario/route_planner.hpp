@@ -151,7 +151,9 @@ struct RoutePlannerOptions {
   // nominal width along the feet's heading, turn on the spot and side-step in place.
   double search_long_step_weight = 3.0;   // cost x the forward length beyond the step length
   double search_splay_weight = 2.0;       // x the turn cost, per rad between the feet's headings
-  double search_lateral_weight = 1.0;     // cost x |across the stance foot - foot separation|
+  // cost x |across the stance foot - foot separation|: 3 (was 1) since the second open list: at 1
+  // its plan past a mat at 90 degrees ended in a run of 20 side steps, on which the small robot fell.
+  double search_lateral_weight = 3.0;
   double search_edge_angle_weight = 4.0;  // step up or down: cost x step length per rad off the support's axes
   double search_long_step_max_dz_fraction = 0.9;  // a long step changes height by <= this x the step-height limit
   double search_initial_weight = 3.0;  // weighted A*: heuristic weight of the first pass
@@ -169,6 +171,10 @@ struct RoutePlannerOptions {
   double search_lift_off_cog_fraction = 0.5;
   double search_max_distance_fraction = 1.0;   // searched steps within this x the 3D step distance limit
   double search_obstacle_penalty = 30.0;  // body-path map: x cost of crossing a cliff or a low roof
+  // A second open list (docs/FOOTSTEP_PLAN.md "Two open lists"): its heuristic's body path costs
+  // x (1 + this) across cells where the height changes within a sole's reach, and the footsteps'
+  // height cost; the two lists are expanded in turn over one set of nodes. 0: one list only.
+  double search_rough_penalty = 1.0;
 };
 
 struct RouteRequest {
