@@ -461,11 +461,10 @@ TEST(FootstepSearch, ExpansionBudgetAndWallClockGuardAreReportedApart) {
 
 // ---- walked in Bullet ------------------------------------------------------------------------
 // The searched plans walk straight steps along the feet's heading, turn on the spot and step long
-// only past an edge (the shape costs of docs/FOOTSTEP_PLAN.md): block_45 and mat_30 (DISABLED_
-// before), block_30 onto, mat_90 over and the dog-leg walk. Every one of the 32 angle cases at
-// scene yaw 0 run once on 2026-12-22 (DISABLED_EveryAngle below, the table in
-// docs/FOOTSTEP_PLAN.md): block and mat 0/30/45 onto and over, mat_90 over and platform_0 onto
-// walk; the rest do not yet (a failure prints the footsteps).
+// only past an edge (the shape costs of docs/FOOTSTEP_PLAN.md): block_45 and mat_30 over,
+// block_30 onto, mat_90 over and the dog-leg walk; of the 32 angle cases at scene yaw 0, 21 walk
+// (EveryAngle below, 17 besides the representative four) and 11 do not yet
+// (DISABLED_EveryAngleNotYet; a failure prints the footsteps).
 
 std::string yamlOf(const terrain::Terrain& t) {
   std::ostringstream y;
@@ -527,26 +526,58 @@ TEST(FootstepSearchBullet, RepresentativeAnglesWalk) {
 }
 
 // Not passing yet: platform_90 onto (a 4 cm platform approached walking along its edge) is
-// planned as side steps then a step onto the platform facing its edge, then side and straight
-// steps in turn across it; the small robot fell at t = 8.52 s (step 13 of 33, head on the
-// ground). The other cases that do not walk yet are in docs/FOOTSTEP_PLAN.md.
+// planned as side steps, a turn to face the platform and a step up onto it; the whole-body IK
+// misses the swing foot by 10.6-11.9 mm for 41 cycles at the step up (step 11 of 28, the heel
+// 35 mm from the edge behind it) and the controller stops (s10; with the lateral weight at 1 the
+// 33-step plan completed with a mean ZMP error of 37.6 mm, over the 20 mm bound; on s9 it fell).
+// It is EveryAngle's platform_90_onto below.
 TEST(FootstepSearchBullet, DISABLED_PlatformAlongItsEdgeWalks) {
   const std::vector<Scene> sc = scenes();
   const Trip tr = trip(sc[3], 0.0, 90.0, false);
   expectWalks("platform_90", sceneTerrain(sc[3], 0.0), tr.start, tr.start_yaw, {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
 }
 
-// All 32 angle cases at scene yaw 0, for the table in docs/FOOTSTEP_PLAN.md.
-TEST(FootstepSearchBullet, DISABLED_EveryAngle) {
-  const std::vector<Scene> sc = scenes();
-  for (std::size_t k = 0; k < sc.size(); ++k)
-    for (double deg : {0.0, 30.0, 45.0, 90.0})
-      for (bool over : {false, true}) {
-        const Trip tr = trip(sc[k], 0.0, deg, over);
-        expectWalks(sc[k].name + "_" + std::to_string(int(deg)) + (over ? "_over" : "_onto"), sceneTerrain(sc[k], 0.0),
-                    tr.start, tr.start_yaw, {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
-      }
+// The 32 angle cases at scene yaw 0 (scene, approach, onto or over), one test each so that ctest
+// spreads them over the cores: EveryAngle/... walk (RepresentativeAnglesWalk's four are not
+// repeated); DISABLED_EveryAngleNotYet/... do not walk yet (run them with
+// --gtest_also_run_disabled_tests; docs/FOOTSTEP_PLAN.md has the table and why each fails).
+struct AngleCase {
+  int scene;
+  int deg;
+  bool over;
+};
+
+std::string angleCaseName(const AngleCase& c) {
+  return scenes()[static_cast<std::size_t>(c.scene)].name + "_" + std::to_string(c.deg) + (c.over ? "_over" : "_onto");
 }
+
+void PrintTo(const AngleCase& c, std::ostream* os) { *os << angleCaseName(c); }
+
+class FootstepSearchAngle : public ::testing::TestWithParam<AngleCase> {};
+
+TEST_P(FootstepSearchAngle, Walks) {
+  const AngleCase c = GetParam();
+  const std::vector<Scene> sc = scenes();
+  const Scene& scene = sc[static_cast<std::size_t>(c.scene)];
+  const Trip tr = trip(scene, 0.0, c.deg, c.over);
+  expectWalks(angleCaseName(c), sceneTerrain(scene, 0.0), tr.start, tr.start_yaw, {{tr.goal.x(), tr.goal.y(), tr.goal_yaw}});
+}
+
+// Scenes: 0 block (2 cm), 1 mat (1 cm), 2 stairs (3 x 3 cm), 3 platform (4 cm).
+INSTANTIATE_TEST_SUITE_P(EveryAngle, FootstepSearchAngle,
+                         ::testing::Values(AngleCase{0, 0, false}, AngleCase{0, 0, true}, AngleCase{0, 30, true},
+                                           AngleCase{0, 45, false}, AngleCase{0, 90, true}, AngleCase{1, 0, false},
+                                           AngleCase{1, 0, true}, AngleCase{1, 30, false}, AngleCase{1, 45, false},
+                                           AngleCase{1, 45, true}, AngleCase{1, 90, false}, AngleCase{2, 30, true},
+                                           AngleCase{2, 45, true}, AngleCase{2, 90, true}, AngleCase{3, 0, false},
+                                           AngleCase{3, 45, true}, AngleCase{3, 90, true}),
+                         [](const ::testing::TestParamInfo<AngleCase>& i) { return angleCaseName(i.param); });
+INSTANTIATE_TEST_SUITE_P(DISABLED_EveryAngleNotYet, FootstepSearchAngle,
+                         ::testing::Values(AngleCase{0, 90, false}, AngleCase{2, 0, false}, AngleCase{2, 0, true},
+                                           AngleCase{2, 30, false}, AngleCase{2, 45, false}, AngleCase{2, 90, false},
+                                           AngleCase{3, 0, true}, AngleCase{3, 30, false}, AngleCase{3, 30, true},
+                                           AngleCase{3, 45, false}, AngleCase{3, 90, false}),
+                         [](const ::testing::TestParamInfo<AngleCase>& i) { return angleCaseName(i.param); });
 
 TEST(FootstepSearchBullet, DogLegBetweenBlocksWalks) {
   // Into the gap between a 1 cm and a 2 cm block, then out left past the 1 cm block's far corner
