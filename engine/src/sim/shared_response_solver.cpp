@@ -16,6 +16,18 @@
 
 namespace walk::sim {
 
+void SharedResponseSolver::setResponse(MultiBodyResponse* response) {
+  response_ = response;
+  // Room for the rows of a step (a servo and two limit rows per joint, three rows per contact
+  // point, 8 points per link) so that the step's lists of Jacobian entries do not grow mid-walk.
+  const int dofs = response != nullptr ? response->size() : 64;
+  const int rows = 3 * dofs + 3 * 8 * dofs;
+  non_contact_entries_.reserve(3 * dofs);
+  normal_entries_.reserve(8 * dofs);
+  friction_entries_.reserve(16 * dofs);
+  nz_.reserve(static_cast<std::size_t>(rows) * 16);
+}
+
 bool SharedResponseSolver::sharedEligible(const btPersistentManifold& manifold) {
   if (response_ == nullptr) return false;
   const btMultiBodyLinkCollider* a = btMultiBodyLinkCollider::upcast(manifold.getBody0());

@@ -33,8 +33,8 @@ ATTRIBUTE_ALIGNED16(class) SharedResponseSolver : public btMultiBodyConstraintSo
   BT_DECLARE_ALIGNED_ALLOCATOR();
 
   // `response` (may be null: plain Bullet) must outlive the solver.
-  explicit SharedResponseSolver(MultiBodyResponse* response = nullptr) : response_(response) {}
-  void setResponse(MultiBodyResponse* response) { response_ = response; }
+  explicit SharedResponseSolver(MultiBodyResponse* response = nullptr) { setResponse(response); }
+  void setResponse(MultiBodyResponse* response);
   MultiBodyResponse* response() const { return response_; }
 
   // Tests: after building the rows of a step, recompute the velocity response of every row on the
@@ -85,7 +85,7 @@ ATTRIBUTE_ALIGNED16(class) SharedResponseSolver : public btMultiBodyConstraintSo
   double resolveConeRows(const btMultiBodySolverConstraint& c_a, const RowEntries& e_a,
                          const btMultiBodySolverConstraint& c_b, const RowEntries& e_b);
 
-  MultiBodyResponse* response_;
+  MultiBodyResponse* response_ = nullptr;
   bool verify_ = false;
   double max_response_error_ = 0.0;
   long verified_rows_ = 0;
