@@ -110,14 +110,17 @@ INSTANTIATE_TEST_SUITE_P(Walks, SmallTerrainGrid,
                                            stairs(0.03),
                                            // The toe over the edge of a high drop (GaitLimits::max_toe_overhang_m):
                                            // the step over the edge 0.10 m instead of 0.12 m (s9-small).
-                                           stepDown(0.04, 0.20), stepDown(0.04, 0.23), platform(0.04, 0.20)),
+                                           stepDown(0.04, 0.20), stepDown(0.04, 0.23), platform(0.04, 0.20),
+                                           // The landing drift correction keeps a slip beyond one swing's 1 cm
+                                           // correction and brings the feet back over the next swings
+                                           // (ControllerOptions::max_sole_drift_foot_lengths, s10-small).
+                                           stepDown(0.04, 0.26), blockUnderOneFoot(0.03)),
                          caseName);
 
 // Measured to fail (docs/SCENARIOS.md "Terrain grid"): not yet in the envelope; kept so that they
 // are run when the controller changes.
 INSTANTIATE_TEST_SUITE_P(DISABLED_NotYet, SmallTerrainGrid,
-                         ::testing::Values(stepDown(0.04, 0.26), stepUp(0.04, 0.26), platform(0.04, 0.24),
-                                           stairs(0.035), stairs(0.04), blockUnderOneFoot(0.03)),
+                         ::testing::Values(stepUp(0.04, 0.26), platform(0.04, 0.24), stairs(0.035), stairs(0.04)),
                          caseName);
 
 }  // namespace

@@ -163,6 +163,8 @@ struct WalkingController::Impl {
   std::array<double, 2> drift_yaw{0.0, 0.0};  // each sole's heading offset (IMU-based kinematics)
   bool yaw_correction = false;
   double max_yaw_drift_rad = 0.0;
+  double max_drift_m = 0.0;         // ControllerOptions::max_sole_drift_foot_lengths x the foot length
+  double step_correction_m = 0.0;   // ControllerOptions::drift_correction_per_step_foot_lengths x it
   std::vector<double> swing_progress;  // 0 at lift-off .. 1 at touch-down (SSP samples), 1 else
   std::vector<char> odometry_sample;   // 1: the DSP sample where the odometry reads the feet
   // Leg odometry in a DSP: the sole `moved` (the one that landed) relative to the toe of the sole
@@ -191,9 +193,16 @@ struct WalkingController::Impl {
     if (yaw_correction)
       toe_offset += ((yawRotation(drift_yaw[index(fixed)]) - Eigen::Matrix3d::Identity()) * (X_WFixedPlanned.R * toe_F)).head<2>();
     drift_xy[index(moved)] = toe_offset + (rel_measured - rel_planned);
-    // Millimetres of slip, not a missed step: capped at 10 % of the foot length.
-    const double cap = 0.1 * limits.footLength(), norm = drift_xy[index(moved)].norm();
-    if (norm > cap) drift_xy[index(moved)] *= cap / norm;
+    // A slip, not a missed step: capped at max_drift_m. The whole offset is kept (one swing
+    // corrects only step_correction_m of it, stepCorrection): capping the offset itself lost the
+    // rest for good, and a foot that had slipped 3-4 cm stayed there for the rest of the walk.
+    const double norm = drift_xy[index(moved)].norm();
+    if (norm > max_drift_m) drift_xy[index(moved)] *= max_drift_m / norm;
+  }
+  // The part of a sole's offset `d` that one swing corrects (at most step_correction_m).
+  Eigen::Vector2d stepCorrection(const Eigen::Vector2d& d) const {
+    const double norm = d.norm();
+    return norm > step_correction_m ? Eigen::Vector2d(d * (step_correction_m / norm)) : d;
   }
 };
 
@@ -416,6 +425,8 @@ void WalkingController::start(const gait::GaitTrajectory& gait, const Eigen::Vec
   m.drift_yaw = {0.0, 0.0};
   m.yaw_correction = m.drift_correction && options_.landing_yaw_correction;
   m.max_yaw_drift_rad = std::max(0.0, options_.max_yaw_drift_rad);
+  m.step_correction_m = std::max(0.0, options_.drift_correction_per_step_foot_lengths) * m.limits.footLength();
+  m.max_drift_m = std::max(m.step_correction_m, options_.max_sole_drift_foot_lengths * m.limits.footLength());
   m.correction_gain = options_.multibody_zmp_correction_gain;
   m.max_correction_m = 2.0 * m.limits.footLength();
   m.corrected = -1;
@@ -487,10 +498,12 @@ void WalkingController::update(const hw::JointState& joints, const hw::SensorRea
   const bool zmp_valid = sensors.zmp.valid;
   const Eigen::Vector3d p_meas = sensors.zmp.p_W;
   if (m.drift_correction) {
-    // A swing sole aimed at its foothold lands on it (offset 0); in the DSP after it the odometry
-    // reads how far it really is from it, relative to the standing foot.
+    // A swing sole lands where it was aimed: on its foothold, off it by what its swing left of
+    // the stance sole's offset (stepCorrection); in the DSP after it the odometry reads how far it
+    // really is from it, relative to the standing foot.
     if (s.phase == gait::SupportPhase::ssp && s1.phase == gait::SupportPhase::dsp) {
-      m.drift_xy[index(otherSide(s.stance))].setZero();
+      const Eigen::Vector2d& d_stance = m.drift_xy[index(s.stance)];
+      m.drift_xy[index(otherSide(s.stance))] = d_stance - m.stepCorrection(d_stance);
       m.drift_yaw[index(otherSide(s.stance))] = 0.0;
     }
     else if (m.odometry_sample[static_cast<std::size_t>(k_)])
@@ -597,7 +610,10 @@ void WalkingController::update(const hw::JointState& joints, const hw::SensorRea
     // swing from where the foot stands would be (a linear blend left a quarter of the offset at
     // the start of the descent, and with it the heel over a tread's edge).
     const double r = s1.phase == gait::SupportPhase::ssp ? lqsi::smoothStep9(m.swing_progress[static_cast<std::size_t>(k_ + 1)]) : 0.0;
-    X_WSw.p.head<2>() += (1.0 - r) * m.drift_xy[index(swing)] - m.drift_xy[index(stance)];
+    // It corrects at most step_correction_m of the stance sole's offset: the rest is left for the
+    // next swings (the target in the world: the foothold + d_stance - stepCorrection(d_stance)).
+    const Eigen::Vector2d& d_stance = m.drift_xy[index(stance)];
+    X_WSw.p.head<2>() += (1.0 - r) * m.drift_xy[index(swing)] + r * (d_stance - m.stepCorrection(d_stance)) - d_stance;
     if (m.yaw_correction) {
       // The same for the heading: the stance foot turned by d_st really turns what the IK places
       // by d_st about it, so the targets are turned by -d_st; the swing sole starts at its own

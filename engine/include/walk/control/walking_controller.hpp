@@ -130,11 +130,16 @@ struct ControllerOptions {
   // has settled; the standing foot measured at its toe); the next swing is aimed at its foothold
   // in the world rather than relative to the stance sole, so the millimetres a landed foot ends
   // off its foothold do not add up over the steps (small_stairs: 6.5 mm after six steps up, then
-  // the heel caught the top tread's edge at the first step down); capped at 10 % of the foot length.
+  // the heel caught the top tread's edge at the first step down). The offset is kept up to
+  // max_sole_drift_foot_lengths of the foot length (a slip, not a missed step); one swing corrects
+  // at most drift_correction_per_step_foot_lengths of it and leaves the rest to the next swings
+  // (a foot that slipped 3-4 cm at a step down comes back 1 cm per step: docs/CONTROL.md).
   // -1: by robot (small: on, with the stabiliser; the open-loop pattern comparisons of the height
   // sweep run without any feedback), 0: off, 1: on.
   int landing_drift_correction = -1;
   double odometry_dsp_fraction = 0.6;
+  double max_sole_drift_foot_lengths = 0.5;
+  double drift_correction_per_step_foot_lengths = 0.1;
   // With the landing drift correction: the soles' yaw offsets from their footholds too (measured
   // with the IMU's orientation at the same DSP sample, capped at max_yaw_drift_rad). The IK's
   // frame puts the stance sole on its foothold with the planned heading; a stance foot that has
