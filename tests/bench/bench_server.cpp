@@ -128,6 +128,12 @@ double loadAverage1min() {
   return l;
 }
 
+// The q-quantile of v (0: the smallest, 1: the largest; 0 when empty).
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
 void report(benchmark::State& state, std::vector<double>& us) {
   if (us.empty()) return;
   std::sort(us.begin(), us.end());
@@ -282,15 +288,11 @@ void BM_ServerTerrainEditReplan(benchmark::State& state) {
     rig.client->request(CommandRequest{{}, command::kAbort}, 10.0);
     state.ResumeTiming();
   }
-  auto pct = [](std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-  };
-  state.counters["p50_us"] = pct(us, 0.5);
-  state.counters["p99_us"] = pct(us, 0.99);
-  state.counters["server_p50_us"] = pct(server_us, 0.5);
-  state.counters["server_p99_us"] = pct(server_us, 0.99);
-  state.counters["reply_p50_us"] = pct(reply_us, 0.5);
+  state.counters["p50_us"] = percentile(us, 0.5);
+  state.counters["p99_us"] = percentile(us, 0.99);
+  state.counters["server_p50_us"] = percentile(server_us, 0.5);
+  state.counters["server_p99_us"] = percentile(server_us, 0.99);
+  state.counters["reply_p50_us"] = percentile(reply_us, 0.5);
   state.counters["missed"] = missed;
   state.counters["load_avg_1min"] = loadAverage1min();
 }
@@ -349,17 +351,13 @@ class SessionReplanRig {
     return h;
   }
   void report() {
-    auto pct = [](std::vector<double> v, double q) {
-      std::sort(v.begin(), v.end());
-      return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-    };
-    state_.counters["plan_p50_us"] = pct(plan_us_, 0.5);
-    state_.counters["plan_p99_us"] = pct(plan_us_, 0.99);
-    state_.counters["plan_max_us"] = pct(plan_us_, 1.0);
-    state_.counters["gait_p50_us"] = pct(gait_us_, 0.5);
-    state_.counters["gait_p99_us"] = pct(gait_us_, 0.99);
-    state_.counters["cpu_p50_us"] = pct(cpu_us_, 0.5);
-    state_.counters["cpu_p99_us"] = pct(cpu_us_, 0.99);
+    state_.counters["plan_p50_us"] = percentile(plan_us_, 0.5);
+    state_.counters["plan_p99_us"] = percentile(plan_us_, 0.99);
+    state_.counters["plan_max_us"] = percentile(plan_us_, 1.0);
+    state_.counters["gait_p50_us"] = percentile(gait_us_, 0.5);
+    state_.counters["gait_p99_us"] = percentile(gait_us_, 0.99);
+    state_.counters["cpu_p50_us"] = percentile(cpu_us_, 0.5);
+    state_.counters["cpu_p99_us"] = percentile(cpu_us_, 0.99);
     state_.counters["replans"] = static_cast<double>(plan_us_.size());
     state_.counters["fifo_priority"] = fifo_;
     state_.counters["load_avg_1min"] = loadAverage1min();

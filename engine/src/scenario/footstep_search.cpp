@@ -423,10 +423,14 @@ SearchOutcome searchFootsteps(const Stepper& stepper, const gait::GaitLimits& L,
     const auto slot = static_cast<std::size_t>(ob + 1);
     block_weight[slot] += 1.0 / (1.0 + dist_to_goal / std::max(Ls, 1e-3));
     // The reason: the nearest rejection, one where the sole fits (a robot limit: "the step
-    // changes height by ...") before one where it straddles an edge.
-    const bool fits = c.reason != Reason::off_terrain;
-    const bool had_fit = block_check[slot].reason != Reason::off_terrain && block_check[slot].reason != Reason::none;
-    if ((fits && !had_fit) || (fits == had_fit && dist_to_goal < block_dist[slot])) {
+    // changes height by ...") before one where it straddles an edge, and among those a limit no
+    // order of steps avoids before the step-up order rule (step_up_from_behind: the trailing foot
+    // meets the other below the riser first, and the step up from there is what fails).
+    auto rank = [](Reason r) {
+      return r == Reason::none || r == Reason::off_terrain ? 0 : (r == Reason::step_up_from_behind ? 1 : 2);
+    };
+    const int new_rank = rank(c.reason), old_rank = rank(block_check[slot].reason);
+    if (new_rank > old_rank || (new_rank == old_rank && dist_to_goal < block_dist[slot])) {
       block_dist[slot] = dist_to_goal;
       block_check[slot] = c;
     }
