@@ -15,3 +15,8 @@ cz_grid: {step_length_m: [0.05, 0.10, 0.15], step_height_m: [0.02, 0.04], step_t
 # the posture objective), as the 15 cm stairs are planned offline. Elsewhere the row stays: without
 # it adult_second_sim (8-degree ramp, blocks up to 7 cm) fell at 17.1 s.
 terrain_gait: {toe_roll: true, angular_momentum_row_on_stairs: false}
+# A step down deeper than 0.05 x the leg (3.6 cm) lands with the high risers' wider edge margin
+# (2.4 cm in all, not 5 mm): the landing foot falls 7 mm short of its target, and with the 5 mm
+# margin its heel landed on the edge of the block it left (docs/SCENARIOS.md "Step-down edge margin
+# per robot").
+step_down_edge_margin: {min_drop_leg_fraction: 0.05}

@@ -130,7 +130,8 @@ TEST(CogHeight, OutOfRangeHeightsAreRejectedWithTheStep) {
                                             straightSteps(4, 0.05)),
                           L);
     expectPlanError([&] { buildCogHeight(b.plan, b.schedule, b.footholds, b.zmp, L); }, -1,
-                    "initial stance: COG height c_z - p_z = 0.126 m at t = 0.940 s is outside the robot's range");
+                    "initial stance: COG height c_z - p_z = 0.126 m at t = 0.940 s (double support, the ZMP at z 0.000 m) "
+                    "is outside the robot's range");
   }
   // Constant height walking down a block: c_z - p_z grows past the straight-leg height.
   {

@@ -209,6 +209,9 @@ TEST_F(RobotFiles, ProfileErrorsNameTheFileAndTheKey) {
   std::ofstream(dir_ / "p.profile.yaml") << "hands: [l_hand]\n";
   err = expectThrows([&] { loadUrdf(path); });
   EXPECT_NE(err.find("hands: unknown key"), std::string::npos) << err;
+  std::ofstream(dir_ / "p.profile.yaml") << "step_down_edge_margin: {min_drop_leg_fraction: -0.05}\n";
+  err = expectThrows([&] { loadUrdf(path); });
+  EXPECT_NE(err.find("step_down_edge_margin.min_drop_leg_fraction"), std::string::npos) << err;
 }
 
 TEST_F(RobotFiles, MimicJointsAreHeldAndABadLeaderIsNamed) {
@@ -258,6 +261,10 @@ TEST(ShippedProfiles, KeepTheRulesTheCodeHadByName) {
   EXPECT_EQ(adult.profile.heel_lift_min_behind_fraction, 0.5);
   EXPECT_EQ(adult.profile.request.step_time_s, 0.9);
   EXPECT_EQ(small.profile.request.cog_height_m, 0.19);
+  // The wider step-down edge margin below the high risers: the adult's only (its landing foot
+  // falls short; the small robot's 3 cm steps walk with 5 mm).
+  EXPECT_EQ(adult.profile.step_down_margin_min_drop_leg_fraction, 0.05);
+  EXPECT_TRUE(std::isnan(small.profile.step_down_margin_min_drop_leg_fraction));
 }
 
 TEST(Jvrc1, LoadsUneditedWithLegsFromTheTree) {

@@ -4,8 +4,11 @@
 // terrain gait and the footholds (meshes/adult/adult.profile.yaml, docs/SCENARIOS.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
+#include "walk/gait/gait_limits.hpp"
 #include "walk/gait/terrain_gait_options.hpp"
 #include "walk/model/urdf_loader.hpp"
 #include "walk/scenario/scenario.hpp"
@@ -45,7 +48,61 @@ TEST_P(AdultTerrainWalk, FromARouteWithDefaultOptions) {
 // stands higher above the upper foot (docs/SCENARIOS.md "18 cm stairs").
 INSTANTIATE_TEST_SUITE_P(Routes, AdultTerrainWalk,
                          ::testing::Values("adult_stairs_route_15cm", "adult_ramps_route_10deg",
-                                           "adult_stairs_route_18cm"));
+                                           "adult_stairs_route_18cm", "adult_block_65mm_route",
+                                           "adult_ramp_down_15deg_route"));
+
+// Down a 15.4-degree ramp the trailing foot is higher and the SSP's COG target sits over it, capped
+// under the straight-leg COG height above the lowest ZMP of the SSP (and of the DSP after it, the
+// stance sole tilted): the ZMP ahead of the tilted sole's centre is lower than the centre. Every
+// sample keeps c_z - p_z within the robot's range (the campaign's envelope_adult index 27 was
+// refused at 0.767 > 0.765 m); the ramps of 13.9 degrees (index 3) are planned too.
+TEST(AdultTerrainWalk, SteepRampsDownKeepTheCogWithinTheStraightLegHeightAboveTheZmp) {
+  const Scenario s = adultScenario("adult_ramp_down_15deg_route");
+  const Model model = loadRobot(s.robot);
+  const gait::GaitLimits limits = scenarioGaitLimits(s, model);
+  // buildCogHeight checks c_z - p_z at every 10 ms and refuses the plan (PlanError) outside the range.
+  ScenarioWalk w;
+  ASSERT_NO_THROW(w = scenarioWalk(s, limits));
+  double highest = 0.0;
+  for (const gait::GaitSample& g : w.gait.samples) highest = std::max(highest, g.p_WCog.z() - g.p_WZmpRef.z());
+  std::printf("highest c_z - p_z %.4f m (limit %.4f m)\n", highest, limits.max_cog_height_m);
+  EXPECT_LE(highest, limits.max_cog_height_m);
+  // envelope_adult index 3: 13.9 degrees up (0.236 m over 0.95 m), a landing, 13.4 degrees down.
+  Scenario s3 = s;
+  terrain::Terrain t;
+  t.add(terrain::TerrainObject::ramp("o1", {1.255639, 0.0}, 0.951278, 1.2, 0.0, 0.236056));
+  t.add(terrain::TerrainObject::box("o2", {1.978273, 0.0, 0.118028}, {0.493989, 1.2, 0.236056}));
+  t.add(terrain::TerrainObject::ramp("o3", {2.724190, 0.0}, 0.997846, 1.2, 0.236056, 0.0));
+  s3.terrain = t;
+  s3.route->waypoints = {Waypoint{3.883113, 0.0, 0.0}};
+  EXPECT_NO_THROW((void)scenarioWalk(s3, scenarioGaitLimits(s3, model)));
+}
+
+// A step down deeper than the profile's 0.05 x the leg (3.6 cm; step_down_edge_margin) lands with
+// the high risers' wider edge margin: off a 6.5 cm block every landing heel keeps 5 mm + 0.08 foot
+// lengths (2.4 cm) from the block's edge, not 5 mm (the campaign's envelope_adult index 0: its heel
+// on the edge, the robot fell). The small robot's profile has no such key: only its high risers do.
+TEST(AdultTerrainWalk, StepsDownOffABlockKeepTheProfilesWiderEdgeMargin) {
+  const Scenario s = adultScenario("adult_block_65mm_route");
+  const Model model = loadRobot(s.robot);
+  const gait::GaitLimits limits = scenarioGaitLimits(s, model);
+  ASSERT_NEAR(limits.wide_step_down_margin_min_drop_m, 0.05 * limits.leg_length_m, 1e-12);
+  EXPECT_TRUE(std::isinf(gait::gaitLimitsFromModel(loadRobot("small")).wide_step_down_margin_min_drop_m));
+  const ScenarioWalk w = scenarioWalk(s, limits);
+  const RoutePlannerOptions o;
+  const double margin = 0.005 + o.step_down_edge_margin_foot_lengths * limits.footLength();
+  const double block_end_x = 0.993012 + 0.5 * 0.426023;
+  int landings = 0;
+  for (const auto& st : w.plan.steps) {
+    if (st.placement.z_m > 0.01 || st.placement.x_m < block_end_x) continue;
+    const double heel_x = st.placement.x_m + limits.foot_min_S.x();
+    if (heel_x > block_end_x + 0.3) continue;  // far past the block
+    ++landings;
+    EXPECT_GE(heel_x - block_end_x, margin - 1e-3)
+        << "the " << sideName(st.side) << " heel lands " << heel_x - block_end_x << " m past the block's edge";
+  }
+  EXPECT_GE(landings, 1);
+}
 
 // The route over the 15 cm stairs: the feet meet on every tread (no swing rises two risers), and
 // the walk has high risers, so the profile's terrain gait switches the L_z row off for it.

@@ -91,8 +91,24 @@ std::vector<double> terrainCogTargetsImpl(const FootstepPlan& plan, const Suppor
                                          L.min_cog_height_m);
     double target = ground + nominal;
     // Over the higher foot (step_down_over_higher_foot): still kStraightLegMargin_m under the
-    // straight-leg COG height above the stance sole (the range every sample is checked against).
-    if (ground > stance_ground) target = std::min(target, stance_ground + L.max_cog_height_m - kStraightLegMargin_m);
+    // straight-leg COG height above the stance sole (the range every sample is checked against),
+    // and above the lowest ZMP reference of the SSP, and of the DSP after it where the stance sole
+    // is tilted: on a sole tilted down a ramp the ZMP ahead of the sole's centre is lower than it
+    // (15.4 degrees: the campaign's envelope_adult index 27 was refused, c_z - p_z 0.767 > 0.765 m),
+    // and the DSP off it moves the ZMP down the ramp while the COG still descends (index 3, 13.9
+    // degrees). A flat sole's ZMP is at its height, so flat ground and stairs keep the stance sole's.
+    if (ground > stance_ground) {
+      double floor_z = stance_ground;
+      if (!standing) {
+        const Pose& S = feet[static_cast<std::size_t>(index(s.stance))];
+        const bool tilted = S.R(2, 2) < std::cos(1e-3);
+        const double t_end = tilted && j + 1 < iv.size() ? iv[j + 1].t1_s : s.t1_s;
+        const int n = std::max(1, static_cast<int>(std::ceil((t_end - s.t0_s) / 0.01)));
+        for (int k = 0; k <= n; ++k) floor_z = std::min(floor_z, zmp.position(s.t0_s + (t_end - s.t0_s) * k / n).z());
+      }
+      if (floor_z > stance_ground - 1e-6) floor_z = stance_ground;
+      target = std::min(target, floor_z + L.max_cog_height_m - kStraightLegMargin_m);
+    }
     const double roof = overhead - L.top_above_cog_m - o.head_margin_m;
     if (roof < target) {
       target = roof;
@@ -245,8 +261,9 @@ CogHeightTrajectory buildCogHeight(const FootstepPlan& plan, const SupportSchedu
                                 cogHeightModeName(spec.mode) + "'; mode 'terrain' lowers the COG under it)");
     }
     if (h < L.min_cog_height_m || h > L.max_cog_height_m) {
-      throw PlanError(step, who + ": COG height c_z - p_z = " + fmt(h) + " m at t = " + fmt(tk) +
-                                " s is outside the robot's range [" + fmt(L.min_cog_height_m) + ", " +
+      throw PlanError(step, who + ": COG height c_z - p_z = " + fmt(h) + " m at t = " + fmt(tk) + " s (" +
+                                (st.phase == SupportPhase::ssp ? "single" : "double") + " support, the ZMP at z " +
+                                fmt(p.z()) + " m) is outside the robot's range [" + fmt(L.min_cog_height_m) + ", " +
                                 fmt(L.max_cog_height_m) + "] m (cog_height mode '" + cogHeightModeName(spec.mode) +
                                 "')");
     }

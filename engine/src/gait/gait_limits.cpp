@@ -114,6 +114,8 @@ GaitLimits gaitLimitsFromModel(const Model& model, const GaitLimitFactors& f) {
                                                                             : f.toe_overhang_min_drop_fraction;
   g.max_toe_overhang_m = std::max(0.0, toe_lengths) * g.footLength();
   g.toe_overhang_min_drop_m = toe_drop * g.max_step_up_m;
+  if (std::isfinite(prof.step_down_margin_min_drop_leg_fraction))
+    g.wide_step_down_margin_min_drop_m = prof.step_down_margin_min_drop_leg_fraction * L;
 
   // Capability envelope: derived, then the profile's measured values.
   CapabilityEnvelope& e = g.envelope;

@@ -107,7 +107,7 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
   if (root.IsNull()) return profile;
   r.rejectUnknown(root, "",
                   {"hand_frames", "wln_direction_rule", "landing_drift_correction", "heel_lift", "terrain_gait", "request",
-                   "cz_grid", "envelope", "toe_overhang"});
+                   "cz_grid", "envelope", "toe_overhang", "step_down_edge_margin"});
   if (const YAML::Node hands = root["hand_frames"]) {
     if (!hands.IsSequence()) r.fail("hand_frames", "must be a list of frame names");
     for (const YAML::Node& h : hands) {
@@ -136,6 +136,11 @@ RobotProfile loadRobotProfile(const std::string& urdf_path) {
         r.positive(toe, "min_drop_fraction", "toe_overhang", profile.toe_overhang_min_drop_fraction);
     if (std::isfinite(profile.toe_overhang_max_foot_lengths) && !(profile.toe_overhang_max_foot_lengths < 0.5))
       r.fail("toe_overhang.max_foot_lengths", "must be below 0.5 (the sole's centre stays on its support)");
+  }
+  if (const YAML::Node sd = root["step_down_edge_margin"]) {
+    r.rejectUnknown(sd, "step_down_edge_margin", {"min_drop_leg_fraction"});
+    profile.step_down_margin_min_drop_leg_fraction = r.positive(
+        sd, "min_drop_leg_fraction", "step_down_edge_margin", profile.step_down_margin_min_drop_leg_fraction);
   }
   if (const YAML::Node req = root["request"]) {
     r.rejectUnknown(req, "request",

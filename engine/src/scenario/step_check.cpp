@@ -249,10 +249,12 @@ Check Stepper::check(Side swing, double x, double y, double yaw, const gait::Foo
     c.reason = Reason::off_terrain;
     return c;
   }
-  // A step down a high riser (route_planner.hpp): the landing keeps a wider margin from the edges.
+  // A step down a high riser (route_planner.hpp), or deeper than the robot's own wide-margin drop
+  // (GaitLimits::wide_step_down_margin_min_drop_m): the landing keeps a wider margin from the edges.
   const double high_riser_m = o_.step_up_from_beside_fraction * L_.max_step_up_m;
+  const double wide_margin_drop_m = std::min(high_riser_m, L_.wide_step_down_margin_min_drop_m);
   const double drop_m = std::max(G.z_m, from != nullptr ? from->z_m : G.z_m) - F.z_m;
-  if (drop_m > high_riser_m && o_.step_down_edge_margin_foot_lengths > 0.0) {
+  if (drop_m > wide_margin_drop_m && o_.step_down_edge_margin_foot_lengths > 0.0) {
     const FootholdFit wide = fitFoothold(t_, L_, swing, x, y, yaw, o_.height_tolerance_m,
                                          lim_.edge_margin_m + o_.step_down_edge_margin_foot_lengths * L_.footLength(),
                                          L_.max_toe_overhang_m, L_.toe_overhang_min_drop_m);

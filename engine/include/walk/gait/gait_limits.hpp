@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "walk/gait/capability_envelope.hpp"
@@ -78,6 +79,10 @@ struct GaitLimits {
   double reject_hip_to_sole_m = 0.0;       // reject_leg_extension_fraction x leg length (0: no check)
   double max_toe_overhang_m = 0.0;         // max_toe_overhang_foot_lengths x foot length (0: none)
   double toe_overhang_min_drop_m = 0.0;    // toe_overhang_min_drop_fraction x max_step_up_m
+  // A step down deeper than this lands with the route planner's wider step-down edge margin, as
+  // one down a high riser does (RobotProfile::step_down_margin_min_drop_leg_fraction x leg length;
+  // infinity without it: high risers only).
+  double wide_step_down_margin_min_drop_m = std::numeric_limits<double>::infinity();
   // The terrain the robot is known to walk (capability_envelope.hpp): the profile's `envelope:`,
   // else derived: steps up and down max_step_up_m, ramps 15 degrees (at most half the smaller
   // ankle-pitch limit), treads 1.1 foot lengths, overhead clearance min COG height + top above

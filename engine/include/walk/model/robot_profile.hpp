@@ -49,6 +49,14 @@ struct RobotProfile {
   // only so; the adult's toe-roll stairs gait falls with it (docs/SCENARIOS.md "Toe over the edge").
   double toe_overhang_max_foot_lengths = std::numeric_limits<double>::quiet_NaN();
   double toe_overhang_min_drop_fraction = std::numeric_limits<double>::quiet_NaN();
+  // A step down deeper than this x the leg length lands with the route planner's wider step-down
+  // edge margin (RoutePlannerOptions::step_down_edge_margin_foot_lengths; step_down_edge_margin:
+  // {min_drop_leg_fraction} in the YAML, gait::GaitLimits::wide_step_down_margin_min_drop_m); NaN:
+  // only a high riser's drop does. How far the landing foot falls short of its target is the
+  // position-servoed leg's: the adult's lands 7 mm short and its heel caught a block's edge with
+  // the 5 mm margin; the small robot's 3 cm steps and stairs walk only with 5 mm
+  // (docs/SCENARIOS.md "Step-down edge margin per robot").
+  double step_down_margin_min_drop_leg_fraction = std::numeric_limits<double>::quiet_NaN();
   RobotRequestDefaults request;
   // Grid of the optimised-COG-height database (walk-plan cz-database): step length [m], step
   // (swing) height [m], step time [s]; empty: derived from the leg.
