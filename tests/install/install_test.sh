@@ -43,8 +43,10 @@ cmake -S "$consumer_src" -B "$tmp/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_P
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$tmp/consumer-configure.log" || { cat "$tmp/consumer-configure.log"; fail "configure"; }
 grep -q "humanoid_walk_DIR:PATH=$prefix/" "$tmp/consumer/CMakeCache.txt" || fail "humanoid_walk was not found in the prefix"
 cmake --build "$tmp/consumer" -j 2 >"$tmp/consumer-build.log" || { cat "$tmp/consumer-build.log"; fail "build"; }
-ldd "$tmp/consumer/consumer" | grep humanoid_walk_client
-ldd "$tmp/consumer/consumer" | grep -q "$prefix/.*libhumanoid_walk_client" || fail "the consumer does not load the prefix's client library"
+# ldd's output first: with pipefail, `ldd | grep -q` fails when grep stops reading early (SIGPIPE).
+libs=$(ldd "$tmp/consumer/consumer")
+grep humanoid_walk_client <<< "$libs"
+grep -q "$prefix/.*libhumanoid_walk_client" <<< "$libs" || fail "the consumer does not load the prefix's client library"
 
 echo "== examples/walk_route.cpp with pkg-config only"
 PKG_CONFIG_PATH="$pc_dir" pkg-config --cflags --libs humanoid_walk_client
